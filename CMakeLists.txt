@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(covernet VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(COVERNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COVERNET_WERROR "Treat warnings in covernet's own code as errors" ON)
+option(COVERNET_BENCHMARKS "Build the benchmark binary" ON)
+
+# Every executable (front door, agent processes, test helpers, bench) lands in build/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+if(COVERNET_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+include(cmake/CovernetTarget.cmake)
+
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(agents)
+add_subdirectory(gateway)
+add_subdirectory(ground_station)
+add_subdirectory(deploy)
+add_subdirectory(tests)

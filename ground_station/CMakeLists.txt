@@ -1,0 +1,1 @@
+# Thin process mains (added with the area mission).

@@ -1,0 +1,7 @@
+include(GoogleTest)
+add_subdirectory(core)
+add_subdirectory(dds)
+add_subdirectory(integration)
+if(COVERNET_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

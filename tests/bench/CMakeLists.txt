@@ -1,0 +1,6 @@
+add_executable(covernet-bench
+  bench_main.cpp
+  bench_mscr.cpp
+)
+target_link_libraries(covernet-bench PRIVATE covernet_core benchmark::benchmark)
+covernet_target_options(covernet-bench)

@@ -1,0 +1,1 @@
+# DDS-layer tests
