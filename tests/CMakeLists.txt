@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(dds)
 add_subdirectory(integration)
 if(COVERNET_BENCHMARKS)

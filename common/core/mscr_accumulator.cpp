@@ -1,5 +1,6 @@
 #include "core/mscr_accumulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -42,6 +43,8 @@ MscrAccumulator::MscrAccumulator(int depth, std::vector<double> weights)
     : depth_(depth), weights_(std::move(weights)) {
   if (depth < 1 || depth > BlockGrid::kMaxDepth) uniform_weights(depth);  // throws
   check_weights(depth_, weights_);
+  uniform_ = std::all_of(weights_.begin(), weights_.end(),
+                         [&](double w) { return w == weights_.front(); });
   sensed_.resize(static_cast<std::size_t>(depth_) + 1);
   sensed_count_.assign(static_cast<std::size_t>(depth_) + 1, 0);
   for (int level = 1; level <= depth_; ++level) {
@@ -61,9 +64,21 @@ bool MscrAccumulator::add(BlockIndex finest) {
     flag = 1;
     is_new = true;
     ++sensed_count_[b.level];
-    mscr_ += weights_[b.level - 1] / static_cast<double>(BlockGrid::blocks_at(b.level));
   }
+  if (is_new) mscr_ = recompute_from_counts();
   return is_new;
+}
+
+double MscrAccumulator::recompute_from_counts() const {
+  // From the counts, not by accumulating increments: a full grid then gives
+  // exactly 1, and the value never drifts with the number of updates.
+  double q = 0.0;
+  if (uniform_) {
+    for (int level = 1; level <= depth_; ++level) q += level_ratio(level);
+    return q / depth_;
+  }
+  for (int level = 1; level <= depth_; ++level) q += weights_[level - 1] * level_ratio(level);
+  return q;
 }
 
 double MscrAccumulator::level_ratio(int level) const {

@@ -2,7 +2,8 @@
 // Incremental multi-scale sensing coverage ratio (SPEC §4): Q = Σ w_i r_i with
 // r_i = sensed level-i blocks / 4^i. Adding a new finest block walks up its
 // ancestors only until one is already sensed, so an update is O(N) for a new
-// block and O(1) for a duplicate; the grid is never rescanned.
+// block and O(1) for a duplicate; the grid is never rescanned. Uniform weights
+// are evaluated as (1/N) Σ r_i, the paper's eq. (3), so a full grid is exactly 1.
 
 #include <cstdint>
 #include <vector>
@@ -35,7 +36,10 @@ class MscrAccumulator {
   std::vector<double> weights_;                      // index level-1
   std::vector<std::vector<std::uint8_t>> sensed_;    // index level, then linear block
   std::vector<std::uint64_t> sensed_count_;          // index level
+  double recompute_from_counts() const;
+
   double mscr_ = 0.0;
+  bool uniform_ = true;
 };
 
 // Reference: Q recomputed from scratch over a set of sensed finest blocks. Used

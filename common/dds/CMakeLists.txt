@@ -1,1 +1,20 @@
-# (DDS layer: filled in by the DDS work)
+# covernet_dds: the only code in covernet that includes Fast DDS headers.
+add_library(covernet_dds STATIC
+  participant.cpp
+  qos.cpp
+  untyped_writer.cpp
+  untyped_reader.cpp
+)
+target_include_directories(covernet_dds PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(covernet_dds PUBLIC covernet_idl fastrtps spdlog::spdlog)
+covernet_target_options(covernet_dds)
+
+# Programs find their profile at <exe dir>/../share/covernet/fastdds/, so the build
+# tree mirrors the install layout (bin/ and tests/ are both one level below the root).
+# configure_file re-runs CMake when a profile changes; CONFIGURE_DEPENDS catches new ones.
+file(GLOB COVERNET_FASTDDS_PROFILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/fastdds/*.xml)
+foreach(profile IN LISTS COVERNET_FASTDDS_PROFILES)
+  get_filename_component(profile_name ${profile} NAME)
+  configure_file(${profile} ${CMAKE_BINARY_DIR}/share/covernet/fastdds/${profile_name} COPYONLY)
+endforeach()
+install(FILES ${COVERNET_FASTDDS_PROFILES} DESTINATION share/covernet/fastdds)

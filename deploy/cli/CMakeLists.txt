@@ -1,6 +1,10 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 add_executable(covernet
+  coverage_command.cpp
   main.cpp
+  sim_command.cpp
+  summary_printer.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_core CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(covernet PRIVATE covernet_core CLI11::CLI11 spdlog::spdlog
+  nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

@@ -1,11 +1,31 @@
-// covernet: the front door. Each subcommand lives in its own file.
+// covernet: the front door. Each subcommand lives in its own file and
+// registers itself with the app; its callback sets the process exit code.
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "coverage_command.hpp"
+#include "exit_codes.hpp"
+#include "sim_command.hpp"
 
 int main(int argc, char** argv) {
+  using namespace covernet::cli;
   CLI::App app{"covernet: distributed mobile-sensing coverage missions"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+
+  int exit_code = kExitOk;
+  register_coverage_command(app, exit_code);
+  register_sim_command(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is delivered as a ParseError with code 0; real usage errors are bad input.
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "covernet: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return exit_code;
 }

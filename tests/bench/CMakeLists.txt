@@ -1,4 +1,6 @@
 add_executable(covernet-bench
+  bench_bundle_store.cpp
+  bench_coverage.cpp
   bench_main.cpp
   bench_mscr.cpp
 )

@@ -1,1 +1,9 @@
-# DDS-layer tests
+# DDS-layer tests (in-process). They start participants, so the whole binary runs
+# inside netns_run.sh (private network namespace and /dev/shm), never in the root one.
+add_executable(covernet_dds_tests test_dds.cpp)
+target_link_libraries(covernet_dds_tests PRIVATE covernet_dds GTest::gtest)
+covernet_target_options(covernet_dds_tests)
+set_target_properties(covernet_dds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME dds_layer_tests
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/netns_run.sh $<TARGET_FILE:covernet_dds_tests>)
+set_tests_properties(dds_layer_tests PROPERTIES LABELS dds TIMEOUT 60)

@@ -1,0 +1,32 @@
+#pragma once
+// Every covernet topic name, in one place. All names start with "covernet/" (SPEC §8)
+// so that covernet traffic is recognisable in a shared DDS domain; Writer and Reader
+// refuse names without the prefix.
+
+#include <string_view>
+
+namespace covernet::dds::topic {
+
+inline constexpr std::string_view prefix = "covernet/";
+
+inline constexpr std::string_view telemetry = "covernet/telemetry";
+inline constexpr std::string_view sensing_report = "covernet/sensing_report";
+inline constexpr std::string_view camera_observation = "covernet/camera_observation";
+inline constexpr std::string_view scatter_command = "covernet/scatter_command";
+inline constexpr std::string_view drop_report = "covernet/drop_report";
+inline constexpr std::string_view bundle = "covernet/bundle";
+inline constexpr std::string_view custody_ack = "covernet/custody_ack";
+inline constexpr std::string_view clock_tick = "covernet/clock_tick";
+inline constexpr std::string_view step_done = "covernet/step_done";
+inline constexpr std::string_view mscr_status = "covernet/mscr_status";
+inline constexpr std::string_view coverage_status = "covernet/coverage_status";
+inline constexpr std::string_view link_status = "covernet/link_status";
+/// Diagnostics only: the probe processes and DDS-layer tests use it.
+inline constexpr std::string_view probe = "covernet/probe";
+
+/// True if `name` is a legal covernet topic name (prefix plus a non-empty rest).
+constexpr bool is_covernet_topic(std::string_view name) noexcept {
+    return name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix;
+}
+
+}  // namespace covernet::dds::topic
