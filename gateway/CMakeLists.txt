@@ -1,1 +1,4 @@
-# Thin process mains (added with the area mission).
+# The gateway: relays the field's bundles to the ground station.
+add_executable(covernet-gateway gateway_main.cpp)
+target_link_libraries(covernet-gateway PRIVATE covernet_process)
+covernet_target_options(covernet-gateway)

@@ -1,1 +1,4 @@
-# Thin process mains (added with the area mission).
+# The ground station: MSCR online, report log, timeline.
+add_executable(covernet-ground-station ground_station_main.cpp)
+target_link_libraries(covernet-ground-station PRIVATE covernet_process)
+covernet_target_options(covernet-ground-station)

@@ -20,11 +20,11 @@ namespace covernet::core {
 // Counted since the store object was created (not persisted); a Batch that is
 // rolled back rolls them back too.
 struct BundleStoreStats {
-  std::size_t peak_held = 0;    // largest size() seen, starting from the size on opening
-  std::uint64_t accepted = 0;   // put() calls that took custody
-  std::uint64_t duplicates = 0; // put() calls refused because the id was already seen
-  std::uint64_t released = 0;   // release() calls that dropped a held bundle
-  std::uint64_t expired = 0;    // bundles dropped by expire()
+  std::size_t peak_held = 0;     // largest size() seen, starting from the size on opening
+  std::uint64_t accepted = 0;    // put() calls that took custody
+  std::uint64_t duplicates = 0;  // put() calls refused because the id was already seen
+  std::uint64_t released = 0;    // release() calls that dropped a held bundle
+  std::uint64_t expired = 0;     // bundles dropped by expire()
   friend bool operator==(const BundleStoreStats&, const BundleStoreStats&) = default;
 };
 

@@ -35,7 +35,7 @@ class MemoryBundleStore final : public BundleStore {
 
   // One change made inside a batch, undone in reverse order on rollback.
   struct Undo {
-    bool was_put;   // true: forget the id entirely; false: the bundle was removed, put it back
+    bool was_put;  // true: forget the id entirely; false: the bundle was removed, put it back
     Bundle bundle;
   };
 

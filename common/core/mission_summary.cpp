@@ -101,11 +101,11 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
 }
 
 void write_run_folder(const std::string& dir, const MissionSummary& summary,
-                      const MscrTimeline& timeline) {
+                      const MscrTimeline& timeline, bool write_csv) {
   const std::filesystem::path root(dir);
   std::filesystem::create_directories(root);
   write_file(root / "summary.json", to_json(summary).dump(2) + "\n");
-  write_file(root / "mscr.csv", timeline.to_csv());
+  if (write_csv) write_file(root / "mscr.csv", timeline.to_csv());
   write_file(root / "mscr.svg", mscr_chart_svg(timeline, summary.scenario + " — MSCR"));
 }
 

@@ -44,8 +44,9 @@ nlohmann::json to_json(const MissionSummary& summary);
 // An SVG of MSCR and r_1..r_N against sim time.
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title);
 
-// Writes summary.json, mscr.csv and mscr.svg into dir (created if missing).
+// Writes summary.json, mscr.svg and (unless the ground station already wrote
+// it during the run) mscr.csv into dir, which is created if missing.
 void write_run_folder(const std::string& dir, const MissionSummary& summary,
-                      const MscrTimeline& timeline);
+                      const MscrTimeline& timeline, bool write_csv = true);
 
 }  // namespace covernet::core

@@ -25,8 +25,8 @@ CREATE TABLE report (
 );
 )sql";
 
-constexpr SqliteSchema kSchema{ReportLog::kApplicationId, ReportLog::kSchemaVersion,
-                               "report log", kCreateSql};
+constexpr SqliteSchema kSchema{ReportLog::kApplicationId, ReportLog::kSchemaVersion, "report log",
+                               kCreateSql};
 
 }  // namespace
 

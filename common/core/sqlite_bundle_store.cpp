@@ -35,8 +35,8 @@ CREATE TABLE seen (
 ) WITHOUT ROWID;
 )sql";
 
-constexpr SqliteSchema kSchema{SqliteBundleStore::kApplicationId,
-                               SqliteBundleStore::kSchemaVersion, "bundle store", kCreateSql};
+constexpr SqliteSchema kSchema{SqliteBundleStore::kApplicationId, SqliteBundleStore::kSchemaVersion,
+                               "bundle store", kCreateSql};
 
 std::vector<Bundle> load_held(SqliteDatabase& db) {
   std::vector<Bundle> out;
@@ -96,7 +96,9 @@ struct SqliteBundleStore::Impl {
     insert_seen.bind_text(1, b.id.origin).bind_uint64(2, b.id.seq).run();
   }
 
-  void erase(const BundleId& id) { delete_held.bind_text(1, id.origin).bind_uint64(2, id.seq).run(); }
+  void erase(const BundleId& id) {
+    delete_held.bind_text(1, id.origin).bind_uint64(2, id.seq).run();
+  }
 
   void check_usable() const {
     if (broken) {
@@ -162,8 +164,7 @@ bool SqliteBundleStore::put(const Bundle& bundle) {
 }
 
 bool SqliteBundleStore::release(const BundleId& id) {
-  return impl_->change([&] { return impl_->cache.release(id); },
-                       [&](bool) { impl_->erase(id); });
+  return impl_->change([&] { return impl_->cache.release(id); }, [&](bool) { impl_->erase(id); });
 }
 
 std::vector<Bundle> SqliteBundleStore::expire(double now) {

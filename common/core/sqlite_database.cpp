@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -25,7 +26,16 @@ std::string message_for(sqlite3* db, std::string_view path, std::string_view wha
   message += what;
   message += ": ";
   message += db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
-  if ((rc & 0xff) == SQLITE_BUSY) message += " (is another process using this file?)";
+  const int primary = rc & 0xff;
+  if (primary == SQLITE_BUSY) message += " (is another process using this file?)";
+  if (db != nullptr &&
+      (primary == SQLITE_CANTOPEN || primary == SQLITE_IOERR || primary == SQLITE_FULL)) {
+    if (const int error = sqlite3_system_errno(db); error != 0) {
+      message += " (";
+      message += std::strerror(error);
+      message += ")";
+    }
+  }
   return message;
 }
 
@@ -70,22 +80,29 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
 
   // Identity first, read-only, so that a foreign file is never modified. The
   // first read is also where garbage shows up ("file is not a database").
-  std::int64_t application_id = 0;
-  std::int64_t version = 0;
-  std::int64_t objects = 0;
-  try {
-    application_id = SqliteStatement(*this, "PRAGMA application_id").query_int64();
-    version = SqliteStatement(*this, "PRAGMA user_version").query_int64();
-    objects = SqliteStatement(*this, "SELECT count(*) FROM sqlite_master").query_int64();
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string(e.what()) + " (opening it as a covernet " + kind + ")");
-  }
+  auto read_int = [&](const char* sql) {
+    sqlite3_stmt* stmt = nullptr;
+    int rc = sqlite3_prepare_v2(db_, sql, -1, &stmt, nullptr);
+    if (rc == SQLITE_OK) rc = sqlite3_step(stmt);
+    if (rc == SQLITE_ROW) {
+      const std::int64_t value = sqlite3_column_int64(stmt, 0);
+      sqlite3_finalize(stmt);
+      return value;
+    }
+    const std::string message =
+        message_for(db_, path_.string(), "cannot read it as a covernet " + kind, rc);
+    sqlite3_finalize(stmt);
+    throw std::runtime_error(message);
+  };
+  const std::int64_t application_id = read_int("PRAGMA application_id");
+  const std::int64_t version = read_int("PRAGMA user_version");
+  const std::int64_t objects = read_int("SELECT count(*) FROM sqlite_master");
   const bool fresh = application_id == 0 && version == 0 && objects == 0;
   if (!fresh) {
     if (application_id != schema.application_id) {
       throw std::runtime_error(path_.string() + ": not a covernet " + kind +
-                               " (SQLite application_id " + hex32(application_id) +
-                               ", expected " + hex32(schema.application_id) + ")");
+                               " (SQLite application_id " + hex32(application_id) + ", expected " +
+                               hex32(schema.application_id) + ")");
     }
     if (version != schema.version) {
       throw std::runtime_error(path_.string() + ": covernet " + kind + " has schema version " +
@@ -195,8 +212,9 @@ bool SqliteStatement::step_row() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  const std::string message = message_for(db_->handle(), db_->path().string(),
-                                          "running \"" + std::string(sqlite3_sql(stmt_)) + "\"", rc);
+  const std::string message =
+      message_for(db_->handle(), db_->path().string(),
+                  "running \"" + std::string(sqlite3_sql(stmt_)) + "\"", rc);
   reset();
   throw std::runtime_error(message);
 }

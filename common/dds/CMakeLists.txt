@@ -1,12 +1,15 @@
 # covernet_dds: the only code in covernet that includes Fast DDS headers.
 add_library(covernet_dds STATIC
+  envelope_conversion.cpp
+  lockstep_agent_host.cpp
+  lockstep_clock.cpp
   participant.cpp
   qos.cpp
   untyped_writer.cpp
   untyped_reader.cpp
 )
 target_include_directories(covernet_dds PUBLIC ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(covernet_dds PUBLIC covernet_idl fastrtps spdlog::spdlog)
+target_link_libraries(covernet_dds PUBLIC covernet_core covernet_idl fastrtps spdlog::spdlog)
 covernet_target_options(covernet_dds)
 
 # Programs find their profile at <exe dir>/../share/covernet/fastdds/, so the build

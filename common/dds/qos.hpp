@@ -1,7 +1,8 @@
 #pragma once
 // The QoS of every covernet endpoint, in one place. Fast DDS defaults differ between
-// writer and reader and several of them lose data silently (see deploy/fastdds/README.md),
-// so each traffic class sets both sides explicitly and endpoints never use defaults.
+// writer and reader (reliable vs best effort) and several lose data silently (KEEP_LAST 1,
+// 10 instances, 400 samples per instance), so each traffic class sets both sides
+// explicitly and endpoints never use defaults.
 
 #include <cstdint>
 #include <string>
@@ -35,6 +36,8 @@ inline constexpr std::uint32_t kHeartbeatPeriodNs = 10'000'000;
 
 /// Data that must arrive exactly once and in order (bundles, acks, reports, barrier
 /// messages): RELIABLE, KEEP_ALL, TRANSIENT_LOCAL, bounded history, data sharing off.
+/// A reader that matches late (or restarts) is replayed the writer's newest
+/// kStreamWriterDepth samples, so receivers must tolerate seeing a sample again.
 const QosProfile& reliable_stream();
 
 /// Latest-value status (telemetry, MSCR/coverage/link status): RELIABLE, KEEP_LAST 1,

@@ -16,6 +16,8 @@ inline constexpr std::string_view scatter_command = "covernet/scatter_command";
 inline constexpr std::string_view drop_report = "covernet/drop_report";
 inline constexpr std::string_view bundle = "covernet/bundle";
 inline constexpr std::string_view custody_ack = "covernet/custody_ack";
+/// Every agent-to-agent message of a lockstep step (telemetry, bundles, custody acks).
+inline constexpr std::string_view envelope = "covernet/envelope";
 inline constexpr std::string_view clock_tick = "covernet/clock_tick";
 inline constexpr std::string_view step_done = "covernet/step_done";
 inline constexpr std::string_view mscr_status = "covernet/mscr_status";

@@ -2,9 +2,11 @@
 add_executable(covernet
   coverage_command.cpp
   main.cpp
+  process_group.cpp
+  run_command.cpp
   sim_command.cpp
   summary_printer.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_core CLI11::CLI11 spdlog::spdlog
+target_link_libraries(covernet PRIVATE covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog
   nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

@@ -7,6 +7,7 @@
 
 #include "coverage_command.hpp"
 #include "exit_codes.hpp"
+#include "run_command.hpp"
 #include "sim_command.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   register_coverage_command(app, exit_code);
   register_sim_command(app, exit_code);
+  register_run_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

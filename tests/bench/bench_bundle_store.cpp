@@ -24,7 +24,8 @@ using covernet::core::SqliteBundleStore;
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "covernet-bench-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "covernet-bench-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
     path_ = pattern;
   }
@@ -101,6 +102,6 @@ void BM_SqliteStoreReopen(benchmark::State& state) {
 }
 }  // namespace
 
-BENCHMARK(BM_MemoryStorePutRelease)->Arg(1)->Arg(10)->Arg(100);
-BENCHMARK(BM_SqliteStorePutRelease)->Arg(1)->Arg(10)->Arg(100);
-BENCHMARK(BM_SqliteStoreReopen)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryStorePutRelease)->Arg(1)->Arg(10)->Arg(100)->UseRealTime();
+BENCHMARK(BM_SqliteStorePutRelease)->Arg(1)->Arg(10)->Arg(100)->UseRealTime();
+BENCHMARK(BM_SqliteStoreReopen)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -130,8 +130,8 @@ TYPED_TEST_P(BundleStoreContract, HeldIsOrderedByOriginThenSeq) {
   constexpr std::uint64_t kTop = std::numeric_limits<std::uint64_t>::max();
   constexpr std::uint64_t kHigh = std::uint64_t{1} << 63;  // negative as a SQLite INTEGER
   const std::vector<typename TestFixture::Bundle> expected = {
-      make_bundle("gn", 7),    make_bundle("sn0", 3),     make_bundle("sn1", 0),
-      make_bundle("sn1", 2),   make_bundle("sn1", 10),    make_bundle("sn1", kHigh - 1),
+      make_bundle("gn", 7),      make_bundle("sn0", 3),    make_bundle("sn1", 0),
+      make_bundle("sn1", 2),     make_bundle("sn1", 10),   make_bundle("sn1", kHigh - 1),
       make_bundle("sn1", kHigh), make_bundle("sn1", kTop), make_bundle("sn10", 1),
   };
   for (std::size_t i : {4u, 8u, 1u, 6u, 0u, 3u, 7u, 2u, 5u}) {
@@ -157,10 +157,10 @@ TYPED_TEST_P(BundleStoreContract, KeepsEveryFieldBitForBit) {
 }
 
 TYPED_TEST_P(BundleStoreContract, ExpireDropsOnlyBundlesPastTheirLifetime) {
-  const auto a = make_bundle("sn0", 1, 0.0, 10.0);   // expires after t = 10
-  const auto b = make_bundle("sn0", 2, 5.0, 10.0);   // after t = 15
-  const auto c = make_bundle("sn0", 3, 0.0);         // never
-  const auto d = make_bundle("sn0", 0, 1.0, 9.0);    // after t = 10, sorts first
+  const auto a = make_bundle("sn0", 1, 0.0, 10.0);  // expires after t = 10
+  const auto b = make_bundle("sn0", 2, 5.0, 10.0);  // after t = 15
+  const auto c = make_bundle("sn0", 3, 0.0);        // never
+  const auto d = make_bundle("sn0", 0, 1.0, 9.0);   // after t = 10, sorts first
   for (const auto& x : {a, b, c, d}) ASSERT_TRUE(this->store->put(x));
 
   EXPECT_TRUE(this->store->expire(10.0).empty());  // exactly at the end is still alive
@@ -295,7 +295,8 @@ TYPED_TEST_P(BundleStoreContract, MatchesAModelUnderRandomOperations) {
     const int r = pick(100);
     if (r < 45) {
       const auto id = random_id();
-      const double lifetime = pick(4) == 0 ? std::numeric_limits<double>::infinity() : 1.0 + pick(30);
+      const double lifetime =
+          pick(4) == 0 ? std::numeric_limits<double>::infinity() : 1.0 + pick(30);
       const auto b = make_bundle(id.origin, id.seq, now, lifetime);
       const bool expected = !model.seen.contains(id);
       if (expected) {

@@ -30,7 +30,8 @@ namespace covernet::test {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "covernet-test-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "covernet-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) {
       throw std::system_error(errno, std::generic_category(), "mkdtemp " + pattern);
     }
@@ -73,7 +74,8 @@ inline void run_child_then_sigkill(const std::function<void()>& body) {
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
-      << "child did not die of SIGKILL; exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+      << "child did not die of SIGKILL; exit status "
+      << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
 }
 
 inline bool same_bits(double a, double b) {

@@ -34,15 +34,16 @@ bool append(ReportLog& log, const LoggedReport& r) { return log.append(r.id, r.r
 ::testing::AssertionResult same_records(const std::vector<LoggedReport>& actual,
                                         const std::vector<LoggedReport>& expected) {
   if (actual.size() != expected.size()) {
-    return ::testing::AssertionFailure() << actual.size() << " records, expected " << expected.size();
+    return ::testing::AssertionFailure()
+           << actual.size() << " records, expected " << expected.size();
   }
   for (std::size_t i = 0; i < actual.size(); ++i) {
     const auto& a = actual[i];
     const auto& e = expected[i];
     if (a.id != e.id || !same_bits(a.report, e.report) || !same_bits(a.arrived, e.arrived)) {
-      return ::testing::AssertionFailure() << "record " << i << " is " << core::to_string(a.id)
-                                           << ", expected " << core::to_string(e.id)
-                                           << " (or a field differs)";
+      return ::testing::AssertionFailure()
+             << "record " << i << " is " << core::to_string(a.id) << ", expected "
+             << core::to_string(e.id) << " (or a field differs)";
     }
   }
   return ::testing::AssertionSuccess();

@@ -154,7 +154,8 @@ TEST(SqliteBundleStore, CorruptTablesAreRejected) {
   }
   std::string bytes = file_bytes(path);
   ASSERT_GT(bytes.size(), 3 * 4096u);
-  for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>(0xa5);  // all but page 1
+  // Keep page 1 (header and schema), overwrite every table page.
+  for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>(0xa5);
   write_bytes(path, bytes);
   const std::string error = open_error(path);
   EXPECT_THAT(error, HasSubstr(path.string()));
@@ -370,9 +371,13 @@ TEST(SqliteBundleStore, SigkillAtAnArbitraryMomentKeepsWholeBatches) {
     ASSERT_EQ(held.size(), 5u) << "round " << round;
     const std::uint64_t m = held.front().id.seq / 5;
     EXPECT_TRUE(m == k || m == k + 1) << "store at batch " << m << ", last reported " << k;
-    for (std::uint64_t i = 0; i < 5; ++i) EXPECT_TRUE(same_bits(held[i], make_bundle("sn0", 5 * m + i)));
+    for (std::uint64_t i = 0; i < 5; ++i) {
+      EXPECT_TRUE(same_bits(held[i], make_bundle("sn0", 5 * m + i)));
+    }
     for (std::uint64_t s = 0; s < 5 * m + 5; ++s) ASSERT_TRUE(store.seen({"sn0", s})) << s;
-    for (std::uint64_t s = 5 * m + 5; s < 5 * m + 20; ++s) ASSERT_FALSE(store.seen({"sn0", s})) << s;
+    for (std::uint64_t s = 5 * m + 5; s < 5 * m + 20; ++s) {
+      ASSERT_FALSE(store.seen({"sn0", s})) << s;
+    }
   }
 }
 

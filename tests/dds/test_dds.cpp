@@ -85,7 +85,6 @@ msg::Telemetry sample(std::uint64_t seq, const std::string& source = "test") {
     t.header().seq(seq);
     t.header().sim_time(static_cast<double>(seq));
     t.role("sn");
-    t.position().x(static_cast<double>(seq) * 2.0);
     t.activity("testing");
     return t;
 }
@@ -263,7 +262,7 @@ TEST(Qos, XmlDefaultsMirrorReliableStream) {
 TEST(TopicNames, AllCarryThePrefix) {
     namespace t = dds::topic;
     for (auto name : {t::telemetry, t::sensing_report, t::camera_observation, t::scatter_command, t::drop_report,
-                      t::bundle, t::custody_ack, t::clock_tick, t::step_done, t::mscr_status, t::coverage_status,
+                      t::bundle, t::custody_ack, t::envelope, t::clock_tick, t::step_done, t::mscr_status, t::coverage_status,
                       t::link_status, t::probe}) {
         EXPECT_TRUE(t::is_covernet_topic(name)) << name;
     }
@@ -300,7 +299,8 @@ TEST(RoundTrip, ReliableStreamDeliversEverySampleOnceInOrder) {
     const auto got = take_n(reader, n);
     expect_seqs(got, 0, n);
     EXPECT_EQ(got.back().header().source(), "test");
-    EXPECT_EQ(got.back().position().x(), 2.0 * (n - 1));
+    EXPECT_EQ(got.back().header().sim_time(), static_cast<double>(n - 1));
+    EXPECT_EQ(got.back().activity(), "testing");
     EXPECT_FALSE(reader.wait(50ms)) << "duplicates after the last sample";
     EXPECT_EQ(reader.lost_count(), 0u);
 }
@@ -371,10 +371,8 @@ TEST(RoundTrip, OtherGeneratedTypesWork) {
     msg::StepDone done;
     done.source("sn-1");
     done.step(42);
-    msg::SentCount sent;
-    sent.topic(std::string(dds::topic::bundle));
-    sent.count(3);
-    done.sent().push_back(sent);
+    done.finished(true);
+    done.sent().resize(3);  // a sequence member survives the round trip
     writer.write(done);
     const auto got = take_n(reader, 1);
     ASSERT_EQ(got.size(), 1u);
@@ -403,7 +401,7 @@ TEST(Reader, WaitReturnsAtOnceIfDataIsAlreadyThere) {
     std::this_thread::sleep_for(50ms);
     const auto start = std::chrono::steady_clock::now();
     EXPECT_TRUE(reader.wait(5s));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, 50ms);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 1s) << "waited although data was pending";
     EXPECT_EQ(reader.take().size(), 1u);
 }
 

@@ -25,7 +25,6 @@ covernet::msg::Telemetry make_sample(const std::string& source, std::uint64_t se
     t.header().seq(seq);
     t.header().sim_time(static_cast<double>(seq) * 0.5);
     t.role("probe");
-    t.position().x(static_cast<double>(seq));
     t.activity("probing");
     return t;
 }

@@ -1,0 +1,161 @@
+#include "dds/envelope_conversion.hpp"
+
+#include <cmath>
+
+#include "covernet.h"
+
+namespace covernet::dds {
+
+namespace {
+msg::Vec3 to_idl(core::Vec3 v) {
+  msg::Vec3 out;
+  out.x(v.x);
+  out.y(v.y);
+  out.z(v.z);
+  return out;
+}
+
+core::Vec3 from_idl(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+msg::Bundle to_idl(const core::Bundle& b) {
+  msg::Bundle out;
+  out.origin(b.id.origin);
+  out.seq(b.id.seq);
+  out.destination(b.destination);
+  out.created(b.created);
+  out.lifetime(b.lifetime);
+  msg::SensingReport report;
+  report.header().source(b.id.origin);
+  report.header().seq(b.id.seq);
+  report.header().sim_time(b.report.sensed_at);
+  report.position(to_idl(b.report.position));
+  msg::Payload payload;
+  payload.report(report);
+  out.payload(payload);
+  return out;
+}
+
+std::optional<core::Bundle> from_idl(const msg::Bundle& b, std::string& error) {
+  if (b.payload()._d() != msg::SENSING_REPORT) {
+    error = "bundle payload is not a sensing report";
+    return std::nullopt;
+  }
+  core::Bundle out;
+  out.id = core::BundleId{b.origin(), b.seq()};
+  out.destination = b.destination();
+  out.created = b.created();
+  out.lifetime = b.lifetime();
+  const msg::SensingReport& r = b.payload().report();
+  out.report = core::SensingReport{from_idl(r.position()), r.header().sim_time()};
+  if (!std::isfinite(out.created) || std::isnan(out.lifetime)) {
+    error = "bundle " + core::to_string(out.id) + " has a non-finite creation time or lifetime";
+    return std::nullopt;
+  }
+  return out;
+}
+}  // namespace
+
+msg::Envelope to_idl(const core::Envelope& e, std::uint64_t step) {
+  msg::Envelope out;
+  out.from(e.from);
+  out.to(e.to);
+  out.seq(e.seq);
+  out.step(step);
+  out.sent_at(e.sent_at);
+  msg::EnvelopeBody body;
+  if (const auto* tel = std::get_if<core::Telemetry>(&e.payload)) {
+    msg::Telemetry t;
+    t.header().source(e.from);
+    t.header().seq(e.seq);
+    t.header().sim_time(e.sent_at);
+    t.role(tel->role);
+    t.t_begin(tel->motion.t_begin);
+    t.t_end(tel->motion.t_end);
+    t.from(to_idl(tel->motion.from));
+    t.to(to_idl(tel->motion.to));
+    t.activity(tel->activity);
+    body.telemetry(t);
+  } else if (const auto* transfer = std::get_if<core::BundleTransfer>(&e.payload)) {
+    body.bundle(to_idl(transfer->bundle));
+  } else if (const auto* ack = std::get_if<core::CustodyAck>(&e.payload)) {
+    msg::CustodyAck a;
+    for (const core::BundleId& id : ack->ids) {
+      msg::BundleId bid;
+      bid.origin(id.origin);
+      bid.seq(id.seq);
+      a.bundles().push_back(bid);
+    }
+    body.ack(a);
+  }
+  out.body(body);
+  return out;
+}
+
+std::optional<core::Envelope> from_idl(const msg::Envelope& e, std::string& error) {
+  core::Envelope out;
+  out.from = e.from();
+  out.to = e.to();
+  out.seq = e.seq();
+  out.sent_at = e.sent_at();
+  switch (e.body()._d()) {
+    case msg::TELEMETRY_MSG: {
+      const msg::Telemetry& t = e.body().telemetry();
+      core::Telemetry tel;
+      tel.role = t.role();
+      tel.motion = core::MotionSegment{t.t_begin(), t.t_end(), from_idl(t.from()), from_idl(t.to())};
+      tel.activity = t.activity();
+      if (!std::isfinite(tel.motion.t_begin) || std::isnan(tel.motion.t_end)) {
+        error = "telemetry with a non-finite segment start";
+        return std::nullopt;
+      }
+      out.payload = tel;
+      break;
+    }
+    case msg::BUNDLE_MSG: {
+      std::optional<core::Bundle> b = from_idl(e.body().bundle(), error);
+      if (!b) return std::nullopt;
+      out.payload = core::BundleTransfer{std::move(*b)};
+      break;
+    }
+    case msg::CUSTODY_ACK_MSG: {
+      core::CustodyAck ack;
+      for (const msg::BundleId& id : e.body().ack().bundles()) ack.ids.push_back({id.origin(), id.seq()});
+      out.payload = std::move(ack);
+      break;
+    }
+    default:
+      error = "envelope with an unknown body kind";
+      return std::nullopt;
+  }
+  return out;
+}
+
+msg::AgentCounters to_idl(const core::AgentCounters& c) {
+  msg::AgentCounters out;
+  out.generated(c.generated);
+  out.held(c.held);
+  out.peak_held(c.peak_held);
+  out.transmissions(c.transmissions);
+  out.retransmissions(c.retransmissions);
+  out.lost_transmissions(c.lost_transmissions);
+  out.duplicates_dropped(c.duplicates_dropped);
+  out.delivered(c.delivered);
+  out.rejected(c.rejected);
+  return out;
+}
+
+core::AgentCounters from_idl(const msg::AgentCounters& c) {
+  core::AgentCounters out;
+  out.generated = c.generated();
+  out.held = c.held();
+  out.peak_held = c.peak_held();
+  out.transmissions = c.transmissions();
+  out.retransmissions = c.retransmissions();
+  out.lost_transmissions = c.lost_transmissions();
+  out.duplicates_dropped = c.duplicates_dropped();
+  out.delivered = c.delivered();
+  out.rejected = c.rejected();
+  return out;
+}
+
+}  // namespace covernet::dds

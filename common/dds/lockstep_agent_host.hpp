@@ -1,0 +1,55 @@
+#pragma once
+// Runs one core agent as a process on the bus: waits for the clock's tick,
+// gathers exactly the envelopes announced for it from the previous step, sorts
+// them as `covernet sim` does, steps the agent, publishes what it sent and
+// reports the step done. In real-time mode it takes whatever has arrived.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/agent.hpp"
+
+namespace covernet::dds {
+
+class Participant;
+
+enum class ClockMode { lockstep, realtime };
+
+struct AgentHostStats {
+  std::uint64_t steps = 0;
+  std::uint64_t malformed = 0;  // envelopes from the bus that were not valid messages
+  std::uint64_t stale = 0;      // envelopes from an earlier step (replayed after a restart)
+};
+
+class LockstepAgentHost {
+ public:
+  // Called after each step with its output, before the step is reported done
+  // (the ground station writes its timeline there).
+  using StepHook = std::function<void(const core::StepInput&, const core::StepOutput&)>;
+  // mscr: a value to report with each step done (the ground station's), or null.
+  using MscrProbe = std::function<double()>;
+
+  LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode);
+  ~LockstepAgentHost();
+
+  void on_step(StepHook hook) { hook_ = std::move(hook); }
+  void report_mscr(MscrProbe probe) { mscr_ = std::move(probe); }
+  // Polled while waiting: a set flag (e.g. from a SIGTERM handler) ends run().
+  void stop_when(const std::atomic<bool>* flag) { stop_flag_ = flag; }
+
+  // Returns when the clock says stop.
+  AgentHostStats run();
+
+ private:
+  struct Endpoints;
+  const Participant& participant_;
+  core::Agent& agent_;
+  ClockMode mode_;
+  StepHook hook_;
+  MscrProbe mscr_;
+  const std::atomic<bool>* stop_flag_ = nullptr;
+};
+
+}  // namespace covernet::dds

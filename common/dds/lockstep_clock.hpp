@@ -1,0 +1,64 @@
+#pragma once
+// The mission clock on the bus (SPEC §3). Lockstep: publishes step k with the
+// number of envelopes each agent must hold from the previous step, waits for
+// every agent's step-done report, and lets the core scheduler pick the next
+// step (skipping idle stretches). Real time: ticks at rate x wall time and
+// never waits.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/agent.hpp"
+#include "dds/lockstep_agent_host.hpp"
+
+namespace covernet::dds {
+
+class Participant;
+
+struct ClockOptions {
+  std::vector<std::string> agents;  // every agent id that must report each step
+  double dt = 0.5;
+  std::uint64_t limit_step = 0;
+  bool skip_idle = true;
+  ClockMode mode = ClockMode::lockstep;
+  double rate = 1.0;  // real time: sim seconds per wall second
+  double ready_timeout_s = 60.0;
+};
+
+struct ClockStatus {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::uint64_t steps_executed = 0;
+  double mscr = 0.0;  // the latest one any agent reported
+  std::map<std::string, core::AgentCounters> counters;
+};
+
+struct ClockResult {
+  ClockStatus status;
+  bool reached_limit = false;
+};
+
+class LockstepClock {
+ public:
+  LockstepClock(const Participant& participant, ClockOptions options);
+  ~LockstepClock();
+
+  // progress: after each step. abort: polled while waiting; returning a
+  // non-empty reason stops the mission with std::runtime_error(reason).
+  using ProgressFn = std::function<void(const ClockStatus&)>;
+  using AbortFn = std::function<std::string()>;
+  ClockResult run(const ProgressFn& progress, const AbortFn& abort);
+  // Tells every agent to exit (also after an abort).
+  void stop_agents();
+
+ private:
+  struct Endpoints;
+  ClockOptions options_;
+  std::unique_ptr<Endpoints> io_;
+};
+
+}  // namespace covernet::dds

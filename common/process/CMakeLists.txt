@@ -1,0 +1,7 @@
+# Process glue shared by the thin agent mains: options, stores, hosting on the bus.
+add_library(covernet_process STATIC
+  area_agent_process.cpp
+)
+target_include_directories(covernet_process PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(covernet_process PUBLIC covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog)
+covernet_target_options(covernet_process)

@@ -1,0 +1,115 @@
+#include "process_group.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace covernet::cli {
+
+ProcessGroup::~ProcessGroup() { kill_all(); }
+
+void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv,
+                         const std::string& log_path) {
+  if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
+    throw std::runtime_error("cannot start " + name + ": " + (argv.empty() ? "" : argv[0]) +
+                             " is not an executable (is the build complete?)");
+  }
+  const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(log);
+    throw std::runtime_error("fork failed for " + name + ": " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    // Its own process group: a Ctrl-C at the terminal reaches the launcher,
+    // which then stops the children in order instead of all dying at once.
+    setpgid(0, 0);
+    execv(args[0], args.data());
+    std::fprintf(stderr, "exec %s failed: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  close(log);
+  children_.push_back(Child{name, log_path, pid, true, 0});
+}
+
+void ProcessGroup::reap(bool block) {
+  for (Child& c : children_) {
+    if (!c.running) continue;
+    int status = 0;
+    const pid_t r = waitpid(c.pid, &status, block ? 0 : WNOHANG);
+    if (r == c.pid) {
+      c.running = false;
+      c.status = status;
+    }
+  }
+}
+
+std::string ProcessGroup::describe(const Child& c) {
+  std::string how;
+  if (WIFEXITED(c.status)) {
+    how = "exited with code " + std::to_string(WEXITSTATUS(c.status));
+  } else if (WIFSIGNALED(c.status)) {
+    how = std::string("was killed by signal ") + strsignal(WTERMSIG(c.status));
+  } else {
+    how = "ended";
+  }
+  return c.name + " " + how + "; log: " + c.log_path;
+}
+
+std::optional<std::string> ProcessGroup::first_failure() {
+  reap(false);
+  for (const Child& c : children_) {
+    if (!c.running) return describe(c);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> ProcessGroup::finish(std::chrono::milliseconds grace) {
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  for (;;) {
+    reap(false);
+    bool any = false;
+    for (const Child& c : children_) any = any || c.running;
+    if (!any || std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill_all();
+  std::vector<std::string> failed;
+  for (const Child& c : children_) {
+    if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) failed.push_back(describe(c));
+  }
+  return failed;
+}
+
+void ProcessGroup::kill_all() {
+  for (Child& c : children_) {
+    if (c.running) kill(c.pid, SIGTERM);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  for (;;) {
+    reap(false);
+    bool any = false;
+    for (const Child& c : children_) any = any || c.running;
+    if (!any) return;
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (Child& c : children_) {
+    if (c.running) kill(c.pid, SIGKILL);
+  }
+  reap(true);
+}
+
+}  // namespace covernet::cli

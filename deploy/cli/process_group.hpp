@@ -1,0 +1,50 @@
+#pragma once
+// The launcher's children: starts each agent process with its output going to
+// its own log file, notices the first one that dies unexpectedly, and stops
+// them all (SIGTERM, then SIGKILL) however the launcher ends.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace covernet::cli {
+
+class ProcessGroup {
+ public:
+  ProcessGroup() = default;
+  ~ProcessGroup();  // stops whatever is still running
+  ProcessGroup(const ProcessGroup&) = delete;
+  ProcessGroup& operator=(const ProcessGroup&) = delete;
+
+  // Starts `argv[0]` with stdout and stderr appended to `log_path`. Throws
+  // std::runtime_error if the program does not exist or fork fails.
+  void start(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path);
+
+  // "name exited with code N; log: PATH" for the first child that ended
+  // before finish() was called, or nullopt while all run.
+  std::optional<std::string> first_failure();
+  // Waits up to `grace` for every child to exit on its own, then kills the
+  // rest. Returns the names of children that ended with a non-zero status.
+  std::vector<std::string> finish(std::chrono::milliseconds grace);
+  // Kills every child now.
+  void kill_all();
+  std::size_t size() const { return children_.size(); }
+
+ private:
+  struct Child {
+    std::string name;
+    std::string log_path;
+    pid_t pid = -1;
+    bool running = true;
+    int status = 0;
+  };
+  void reap(bool block);
+  static std::string describe(const Child& c);
+
+  std::vector<Child> children_;
+};
+
+}  // namespace covernet::cli

@@ -1,0 +1,189 @@
+#include "run_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/area_mission.hpp"
+#include "core/mission_summary.hpp"
+#include "core/scenario_error.hpp"
+#include "dds/lockstep_clock.hpp"
+#include "dds/participant.hpp"
+#include "exit_codes.hpp"
+#include "process_group.hpp"
+#include "summary_printer.hpp"
+
+namespace covernet::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  std::string mode = "lockstep";
+  double rate = 1.0;
+  int domain = -1;
+  bool every_step = false;
+  bool quiet = false;
+};
+
+fs::path bin_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+
+std::string executable_for(const std::string& role) {
+  if (role == "ground_station") return "covernet-ground-station";
+  return "covernet-" + role;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_mission(const RunOptions& o) {
+  core::AreaScenario scenario;
+  try {
+    scenario = core::load_area_scenario_file(o.scenario);
+  } catch (const core::ScenarioError& e) {
+    std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
+    return kExitBadInput;
+  }
+  if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
+  const core::AreaMission mission(scenario);
+
+  // A run folder describes one run: leftovers of an earlier one would be resumed.
+  const fs::path out(o.out);
+  for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg"}) {
+    fs::remove_all(out / stale);
+  }
+  fs::create_directories(out / "logs");
+  fs::create_directories(out / "stores");
+
+  // A domain of its own keeps two missions on one machine apart.
+  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 200);
+  setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  ProcessGroup children;
+  std::vector<std::string> ids;
+  try {
+    for (const core::AgentSpec& spec : mission.agents()) {
+      ids.push_back(spec.id);
+      children.start(spec.id,
+                     {(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
+                      "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode},
+                     (out / "logs" / (spec.id + ".log")).string());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (!o.quiet) {
+    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n",
+                 children.size(), domain, (out / "logs").c_str());
+  }
+
+  dds::ParticipantOptions participant_options;
+  participant_options.name = "covernet-clock";
+  dds::Participant participant(participant_options);
+  dds::ClockOptions clock_options;
+  clock_options.agents = ids;
+  clock_options.dt = scenario.dt;
+  clock_options.limit_step = scenario.limit_step();
+  clock_options.skip_idle = !o.every_step;
+  clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
+  clock_options.rate = o.rate;
+  dds::LockstepClock clock(participant, clock_options);
+
+  auto last_print = std::chrono::steady_clock::now();
+  auto progress = [&](const dds::ClockStatus& s) {
+    if (o.quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_print < std::chrono::milliseconds(250)) return;
+    last_print = now;
+    std::uint64_t generated = 0;
+    std::uint64_t delivered = 0;
+    for (const auto& [id, c] : s.counters) {
+      generated += c.generated;
+      delivered += c.delivered;
+    }
+    const double wall = std::chrono::duration<double>(now - wall_start).count();
+    std::fprintf(stderr, "\r  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s ",
+                 s.time, s.mscr, static_cast<unsigned long long>(delivered),
+                 static_cast<unsigned long long>(generated),
+                 static_cast<double>(s.steps_executed) / std::max(wall, 1e-9));
+  };
+  auto abort = [&]() -> std::string {
+    if (g_interrupted) return "interrupted";
+    if (auto failure = children.first_failure()) return *failure;
+    return {};
+  };
+
+  dds::ClockResult result;
+  try {
+    result = clock.run(progress, abort);
+  } catch (const std::exception& e) {
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    std::cerr << "covernet run: mission stopped: " << e.what() << "\n";
+    clock.stop_agents();
+    children.finish(std::chrono::milliseconds(2000));
+    return kExitFailure;
+  }
+  if (!o.quiet) std::fprintf(stderr, "\n");
+  clock.stop_agents();
+  const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
+  for (const std::string& f : failed) std::cerr << "covernet run: " << f << "\n";
+
+  core::MscrTimeline timeline(scenario.depth);
+  try {
+    timeline = core::MscrTimeline::from_csv(read_file(out / "mscr.csv"));
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: cannot read the ground station's timeline: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  core::MissionSummary summary = core::summarize(result.status.counters, timeline);
+  summary.scenario = scenario.name;
+  summary.mode = o.mode;
+  summary.processes = children.size();
+  summary.sim_end = result.status.time;
+  summary.steps_executed = result.status.steps_executed;
+  summary.reached_time_limit = result.reached_limit;
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  core::write_run_folder(out.string(), summary, timeline, /*write_csv=*/false);
+  print_summary(std::cout, summary, out.string());
+  return failed.empty() ? kExitOk : kExitFailure;
+}
+}  // namespace
+
+void register_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run an area mission as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", o->out, "Run folder to write")->required();
+  run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  run->add_option("--rate", o->rate, "Real-time mode: sim seconds per wall second")
+      ->check(CLI::Range(1e-3, 1e6));
+  run->add_option("--domain", o->domain, "DDS domain id (default: derived from the launcher's pid)")
+      ->check(CLI::Range(0, 232));
+  run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
+  run->add_flag("-q,--quiet", o->quiet, "No progress line");
+  run->callback([o, &exit_code] { exit_code = run_mission(*o); });
+}
+
+}  // namespace covernet::cli
