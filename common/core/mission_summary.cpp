@@ -100,6 +100,14 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
   return chart.to_svg();
 }
 
+void reset_run_folder(const std::string& dir) {
+  const std::filesystem::path root(dir);
+  for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg"}) {
+    std::filesystem::remove_all(root / stale);
+  }
+  std::filesystem::create_directories(root);
+}
+
 void write_run_folder(const std::string& dir, const MissionSummary& summary,
                       const MscrTimeline& timeline, bool write_csv) {
   const std::filesystem::path root(dir);

@@ -44,6 +44,10 @@ nlohmann::json to_json(const MissionSummary& summary);
 // An SVG of MSCR and r_1..r_N against sim time.
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title);
 
+// Empties what an earlier run left in dir (stores, logs, outputs): a run
+// folder describes one run, and old stores would otherwise be resumed.
+void reset_run_folder(const std::string& dir);
+
 // Writes summary.json, mscr.svg and (unless the ground station already wrote
 // it during the run) mscr.csv into dir, which is created if missing.
 void write_run_folder(const std::string& dir, const MissionSummary& summary,

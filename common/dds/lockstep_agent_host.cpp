@@ -85,6 +85,11 @@ AgentHostStats LockstepAgentHost::run() {
     const msg::ClockTick tick = ticks.back();
     if (tick.stop()) break;
     if (last_step != kReadyStep && tick.step() <= last_step) continue;
+    const auto& active = tick.active();
+    if (mode_ == ClockMode::lockstep && std::find(active.begin(), active.end(), me) == active.end()) {
+      last_step = tick.step();
+      continue;
+    }
 
     core::StepInput input;
     input.step = tick.step();

@@ -76,13 +76,15 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
   }
   spdlog::info("clock: all {} agents ready", agents.size());
 
-  core::LockstepScheduler scheduler(options_.limit_step,
-                                    options_.skip_idle && options_.mode == ClockMode::lockstep);
+  const bool lockstep = options_.mode == ClockMode::lockstep;
+  core::LockstepScheduler scheduler(options_.agents.size(), options_.limit_step,
+                                    options_.skip_idle && lockstep);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < options_.agents.size(); ++i) index[options_.agents[i]] = i;
   ClockResult result;
   ClockStatus& status = result.status;
   std::uint64_t step = 0;
   std::uint64_t previous = kReadyStep;
-  std::map<std::string, std::uint64_t> expected;
   const auto wall_start = std::chrono::steady_clock::now();
 
   for (;;) {
@@ -91,57 +93,56 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     tick.sim_time(static_cast<double>(step) * options_.dt);
     tick.previous_step(previous);
     tick.stop(false);
-    for (const auto& [recipient, count] : expected) {
-      msg::SentCount c;
-      c.recipient(recipient);
-      c.count(count);
-      tick.expected().push_back(c);
+    std::set<std::string> waiting;
+    for (std::size_t i = 0; i < options_.agents.size(); ++i) {
+      if (!scheduler.active(i, step)) continue;
+      waiting.insert(options_.agents[i]);
+      tick.active().push_back(options_.agents[i]);
+      if (const std::uint64_t n = scheduler.inbox(i); n > 0) {
+        msg::SentCount c;
+        c.recipient(options_.agents[i]);
+        c.count(n);
+        tick.expected().push_back(c);
+      }
     }
-    if (options_.mode == ClockMode::realtime) {
+    if (!lockstep) {
       const auto due = wall_start + std::chrono::duration<double>(tick.sim_time() / options_.rate);
       std::this_thread::sleep_until(due);
     }
     io_->ticks.write(tick);
 
-    scheduler.begin_step(step);
-    expected.clear();
-    std::set<std::string> reported;
     auto absorb = [&](const msg::StepDone& d) {
-      if (!agents.count(d.source()) || d.step() == kReadyStep) return;
+      auto agent = index.find(d.source());
+      if (agent == index.end() || d.step() == kReadyStep) return;
       status.counters[d.source()] = from_idl(d.counters());
       if (d.mscr() > 0.0) status.mscr = d.mscr();
-      if (d.step() != step || reported.count(d.source())) return;
-      reported.insert(d.source());
-      std::uint64_t sent = 0;
+      if (d.step() != step || !waiting.erase(d.source())) return;
       for (const msg::SentCount& c : d.sent()) {
-        expected[c.recipient()] += c.count();
-        sent += c.count();
+        if (auto to = index.find(c.recipient()); to != index.end()) scheduler.deliver(to->second, c.count());
       }
-      scheduler.report(d.next_event_step(), d.finished(), sent);
+      scheduler.report(agent->second, d.next_event_step(), d.finished());
     };
-    if (options_.mode == ClockMode::lockstep) {
+    if (lockstep) {
       auto warn_at = std::chrono::steady_clock::now() + 5s;
-      while (reported.size() < agents.size()) {
+      while (!waiting.empty()) {
         check_abort();
         io_->done.wait(50ms);
         reports.clear();
         io_->done.take(reports);
         for (const msg::StepDone& d : reports) absorb(d);
         if (std::chrono::steady_clock::now() > warn_at) {
-          spdlog::warn("clock: step {}: {} of {} agents reported", step, reported.size(),
-                       agents.size());
+          spdlog::warn("clock: step {}: waiting for {} agent(s), e.g. {}", step, waiting.size(),
+                       *waiting.begin());
           warn_at += 5s;
         }
       }
     } else {
+      // Real time never waits: whoever has not reported yet counts as busy.
       check_abort();
       reports.clear();
       io_->done.take(reports);
       for (const msg::StepDone& d : reports) absorb(d);
-      // Agents that have not caught up count as busy.
-      for (const std::string& a : agents) {
-        if (!reported.count(a)) scheduler.report(step + 1, false, 0);
-      }
+      for (const std::string& a : waiting) scheduler.report(index[a], step + 1, false);
     }
     ++status.steps_executed;
     status.step = step;

@@ -63,11 +63,8 @@ int run_mission(const RunOptions& o) {
   if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
   const core::AreaMission mission(scenario);
 
-  // A run folder describes one run: leftovers of an earlier one would be resumed.
   const fs::path out(o.out);
-  for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg"}) {
-    fs::remove_all(out / stale);
-  }
+  core::reset_run_folder(o.out);
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
 

@@ -31,6 +31,7 @@ int run_sim(const SimOptions& o) {
   }
   if (scenario.name.empty()) scenario.name = std::filesystem::path(o.scenario).stem().string();
 
+  core::reset_run_folder(o.out);
   core::SimulationOptions options;
   if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";
   options.skip_idle = !o.every_step;
