@@ -19,3 +19,19 @@ foreach(case delivery late_reader sigkill_shm_cleanup)
     set_tests_properties(dds_probe_${case} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
   endif()
 endforeach()
+
+# Area missions over DDS: `run` equals `sim` byte for byte (the correctness anchor),
+# on a paper scenario and on small ones, one with 30 % emulated loss on the links.
+set(AREA_SCENARIOS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+add_test(NAME area_run_equals_sim
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh equals-sim ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-full.yaml
+          ${AREA_SCENARIOS}/small-bfs-mobile.yaml
+          ${AREA_SCENARIOS}/small-eddy-fixed.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
+add_test(NAME area_run_realtime
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh realtime ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
+set_tests_properties(area_run_equals_sim area_run_realtime PROPERTIES LABELS "dds;integration" TIMEOUT 240)
+# Two DDS missions at once would share the two cores with each other's barriers.
+set_tests_properties(area_run_equals_sim area_run_realtime PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Usage: area_run_test.sh equals-sim|realtime BIN_DIR SCENARIO...
+# Must run inside netns_run.sh (it starts DDS processes).
+#   equals-sim: `covernet run` (lockstep, one process per agent) must write the
+#               same mscr.csv, byte for byte, as `covernet sim`, and deliver
+#               every generated report exactly once.
+#   realtime:   a real-time run must still deliver every report exactly once.
+set -euo pipefail
+kind=$1; bin=$2; shift 2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+check_delivery() {
+  local dir=$1 gen del dup
+  gen=$(field "$dir" generated); del=$(field "$dir" delivered); dup=$(field "$dir" duplicates_dropped)
+  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
+  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
+  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr), expected 1.0"
+  echo "  $dir: generated $gen, delivered $del, duplicates dropped $dup"
+}
+
+for scenario in "$@"; do
+  name=$(basename "$scenario" .yaml)
+  echo "== $name ($kind)"
+  if [[ $kind == equals-sim ]]; then
+    "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
+    "$bin/covernet" run "$scenario" --out "$work/$name-run" -q
+    check_delivery "$work/$name-run"
+    cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
+    echo "  mscr.csv identical ($(wc -l < "$work/$name-run/mscr.csv") lines)"
+  else
+    "$bin/covernet" run "$scenario" --out "$work/$name-rt" --mode realtime --rate 2000 -q
+    check_delivery "$work/$name-rt"
+    [[ "$(field "$work/$name-rt" mode)" == '"realtime"' ]] || fail "mode not recorded"
+  fi
+  # Every process must have stopped cleanly and removed its shared memory.
+  for log in "$work"/"$name"-*/logs/*.log; do
+    grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
+  done
+done
+leftover=$(ls /dev/shm | grep -c fastrtps || true)
+[[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+echo "PASS"
