@@ -1,36 +1,45 @@
+# covernet_core: the domain logic, pure C++ with no DDS. One folder per concern:
+#   geometry/  points and straight-line motion
+#   mscr/      block grid, incremental MSCR, the ground station's timeline
+#   coverage/  camera trajectories, exact coverage ratios, H1..H5
+#   dtn/       bundles, custody stores, the per-hop store-and-forward node, links
+#   agents/    each agent's behaviour as a step function (SN, GN, gateway, ground station)
+#   mission/   scenarios to agents, the lockstep scheduler, in-process simulation, run outputs
+#   scenario/  validating YAML reading
+#   plot/      SVG charts
 add_library(covernet_core STATIC
-  block_grid.cpp
-  bundle.cpp
-  bundle_store.cpp
-  memory_bundle_store.cpp
-  report_log.cpp
-  sqlite_bundle_store.cpp
-  sqlite_database.cpp
-  area_mission.cpp
-  area_simulation.cpp
-  area_scenario.cpp
-  connection_mode.cpp
-  contact_model.cpp
-  dtn_node.cpp
-  gateway_agent.cpp
-  gateway_uav_agent.cpp
-  ground_station_agent.cpp
-  in_process_runner.cpp
-  lockstep_scheduler.cpp
-  mission_summary.cpp
-  mscr_timeline.cpp
-  peer_tracker.cpp
-  sensing_uav_agent.cpp
-  camera_scenario.cpp
-  camera_trajectory.cpp
-  coverage_evaluator.cpp
-  coverage_functions.cpp
-  interval_union.cpp
-  mscr_accumulator.cpp
-  sensing_plan.cpp
-  svg_chart.cpp
-  value_range.cpp
-  yaml_reader.cpp
+  agents/connection_mode.cpp
+  agents/gateway_agent.cpp
+  agents/gateway_uav_agent.cpp
+  agents/ground_station_agent.cpp
+  agents/peer_tracker.cpp
+  agents/sensing_plan.cpp
+  agents/sensing_uav_agent.cpp
+  coverage/camera_scenario.cpp
+  coverage/camera_trajectory.cpp
+  coverage/coverage_evaluator.cpp
+  coverage/coverage_functions.cpp
+  coverage/interval_union.cpp
+  dtn/bundle.cpp
+  dtn/bundle_store.cpp
+  dtn/contact_model.cpp
+  dtn/dtn_node.cpp
+  dtn/memory_bundle_store.cpp
+  dtn/report_log.cpp
+  dtn/sqlite_bundle_store.cpp
+  dtn/sqlite_database.cpp
+  mission/area_mission.cpp
+  mission/area_scenario.cpp
+  mission/area_simulation.cpp
+  mission/in_process_runner.cpp
+  mission/lockstep_scheduler.cpp
+  mission/mission_summary.cpp
+  mscr/block_grid.cpp
+  mscr/mscr_accumulator.cpp
+  mscr/mscr_timeline.cpp
+  plot/svg_chart.cpp
+  scenario/value_range.cpp
+  scenario/yaml_reader.cpp
 )
 target_include_directories(covernet_core PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_link_libraries(covernet_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen

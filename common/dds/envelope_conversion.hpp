@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/agent.hpp"
-#include "core/messages.hpp"
+#include "core/agents/agent.hpp"
+#include "core/agents/messages.hpp"
 
 namespace covernet::msg {
 class Envelope;

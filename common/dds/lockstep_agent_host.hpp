@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "core/agent.hpp"
+#include "core/agents/agent.hpp"
 
 namespace covernet::dds {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/lockstep_scheduler.hpp"
+#include "core/mission/lockstep_scheduler.hpp"
 #include "covernet.h"
 #include "dds/envelope_conversion.hpp"
 #include "dds/participant.hpp"

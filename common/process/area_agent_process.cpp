@@ -11,11 +11,11 @@
 #include <memory>
 #include <string>
 
-#include "core/area_mission.hpp"
-#include "core/ground_station_agent.hpp"
-#include "core/report_log.hpp"
-#include "core/scenario_error.hpp"
-#include "core/sqlite_bundle_store.hpp"
+#include "core/mission/area_mission.hpp"
+#include "core/agents/ground_station_agent.hpp"
+#include "core/dtn/report_log.hpp"
+#include "core/scenario/scenario_error.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
 

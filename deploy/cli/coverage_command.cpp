@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/camera_scenario.hpp"
-#include "core/scenario_error.hpp"
-#include "core/value_range.hpp"
+#include "core/coverage/camera_scenario.hpp"
+#include "core/scenario/scenario_error.hpp"
+#include "core/scenario/value_range.hpp"
 #include "exit_codes.hpp"
 
 namespace covernet::cli {

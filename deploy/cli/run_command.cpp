@@ -11,9 +11,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/area_mission.hpp"
-#include "core/mission_summary.hpp"
-#include "core/scenario_error.hpp"
+#include "core/mission/area_mission.hpp"
+#include "core/mission/mission_summary.hpp"
+#include "core/scenario/scenario_error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "core/area_simulation.hpp"
-#include "core/scenario_error.hpp"
+#include "core/mission/area_simulation.hpp"
+#include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
 #include "summary_printer.hpp"
 

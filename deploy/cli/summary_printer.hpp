@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/mission_summary.hpp"
+#include "core/mission/mission_summary.hpp"
 
 namespace covernet::cli {
 

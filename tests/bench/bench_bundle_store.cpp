@@ -12,8 +12,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/memory_bundle_store.hpp"
-#include "core/sqlite_bundle_store.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
 
 namespace {
 using covernet::core::Bundle;

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "core/coverage_evaluator.hpp"
-#include "core/interval_union.hpp"
+#include "core/coverage/coverage_evaluator.hpp"
+#include "core/coverage/interval_union.hpp"
 
 namespace {
 using covernet::core::CoverageEvaluator;

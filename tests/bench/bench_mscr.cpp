@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "core/mscr_accumulator.hpp"
+#include "core/mscr/mscr_accumulator.hpp"
 
 namespace {
 using covernet::core::BlockGrid;

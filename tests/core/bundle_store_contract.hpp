@@ -24,7 +24,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/bundle_store.hpp"
+#include "core/dtn/bundle_store.hpp"
 #include "store_test_support.hpp"
 
 namespace covernet::test {

@@ -21,7 +21,7 @@
 #include <system_error>
 #include <vector>
 
-#include "core/bundle.hpp"
+#include "core/dtn/bundle.hpp"
 
 namespace covernet::test {
 

@@ -1,5 +1,5 @@
 // End-to-end behaviour of the area mission in one process (the `sim` path).
-#include "core/area_mission.hpp"
+#include "core/mission/area_mission.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/ground_station_agent.hpp"
-#include "core/in_process_runner.hpp"
-#include "core/memory_bundle_store.hpp"
-#include "core/mission_summary.hpp"
+#include "core/agents/ground_station_agent.hpp"
+#include "core/mission/in_process_runner.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
+#include "core/mission/mission_summary.hpp"
 
 using namespace covernet::core;
 

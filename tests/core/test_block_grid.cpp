@@ -1,4 +1,4 @@
-#include "core/block_grid.hpp"
+#include "core/mscr/block_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/camera_scenario.hpp"
+#include "core/coverage/camera_scenario.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "core/scenario_error.hpp"
+#include "core/scenario/scenario_error.hpp"
 
 using covernet::core::CameraScenario;
 using covernet::core::evaluate_camera_scenario;

@@ -1,4 +1,4 @@
-#include "core/camera_trajectory.hpp"
+#include "core/coverage/camera_trajectory.hpp"
 
 #include <gtest/gtest.h>
 

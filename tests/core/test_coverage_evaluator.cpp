@@ -1,4 +1,4 @@
-#include "core/coverage_evaluator.hpp"
+#include "core/coverage/coverage_evaluator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/camera_trajectory.hpp"
+#include "core/coverage/camera_trajectory.hpp"
 
 using covernet::core::CameraPath;
 using covernet::core::CameraTrajectory;

@@ -1,4 +1,4 @@
-#include "core/coverage_functions.hpp"
+#include "core/coverage/coverage_functions.hpp"
 
 #include <gtest/gtest.h>
 

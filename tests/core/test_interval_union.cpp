@@ -1,4 +1,4 @@
-#include "core/interval_union.hpp"
+#include "core/coverage/interval_union.hpp"
 
 #include <gtest/gtest.h>
 

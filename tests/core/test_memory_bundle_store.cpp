@@ -1,4 +1,4 @@
-#include "core/memory_bundle_store.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/mscr_accumulator.hpp"
+#include "core/mscr/mscr_accumulator.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/report_log.hpp"
+#include "core/dtn/report_log.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sqlite_bundle_store.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
 #include "store_test_support.hpp"
 
 namespace covernet::test {

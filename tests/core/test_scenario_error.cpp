@@ -1,4 +1,4 @@
-#include "core/scenario_error.hpp"
+#include "core/scenario/scenario_error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/sensing_plan.hpp"
+#include "core/agents/sensing_plan.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/sqlite_bundle_store.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -18,8 +18,8 @@
 #include <string>
 
 #include "bundle_store_contract.hpp"
-#include "core/memory_bundle_store.hpp"
-#include "core/report_log.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
+#include "core/dtn/report_log.hpp"
 #include "store_test_support.hpp"
 
 namespace covernet::test {

@@ -1,4 +1,4 @@
-#include "core/svg_chart.hpp"
+#include "core/plot/svg_chart.hpp"
 
 #include <gtest/gtest.h>
 

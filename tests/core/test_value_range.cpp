@@ -1,4 +1,4 @@
-#include "core/value_range.hpp"
+#include "core/scenario/value_range.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/yaml_reader.hpp"
+#include "core/scenario/yaml_reader.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

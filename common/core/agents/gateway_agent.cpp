@@ -1,0 +1,40 @@
+#include "core/agents/gateway_agent.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace covernet::core {
+
+GatewayAgent::GatewayAgent(GatewayConfig config, BundleStore& store, const ContactModel& contacts)
+    : config_(std::move(config)), dtn_(store, contacts, config_.ack_timeout_steps), outbox_(config_.id) {}
+
+StepOutput GatewayAgent::step(const StepInput& input) {
+  const double t = input.time;
+  dtn_.begin_step();
+  for (const Envelope& e : input.inbox) dtn_.receive(e);
+  dtn_.send_acks(outbox_, input.step, t, [&](const std::string&) -> std::optional<LinkSpec> {
+    if (ContactModel::in_outage(config_.gn_link, t)) return std::nullopt;
+    return config_.gn_link;
+  });
+  if (dtn_.has_due(input.step) && !ContactModel::in_outage(config_.ground_link, t)) {
+    dtn_.forward(outbox_, config_.ground_station, config_.ground_link, input.step, t);
+  }
+  dtn_.end_step();
+
+  StepOutput out;
+  out.outbox = outbox_.take();
+  std::uint64_t next = kNoEvent;
+  const std::uint64_t timeout = dtn_.next_timeout_step();
+  if (timeout > input.step + 1) next = timeout;
+  if (dtn_.has_due(input.step + 1)) {
+    next = std::min(next, ContactModel::first_step_up(config_.ground_link, config_.dt,
+                                                      input.step + 1,
+                                                      input.step + config_.contact_scan_steps));
+  }
+  out.next_event_step = next;
+  out.finished = dtn_.held() == 0;
+  dtn_.add_counters(out.counters);
+  return out;
+}
+
+}  // namespace covernet::core

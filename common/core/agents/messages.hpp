@@ -1,0 +1,52 @@
+#pragma once
+// What agents send each other in one step. The same envelopes travel through
+// in-memory queues (`covernet sim`) and DDS topics (`covernet run`).
+
+#include <cstdint>
+#include <string>
+#include <tuple>
+#include <variant>
+#include <vector>
+
+#include "core/dtn/bundle.hpp"
+#include "core/geometry/motion_segment.hpp"
+
+namespace covernet::core {
+
+// Where an agent is and will be until `motion.t_end` unless it says otherwise.
+struct Telemetry {
+  std::string role;
+  MotionSegment motion;
+  std::string activity;
+  friend bool operator==(const Telemetry&, const Telemetry&) = default;
+};
+
+// A bundle crossing one hop (the envelope names the hop).
+struct BundleTransfer {
+  Bundle bundle;
+  friend bool operator==(const BundleTransfer&, const BundleTransfer&) = default;
+};
+
+// The envelope's sender took custody of these bundles from the recipient.
+struct CustodyAck {
+  std::vector<BundleId> ids;
+  friend bool operator==(const CustodyAck&, const CustodyAck&) = default;
+};
+
+using Payload = std::variant<Telemetry, BundleTransfer, CustodyAck>;
+
+struct Envelope {
+  std::string from;
+  std::string to;
+  std::uint64_t seq = 0;  // per sender, increasing: with `from`, a total order
+  double sent_at = 0.0;
+  Payload payload;
+  friend bool operator==(const Envelope&, const Envelope&) = default;
+};
+
+// Receivers process a step's inbox in this order, whatever order it arrived in.
+inline bool inbox_order(const Envelope& a, const Envelope& b) {
+  return std::tie(a.from, a.seq) < std::tie(b.from, b.seq);
+}
+
+}  // namespace covernet::core

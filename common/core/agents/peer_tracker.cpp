@@ -1,0 +1,24 @@
+#include "core/agents/peer_tracker.hpp"
+
+#include <algorithm>
+
+namespace covernet::core {
+
+void PeerTracker::update(const std::string& peer, const Telemetry& telemetry) {
+  peers_[peer] = telemetry.motion;
+}
+
+std::optional<Vec3> PeerTracker::position_at(const std::string& peer, double t) const {
+  auto it = peers_.find(peer);
+  if (it == peers_.end()) return std::nullopt;
+  // Outside its span a segment clamps to its nearest end, the best knowledge
+  // (the protocol publishes the next segment before a peer needs it).
+  return it->second.position_at(t);
+}
+
+double PeerTracker::known_until(const std::string& peer) const {
+  auto it = peers_.find(peer);
+  return it == peers_.end() ? 0.0 : it->second.t_end;
+}
+
+}  // namespace covernet::core

@@ -1,0 +1,75 @@
+#pragma once
+// One hop's delay-tolerant store-and-forward logic, shared by every agent that
+// carries bundles: custody of received bundles (with duplicate suppression and
+// a custody acknowledgement to the previous hop) and forwarding of held
+// bundles to the next hop, retransmitting while unacknowledged.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/agents/agent.hpp"
+#include "core/dtn/bundle_store.hpp"
+#include "core/dtn/contact_model.hpp"
+#include "core/agents/outbox.hpp"
+
+namespace covernet::core {
+
+class DtnNode {
+ public:
+  // ack_timeout_steps: steps after a transmission before it is sent again; a
+  // custody ack takes two steps to come back (one there, one back).
+  DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t ack_timeout_steps);
+
+  // Takes custody of a bundle this agent made (a new sensing report).
+  void originate(const Bundle& bundle);
+
+  // Processes a BundleTransfer or CustodyAck; other payloads are ignored.
+  // Returns the bundle if it was new to this hop.
+  std::optional<Bundle> receive(const Envelope& envelope);
+
+  // Sends the acks owed for this step's receipts to each previous hop whose
+  // link is up; `link_to` gives that link, or nullopt when it is down now.
+  using LinkLookup = std::function<std::optional<LinkSpec>(const std::string& peer)>;
+  void send_acks(Outbox& out, std::uint64_t step, double t, const LinkLookup& link_to);
+
+  // Transmits every held bundle not awaiting an ack over an up link.
+  void forward(Outbox& out, const std::string& next_hop, const LinkSpec& link, std::uint64_t step,
+               double t);
+
+  // Releases a bundle without forwarding (the ground station consumes them).
+  void consume(const BundleId& id);
+
+  bool has_due(std::uint64_t step) const;
+  // Earliest step at which an unacknowledged transmission becomes due again.
+  std::uint64_t next_timeout_step() const;
+  std::size_t held() const { return held_.size(); }
+  const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
+  void add_counters(AgentCounters& c) const;
+
+  // Groups the step's store writes into one durable transaction.
+  void begin_step() { batch_.emplace(store_); }
+  void end_step() {
+    batch_->commit();
+    batch_.reset();
+  }
+
+ private:
+  BundleStore& store_;
+  std::optional<BundleStore::Batch> batch_;
+  const ContactModel& contacts_;
+  std::uint64_t ack_timeout_steps_;
+  std::map<BundleId, Bundle> held_;               // mirror of the store, ordered by id
+  std::map<BundleId, std::uint64_t> in_flight_;   // id -> step of last transmission
+  std::map<std::string, std::vector<BundleId>> acks_owed_;
+  std::uint64_t transmissions_ = 0;
+  std::uint64_t retransmissions_ = 0;
+  std::uint64_t lost_ = 0;
+  std::uint64_t duplicates_ = 0;
+  std::uint64_t peak_held_ = 0;
+};
+
+}  // namespace covernet::core
