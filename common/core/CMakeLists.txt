@@ -28,9 +28,14 @@ add_library(covernet_core STATIC
   dtn/report_log.cpp
   dtn/sqlite_bundle_store.cpp
   dtn/sqlite_database.cpp
+  mission/area_figure.cpp
+  mission/area_figure_chart.cpp
+  mission/area_figure_output.cpp
   mission/area_mission.cpp
   mission/area_scenario.cpp
+  mission/area_shape.cpp
   mission/area_simulation.cpp
+  mission/area_thresholds.cpp
   mission/in_process_runner.cpp
   mission/lockstep_scheduler.cpp
   mission/mission_summary.cpp

@@ -1,6 +1,7 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 add_executable(covernet
   coverage_command.cpp
+  figure_command.cpp
   main.cpp
   process_group.cpp
   run_command.cpp

@@ -7,6 +7,7 @@
 
 #include "coverage_command.hpp"
 #include "exit_codes.hpp"
+#include "figure_command.hpp"
 #include "run_command.hpp"
 #include "sim_command.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   register_coverage_command(app, exit_code);
   register_sim_command(app, exit_code);
   register_run_command(app, exit_code);
+  register_figure_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -107,11 +107,14 @@ int run_mission(const RunOptions& o) {
   clock_options.rate = o.rate;
   dds::LockstepClock clock(participant, clock_options);
 
+  // On a terminal one line updates in place; in a log, a line every few seconds.
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto interval = std::chrono::milliseconds(tty ? 250 : 3000);
   auto last_print = std::chrono::steady_clock::now();
   auto progress = [&](const dds::ClockStatus& s) {
     if (o.quiet) return;
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_print < std::chrono::milliseconds(250)) return;
+    if (now - last_print < interval) return;
     last_print = now;
     std::uint64_t generated = 0;
     std::uint64_t delivered = 0;
@@ -120,10 +123,10 @@ int run_mission(const RunOptions& o) {
       delivered += c.delivered;
     }
     const double wall = std::chrono::duration<double>(now - wall_start).count();
-    std::fprintf(stderr, "\r  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s ",
-                 s.time, s.mscr, static_cast<unsigned long long>(delivered),
+    std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s",
+                 tty ? "\r" : "", s.time, s.mscr, static_cast<unsigned long long>(delivered),
                  static_cast<unsigned long long>(generated),
-                 static_cast<double>(s.steps_executed) / std::max(wall, 1e-9));
+                 static_cast<double>(s.steps_executed) / std::max(wall, 1e-9), tty ? "" : "\n");
   };
   auto abort = [&]() -> std::string {
     if (g_interrupted) return "interrupted";
@@ -141,7 +144,7 @@ int run_mission(const RunOptions& o) {
     children.finish(std::chrono::milliseconds(2000));
     return kExitFailure;
   }
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (!o.quiet && tty) std::fprintf(stderr, "\n");
   clock.stop_agents();
   const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
   for (const std::string& f : failed) std::cerr << "covernet run: " << f << "\n";

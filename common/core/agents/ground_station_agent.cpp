@@ -68,7 +68,9 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
       continue;
     }
     const LoggedReport record{b->id, b->report, t};
-    if (log_) log_->append(record.id, record.report, record.arrived);
+    // The log also filters duplicates: after a kill between the log's commit
+    // and the store's, the store has not seen a report that is on record.
+    if (log_ && !log_->append(record.id, record.report, record.arrived)) continue;
     changed = count(record) || changed;
   }
   dtn_.send_acks(outbox_, input.step, t, [&](const std::string&) -> std::optional<LinkSpec> {

@@ -7,6 +7,23 @@
 
 namespace covernet::core {
 
+namespace {
+// The whole field must be the number ("0.5x" is not 0.5; "-1" is no count).
+double parse_real(const std::string& s) {
+  std::size_t used = 0;
+  const double v = std::stod(s, &used);
+  if (used != s.size()) throw std::invalid_argument(s);
+  return v;
+}
+
+std::uint64_t parse_count(const std::string& s) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
+    throw std::invalid_argument(s);
+  }
+  return std::stoull(s);
+}
+}  // namespace
+
 std::optional<double> MscrTimeline::first_time_at_least(double threshold) const {
   for (const MscrRow& row : rows_) {
     if (row.mscr >= threshold - 1e-9) return row.t;
@@ -52,6 +69,7 @@ MscrTimeline MscrTimeline::from_csv(const std::string& text) {
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     std::istringstream fields(line);
     std::string field;
@@ -63,10 +81,10 @@ MscrTimeline MscrTimeline::from_csv(const std::string& text) {
     }
     try {
       MscrRow row;
-      row.t = std::stod(parts[0]);
-      row.mscr = std::stod(parts[1]);
-      for (int i = 0; i < depth; ++i) row.ratios.push_back(std::stod(parts[2 + i]));
-      row.delivered = std::stoull(parts.back());
+      row.t = parse_real(parts[0]);
+      row.mscr = parse_real(parts[1]);
+      for (int i = 0; i < depth; ++i) row.ratios.push_back(parse_real(parts[2 + i]));
+      row.delivered = parse_count(parts.back());
       timeline.append(std::move(row));
     } catch (const std::logic_error&) {
       throw std::runtime_error("mscr.csv: line " + std::to_string(line_no) + ": not a number");

@@ -1,0 +1,12 @@
+#pragma once
+// `covernet figure area --out DIR [--scenarios-dir D]`: runs the paper's nine
+// area missions and writes Figs. 9–11 as SVG, the threshold table (CSV and
+// Markdown) and one run folder per scenario; prints the SPEC §4 shape check.
+
+#include <CLI/CLI.hpp>
+
+namespace covernet::cli {
+
+void register_figure_command(CLI::App& app, int& exit_code);
+
+}  // namespace covernet::cli
