@@ -139,6 +139,7 @@ msg::AgentCounters to_idl(const core::AgentCounters& c) {
   out.retransmissions(c.retransmissions);
   out.lost_transmissions(c.lost_transmissions);
   out.duplicates_dropped(c.duplicates_dropped);
+  out.expired(c.expired);
   out.delivered(c.delivered);
   out.rejected(c.rejected);
   return out;
@@ -153,6 +154,7 @@ core::AgentCounters from_idl(const msg::AgentCounters& c) {
   out.retransmissions = c.retransmissions();
   out.lost_transmissions = c.lost_transmissions();
   out.duplicates_dropped = c.duplicates_dropped();
+  out.expired = c.expired();
   out.delivered = c.delivered();
   out.rejected = c.rejected();
   return out;

@@ -17,6 +17,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "dds/lockstep_agent_host.hpp"
+#include "dds/mscr_status_publisher.hpp"
 #include "dds/participant.hpp"
 
 namespace covernet::process {
@@ -92,8 +93,11 @@ int run_area_agent(int argc, char** argv, const char* role) {
       spdlog::info("{}: {} reports on record, MSCR {:.4f}", id, station.delivered(), station.mscr().mscr());
       TimelineFile timeline(fs::path(run_dir) / "mscr.csv", station.timeline());
       dds::LockstepAgentHost host(participant, station, clock_mode);
-      host.on_step([&](const core::StepInput&, const core::StepOutput&) {
-        timeline.append(station.take_new_rows());
+      dds::MscrStatusPublisher status(participant);
+      host.on_step([&](const core::StepInput&, const core::StepOutput& out) {
+        const std::vector<core::MscrRow> rows = station.take_new_rows();
+        timeline.append(rows);
+        if (!rows.empty()) status.publish(rows.back(), out.counters);
       });
       host.report_mscr([&] { return station.mscr().mscr(); });
       host.stop_when(&g_stop);

@@ -5,6 +5,7 @@ add_executable(covernet
   main.cpp
   process_group.cpp
   run_command.cpp
+  shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp
 )

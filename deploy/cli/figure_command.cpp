@@ -86,8 +86,8 @@ void register_figure_command(CLI::App& app, int& exit_code) {
   area->add_option("--out", options->out, "Folder to write the figures and run folders to")
       ->required();
   area->add_option("--scenarios-dir", options->scenarios_dir,
-                   "Folder with area-<policy>-<mode>.yaml (default: deploy/scenarios of the "
-                   "source tree this binary was built in)");
+                   "Folder with area-<policy>-<mode>.yaml (default: "
+                   "<folder of this binary>/../../deploy/scenarios, right for build/bin)");
   area->callback([options, &exit_code] { exit_code = run_figure_area(*options); });
 }
 

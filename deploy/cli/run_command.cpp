@@ -18,6 +18,7 @@
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
 #include "process_group.hpp"
+#include "shm_janitor.hpp"
 #include "summary_printer.hpp"
 
 namespace covernet::cli {
@@ -37,6 +38,13 @@ struct RunOptions {
   bool every_step = false;
   bool quiet = false;
 };
+
+// A killed participant leaves its shared-memory files in /dev/shm.
+void clean_shared_memory() {
+  if (const std::size_t n = remove_orphaned_fastdds_shm(); n > 0) {
+    std::cerr << "covernet run: removed " << n << " shared-memory files left by killed processes\n";
+  }
+}
 
 fs::path bin_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
@@ -97,7 +105,7 @@ int run_mission(const RunOptions& o) {
 
   dds::ParticipantOptions participant_options;
   participant_options.name = "covernet-clock";
-  dds::Participant participant(participant_options);
+  auto participant = std::make_unique<dds::Participant>(participant_options);
   dds::ClockOptions clock_options;
   clock_options.agents = ids;
   clock_options.dt = scenario.dt;
@@ -105,7 +113,14 @@ int run_mission(const RunOptions& o) {
   clock_options.skip_idle = !o.every_step;
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
-  dds::LockstepClock clock(participant, clock_options);
+  auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
+  // Our own participant maps the segments of the children it talked to: it
+  // must be gone before orphaned files can be told from live ones.
+  auto close_bus = [&](bool clean) {
+    clock.reset();
+    participant.reset();
+    if (clean) clean_shared_memory();
+  };
 
   // On a terminal one line updates in place; in a log, a line every few seconds.
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -136,18 +151,20 @@ int run_mission(const RunOptions& o) {
 
   dds::ClockResult result;
   try {
-    result = clock.run(progress, abort);
+    result = clock->run(progress, abort);
   } catch (const std::exception& e) {
     if (!o.quiet) std::fprintf(stderr, "\n");
     std::cerr << "covernet run: mission stopped: " << e.what() << "\n";
-    clock.stop_agents();
+    clock->stop_agents();
     children.finish(std::chrono::milliseconds(2000));
+    close_bus(true);
     return kExitFailure;
   }
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
-  clock.stop_agents();
+  clock->stop_agents();
   const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
   for (const std::string& f : failed) std::cerr << "covernet run: " << f << "\n";
+  close_bus(!failed.empty());
 
   core::MscrTimeline timeline(scenario.depth);
   try {

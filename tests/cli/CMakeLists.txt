@@ -1,6 +1,7 @@
 # Front-door tests: run the real `covernet` binary and check its output and exit codes.
 add_executable(covernet_cli_tests
   test_coverage_command.cpp
+  test_figure_command.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
   nlohmann_json::nlohmann_json)

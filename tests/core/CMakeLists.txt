@@ -1,5 +1,6 @@
 add_executable(covernet_core_tests
   test_area_mission.cpp
+  test_area_reproduction.cpp
   test_area_scenario.cpp
   test_block_grid.cpp
   test_camera_scenario.cpp

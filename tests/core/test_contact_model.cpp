@@ -91,6 +91,7 @@ TEST(ContactModel, LossDiffersAcrossSeedsStepsAndLinks) {
   int step_diff = 0;
   int link_diff = 0;
   int dir_diff = 0;
+  int to_diff = 0;
   const int n = 1000;
   for (int k = 0; k < n; ++k) {
     const auto key = static_cast<std::uint64_t>(k);
@@ -99,9 +100,10 @@ TEST(ContactModel, LossDiffersAcrossSeedsStepsAndLinks) {
     step_diff += base != s1.lost(link, "sn0", "gn0", key, 11);
     link_diff += base != s1.lost(link, "sn1", "gn0", key, 10);
     dir_diff += base != s1.lost(link, "gn0", "sn0", key, 10);
+    to_diff += base != s1.lost(link, "sn0", "gateway", key, 10);
   }
   // Independent fair coins disagree about half the time.
-  for (int d : {seed_diff, step_diff, link_diff, dir_diff}) {
+  for (int d : {seed_diff, step_diff, link_diff, dir_diff, to_diff}) {
     EXPECT_GT(d, 400);
     EXPECT_LT(d, 600);
   }

@@ -303,7 +303,7 @@ TEST(DtnNode, ResumesCustodyOfWhatTheStoreHolds) {
 
 TEST(DtnNode, StepBatchCommitsReceipts) {
   Hop hop;
-  hop.node.begin_step();
+  hop.node.begin_step(0.0);
   EXPECT_TRUE(hop.store.in_batch());
   hop.node.receive(transfer("sn0", "gn0", make_bundle("sn0", 0)));
   hop.node.end_step();

@@ -32,6 +32,14 @@ add_test(NAME area_run_equals_sim
 add_test(NAME area_run_realtime
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh realtime ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
-set_tests_properties(area_run_equals_sim area_run_realtime PROPERTIES LABELS "dds;integration" TIMEOUT 240)
+add_test(NAME area_run_child_dies
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh child-dies ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-fixed.yaml)
+set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies)
+set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.
-set_tests_properties(area_run_equals_sim area_run_realtime PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
+  set_tests_properties(${AREA_RUN_TESTS} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|realtime BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|realtime|child-dies BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
 #               every generated report exactly once.
 #   realtime:   a real-time run must still deliver every report exactly once.
+#   child-dies: SIGKILL of the GN mid-mission must stop the launcher with a
+#               non-zero exit naming the process and its log, and stop every child.
 set -euo pipefail
 kind=$1; bin=$2; shift 2
 work=$(mktemp -d)
@@ -25,6 +27,21 @@ check_delivery() {
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name ($kind)"
+  if [[ $kind == child-dies ]]; then
+    "$bin/covernet" run "$scenario" --out "$work/$name-die" -q > /dev/null 2> "$work/err" &
+    launcher=$!
+    for _ in $(seq 100); do pgrep -f "covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
+    sleep 1
+    pkill -KILL -f "covernet-gn .*--id gn0" || fail "no GN process to kill"
+    status=0; wait $launcher || status=$?
+    cat "$work/err"
+    [[ $status -ne 0 ]] || fail "launcher exited 0 after a child died"
+    grep -q "gn0 was killed by signal" "$work/err" || fail "launcher did not name the dead process"
+    grep -q "log: .*logs/gn0.log" "$work/err" || fail "launcher did not name the log"
+    sleep 0.2
+    ! pgrep -f "covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"
+    continue
+  fi
   if [[ $kind == equals-sim ]]; then
     "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
     "$bin/covernet" run "$scenario" --out "$work/$name-run" -q

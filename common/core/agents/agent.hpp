@@ -29,6 +29,7 @@ struct AgentCounters {
   std::uint64_t retransmissions = 0;
   std::uint64_t lost_transmissions = 0;  // dropped by the emulated link
   std::uint64_t duplicates_dropped = 0;
+  std::uint64_t expired = 0;             // bundles dropped at the end of their lifetime
   std::uint64_t delivered = 0;           // ground station: unique reports accepted
   std::uint64_t rejected = 0;            // malformed or unknown-source bundles
   friend bool operator==(const AgentCounters&, const AgentCounters&) = default;

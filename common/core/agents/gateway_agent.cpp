@@ -10,7 +10,7 @@ GatewayAgent::GatewayAgent(GatewayConfig config, BundleStore& store, const Conta
 
 StepOutput GatewayAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step();
+  dtn_.begin_step(t);
   for (const Envelope& e : input.inbox) dtn_.receive(e);
   dtn_.send_acks(outbox_, input.step, t, [&](const std::string&) -> std::optional<LinkSpec> {
     if (ContactModel::in_outage(config_.gn_link, t)) return std::nullopt;

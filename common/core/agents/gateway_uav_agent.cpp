@@ -47,7 +47,7 @@ std::optional<LinkSpec> GatewayUavAgent::sn_link_if_up(const std::string& sn, do
 
 StepOutput GatewayUavAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step();
+  dtn_.begin_step(t);
   advance_to(t);
   for (const Envelope& e : input.inbox) {
     if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {

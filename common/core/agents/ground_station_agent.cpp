@@ -54,7 +54,7 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
   const double t = input.time;
   // The custody store and the report log commit together at the step's end,
   // before any ack leaves: an acked report is always on disk.
-  dtn_.begin_step();
+  dtn_.begin_step(t);
   std::optional<ReportLog::Batch> log_batch;
   if (log_) log_batch.emplace(*log_);
   bool changed = false;

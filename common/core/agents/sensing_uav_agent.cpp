@@ -164,7 +164,7 @@ std::uint64_t SensingUavAgent::next_event(std::uint64_t step) const {
 
 StepOutput SensingUavAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step();
+  dtn_.begin_step(t);
   advance_to(t);  // catch up over steps the clock skipped
   for (const Envelope& e : input.inbox) {
     if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {

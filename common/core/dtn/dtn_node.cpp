@@ -20,6 +20,15 @@ DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t
   peak_held_ = held_.size();
 }
 
+void DtnNode::begin_step(double now) {
+  batch_.emplace(store_);
+  for (const Bundle& b : store_.expire(now)) {
+    held_.erase(b.id);
+    in_flight_.erase(b.id);
+    ++expired_;
+  }
+}
+
 void DtnNode::originate(const Bundle& bundle) {
   if (store_.put(bundle)) {
     held_.emplace(bundle.id, bundle);
@@ -102,6 +111,7 @@ void DtnNode::add_counters(AgentCounters& c) const {
   c.retransmissions = retransmissions_;
   c.lost_transmissions = lost_;
   c.duplicates_dropped = duplicates_;
+  c.expired = expired_;
 }
 
 }  // namespace covernet::core

@@ -50,8 +50,9 @@ class DtnNode {
   const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
   void add_counters(AgentCounters& c) const;
 
-  // Groups the step's store writes into one durable transaction.
-  void begin_step() { batch_.emplace(store_); }
+  // Groups the step's store writes into one durable transaction, and drops
+  // bundles whose lifetime ended by `now` (counted, never forwarded again).
+  void begin_step(double now);
   void end_step() {
     batch_->commit();
     batch_.reset();
@@ -70,6 +71,7 @@ class DtnNode {
   std::uint64_t lost_ = 0;
   std::uint64_t duplicates_ = 0;
   std::uint64_t peak_held_ = 0;
+  std::uint64_t expired_ = 0;
 };
 
 }  // namespace covernet::core

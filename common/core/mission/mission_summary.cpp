@@ -19,6 +19,7 @@ MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
     s.retransmissions += c.retransmissions;
     s.lost_transmissions += c.lost_transmissions;
     s.rejected += c.rejected;
+    s.expired += c.expired;
   }
   if (!timeline.rows().empty()) s.final_mscr = timeline.rows().back().mscr;
   s.t_mscr_05 = timeline.first_time_at_least(0.5);
@@ -40,6 +41,7 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"retransmissions", c.retransmissions},
           {"lost_transmissions", c.lost_transmissions},
           {"duplicates_dropped", c.duplicates_dropped},
+          {"expired", c.expired},
           {"delivered", c.delivered},
           {"rejected", c.rejected}};
 }
@@ -64,6 +66,7 @@ nlohmann::json to_json(const MissionSummary& s) {
           {"retransmissions", s.retransmissions},
           {"lost_transmissions", s.lost_transmissions},
           {"rejected", s.rejected},
+          {"expired", s.expired},
           {"final_mscr", s.final_mscr},
           {"t_mscr_0.5", optional_number(s.t_mscr_05)},
           {"t_mscr_0.85", optional_number(s.t_mscr_085)},

@@ -24,6 +24,7 @@ struct MissionSummary {
   std::uint64_t retransmissions = 0;
   std::uint64_t lost_transmissions = 0;
   std::uint64_t rejected = 0;
+  std::uint64_t expired = 0;
   double final_mscr = 0.0;
   std::optional<double> t_mscr_05;
   std::optional<double> t_mscr_085;
