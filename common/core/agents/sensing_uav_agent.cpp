@@ -86,8 +86,11 @@ void SensingUavAgent::finish_activity() {
   switch (current_.purpose) {
     case Purpose::sense: {
       create_report(e, here);
+      // After the last plan point the SN flies to the GN to park anyway; a
+      // round trip back to that point first would only delay the mission end.
+      const bool last_point = plan_index_ + 1 >= config_.plan.size();
       const bool batch_ready = config_.mode == ConnectionMode::fixed_intermittent &&
-                               dtn_.held() >= config_.batch;
+                               dtn_.held() >= config_.batch && !last_point;
       if (batch_ready) {
         // Out of range means no GN within range now; the SPEC's decision point
         // is the end of the sensing hover that completed the batch.
