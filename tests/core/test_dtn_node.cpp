@@ -310,3 +310,27 @@ TEST(DtnNode, StepBatchCommitsReceipts) {
   EXPECT_FALSE(hop.store.in_batch());
   EXPECT_TRUE(hop.store.contains(BundleId{"sn0", 0}));
 }
+
+TEST(DtnNode, ExpiredBundlesAreDroppedCountedAndNeverForwarded) {
+  Hop hop;
+  Bundle short_lived = make_bundle("sn0", 1);  // created at 11
+  short_lived.lifetime = 5.0;                  // expires after 16
+  const Bundle forever = make_bundle("sn0", 2);
+  hop.node.originate(short_lived);
+  hop.node.originate(forever);
+
+  hop.node.begin_step(16.0);  // exactly at the end of its lifetime: still alive
+  hop.node.end_step();
+  EXPECT_EQ(hop.node.held(), 2u);
+
+  hop.node.begin_step(16.5);
+  hop.node.forward(hop.out, "gateway", LinkSpec{}, 33, 16.5);
+  hop.node.end_step();
+  EXPECT_EQ(transferred_ids(hop.out.take()), std::vector<BundleId>{forever.id});
+  EXPECT_EQ(hop.node.held(), 1u);
+  EXPECT_FALSE(hop.store.contains(short_lived.id));
+  EXPECT_TRUE(hop.store.seen(short_lived.id));  // a late copy is still a duplicate
+  AgentCounters c;
+  hop.node.add_counters(c);
+  EXPECT_EQ(c.expired, 1u);
+}

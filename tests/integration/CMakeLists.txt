@@ -21,11 +21,14 @@ foreach(case delivery late_reader sigkill_shm_cleanup)
 endforeach()
 
 # Area missions over DDS: `run` equals `sim` byte for byte (the correctness anchor),
-# on a paper scenario and on small ones, one with 30 % emulated loss on the links.
+# on three of the paper's nine scenarios and on small ones, one with 30 % emulated
+# loss on the links.
 set(AREA_SCENARIOS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
 add_test(NAME area_run_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh equals-sim ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-full.yaml
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-mobile.yaml
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-eddy-fixed.yaml
           ${AREA_SCENARIOS}/small-bfs-mobile.yaml
           ${AREA_SCENARIOS}/small-eddy-fixed.yaml
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
