@@ -7,6 +7,7 @@
 #   mission/   scenarios to agents, the lockstep scheduler, in-process simulation, run outputs
 #   scenario/  validating YAML reading
 #   plot/      SVG charts
+#   scatter/   seed 002: GP sensor scattering by drone (SMI, MI greedy), Fig. 5 experiment
 add_library(covernet_core STATIC
   agents/connection_mode.cpp
   agents/gateway_agent.cpp
@@ -43,6 +44,15 @@ add_library(covernet_core STATIC
   mscr/mscr_accumulator.cpp
   mscr/mscr_timeline.cpp
   plot/svg_chart.cpp
+  scatter/gauss_hermite.cpp
+  scatter/incremental_cholesky.cpp
+  scatter/landing_model.cpp
+  scatter/mi_greedy.cpp
+  scatter/rbf_kernel.cpp
+  scatter/scatter_experiment.cpp
+  scatter/scatter_gp.cpp
+  scatter/scatter_output.cpp
+  scatter/smi_planner.cpp
   scenario/value_range.cpp
   scenario/yaml_reader.cpp
 )

@@ -14,43 +14,19 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "covernet_runner.hpp"
+
 using ::testing::HasSubstr;
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using covernet::testing::CommandResult;
+using covernet::testing::quoted;
 
-std::filesystem::path scratch_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("covernet-cli-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("cli-tests"); }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// Runs `covernet <args>`, capturing stdout, stderr and the exit code.
-CommandResult covernet(const std::string& args) {
-  const auto err_file = scratch_dir() / "stderr.txt";
-  const std::string command =
-      quoted(COVERNET_BIN) + " " + args + " 2>" + quoted(err_file.string()) + " </dev/null";
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::ostringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
+CommandResult run_cli(const std::string& args) {
+  return covernet::testing::run_covernet(args, scratch_dir());
 }
 
 std::string scenario(const std::string& name) {
@@ -85,7 +61,7 @@ class ScratchCleanup : public ::testing::Environment {
 }  // namespace
 
 TEST(CoverageCommand, Fig1JsonGivesThePaperNumbers) {
-  const CommandResult run = covernet("coverage " + quoted(scenario("seed000-fig1.yaml")) + " --json");
+  const CommandResult run = run_cli("coverage " + quoted(scenario("seed000-fig1.yaml")) + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto doc = nlohmann::json::parse(run.out);
   const std::vector<double> expected = {0.32, 0.52, 0.64, 0.64, 0.52, 0.32};
@@ -111,7 +87,7 @@ TEST(CoverageCommand, Fig1JsonGivesThePaperNumbers) {
 }
 
 TEST(CoverageCommand, Fig1UniformQuotaJson) {
-  const CommandResult run = covernet("coverage " + quoted(scenario("seed000-fig1-uniform.yaml")) + " --json");
+  const CommandResult run = run_cli("coverage " + quoted(scenario("seed000-fig1-uniform.yaml")) + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto doc = nlohmann::json::parse(run.out);
   EXPECT_NEAR(doc["H2"].get<double>(), (0.52 + 0.64) / 3.0, 1e-9);
@@ -123,7 +99,7 @@ TEST(CoverageCommand, Fig1UniformQuotaJson) {
 }
 
 TEST(CoverageCommand, TablePrintsEveryPointAndScore) {
-  const CommandResult run = covernet("coverage " + quoted(scenario("seed000-fig1.yaml")));
+  const CommandResult run = run_cli("coverage " + quoted(scenario("seed000-fig1.yaml")));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("seed000-fig1: horizon 500 s, 6 points, 1 camera"));
   EXPECT_THAT(run.out, HasSubstr("id  position  quota  C_u       achieved\n"));
@@ -137,7 +113,7 @@ TEST(CoverageCommand, TablePrintsEveryPointAndScore) {
 TEST(CoverageCommand, UnknownKeyExitsTwoNamingFileAndKey) {
   const auto file =
       fig1_variant("unknown-key.yaml", "    repeat: back_and_forth", "    repaet: loop");
-  const CommandResult run = covernet("coverage " + quoted(file) + " --json");
+  const CommandResult run = run_cli("coverage " + quoted(file) + " --json");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty());
   EXPECT_THAT(run.err, HasSubstr(file + ":21: unknown key 'repaet' in cameras[0] (allowed: "));
@@ -146,27 +122,27 @@ TEST(CoverageCommand, UnknownKeyExitsTwoNamingFileAndKey) {
 
 TEST(CoverageCommand, MisspeltRequiredKeyExitsTwoWithAHint) {
   const auto file = fig1_variant("misspelt-key.yaml", "    speed: 1 ", "    spede: 1 ");
-  const CommandResult run = covernet("coverage " + quoted(file));
+  const CommandResult run = run_cli("coverage " + quoted(file));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("missing required key 'speed' in cameras[0] (is 'spede' a typo?)"));
 }
 
 TEST(CoverageCommand, OutOfRangeExitsTwoNamingKeyAndRange) {
   const auto file = fig1_variant("out-of-range.yaml", "range: 8 ", "range: -3 ");
-  const CommandResult run = covernet("coverage " + quoted(file));
+  const CommandResult run = run_cli("coverage " + quoted(file));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr(file + ":19: cameras[0].range: must be in (0, inf), got -3"));
 }
 
 TEST(CoverageCommand, WrongTypeExitsTwo) {
   const auto file = fig1_variant("wrong-type.yaml", "horizon: 500", "horizon: [500]");
-  const CommandResult run = covernet("coverage " + quoted(file));
+  const CommandResult run = run_cli("coverage " + quoted(file));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("horizon: expected a number, got a list"));
 }
 
 TEST(CoverageCommand, MissingFileExitsTwo) {
-  const CommandResult run = covernet("coverage /nonexistent/covernet/missing.yaml");
+  const CommandResult run = run_cli("coverage /nonexistent/covernet/missing.yaml");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("/nonexistent/covernet/missing.yaml"));
   EXPECT_THAT(run.err, HasSubstr("cannot read scenario file: No such file or directory"));
@@ -174,16 +150,16 @@ TEST(CoverageCommand, MissingFileExitsTwo) {
 
 TEST(CoverageCommand, MalformedYamlExitsTwo) {
   const auto file = fig1_variant("malformed.yaml", "horizon: 500", "horizon: [500");
-  const CommandResult run = covernet("coverage " + quoted(file));
+  const CommandResult run = run_cli("coverage " + quoted(file));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("invalid YAML"));
 }
 
 TEST(CoverageCommand, UsageErrorsExitTwoAndHelpExitsZero) {
-  EXPECT_EQ(covernet("coverage").exit_code, 2);
-  EXPECT_EQ(covernet("coverage " + quoted(scenario("seed000-fig1.yaml")) + " --bogus").exit_code, 2);
-  EXPECT_EQ(covernet("").exit_code, 2);
-  const CommandResult help = covernet("coverage --help");
+  EXPECT_EQ(run_cli("coverage").exit_code, 2);
+  EXPECT_EQ(run_cli("coverage " + quoted(scenario("seed000-fig1.yaml")) + " --bogus").exit_code, 2);
+  EXPECT_EQ(run_cli("").exit_code, 2);
+  const CommandResult help = run_cli("coverage --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.out, HasSubstr("--json"));
 }

@@ -14,43 +14,19 @@
 #include <unistd.h>
 #include <vector>
 
+#include "covernet_runner.hpp"
+
 using ::testing::HasSubstr;
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using covernet::testing::CommandResult;
+using covernet::testing::quoted;
 
-std::filesystem::path scratch_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("covernet-figure-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("figure-tests"); }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// Runs `covernet <args>`, capturing stdout, stderr and the exit code.
-CommandResult covernet(const std::string& args) {
-  const auto err_file = scratch_dir() / "stderr.txt";
-  const std::string command =
-      quoted(COVERNET_BIN) + " " + args + " 2>" + quoted(err_file.string()) + " </dev/null";
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::ostringstream text;
-  text << err.rdbuf();
-  run.err = text.str();
-  return run;
+CommandResult run_cli(const std::string& args) {
+  return covernet::testing::run_covernet(args, scratch_dir());
 }
 
 std::vector<std::string> lines(const std::filesystem::path& file) {
@@ -75,7 +51,7 @@ class ScratchCleanup : public ::testing::Environment {
 TEST(FigureCommand, AreaWritesFiguresTableAndRunFolders) {
   const auto out = scratch_dir() / "area";
   // The default scenario folder is found next to the binary (build/bin/../../deploy/scenarios).
-  const CommandResult run = covernet("figure area --out " + quoted(out.string()));
+  const CommandResult run = run_cli("figure area --out " + quoted(out.string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("[9/9] area-bfs-fixed"));
   EXPECT_THAT(run.out, HasSubstr("shape    21 of 21 claims"));
@@ -109,14 +85,14 @@ TEST(FigureCommand, AreaWritesFiguresTableAndRunFolders) {
 
 TEST(FigureCommand, ExplicitScenariosDirIsUsed) {
   const auto out = scratch_dir() / "explicit";
-  const CommandResult run = covernet("figure area --out " + quoted(out.string()) +
+  const CommandResult run = run_cli("figure area --out " + quoted(out.string()) +
                                      " --scenarios-dir " + quoted(COVERNET_SCENARIO_DIR));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(lines(out / "area-thresholds.csv").size(), 10u);
 }
 
 TEST(FigureCommand, MissingScenarioFolderExitsTwoNamingIt) {
-  const CommandResult run = covernet("figure area --out " + quoted((scratch_dir() / "x").string()) +
+  const CommandResult run = run_cli("figure area --out " + quoted((scratch_dir() / "x").string()) +
                                      " --scenarios-dir /nonexistent/covernet/scenarios");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("scenario folder not found: /nonexistent/covernet/scenarios"));
@@ -125,14 +101,14 @@ TEST(FigureCommand, MissingScenarioFolderExitsTwoNamingIt) {
 TEST(FigureCommand, FolderWithoutTheNineExitsTwoNamingTheFile) {
   const auto empty = scratch_dir() / "empty-scenarios";
   std::filesystem::create_directories(empty);
-  const CommandResult run = covernet("figure area --out " + quoted((scratch_dir() / "y").string()) +
+  const CommandResult run = run_cli("figure area --out " + quoted((scratch_dir() / "y").string()) +
                                      " --scenarios-dir " + quoted(empty.string()));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr((empty / "area-xy-full.yaml").string()));
 }
 
 TEST(FigureCommand, UsageErrorsExitTwo) {
-  EXPECT_EQ(covernet("figure").exit_code, 2);
-  EXPECT_EQ(covernet("figure area").exit_code, 2);
-  EXPECT_EQ(covernet("figure bogus --out x").exit_code, 2);
+  EXPECT_EQ(run_cli("figure").exit_code, 2);
+  EXPECT_EQ(run_cli("figure area").exit_code, 2);
+  EXPECT_EQ(run_cli("figure bogus --out x").exit_code, 2);
 }

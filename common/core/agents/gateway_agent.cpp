@@ -23,15 +23,8 @@ StepOutput GatewayAgent::step(const StepInput& input) {
 
   StepOutput out;
   out.outbox = outbox_.take();
-  std::uint64_t next = kNoEvent;
-  const std::uint64_t timeout = dtn_.next_timeout_step();
-  if (timeout > input.step + 1) next = timeout;
-  if (dtn_.has_due(input.step + 1)) {
-    next = std::min(next, ContactModel::first_step_up(config_.ground_link, config_.dt,
-                                                      input.step + 1,
-                                                      input.step + config_.contact_scan_steps));
-  }
-  out.next_event_step = next;
+  out.next_event_step = dtn_.next_forwarding_step(config_.ground_link, config_.dt, input.step,
+                                                   config_.contact_scan_steps);
   out.finished = dtn_.held() == 0;
   dtn_.add_counters(out.counters);
   return out;

@@ -78,16 +78,9 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
   StepOutput out;
   out.outbox = outbox_.take();
   const std::uint64_t next_leg = std::max(input.step + 1, clock_.step_reaching(leg_.t_end));
-  std::uint64_t next = next_leg;
-  const std::uint64_t timeout = dtn_.next_timeout_step();
-  if (timeout > input.step + 1) next = std::min(next, timeout);
-  if (dtn_.has_due(input.step + 1)) {
-    // The gateway link has no range: only outage windows can hold us back.
-    next = std::min(next, ContactModel::first_step_up(config_.gateway_link, config_.dt,
-                                                      input.step + 1,
-                                                      input.step + config_.contact_scan_steps));
-  }
-  out.next_event_step = next;
+  out.next_event_step = std::min(next_leg, dtn_.next_forwarding_step(config_.gateway_link, config_.dt,
+                                                                     input.step,
+                                                                     config_.contact_scan_steps));
   out.finished = dtn_.held() == 0;
   dtn_.add_counters(out.counters);
   return out;

@@ -98,6 +98,16 @@ bool DtnNode::has_due(std::uint64_t step) const {
                      [&](const auto& f) { return step >= f.second + ack_timeout_steps_; });
 }
 
+std::uint64_t DtnNode::next_forwarding_step(const LinkSpec& link, double dt, std::uint64_t step,
+                                            std::uint64_t scan_steps) const {
+  std::uint64_t next = kNoEvent;
+  if (const std::uint64_t timeout = next_timeout_step(); timeout > step + 1) next = timeout;
+  if (has_due(step + 1)) {
+    next = std::min(next, ContactModel::first_step_up(link, dt, step + 1, step + scan_steps));
+  }
+  return next;
+}
+
 std::uint64_t DtnNode::next_timeout_step() const {
   std::uint64_t next = kNoEvent;
   for (const auto& [id, sent] : in_flight_) next = std::min(next, sent + ack_timeout_steps_);

@@ -46,6 +46,11 @@ class DtnNode {
   bool has_due(std::uint64_t step) const;
   // Earliest step at which an unacknowledged transmission becomes due again.
   std::uint64_t next_timeout_step() const;
+  // The next step at which forwarding over a range-less link (only outage
+  // windows can hold it down) may do something: a retransmission timer, or
+  // the link coming up for bundles that are due. kNoEvent if neither.
+  std::uint64_t next_forwarding_step(const LinkSpec& link, double dt, std::uint64_t step,
+                                     std::uint64_t scan_steps) const;
   std::size_t held() const { return held_.size(); }
   const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
   void add_counters(AgentCounters& c) const;

@@ -10,14 +10,6 @@
 
 namespace covernet::core {
 
-namespace {
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-}  // namespace
 
 std::vector<std::filesystem::path> write_area_figure(const std::filesystem::path& dir,
                                                      const std::vector<AreaFigureRun>& runs) {
@@ -30,9 +22,9 @@ std::vector<std::filesystem::path> write_area_figure(const std::filesystem::path
   }
   const std::vector<AreaThresholdRow> rows = area_threshold_rows(runs);
   written.push_back(dir / "area-thresholds.csv");
-  write_text(written.back(), area_thresholds_csv(rows));
+  write_text_file(written.back(), area_thresholds_csv(rows));
   written.push_back(dir / "area-thresholds.md");
-  write_text(written.back(), area_thresholds_markdown(rows));
+  write_text_file(written.back(), area_thresholds_markdown(rows));
 
   for (const AreaFigureRun& run : runs) {
     const std::string folder = (dir / run.name).string();

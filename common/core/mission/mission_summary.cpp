@@ -46,12 +46,6 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"rejected", c.rejected}};
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
 }  // namespace
 
 nlohmann::json to_json(const MissionSummary& s) {
@@ -103,6 +97,13 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
   return chart.to_svg();
 }
 
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
 void reset_run_folder(const std::string& dir) {
   const std::filesystem::path root(dir);
   for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg"}) {
@@ -115,9 +116,9 @@ void write_run_folder(const std::string& dir, const MissionSummary& summary,
                       const MscrTimeline& timeline, bool write_csv) {
   const std::filesystem::path root(dir);
   std::filesystem::create_directories(root);
-  write_file(root / "summary.json", to_json(summary).dump(2) + "\n");
-  if (write_csv) write_file(root / "mscr.csv", timeline.to_csv());
-  write_file(root / "mscr.svg", mscr_chart_svg(timeline, summary.scenario + " — MSCR"));
+  write_text_file(root / "summary.json", to_json(summary).dump(2) + "\n");
+  if (write_csv) write_text_file(root / "mscr.csv", timeline.to_csv());
+  write_text_file(root / "mscr.svg", mscr_chart_svg(timeline, summary.scenario + " — MSCR"));
 }
 
 }  // namespace covernet::core

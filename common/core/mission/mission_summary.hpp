@@ -3,6 +3,7 @@
 // mscr.csv, mscr.svg), built the same way by `covernet sim` and `covernet run`.
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,6 +45,9 @@ nlohmann::json to_json(const MissionSummary& summary);
 
 // An SVG of MSCR and r_1..r_N against sim time.
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title);
+
+// Writes `text` to `path` as is; throws std::runtime_error naming the path.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 // Empties what an earlier run left in dir (stores, logs, outputs): a run
 // folder describes one run, and old stores would otherwise be resumed.

@@ -1,0 +1,37 @@
+#pragma once
+// A lower Cholesky factor L (K = L L^T) kept up to date as variables join
+// (append a row, O(n^2)) or leave (drop a row and restore the triangle with a
+// rank-one update of the trailing block, O(n^2)), so that conditioning on a
+// changing set never refactorises from scratch and never forms an inverse.
+
+#include <Eigen/Core>
+
+namespace covernet::core {
+
+class IncrementalCholesky {
+ public:
+  Eigen::Index size() const { return n_; }
+
+  // Adds a variable with covariances `cross` to the current ones (in order)
+  // and variance `variance`. Throws std::domain_error if the matrix would not
+  // be positive definite (the new pivot is not positive).
+  void append(const Eigen::VectorXd& cross, double variance);
+  // Removes variable i; later variables move down one place.
+  void remove(Eigen::Index i);
+
+  // x with L x = b (forward substitution); b has size() rows, any columns.
+  Eigen::MatrixXd solve_lower(const Eigen::MatrixXd& b) const;
+  // x with L^T x = b (back substitution).
+  Eigen::MatrixXd solve_upper(const Eigen::MatrixXd& b) const;
+  // The squared norm of L^-1 e_i, i.e. the diagonal entry (K^-1)_ii, computed
+  // by one forward solve that starts at row i.
+  double precision_diagonal(Eigen::Index i) const;
+
+  Eigen::MatrixXd factor() const { return storage_.topLeftCorner(n_, n_); }
+
+ private:
+  Eigen::MatrixXd storage_;  // capacity-sized; the top-left n_ x n_ block is L
+  Eigen::Index n_ = 0;
+};
+
+}  // namespace covernet::core
