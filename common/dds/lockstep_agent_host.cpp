@@ -71,8 +71,13 @@ AgentHostStats LockstepAgentHost::run() {
     }
   };
 
-  std::uint64_t last_step = kReadyStep;
+  // A restarted agent resumes after the last step it committed; if the clock
+  // still waits for that step's report, it gets one (what was sent before the
+  // crash is unknown, so nothing is announced: custody retransmits the rest).
+  std::uint64_t last_step = agent_.resumed_after().value_or(kReadyStep);
+  if (last_step != kReadyStep) spdlog::info("{}: resuming after step {}", me, last_step);
   std::vector<msg::ClockTick> ticks;
+  bool resume_reported = false;
   auto stopping = [&] { return stop_flag_ && stop_flag_->load(); };
   for (;;) {
     if (stopping()) break;
@@ -84,7 +89,18 @@ AgentHostStats LockstepAgentHost::run() {
     // Only the newest tick matters: a restarted process is replayed the history.
     const msg::ClockTick tick = ticks.back();
     if (tick.stop()) break;
-    if (last_step != kReadyStep && tick.step() <= last_step) continue;
+    if (last_step != kReadyStep && tick.step() <= last_step) {
+      if (tick.step() == last_step && !resume_reported) {
+        msg::StepDone done;
+        done.source(me);
+        done.step(last_step);
+        done.next_event_step(last_step + 1);
+        done.finished(false);
+        io.done.write(done);
+        resume_reported = true;
+      }
+      continue;
+    }
     const auto& active = tick.active();
     if (mode_ == ClockMode::lockstep && std::find(active.begin(), active.end(), me) == active.end()) {
       last_step = tick.step();

@@ -3,6 +3,7 @@ add_executable(covernet
   coverage_command.cpp
   figure_command.cpp
   main.cpp
+  plan_scatter_command.cpp
   process_group.cpp
   run_command.cpp
   shm_janitor.cpp

@@ -14,12 +14,7 @@ namespace covernet::cli {
 
 ProcessGroup::~ProcessGroup() { kill_all(); }
 
-void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv,
-                         const std::string& log_path) {
-  if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
-    throw std::runtime_error("cannot start " + name + ": " + (argv.empty() ? "" : argv[0]) +
-                             " is not an executable (is the build complete?)");
-  }
+pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path) {
   const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
   std::vector<char*> args;
@@ -28,7 +23,7 @@ void ProcessGroup::start(const std::string& name, const std::vector<std::string>
   const pid_t pid = fork();
   if (pid < 0) {
     close(log);
-    throw std::runtime_error("fork failed for " + name + ": " + std::strerror(errno));
+    throw std::runtime_error("fork failed for " + argv[0] + ": " + std::strerror(errno));
   }
   if (pid == 0) {
     dup2(log, STDOUT_FILENO);
@@ -41,7 +36,26 @@ void ProcessGroup::start(const std::string& name, const std::vector<std::string>
     _exit(127);
   }
   close(log);
-  children_.push_back(Child{name, log_path, pid, true, 0});
+  return pid;
+}
+
+void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv,
+                         const std::string& log_path) {
+  if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
+    throw std::runtime_error("cannot start " + name + ": " + (argv.empty() ? "" : argv[0]) +
+                             " is not an executable (is the build complete?)");
+  }
+  const pid_t pid = spawn(argv, log_path);
+  children_.push_back(Child{name, argv, log_path, pid, true, 0});
+}
+
+void ProcessGroup::restart(const std::string& name) {
+  for (Child& c : children_) {
+    if (c.name != name || c.running) continue;
+    c.pid = spawn(c.argv, c.log_path);
+    c.running = true;
+    c.status = 0;
+  }
 }
 
 void ProcessGroup::reap(bool block) {
@@ -68,10 +82,10 @@ std::string ProcessGroup::describe(const Child& c) {
   return c.name + " " + how + "; log: " + c.log_path;
 }
 
-std::optional<std::string> ProcessGroup::first_failure() {
+std::optional<ProcessGroup::Failure> ProcessGroup::first_failure() {
   reap(false);
   for (const Child& c : children_) {
-    if (!c.running) return describe(c);
+    if (!c.running) return Failure{c.name, describe(c)};
   }
   return std::nullopt;
 }

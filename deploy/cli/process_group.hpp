@@ -23,9 +23,14 @@ class ProcessGroup {
   // std::runtime_error if the program does not exist or fork fails.
   void start(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path);
 
-  // "name exited with code N; log: PATH" for the first child that ended
-  // before finish() was called, or nullopt while all run.
-  std::optional<std::string> first_failure();
+  struct Failure {
+    std::string name;
+    std::string description;  // "name exited with code N; log: PATH"
+  };
+  // The first child that ended before finish() was called, or nullopt while all run.
+  std::optional<Failure> first_failure();
+  // Starts an ended child again with the same command line and log.
+  void restart(const std::string& name);
   // Waits up to `grace` for every child to exit on its own, then kills the
   // rest. Returns the names of children that ended with a non-zero status.
   std::vector<std::string> finish(std::chrono::milliseconds grace);
@@ -36,12 +41,14 @@ class ProcessGroup {
  private:
   struct Child {
     std::string name;
+    std::vector<std::string> argv;
     std::string log_path;
     pid_t pid = -1;
     bool running = true;
     int status = 0;
   };
   void reap(bool block);
+  static pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path);
   static std::string describe(const Child& c);
 
   std::vector<Child> children_;

@@ -37,6 +37,7 @@ struct RunOptions {
   int domain = -1;
   bool every_step = false;
   bool quiet = false;
+  int restarts = 0;
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -143,9 +144,16 @@ int run_mission(const RunOptions& o) {
                  static_cast<unsigned long long>(generated),
                  static_cast<double>(s.steps_executed) / std::max(wall, 1e-9), tty ? "" : "\n");
   };
+  int restarts_left = o.restarts;
   auto abort = [&]() -> std::string {
     if (g_interrupted) return "interrupted";
-    if (auto failure = children.first_failure()) return *failure;
+    if (auto failure = children.first_failure()) {
+      if (restarts_left == 0) return failure->description;
+      --restarts_left;
+      std::fprintf(stderr, "%scovernet run: %s; restarting it (%d restart%s left)\n", tty ? "\n" : "",
+                   failure->description.c_str(), restarts_left, restarts_left == 1 ? "" : "s");
+      children.restart(failure->name);
+    }
     return {};
   };
 
@@ -198,6 +206,10 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1e-3, 1e6));
   run->add_option("--domain", o->domain, "DDS domain id (default: derived from the launcher's pid)")
       ->check(CLI::Range(0, 232));
+  run->add_option("--restart", o->restarts,
+                  "Restart a process that dies, up to N times in all; it resumes from its store "
+                  "(default 0: a death stops the mission)")
+      ->check(CLI::Range(0, 1000));
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });

@@ -17,6 +17,9 @@ add_executable(covernet_core_tests
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
   test_report_log.cpp
+  test_scatter_experiment.cpp
+  test_scatter_gp.cpp
+  test_scatter_planner.cpp
   test_scenario_error.cpp
   test_sensing_plan.cpp
   test_sensing_uav_agent.cpp

@@ -356,7 +356,23 @@ TYPED_TEST_P(BundleStoreContract, MatchesAModelUnderRandomOperations) {
   }
 }
 
-REGISTER_TYPED_TEST_SUITE_P(BundleStoreContract, StartsEmpty, PutTakesCustody, PutRefusesAHeldId,
+TYPED_TEST_P(BundleStoreContract, AgentStateCommitsWithTheBatch) {
+  EXPECT_FALSE(this->store->agent_state().has_value());
+  {
+    core::BundleStore::Batch batch(*this->store);
+    this->store->save_agent_state("{\"step\":1}");
+    batch.commit();
+  }
+  {
+    core::BundleStore::Batch batch(*this->store);
+    this->store->save_agent_state("{\"step\":2}");
+  }  // not committed: the step never happened
+  EXPECT_EQ(this->store->agent_state(), std::optional<std::string>("{\"step\":1}"));
+  this->reopen();
+  EXPECT_EQ(this->store->agent_state(), std::optional<std::string>("{\"step\":1}"));
+}
+
+REGISTER_TYPED_TEST_SUITE_P(BundleStoreContract, AgentStateCommitsWithTheBatch, StartsEmpty, PutTakesCustody, PutRefusesAHeldId,
                             ReleaseKeepsTheIdSeen, RefusesADuplicateAfterRelease,
                             ReleaseOfAnUnknownIdIsANoOp, HeldIsOrderedByOriginThenSeq,
                             KeepsEveryFieldBitForBit, ExpireDropsOnlyBundlesPastTheirLifetime,

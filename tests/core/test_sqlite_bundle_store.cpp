@@ -102,7 +102,7 @@ TEST(SqliteBundleStore, UsesWalAndMarksTheFileAsABundleStore) {
   RawDb raw(path);
   EXPECT_EQ(raw.text("PRAGMA journal_mode"), "wal");
   EXPECT_EQ(raw.text("PRAGMA application_id"), std::to_string(0x434e4253));
-  EXPECT_EQ(raw.text("PRAGMA user_version"), "1");
+  EXPECT_EQ(raw.text("PRAGMA user_version"), std::to_string(core::SqliteBundleStore::kSchemaVersion));
   EXPECT_EQ(raw.text("SELECT count(*) FROM held"), "1");
 }
 
@@ -187,9 +187,10 @@ TEST(SqliteBundleStore, OtherSchemaVersionIsRejected) {
   const TempDir dir;
   const auto path = dir.file("hop.db");
   { const core::SqliteBundleStore store(path); }
-  RawDb(path).exec("PRAGMA user_version = 2");
+  RawDb(path).exec("PRAGMA user_version = 7");
   EXPECT_THAT(open_error(path),
-              HasSubstr("bundle store has schema version 2; this build reads version 1"));
+              HasSubstr("bundle store has schema version 7; this build reads version " +
+                        std::to_string(core::SqliteBundleStore::kSchemaVersion)));
 }
 
 TEST(SqliteBundleStore, MissingDirectoryIsRejected) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ class Agent {
   virtual ~Agent() = default;
   virtual const std::string& id() const = 0;
   virtual StepOutput step(const StepInput& input) = 0;
+  // The last step this agent completed before a restart, when it resumed
+  // from its saved state; a host must not run that step (or an earlier) again.
+  virtual std::optional<std::uint64_t> resumed_after() const = 0;
 };
 
 }  // namespace covernet::core

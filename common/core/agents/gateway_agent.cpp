@@ -1,12 +1,18 @@
 #include "core/agents/gateway_agent.hpp"
 
+#include "core/agents/agent_state_json.hpp"
+
 #include <algorithm>
 #include <utility>
 
 namespace covernet::core {
 
 GatewayAgent::GatewayAgent(GatewayConfig config, BundleStore& store, const ContactModel& contacts)
-    : config_(std::move(config)), dtn_(store, contacts, config_.ack_timeout_steps), outbox_(config_.id) {}
+    : config_(std::move(config)), dtn_(store, contacts, config_.ack_timeout_steps), outbox_(config_.id) {
+  if (std::optional<std::string> state = dtn_.agent_state()) {
+    resumed_after_ = state_json::parse(config_.id, *state).at("step").get<std::uint64_t>();
+  }
+}
 
 StepOutput GatewayAgent::step(const StepInput& input) {
   const double t = input.time;
@@ -19,6 +25,7 @@ StepOutput GatewayAgent::step(const StepInput& input) {
   if (dtn_.has_due(input.step) && !ContactModel::in_outage(config_.ground_link, t)) {
     dtn_.forward(outbox_, config_.ground_station, config_.ground_link, input.step, t);
   }
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
   dtn_.end_step();
 
   StepOutput out;

@@ -3,6 +3,7 @@
 // the GNs deliver and relays it to the ground station at once.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/agents/agent.hpp"
@@ -28,11 +29,13 @@ class GatewayAgent : public Agent {
 
   const std::string& id() const override { return config_.id; }
   StepOutput step(const StepInput& input) override;
+  std::optional<std::uint64_t> resumed_after() const override { return resumed_after_; }
 
  private:
   GatewayConfig config_;
   DtnNode dtn_;
   Outbox outbox_;
+  std::optional<std::uint64_t> resumed_after_;
 };
 
 }  // namespace covernet::core

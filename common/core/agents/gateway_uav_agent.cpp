@@ -1,5 +1,7 @@
 #include "core/agents/gateway_uav_agent.hpp"
 
+#include "core/agents/agent_state_json.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -18,6 +20,14 @@ GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store,
     throw std::invalid_argument(config_.id + ": a patrolling GN needs speed > 0");
   }
   start_leg(0.0);
+  if (std::optional<std::string> state = dtn_.agent_state()) {
+    const nlohmann::json j = state_json::parse(config_.id, *state);
+    leg_index_ = j.at("leg_index").get<std::size_t>();
+    leg_ = state_json::segment(j.at("leg"));
+    telemetry_dirty_ = j.at("telemetry_dirty").get<bool>();
+    peers_.restore(j.at("peers"));
+    resumed_after_ = j.at("step").get<std::uint64_t>();
+  }
 }
 
 void GatewayUavAgent::start_leg(double t) {
@@ -73,6 +83,12 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
     }
     telemetry_dirty_ = false;
   }
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step},
+                                       {"leg_index", leg_index_},
+                                       {"leg", state_json::segment(leg_)},
+                                       {"telemetry_dirty", telemetry_dirty_},
+                                       {"peers", peers_.to_json()}}
+                            .dump());
   dtn_.end_step();
 
   StepOutput out;

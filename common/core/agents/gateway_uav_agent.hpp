@@ -38,6 +38,7 @@ class GatewayUavAgent : public Agent {
 
   const std::string& id() const override { return config_.id; }
   StepOutput step(const StepInput& input) override;
+  std::optional<std::uint64_t> resumed_after() const override { return resumed_after_; }
   Vec3 position_at(double t) const { return leg_.position_at(t); }
 
  private:
@@ -53,6 +54,7 @@ class GatewayUavAgent : public Agent {
   MotionSegment leg_;
   std::size_t leg_index_ = 0;  // leg from route[i] to route[i+1 mod n]
   bool telemetry_dirty_ = true;
+  std::optional<std::uint64_t> resumed_after_;
 };
 
 }  // namespace covernet::core

@@ -1,5 +1,7 @@
 #include "core/agents/ground_station_agent.hpp"
 
+#include "core/agents/agent_state_json.hpp"
+
 #include <cmath>
 #include <utility>
 
@@ -21,6 +23,9 @@ GroundStationAgent::GroundStationAgent(GroundStationConfig config, BundleStore& 
       timeline_(config_.depth),
       log_(log) {
   if (log_) restore_from_log();
+  if (std::optional<std::string> state = dtn_.agent_state()) {
+    resumed_after_ = state_json::parse(config_.id, *state).at("step").get<std::uint64_t>();
+  }
 }
 
 bool GroundStationAgent::count(const LoggedReport& r) {
@@ -77,6 +82,7 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
     if (ContactModel::in_outage(config_.gateway_link, t)) return std::nullopt;
     return config_.gateway_link;
   });
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
   if (log_batch) log_batch->commit();
   dtn_.end_step();
   if (changed) timeline_.append(MscrRow{t, mscr_.mscr(), mscr_.level_ratios(), delivered()});

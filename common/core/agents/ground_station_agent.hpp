@@ -6,6 +6,7 @@
 // MSCR and timeline from that log.
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ class GroundStationAgent : public Agent {
 
   const std::string& id() const override { return config_.id; }
   StepOutput step(const StepInput& input) override;
+  std::optional<std::uint64_t> resumed_after() const override { return resumed_after_; }
 
   const MscrAccumulator& mscr() const { return mscr_; }
   const MscrTimeline& timeline() const { return timeline_; }
@@ -64,6 +66,7 @@ class GroundStationAgent : public Agent {
   ReportLog* log_;
   std::vector<LoggedReport> accepted_;
   std::uint64_t rejected_ = 0;
+  std::optional<std::uint64_t> resumed_after_;
 };
 
 }  // namespace covernet::core

@@ -1,5 +1,7 @@
 #include "core/agents/peer_tracker.hpp"
 
+#include "core/agents/agent_state_json.hpp"
+
 #include <algorithm>
 
 namespace covernet::core {
@@ -14,6 +16,17 @@ std::optional<Vec3> PeerTracker::position_at(const std::string& peer, double t) 
   // Outside its span a segment clamps to its nearest end, the best knowledge
   // (the protocol publishes the next segment before a peer needs it).
   return it->second.position_at(t);
+}
+
+nlohmann::json PeerTracker::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [peer, segment] : peers_) j[peer] = state_json::segment(segment);
+  return j;
+}
+
+void PeerTracker::restore(const nlohmann::json& j) {
+  peers_.clear();
+  for (const auto& [peer, segment] : j.items()) peers_[peer] = state_json::segment(segment);
 }
 
 double PeerTracker::known_until(const std::string& peer) const {

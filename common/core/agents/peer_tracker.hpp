@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/agents/messages.hpp"
 
 namespace covernet::core {
@@ -18,6 +20,11 @@ class PeerTracker {
   std::optional<Vec3> position_at(const std::string& peer, double t) const;
   // Until when the peer's current segment is known to hold.
   double known_until(const std::string& peer) const;
+
+  // For the agent's saved state: a restarted agent must still know where its
+  // peers are (a hovering GN never sends another segment).
+  nlohmann::json to_json() const;
+  void restore(const nlohmann::json& j);
 
  private:
   std::map<std::string, MotionSegment> peers_;

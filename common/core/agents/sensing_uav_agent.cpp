@@ -1,5 +1,7 @@
 #include "core/agents/sensing_uav_agent.hpp"
 
+#include "core/agents/agent_state_json.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -24,6 +26,36 @@ SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store,
     throw std::invalid_argument(config_.id + ": sensing time must be >= 0");
   }
   start_hover(Purpose::sense, 0.0, config_.plan.front(), config_.sensing_time);
+  if (std::optional<std::string> state = dtn_.agent_state()) restore(*state);
+}
+
+std::string SensingUavAgent::saved_state(std::uint64_t step) const {
+  using namespace state_json;
+  return nlohmann::json{{"step", step},
+                        {"purpose", static_cast<int>(current_.purpose)},
+                        {"segment", segment(current_.segment)},
+                        {"plan_index", plan_index_},
+                        {"return_point", point(return_point_)},
+                        {"plan_done", plan_done_},
+                        {"next_seq", next_report_seq_},
+                        {"generated", generated_},
+                        {"telemetry_dirty", telemetry_dirty_},
+                        {"peers", peers_.to_json()}}
+      .dump();
+}
+
+void SensingUavAgent::restore(const std::string& state) {
+  using namespace state_json;
+  const nlohmann::json j = parse(config_.id, state);
+  current_ = Activity{static_cast<Purpose>(j.at("purpose").get<int>()), segment(j.at("segment"))};
+  plan_index_ = j.at("plan_index").get<std::size_t>();
+  return_point_ = point(j.at("return_point"));
+  plan_done_ = j.at("plan_done").get<bool>();
+  next_report_seq_ = j.at("next_seq").get<std::uint64_t>();
+  generated_ = j.at("generated").get<std::uint64_t>();
+  telemetry_dirty_ = j.at("telemetry_dirty").get<bool>();
+  peers_.restore(j.at("peers"));
+  resumed_after_ = j.at("step").get<std::uint64_t>();
 }
 
 void SensingUavAgent::start_hover(Purpose purpose, double t, Vec3 at, double duration) {
@@ -187,6 +219,7 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
     }
     telemetry_dirty_ = false;
   }
+  dtn_.save_agent_state(saved_state(input.step));
   dtn_.end_step();
 
   StepOutput out;

@@ -41,6 +41,7 @@ class SensingUavAgent : public Agent {
 
   const std::string& id() const override { return config_.id; }
   StepOutput step(const StepInput& input) override;
+  std::optional<std::uint64_t> resumed_after() const override { return resumed_after_; }
 
   Vec3 position_at(double t) const { return current_.segment.position_at(t); }
   bool plan_done() const { return plan_done_; }
@@ -63,6 +64,8 @@ class SensingUavAgent : public Agent {
   std::optional<std::string> gn_in_contact(double t) const;
   std::uint64_t next_event(std::uint64_t step) const;
   const char* activity_name() const;
+  std::string saved_state(std::uint64_t step) const;
+  void restore(const std::string& state);
 
   SensingUavConfig config_;
   const ContactModel& contacts_;
@@ -77,6 +80,7 @@ class SensingUavAgent : public Agent {
   std::uint64_t next_report_seq_ = 0;
   std::uint64_t generated_ = 0;
   bool telemetry_dirty_ = true;
+  std::optional<std::uint64_t> resumed_after_;
 };
 
 }  // namespace covernet::core

@@ -11,6 +11,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/dtn/bundle.hpp"
@@ -45,6 +47,12 @@ class BundleStore {
   // Removes and returns, ordered by id, the held bundles that are expired at
   // `now` (Bundle::expired_at). Their ids stay seen.
   virtual std::vector<Bundle> expire(double now) = 0;
+
+  // The owning agent's behaviour state (opaque text), kept in the same
+  // transaction as the bundles so that a restarted agent resumes exactly
+  // where its last committed step left it. Returns true (it always changes).
+  virtual bool save_agent_state(const std::string& state) = 0;
+  virtual std::optional<std::string> agent_state() const = 0;
 
   virtual bool contains(const BundleId& id) const = 0;  // held now
   virtual bool seen(const BundleId& id) const = 0;      // held now or ever taken custody of

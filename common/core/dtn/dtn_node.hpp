@@ -55,6 +55,10 @@ class DtnNode {
   const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
   void add_counters(AgentCounters& c) const;
 
+  // The agent's saved state, stored in this step's transaction with the bundles.
+  void save_agent_state(const std::string& state) { store_.save_agent_state(state); }
+  std::optional<std::string> agent_state() const { return store_.agent_state(); }
+
   // Groups the step's store writes into one durable transaction, and drops
   // bundles whose lifetime ended by `now` (counted, never forwarded again).
   void begin_step(double now);

@@ -59,9 +59,15 @@ std::vector<Bundle> MemoryBundleStore::held() const {
   return out;
 }
 
+bool MemoryBundleStore::save_agent_state(const std::string& state) {
+  agent_state_ = state;
+  return true;
+}
+
 void MemoryBundleStore::begin_batch() {
   undo_.clear();
   stats_at_begin_ = stats_;
+  agent_state_at_begin_ = agent_state_;
 }
 
 void MemoryBundleStore::commit_batch() { undo_.clear(); }
@@ -79,6 +85,7 @@ void MemoryBundleStore::rollback_batch() noexcept {
   }
   undo_.clear();
   stats_ = stats_at_begin_;
+  agent_state_ = agent_state_at_begin_;
 }
 
 }  // namespace covernet::core

@@ -22,6 +22,9 @@ class MemoryBundleStore final : public BundleStore {
   bool release(const BundleId& id) override;
   std::vector<Bundle> expire(double now) override;
 
+  bool save_agent_state(const std::string& state) override;
+  std::optional<std::string> agent_state() const override { return agent_state_; }
+
   bool contains(const BundleId& id) const override { return held_.contains(id); }
   bool seen(const BundleId& id) const override { return seen_.contains(id); }
   std::vector<Bundle> held() const override;
@@ -44,6 +47,8 @@ class MemoryBundleStore final : public BundleStore {
   BundleStoreStats stats_;
   std::vector<Undo> undo_;
   BundleStoreStats stats_at_begin_;
+  std::optional<std::string> agent_state_;
+  std::optional<std::string> agent_state_at_begin_;
 };
 
 }  // namespace covernet::core

@@ -33,6 +33,11 @@ CREATE TABLE seen (
   seq INTEGER NOT NULL,
   PRIMARY KEY (origin, seq)
 ) WITHOUT ROWID;
+-- The owning agent's behaviour state after its last committed step (one row).
+CREATE TABLE agent_state (
+  id INTEGER PRIMARY KEY CHECK (id = 0),
+  state TEXT NOT NULL
+);
 )sql";
 
 constexpr SqliteSchema kSchema{SqliteBundleStore::kApplicationId, SqliteBundleStore::kSchemaVersion,
@@ -80,7 +85,11 @@ struct SqliteBundleStore::Impl {
                     "?8, ?9)"),
         insert_seen(db, "INSERT INTO seen (origin, seq) VALUES (?1, ?2)"),
         delete_held(db, "DELETE FROM held WHERE origin = ?1 AND seq = ?2"),
-        cache(load_held(db), load_seen(db)) {}
+        upsert_state(db, "INSERT OR REPLACE INTO agent_state (id, state) VALUES (0, ?1)"),
+        cache(load_held(db), load_seen(db)) {
+    SqliteStatement select(db, "SELECT state FROM agent_state WHERE id = 0");
+    select.each_row([&](const SqliteStatement& row) { cache.save_agent_state(row.column_text(0)); });
+  }
 
   void insert(const Bundle& b) {
     insert_held.bind_text(1, b.id.origin)
@@ -147,6 +156,7 @@ struct SqliteBundleStore::Impl {
   SqliteStatement insert_held;
   SqliteStatement insert_seen;
   SqliteStatement delete_held;
+  SqliteStatement upsert_state;
   MemoryBundleStore cache;                        // exactly what the file holds
   std::optional<BundleStore::Batch> cache_batch;  // open while our batch is
   bool batch_failed = false;
@@ -173,6 +183,13 @@ std::vector<Bundle> SqliteBundleStore::expire(double now) {
                          for (const Bundle& b : removed) impl_->erase(b.id);
                        });
 }
+
+bool SqliteBundleStore::save_agent_state(const std::string& state) {
+  return impl_->change([&] { return impl_->cache.save_agent_state(state); },
+                       [&](bool) { impl_->upsert_state.bind_text(1, state).run(); });
+}
+
+std::optional<std::string> SqliteBundleStore::agent_state() const { return impl_->cache.agent_state(); }
 
 bool SqliteBundleStore::contains(const BundleId& id) const { return impl_->cache.contains(id); }
 bool SqliteBundleStore::seen(const BundleId& id) const { return impl_->cache.seen(id); }

@@ -18,7 +18,7 @@ namespace covernet::core {
 class SqliteBundleStore final : public BundleStore {
  public:
   static constexpr std::int32_t kApplicationId = 0x434e4253;  // "CNBS"
-  static constexpr std::int32_t kSchemaVersion = 1;
+  static constexpr std::int32_t kSchemaVersion = 2;
 
   // Opens the store at `path`, creating the file if absent (not its directory).
   // Throws std::runtime_error, naming the path and quoting SQLite, if it cannot
@@ -34,6 +34,9 @@ class SqliteBundleStore final : public BundleStore {
   bool put(const Bundle& bundle) override;
   bool release(const BundleId& id) override;
   std::vector<Bundle> expire(double now) override;
+
+  bool save_agent_state(const std::string& state) override;
+  std::optional<std::string> agent_state() const override;
 
   bool contains(const BundleId& id) const override;
   bool seen(const BundleId& id) const override;

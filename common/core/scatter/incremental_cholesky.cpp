@@ -6,6 +6,15 @@
 
 namespace covernet::core {
 
+IncrementalCholesky::IncrementalCholesky(const Eigen::MatrixXd& k) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+  if (llt.info() != Eigen::Success) {
+    throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
+  }
+  storage_ = llt.matrixL();
+  n_ = k.rows();
+}
+
 void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) {
   if (cross.size() != n_) throw std::invalid_argument("IncrementalCholesky: cross has wrong size");
   if (n_ == storage_.rows()) {
@@ -66,6 +75,18 @@ Eigen::MatrixXd IncrementalCholesky::solve_upper(const Eigen::MatrixXd& b) const
   if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
   if (n_ == 0) return b;
   return storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().transpose().solve(b);
+}
+
+void IncrementalCholesky::solve_lower_in_place(Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ > 0) storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(b);
+}
+
+void IncrementalCholesky::solve_upper_in_place(Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ > 0) {
+    storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().transpose().solveInPlace(b);
+  }
 }
 
 double IncrementalCholesky::precision_diagonal(Eigen::Index i) const {

@@ -10,6 +10,11 @@ namespace covernet::core {
 
 class IncrementalCholesky {
  public:
+  IncrementalCholesky() = default;
+  // Factorises k in one blocked pass (much faster than n appends). Throws
+  // std::domain_error if k is not positive definite.
+  explicit IncrementalCholesky(const Eigen::MatrixXd& k);
+
   Eigen::Index size() const { return n_; }
 
   // Adds a variable with covariances `cross` to the current ones (in order)
@@ -23,6 +28,9 @@ class IncrementalCholesky {
   Eigen::MatrixXd solve_lower(const Eigen::MatrixXd& b) const;
   // x with L^T x = b (back substitution).
   Eigen::MatrixXd solve_upper(const Eigen::MatrixXd& b) const;
+  // The same two solves overwriting b, for callers that reuse a buffer.
+  void solve_lower_in_place(Eigen::MatrixXd& b) const;
+  void solve_upper_in_place(Eigen::MatrixXd& b) const;
   // The squared norm of L^-1 e_i, i.e. the diagonal entry (K^-1)_ii, computed
   // by one forward solve that starts at row i.
   double precision_diagonal(Eigen::Index i) const;

@@ -28,9 +28,17 @@ double naive_conditional_variance(const RbfKernel& kernel, const ScatterPoint& y
 ScatterGp::ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel)
     : kernel_(kernel), candidates_(std::move(candidates)) {
   if (candidates_.empty()) throw std::invalid_argument("ScatterGp: no candidates");
+  const auto n = static_cast<Eigen::Index>(candidates_.size());
+  Eigen::MatrixXd k(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      k(i, j) = k(j, i) = kernel_(candidates_[static_cast<std::size_t>(i)],
+                                  candidates_[static_cast<std::size_t>(j)]);
+    }
+  }
+  others_chol_ = IncrementalCholesky(k);
   slot_.resize(candidates_.size());
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
-    others_chol_.append(kernel_to_others(candidates_[c]), kernel_(candidates_[c], candidates_[c]));
     slot_[c] = static_cast<Eigen::Index>(c);
     unselected_.push_back(c);
   }

@@ -60,19 +60,24 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
   const Eigen::MatrixXd& k_vn = nodes_->kernel_to_candidates();
 
   // Only the nodes of targets still open, and only the rows of U.
-  Eigen::MatrixXd k_un(n, cols);
-  Eigen::MatrixXd k_an(k_an_.rows(), cols);
+  open_un_.resize(n, cols);
+  open_an_.resize(k_an_.rows(), cols);
   for (Eigen::Index t = 0; t < n; ++t) {
     const auto first = static_cast<Eigen::Index>(ids[static_cast<std::size_t>(t)]) * q;
     for (Eigen::Index r = 0; r < n; ++r) {
-      k_un.block(r, t * q, 1, q) =
+      open_un_.block(r, t * q, 1, q) =
           k_vn.block(static_cast<Eigen::Index>(ids[static_cast<std::size_t>(r)]), first, 1, q);
     }
-    k_an.middleCols(t * q, q) = k_an_.middleCols(first, q);
+    open_an_.middleCols(t * q, q) = k_an_.middleCols(first, q);
   }
-  const Eigen::MatrixXd w_a = gp.placed_factor().solve_lower(k_an);
-  const Eigen::MatrixXd w_u = gp.others_factor().solve_lower(k_un);
-  const Eigen::MatrixXd s_u = gp.others_factor().solve_upper(w_u);
+  // open_an_ becomes L_A^-1 K_AN, then open_un_ becomes L_U^-1 K_UN and
+  // finally K_UU^-1 K_UN (the s vectors), their norms taken in between.
+  gp.placed_factor().solve_lower_in_place(open_an_);
+  var_placed_ = (1.0 - open_an_.colwise().squaredNorm().array()).max(kMinConditionalVariance).transpose();
+  gp.others_factor().solve_lower_in_place(open_un_);
+  var_all_ = (1.0 - open_un_.colwise().squaredNorm().array()).max(0.0).transpose();
+  gp.others_factor().solve_upper_in_place(open_un_);
+  const Eigen::MatrixXd& s_u = open_un_;
   Eigen::VectorXd p_diag(n);
   for (Eigen::Index r = 0; r < n; ++r) p_diag(r) = gp.others_factor().precision_diagonal(r);
 
@@ -84,12 +89,9 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
       const Eigen::Index col = t * q + j;
       const ScatterPoint& p = nodes_->point(target, static_cast<std::size_t>(j));
       const Eigen::Index s = gp.slot(gp.nearest_unselected(p));
-      const double var_placed =
-          std::max(1.0 - (w_a.rows() > 0 ? w_a.col(col).squaredNorm() : 0.0), kMinConditionalVariance);
-      const double var_all = std::max(1.0 - w_u.col(col).squaredNorm(), 0.0);
       const double var_others =
-          std::max(var_all + s_u(s, col) * s_u(s, col) / p_diag(s), kMinConditionalVariance);
-      sum += nodes_->weight(static_cast<std::size_t>(j)) * gain_of(var_placed, var_others, objective_);
+          std::max(var_all_(col) + s_u(s, col) * s_u(s, col) / p_diag(s), kMinConditionalVariance);
+      sum += nodes_->weight(static_cast<std::size_t>(j)) * gain_of(var_placed_(col), var_others, objective_);
     }
     gains[static_cast<std::size_t>(t)] = sum;
   }

@@ -62,6 +62,12 @@ class SmiPlanner {
   std::shared_ptr<const SmiNodes> nodes_;
   SmiObjective objective_;
   Eigen::MatrixXd k_an_;  // K(placed sensor i, node), rows as sensors landed
+  // Work buffers reused across steps: at 25 targets x 49 nodes they are big
+  // enough that fresh allocations cost more than the solves.
+  Eigen::MatrixXd open_an_;
+  Eigen::MatrixXd open_un_;
+  Eigen::VectorXd var_placed_;
+  Eigen::VectorXd var_all_;
 };
 
 // The same expectation one node at a time through ScatterGp::realised_delta:

@@ -1,0 +1,88 @@
+// `covernet plan-scatter` end to end: a small run writes scatter.csv with the
+// documented columns (3 methods x sensors rows) and scatter.svg; bad flags exit 2.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using ::testing::HasSubstr;
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::filesystem::path scratch_dir() {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("covernet-plan-scatter-tests-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+CommandResult covernet(const std::string& args) {
+  const auto err_file = scratch_dir() / "stderr.txt";
+  const std::string command =
+      std::string("'") + COVERNET_BIN + "' " + args + " 2>'" + err_file.string() + "' </dev/null";
+  CommandResult run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  return run;
+}
+
+TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {
+  const auto out = scratch_dir() / "run";
+  const auto r = covernet("plan-scatter --alpha 0.3,0.2 --sensors 4 --trials 6 --seed 2 --out '" +
+                          out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("trials 6/6"));
+  EXPECT_THAT(r.out, HasSubstr("random"));
+  std::ifstream csv(out / "scatter.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1u + 3u * 4u);
+  EXPECT_EQ(lines[0], "method,sensors,mean_cumulative_delta,sem,paired_diff_vs_mi,paired_sem_vs_mi");
+  EXPECT_THAT(lines[1], ::testing::StartsWith("smi,1,"));
+  EXPECT_THAT(lines[5], ::testing::StartsWith("mi,1,"));
+  EXPECT_THAT(lines[9], ::testing::StartsWith("random,1,"));
+  std::ifstream svg(out / "scatter.svg");
+  const std::string text{std::istreambuf_iterator<char>(svg), {}};
+  EXPECT_THAT(text, HasSubstr("<svg"));
+  EXPECT_THAT(text, HasSubstr("SMI"));
+  std::filesystem::remove_all(scratch_dir());
+}
+
+TEST(PlanScatterCommand, BadFlagsExitTwoWithAReason) {
+  const std::string out = " --out '" + (scratch_dir() / "bad").string() + "'";
+  struct Case {
+    std::string args;
+    std::string says;
+  };
+  for (const Case& c : {Case{"--alpha 0.3" + out, "two numbers"},
+                        Case{"--alpha 0.3,-1" + out, "alpha"},
+                        Case{"--sensors 26" + out, "candidates"},
+                        Case{"--trials 0" + out, "trials"},
+                        Case{"--alpha x,y" + out, "alpha"}}) {
+    const auto r = covernet("plan-scatter " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
+  }
+  std::filesystem::remove_all(scratch_dir());
+}
+
+}  // namespace
