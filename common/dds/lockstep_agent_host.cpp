@@ -112,14 +112,24 @@ AgentHostStats LockstepAgentHost::run() {
     input.time = tick.sim_time();
     std::vector<msg::Envelope> raw;
     if (mode_ == ClockMode::lockstep) {
-      const std::uint64_t expected = expected_for(tick, me);
+      std::uint64_t expected = expected_for(tick, me);
+      std::uint32_t revision = tick.revision();
       const auto wait_start = std::chrono::steady_clock::now();
       auto warn_at = wait_start + 5s;
       collect();
       while (pending[tick.previous_step()].size() < expected) {
         if (stopping()) return stats;
-        io.inbox.wait(50ms);
+        io.inbox.wait(20ms);
         collect();
+        // A re-issued step (a sender restarted) may lower what we wait for.
+        ticks.clear();
+        io.ticks.take(ticks);
+        for (const msg::ClockTick& t : ticks) {
+          if (t.step() == tick.step() && t.revision() > revision) {
+            revision = t.revision();
+            expected = expected_for(t, me);
+          }
+        }
         if (std::chrono::steady_clock::now() > warn_at) {
           spdlog::warn("{}: step {}: still waiting for {} of {} envelopes from step {}", me,
                        tick.step(), expected - pending[tick.previous_step()].size(), expected,

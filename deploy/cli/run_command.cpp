@@ -172,7 +172,7 @@ int run_mission(const RunOptions& o) {
   clock->stop_agents();
   const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
   for (const std::string& f : failed) std::cerr << "covernet run: " << f << "\n";
-  close_bus(!failed.empty());
+  close_bus(!failed.empty() || restarts_left != o.restarts);
 
   core::MscrTimeline timeline(scenario.depth);
   try {

@@ -38,7 +38,10 @@ add_test(NAME area_run_realtime
 add_test(NAME area_run_child_dies
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh child-dies ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-fixed.yaml)
-set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies)
+add_test(NAME area_run_restart
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
+set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies area_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)

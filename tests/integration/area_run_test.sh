@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|realtime|child-dies BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|realtime|child-dies|restart BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
@@ -7,6 +7,9 @@
 #   realtime:   a real-time run must still deliver every report exactly once.
 #   child-dies: SIGKILL of the GN mid-mission must stop the launcher with a
 #               non-zero exit naming the process and its log, and stop every child.
+#   restart:    with --restart, SIGKILL of the GN, an SN and the ground station
+#               mid-mission: each resumes from its store, nothing is lost or
+#               counted twice, and the mission completes.
 set -euo pipefail
 kind=$1; bin=$2; shift 2
 work=$(mktemp -d)
@@ -40,6 +43,21 @@ for scenario in "$@"; do
     grep -q "log: .*logs/gn0.log" "$work/err" || fail "launcher did not name the log"
     sleep 0.2
     ! pgrep -f "covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"
+    continue
+  fi
+  if [[ $kind == restart ]]; then
+    "$bin/covernet" run "$scenario" --out "$work/$name-restart" --restart 3 -q > /dev/null 2> "$work/err" &
+    launcher=$!
+    for _ in $(seq 100); do pgrep -f "bin/covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
+    sleep 1.5; pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
+    sleep 1; pkill -KILL -f "bin/covernet-sn .*--id sn1" || fail "no SN to kill"
+    sleep 0.7; pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
+    status=0; wait $launcher || status=$?
+    cat "$work/err"
+    [[ $status -eq 0 ]] || fail "launcher exited $status"
+    [[ $(grep -c "restarting it" "$work/err") -eq 3 ]] || fail "expected three restarts"
+    check_delivery "$work/$name-restart"
+    grep -q "resuming after step" "$work/$name-restart/logs/gn0.log" || fail "GN did not resume"
     continue
   fi
   if [[ $kind == equals-sim ]]; then
