@@ -23,8 +23,12 @@ struct LockstepAgentHost::Endpoints {
   explicit Endpoints(const Participant& p)
       : ticks(p, topic::clock_tick, reliable_stream()),
         inbox(p, topic::envelope, reliable_stream()),
-        outbox(p, topic::envelope, reliable_stream()),
-        done(p, topic::step_done, reliable_stream()) {}
+        outbox(p, topic::envelope, reliable_stream(), kCloseTimeout),
+        done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}
+  // At stop the clock already holds every report and the mission is over, so
+  // waiting long for acknowledgements (e.g. from the ghost of a killed peer,
+  // still matched until its lease ends) only delays the exit.
+  static constexpr std::chrono::milliseconds kCloseTimeout{500};
   Reader<msg::ClockTick> ticks;
   Reader<msg::Envelope> inbox;
   Writer<msg::Envelope> outbox;

@@ -26,7 +26,8 @@ constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 
 struct LockstepClock::Endpoints {
   explicit Endpoints(const Participant& p)
-      : ticks(p, topic::clock_tick, reliable_stream()), done(p, topic::step_done, reliable_stream()) {}
+      : ticks(p, topic::clock_tick, reliable_stream(), std::chrono::milliseconds(500)),
+        done(p, topic::step_done, reliable_stream()) {}
   Writer<msg::ClockTick> ticks;
   Reader<msg::StepDone> done;
 };

@@ -170,8 +170,13 @@ int run_mission(const RunOptions& o) {
   }
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   clock->stop_agents();
+  // The mission is over and its results are on disk; a process that fails
+  // while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
+  // crash deleting a participant whose peer was killed earlier.)
   const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
-  for (const std::string& f : failed) std::cerr << "covernet run: " << f << "\n";
+  for (const std::string& f : failed) {
+    std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
+  }
   close_bus(!failed.empty() || restarts_left != o.restarts);
 
   core::MscrTimeline timeline(scenario.depth);
@@ -191,7 +196,7 @@ int run_mission(const RunOptions& o) {
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   core::write_run_folder(out.string(), summary, timeline, /*write_csv=*/false);
   print_summary(std::cout, summary, out.string());
-  return failed.empty() ? kExitOk : kExitFailure;
+  return kExitOk;
 }
 }  // namespace
 

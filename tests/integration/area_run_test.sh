@@ -16,7 +16,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
-fail() { echo "FAIL: $*" >&2; exit 1; }
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
+  exit 1
+}
 
 check_delivery() {
   local dir=$1 gen del dup
@@ -46,7 +50,7 @@ for scenario in "$@"; do
     continue
   fi
   if [[ $kind == restart ]]; then
-    "$bin/covernet" run "$scenario" --out "$work/$name-restart" --restart 3 -q > /dev/null 2> "$work/err" &
+    timeout 150 "$bin/covernet" run "$scenario" --out "$work/$name-restart" --restart 3 -q > /dev/null 2> "$work/err" &
     launcher=$!
     for _ in $(seq 100); do pgrep -f "bin/covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
     sleep 1.5; pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
