@@ -81,10 +81,11 @@ for scenario in "$@"; do
   done
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
-if [[ $kind == restart ]]; then
-  # After peers were SIGKILLed, Fast DDS 2.9 can hang deleting a participant;
-  # the launcher then kills that process and removes what it can, and this
-  # namespace's private /dev/shm goes away with the test. Reported, not failed.
+if [[ $kind == restart || $kind == child-dies ]]; then
+  # After a SIGKILL the launcher removes the files no live process holds, as
+  # far as it can tell (Fast DDS 2.9 can also hang deleting a participant whose
+  # peer was killed, and is then killed itself); this namespace's private
+  # /dev/shm goes away with the test. Reported, not failed.
   echo "  shared-memory files left: $leftover"
 else
   [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
