@@ -11,43 +11,23 @@
 #include <unistd.h>
 #include <vector>
 
+#include "covernet_runner.hpp"
+
 using ::testing::HasSubstr;
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using covernet::testing::CommandResult;
 
-std::filesystem::path scratch_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("covernet-plan-scatter-tests-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("plan-scatter-tests"); }
 
-CommandResult covernet(const std::string& args) {
-  const auto err_file = scratch_dir() / "stderr.txt";
-  const std::string command =
-      std::string("'") + COVERNET_BIN + "' " + args + " 2>'" + err_file.string() + "' </dev/null";
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  return run;
+CommandResult run_cli(const std::string& args) {
+  return covernet::testing::run_covernet(args, scratch_dir());
 }
 
 TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {
   const auto out = scratch_dir() / "run";
-  const auto r = covernet("plan-scatter --alpha 0.3,0.2 --sensors 4 --trials 6 --seed 2 --out '" +
+  const auto r = run_cli("plan-scatter --alpha 0.3,0.2 --sensors 4 --trials 6 --seed 2 --out '" +
                           out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("trials 6/6"));
@@ -78,7 +58,7 @@ TEST(PlanScatterCommand, BadFlagsExitTwoWithAReason) {
                         Case{"--sensors 26" + out, "candidates"},
                         Case{"--trials 0" + out, "trials"},
                         Case{"--alpha x,y" + out, "alpha"}}) {
-    const auto r = covernet("plan-scatter " + c.args);
+    const auto r = run_cli("plan-scatter " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
   }
