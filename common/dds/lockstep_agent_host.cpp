@@ -42,8 +42,6 @@ LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent
 LockstepAgentHost::~LockstepAgentHost() = default;
 
 namespace {
-constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
-
 std::uint64_t expected_for(const msg::ClockTick& tick, const std::string& me) {
   for (const msg::SentCount& c : tick.expected()) {
     if (c.recipient() == me) return c.count();

@@ -17,6 +17,10 @@ class Participant;
 
 enum class ClockMode { lockstep, realtime };
 
+// The step number of the "ready" report an agent sends before its first step
+// (and again after a restart, which is how the clock notices one).
+inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
+
 struct AgentHostStats {
   std::uint64_t steps = 0;
   std::uint64_t malformed = 0;  // envelopes from the bus that were not valid messages

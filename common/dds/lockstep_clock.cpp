@@ -20,10 +20,6 @@ namespace covernet::dds {
 
 using namespace std::chrono_literals;
 
-namespace {
-constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
-}
-
 struct LockstepClock::Endpoints {
   explicit Endpoints(const Participant& p)
       : ticks(p, topic::clock_tick, reliable_stream(), std::chrono::milliseconds(500)),

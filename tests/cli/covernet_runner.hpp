@@ -10,6 +10,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <utility>
+
+#include <gtest/gtest.h>
 
 namespace covernet::testing {
 
@@ -17,6 +21,19 @@ struct CommandResult {
   int exit_code = -1;
   std::string out;
   std::string err;
+};
+
+// Removes a scratch folder once all tests of the binary have run.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  explicit ScratchCleanup(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+
+ private:
+  std::filesystem::path dir_;
 };
 
 // A scratch folder for one test binary run, named after `tag` and the pid.

@@ -47,16 +47,8 @@ std::string fig1_variant(const std::string& name, const std::string& from, const
   return path.string();
 }
 
-// Removes the scratch files once all tests have run.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(scratch_dir(), ec);
-  }
-};
 [[maybe_unused]] const auto* const kCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+    ::testing::AddGlobalTestEnvironment(new covernet::testing::ScratchCleanup(scratch_dir()));
 
 }  // namespace
 

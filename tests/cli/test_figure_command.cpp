@@ -36,15 +36,8 @@ std::vector<std::string> lines(const std::filesystem::path& file) {
   return out;
 }
 
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(scratch_dir(), ec);
-  }
-};
 [[maybe_unused]] const auto* const kCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+    ::testing::AddGlobalTestEnvironment(new covernet::testing::ScratchCleanup(scratch_dir()));
 
 }  // namespace
 

@@ -17,7 +17,6 @@ std::uint64_t ack_key(const std::vector<BundleId>& ids) {
 DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t ack_timeout_steps)
     : store_(store), contacts_(contacts), ack_timeout_steps_(std::max<std::uint64_t>(1, ack_timeout_steps)) {
   for (Bundle& b : store_.held()) held_.emplace(b.id, std::move(b));
-  peak_held_ = held_.size();
 }
 
 void DtnNode::begin_step(double now) {
@@ -32,7 +31,6 @@ void DtnNode::begin_step(double now) {
 void DtnNode::originate(const Bundle& bundle) {
   if (store_.put(bundle)) {
     held_.emplace(bundle.id, bundle);
-    peak_held_ = std::max<std::uint64_t>(peak_held_, held_.size());
   }
 }
 
@@ -46,7 +44,6 @@ std::optional<Bundle> DtnNode::receive(const Envelope& envelope) {
       return std::nullopt;
     }
     held_.emplace(b.id, b);
-    peak_held_ = std::max<std::uint64_t>(peak_held_, held_.size());
     return b;
   }
   if (const auto* ack = std::get_if<CustodyAck>(&envelope.payload)) {
@@ -116,7 +113,7 @@ std::uint64_t DtnNode::next_timeout_step() const {
 
 void DtnNode::add_counters(AgentCounters& c) const {
   c.held = held_.size();
-  c.peak_held = peak_held_;
+  c.peak_held = store_.stats().peak_held;
   c.transmissions = transmissions_;
   c.retransmissions = retransmissions_;
   c.lost_transmissions = lost_;

@@ -79,7 +79,6 @@ class DtnNode {
   std::uint64_t retransmissions_ = 0;
   std::uint64_t lost_ = 0;
   std::uint64_t duplicates_ = 0;
-  std::uint64_t peak_held_ = 0;
   std::uint64_t expired_ = 0;
 };
 
