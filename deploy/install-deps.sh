@@ -8,14 +8,18 @@ PACKAGES=(
   libeigen3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libsqlite3-dev
-  iproute2 util-linux
+  libsqlite3-dev libcpp-httplib-dev libnanoflann-dev
+  iproute2 util-linux nftables
+  chromium chromium-driver
 )
 
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+
+# The browser test needs npm; the machine's own Node.js usually brings it.
+command -v npm >/dev/null || missing+=(nodejs npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
