@@ -21,8 +21,20 @@ done
 # The browser test needs npm; the machine's own Node.js usually brings it.
 command -v npm >/dev/null || missing+=(nodejs npm)
 
+# The dashboard's browser test drives Debian's chromium with playwright-core
+# (never a downloaded browser), installed from the committed lock file.
+e2e_modules() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/e2e"
+  if cmp -s "$dir/package-lock.json" "$dir/node_modules/.covernet-lock.json"; then return 0; fi
+  echo "install-deps: npm ci in tests/e2e"
+  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  cp "$dir/package-lock.json" "$dir/node_modules/.covernet-lock.json"
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
+  e2e_modules
   exit 0
 fi
 
@@ -35,3 +47,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+e2e_modules

@@ -7,6 +7,7 @@
 #   mission/   scenarios to agents, the lockstep scheduler, in-process simulation, run outputs
 #   scenario/  validating YAML reading
 #   plot/      SVG charts
+#   dashboard/ what the monitoring page shows: events, state, SSE framing, client queues
 #   scatter/   seed 002: GP sensor scattering by drone (SMI, MI greedy), Fig. 5 experiment
 add_library(covernet_core STATIC
   agents/connection_mode.cpp
@@ -21,6 +22,14 @@ add_library(covernet_core STATIC
   coverage/coverage_evaluator.cpp
   coverage/coverage_functions.cpp
   coverage/interval_union.cpp
+  dashboard/area_dashboard_feed.cpp
+  dashboard/client_queue.cpp
+  dashboard/dashboard_event.cpp
+  dashboard/dashboard_hub.cpp
+  dashboard/dashboard_state.cpp
+  dashboard/event_log.cpp
+  dashboard/http_address.cpp
+  dashboard/sse_frame.cpp
   dtn/bundle.cpp
   dtn/bundle_store.cpp
   dtn/contact_model.cpp
@@ -58,5 +67,5 @@ add_library(covernet_core STATIC
 )
 target_include_directories(covernet_core PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_link_libraries(covernet_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen
-  SQLite::SQLite3)
+  SQLite::SQLite3 Threads::Threads)
 covernet_target_options(covernet_core)

@@ -3,6 +3,7 @@ add_library(covernet_dds STATIC
   envelope_conversion.cpp
   lockstep_agent_host.cpp
   lockstep_clock.cpp
+  mission_monitor.cpp
   mscr_status_publisher.cpp
   participant.cpp
   qos.cpp

@@ -1,7 +1,8 @@
 # Process glue shared by the thin agent mains: options, stores, hosting on the bus.
 add_library(covernet_process STATIC
   area_agent_process.cpp
+  ground_station_dashboard.cpp
 )
 target_include_directories(covernet_process PUBLIC ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(covernet_process PUBLIC covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(covernet_process PUBLIC covernet_core covernet_dds covernet_web CLI11::CLI11 spdlog::spdlog)
 covernet_target_options(covernet_process)

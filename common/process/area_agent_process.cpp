@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/mission/area_mission.hpp"
@@ -19,6 +20,7 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/mscr_status_publisher.hpp"
 #include "dds/participant.hpp"
+#include "process/ground_station_dashboard.hpp"
 
 namespace covernet::process {
 
@@ -55,17 +57,33 @@ int run_area_agent(int argc, char** argv, const char* role) {
   std::string id;
   std::string run_dir;
   std::string mode = "lockstep";
+  std::string http;
+  double linger_s = 0.0;
   CLI::App app{std::string("covernet-") + role + ": one agent of an area mission on the DDS bus"};
   app.add_option("--scenario", scenario_path, "Area scenario file")->required();
   app.add_option("--id", id, "Agent id in the mission (e.g. sn0, gn0)")->required();
   app.add_option("--run-dir", run_dir, "Run folder: stores/ and mscr.csv go there")->required();
   app.add_option("--mode", mode, "Clock mode")->check(CLI::IsMember({"lockstep", "realtime"}));
+  if (std::string(role) == "ground_station") {
+    app.add_option("--http", http, "Serve the dashboard at ADDR:PORT (port 0: any free one)");
+    app.add_option("--linger", linger_s, "Keep serving the dashboard this many seconds after the mission")
+        ->check(CLI::Range(0.0, 86400.0));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
+  std::optional<core::HttpAddress> address;
+  if (!http.empty()) {
+    try {
+      address = core::parse_http_address(http);
+    } catch (const std::invalid_argument& e) {
+      spdlog::error("{}: --http {}", id, e.what());
+      return 2;
+    }
+  }
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
 
@@ -92,16 +110,19 @@ int run_area_agent(int argc, char** argv, const char* role) {
       core::GroundStationAgent station(mission.ground_station_config(), store, mission.contacts(), &log);
       spdlog::info("{}: {} reports on record, MSCR {:.4f}", id, station.delivered(), station.mscr().mscr());
       TimelineFile timeline(fs::path(run_dir) / "mscr.csv", station.timeline());
+      GroundStationDashboard dashboard(mission, participant, station, run_dir, address);
       dds::LockstepAgentHost host(participant, station, clock_mode);
       dds::MscrStatusPublisher status(participant);
       host.on_step([&](const core::StepInput&, const core::StepOutput& out) {
         const std::vector<core::MscrRow> rows = station.take_new_rows();
         timeline.append(rows);
+        dashboard.after_step(rows);
         if (!rows.empty()) status.publish(rows.back(), out.counters);
       });
       host.report_mscr([&] { return station.mscr().mscr(); });
       host.stop_when(&g_stop);
       host.run();
+      dashboard.finish(linger_s, &g_stop);
       spdlog::info("{}: delivered {}, rejected {}, final MSCR {:.6f}", id, station.delivered(),
                    station.rejected(), station.mscr().mscr());
     } else {

@@ -16,6 +16,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "dashboard_options.hpp"
 #include "exit_codes.hpp"
 #include "process_group.hpp"
 #include "shm_janitor.hpp"
@@ -38,6 +39,7 @@ struct RunOptions {
   bool every_step = false;
   bool quiet = false;
   int restarts = 0;
+  DashboardOptions dashboard;
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -71,6 +73,13 @@ int run_mission(const RunOptions& o) {
   }
   if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
   const core::AreaMission mission(scenario);
+  std::vector<std::string> dashboard_args;
+  try {
+    dashboard_args = ground_station_dashboard_args(o.dashboard);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "covernet run: --http " << e.what() << "\n";
+    return kExitBadInput;
+  }
 
   const fs::path out(o.out);
   core::reset_run_folder(o.out);
@@ -90,10 +99,10 @@ int run_mission(const RunOptions& o) {
   try {
     for (const core::AgentSpec& spec : mission.agents()) {
       ids.push_back(spec.id);
-      children.start(spec.id,
-                     {(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
-                      "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode},
-                     (out / "logs" / (spec.id + ".log")).string());
+      std::vector<std::string> args{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
+                                    "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
+      if (spec.role == "ground_station") args.insert(args.end(), dashboard_args.begin(), dashboard_args.end());
+      children.start(spec.id, args, (out / "logs" / (spec.id + ".log")).string());
     }
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -127,7 +136,9 @@ int run_mission(const RunOptions& o) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto interval = std::chrono::milliseconds(tty ? 250 : 3000);
   auto last_print = std::chrono::steady_clock::now();
+  DashboardAnnouncer dashboard(out, !o.dashboard.off);
   auto progress = [&](const dds::ClockStatus& s) {
+    dashboard.poll(std::cerr);
     if (o.quiet) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print < interval) return;
@@ -169,11 +180,13 @@ int run_mission(const RunOptions& o) {
     return kExitFailure;
   }
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
+  dashboard.poll(std::cerr);
   clock->stop_agents();
   // The mission is over and its results are on disk; a process that fails
   // while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
   // crash deleting a participant whose peer was killed earlier.)
-  const std::vector<std::string> failed = children.finish(std::chrono::seconds(15));
+  const std::vector<std::string> failed = children.finish(std::chrono::seconds(15) +
+                                                              std::chrono::milliseconds(static_cast<long>(o.dashboard.linger_s * 1000)));
   for (const std::string& f : failed) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
@@ -215,6 +228,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Restart a process that dies, up to N times in all; it resumes from its store "
                   "(default 0: a death stops the mission)")
       ->check(CLI::Range(0, 1000));
+  add_dashboard_options(*run, o->dashboard);
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });

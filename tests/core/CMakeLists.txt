@@ -1,16 +1,22 @@
 add_executable(covernet_core_tests
+  test_area_dashboard_feed.cpp
   test_area_mission.cpp
   test_area_reproduction.cpp
   test_area_scenario.cpp
   test_block_grid.cpp
   test_camera_scenario.cpp
   test_camera_trajectory.cpp
+  test_client_queue.cpp
   test_contact_model.cpp
   test_coverage_evaluator.cpp
   test_coverage_functions.cpp
+  test_dashboard_event.cpp
+  test_dashboard_hub.cpp
+  test_dashboard_state.cpp
   test_dtn_node.cpp
   test_gateway_uav_agent.cpp
   test_ground_station_agent.cpp
+  test_http_address.cpp
   test_interval_union.cpp
   test_lockstep_scheduler.cpp
   test_memory_bundle_store.cpp
@@ -24,6 +30,7 @@ add_executable(covernet_core_tests
   test_sensing_plan.cpp
   test_sensing_uav_agent.cpp
   test_sqlite_bundle_store.cpp
+  test_sse_frame.cpp
   test_svg_chart.cpp
   test_value_range.cpp
   test_yaml_reader.cpp

@@ -49,3 +49,14 @@ if(COVERNET_SANITIZE)
   # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
   set_tests_properties(${AREA_RUN_TESTS} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+
+# The dashboard: its HTTP API during and after a mission (curl), and the page
+# itself in Debian's headless chromium (playwright-core from tests/e2e).
+add_test(NAME dashboard_api
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_api_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
+add_test(NAME dashboard_e2e_browser
+  COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e)
+set_tests_properties(dashboard_api PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(dashboard_e2e_browser PROPERTIES LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)

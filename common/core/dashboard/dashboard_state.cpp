@@ -1,0 +1,66 @@
+#include "core/dashboard/dashboard_state.hpp"
+
+#include <algorithm>
+
+namespace covernet::core {
+
+DashboardState::DashboardState(std::string mode) {
+  state_ = {{"mode", std::move(mode)},
+            {"seq", 0},
+            {"t", 0.0},
+            {"finished", false},
+            {"mission", nullptr},
+            {"agents", nlohmann::json::object()},
+            {"counters", nlohmann::json::object()},
+            {"mscr", nullptr},
+            {"mscr_history", nlohmann::json::array()},
+            {"blocks", nlohmann::json::array()},
+            {"links", nlohmann::json::object()},
+            {"latest", nlohmann::json::object()}};
+}
+
+void DashboardState::apply(const DashboardEvent& e) {
+  const nlohmann::json& f = e.fields;
+  state_["seq"] = e.seq;
+  state_["t"] = std::max(state_["t"].get<double>(), e.t);
+  if (e.kind == "mission") {
+    state_["mission"] = f.value("mission", nlohmann::json(nullptr));
+  } else if (e.kind == "telemetry") {
+    const std::string id = f.value("agent", "");
+    nlohmann::json& a = state_["agents"][id];
+    a["role"] = f.value("role", "");
+    a["activity"] = f.value("activity", "");
+    a["segment"] = f.value("segment", nlohmann::json(nullptr));
+    if (!a.contains("track")) a["track"] = nlohmann::json::array();
+    nlohmann::json& track = a["track"];
+    const nlohmann::json& s = a["segment"];
+    if (s.is_object()) track.push_back({s.value("t0", 0.0), s["from"][0], s["from"][1]});
+    if (track.size() > kTrackPoints) track.erase(track.begin());
+  } else if (e.kind == "counters") {
+    state_["counters"][f.value("agent", "")] = f.value("counters", nlohmann::json::object());
+  } else if (e.kind == "mscr") {
+    state_["mscr"] = {{"t", e.t},
+                      {"mscr", f.value("mscr", 0.0)},
+                      {"r", f.value("r", nlohmann::json::array())},
+                      {"delivered", f.value("delivered", 0)}};
+    nlohmann::json row = nlohmann::json::array({e.t, f.value("mscr", 0.0)});
+    for (const auto& r : f.value("r", nlohmann::json::array())) row.push_back(r);
+    state_["mscr_history"].push_back(std::move(row));
+  } else if (e.kind == "block") {
+    state_["blocks"].push_back({f.value("col", 0), f.value("row", 0), e.t});
+  } else if (e.kind == "link") {
+    const std::string a = f.value("a", "");
+    const std::string b = f.value("b", "");
+    state_["links"][a + "|" + b] = {{"a", a}, {"b", b}, {"up", f.value("up", false)}, {"t", e.t}};
+  } else if (e.kind == "end") {
+    state_["finished"] = true;
+  } else {
+    // A kind this build does not fold (a later panel's): keep its latest event
+    // so a snapshot still carries it.
+    nlohmann::json j = f;
+    j["t"] = e.t;
+    state_["latest"][e.kind] = std::move(j);
+  }
+}
+
+}  // namespace covernet::core

@@ -1,0 +1,28 @@
+#include "core/dashboard/event_log.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace covernet::core {
+
+std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the dashboard event log " + path.string());
+  std::vector<DashboardEvent> events;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      events.push_back(event_from_json_line(line));
+    } catch (const std::invalid_argument& e) {
+      if (in.eof()) break;  // the last line, cut short by a kill
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": not a dashboard event: " + e.what());
+    }
+  }
+  return events;
+}
+
+}  // namespace covernet::core

@@ -1,0 +1,285 @@
+// covernet dashboard: folds the ground station's event stream into the state
+// it draws. Live: /events (server-sent events) sends a snapshot, then every
+// event; a reconnect gets a fresh snapshot. Replay: /api/events holds the
+// whole recorded stream and a slider picks the instant. applyEvent mirrors
+// core::DashboardState::apply (common/core/dashboard/dashboard_state.cpp).
+'use strict';
+
+const TRACK_POINTS = 200;
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+function emptyState(mode) {
+  return { mode, seq: 0, t: 0, finished: false, mission: null, agents: {}, counters: {},
+           mscr: null, mscr_history: [], blocks: [], links: {}, latest: {} };
+}
+
+function applyEvent(state, ev) {
+  state.seq = ev.seq;
+  state.t = Math.max(state.t, ev.t);
+  switch (ev.kind) {
+    case 'mission': state.mission = ev.mission || null; break;
+    case 'telemetry': {
+      const a = state.agents[ev.agent] || (state.agents[ev.agent] = { track: [] });
+      a.role = ev.role || ''; a.activity = ev.activity || ''; a.segment = ev.segment || null;
+      if (a.segment) a.track.push([a.segment.t0, a.segment.from[0], a.segment.from[1]]);
+      if (a.track.length > TRACK_POINTS) a.track.shift();
+      break;
+    }
+    case 'counters': state.counters[ev.agent] = ev.counters || {}; break;
+    case 'mscr':
+      state.mscr = { t: ev.t, mscr: ev.mscr, r: ev.r || [], delivered: ev.delivered };
+      state.mscr_history.push([ev.t, ev.mscr, ...(ev.r || [])]);
+      break;
+    case 'block': state.blocks.push([ev.col, ev.row, ev.t]); break;
+    case 'link': state.links[ev.a + '|' + ev.b] = { a: ev.a, b: ev.b, up: ev.up, t: ev.t }; break;
+    case 'end': state.finished = true; break;
+    default: {
+      // A later panel's kind (scatter, ropeway): kept, drawn by its panel if any.
+      const copy = Object.assign({}, ev); delete copy.seq; delete copy.kind;
+      state.latest[ev.kind] = copy;
+    }
+  }
+}
+
+// Position of a motion segment at t, clamped to its span (MotionSegment::position_at).
+function positionAt(seg, t) {
+  if (!seg) return null;
+  const t1 = seg.t1 === null ? Infinity : seg.t1;
+  if (!(t1 > seg.t0) || t <= seg.t0) return seg.from;
+  if (t >= t1) return seg.to;
+  const f = (t - seg.t0) / (t1 - seg.t0);
+  return [0, 1, 2].map(i => seg.from[i] + f * (seg.to[i] - seg.from[i]));
+}
+
+function el(name, attrs, parent) {
+  const e = document.createElementNS(SVG_NS, name);
+  for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function text(id, value) { const e = document.getElementById(id); if (e) e.textContent = value; return e; }
+
+// Light yellow (sensed early) to dark blue (sensed late).
+function shade(f) {
+  const c0 = [255, 237, 160], c1 = [37, 52, 148];
+  const c = c0.map((v, i) => Math.round(v + f * (c1[i] - v)));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+const ROLE_COLOUR = { sn: '#d9480f', gn: '#1971c2', gateway: '#5f3dc4', ground_station: '#2b8a3e' };
+
+function totals(counters) {
+  const sum = { generated: 0, delivered: 0, duplicates_dropped: 0, retransmissions: 0 };
+  for (const c of Object.values(counters)) for (const k of Object.keys(sum)) sum[k] += c[k] || 0;
+  return sum;
+}
+
+function drawMap(state, t) {
+  const svg = document.getElementById('map');
+  svg.replaceChildren();
+  const m = state.mission;
+  if (!m || m.kind !== 'area') return;
+  const side = m.side, n = 1 << m.depth, cell = side / n;
+  const pad = side * 0.04;
+  svg.setAttribute('viewBox', `${-pad} ${-pad} ${side * 1.25 + 2 * pad} ${side + 2 * pad}`);
+  // Field y grows upwards; SVG y grows downwards.
+  const world = el('g', { transform: `translate(0 ${side}) scale(1 -1)` }, svg);
+  el('rect', { x: 0, y: 0, width: side, height: side, fill: '#fafafa', stroke: '#333', 'stroke-width': side / 400 }, world);
+  const blocks = el('g', { id: 'blocks' }, world);
+  const span = Math.max(t, 1e-9);
+  for (const [col, row, bt] of state.blocks) {
+    if (bt > t) continue;
+    el('rect', { x: col * cell, y: row * cell, width: cell, height: cell, fill: shade(Math.min(bt / span, 1)),
+                 class: 'block' }, blocks);
+  }
+  // The coarser levels' grid: thicker lines for coarser levels.
+  const grid = el('g', { stroke: '#555', fill: 'none' }, world);
+  for (let level = 1; level <= m.depth; ++level) {
+    const k = 1 << level, w = side / 1000 * (m.depth - level + 1), step = side / k;
+    for (let i = 1; i < k; ++i) {
+      if (level > 1 && i % 2 === 0) continue;  // drawn by a coarser level
+      el('line', { x1: i * step, y1: 0, x2: i * step, y2: side, 'stroke-width': w, 'stroke-opacity': 0.5 }, grid);
+      el('line', { x1: 0, y1: i * step, x2: side, y2: i * step, 'stroke-width': w, 'stroke-opacity': 0.5 }, grid);
+    }
+  }
+  const where = {};
+  for (const a of m.agents) {
+    if (a.display) where[a.id] = a.display;
+    const live = state.agents[a.id];
+    if (live && live.segment) where[a.id] = positionAt(live.segment, t);
+  }
+  // GN communication range.
+  const ranges = {};
+  for (const l of m.links) if (l.range !== null) ranges[l.b] = l.range;
+  for (const a of m.agents) {
+    if (a.role === 'gn' && where[a.id] && ranges[a.id]) {
+      el('circle', { cx: where[a.id][0], cy: where[a.id][1], r: ranges[a.id], fill: '#1971c2', 'fill-opacity': 0.06,
+                     stroke: '#1971c2', 'stroke-dasharray': `${side / 100} ${side / 100}`, 'stroke-width': side / 500,
+                     class: 'gn-range' }, world);
+    }
+  }
+  // Tracks: the recent segment starts, then where the agent is now.
+  for (const [id, a] of Object.entries(state.agents)) {
+    const pts = a.track.filter(p => p[0] <= t).map(p => `${p[1]},${p[2]}`);
+    if (where[id]) pts.push(`${where[id][0]},${where[id][1]}`);
+    if (pts.length > 1) {
+      el('polyline', { points: pts.join(' '), fill: 'none', stroke: ROLE_COLOUR[a.role] || '#888',
+                       'stroke-width': side / 400, 'stroke-opacity': 0.6, class: 'track' }, world);
+    }
+  }
+  // Links up (solid green) or down (dashed red); unknown ones are not drawn.
+  for (const l of m.links) {
+    const s = state.links[l.a + '|' + l.b];
+    if (!s || s.t > t || !where[l.a] || !where[l.b]) continue;
+    el('line', { x1: where[l.a][0], y1: where[l.a][1], x2: where[l.b][0], y2: where[l.b][1],
+                 stroke: s.up ? '#2b8a3e' : '#c92a2a', 'stroke-width': side / (s.up ? 250 : 500),
+                 'stroke-dasharray': s.up ? 'none' : `${side / 80} ${side / 120}`,
+                 class: 'link ' + (s.up ? 'up' : 'down'), 'data-link': l.a + '|' + l.b }, world);
+  }
+  for (const a of m.agents) {
+    const p = where[a.id];
+    const g = el('g', { class: 'agent', 'data-agent': a.id, 'data-role': a.role }, world);
+    if (!p) continue;
+    g.setAttribute('transform', `translate(${p[0]} ${p[1]})`);
+    el('circle', { r: side / 80, fill: ROLE_COLOUR[a.role] || '#888', stroke: '#fff', 'stroke-width': side / 600 }, g);
+    const label = el('text', { x: side / 60, y: -side / 60, transform: 'scale(1 -1)', 'font-size': side / 32 }, g);
+    label.textContent = a.id;
+  }
+}
+
+function drawChart(state, t) {
+  const svg = document.getElementById('chart');
+  svg.replaceChildren();
+  const W = 400, H = 180, L = 30, B = 18;
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const rows = state.mscr_history.filter(r => r[0] <= t);
+  const tmax = Math.max(t, 1);
+  const x = v => L + (W - L - 5) * v / tmax, y = v => (H - B) - (H - B - 5) * v;
+  el('line', { x1: L, y1: y(0), x2: W - 5, y2: y(0), stroke: '#999' }, svg);
+  el('line', { x1: L, y1: y(0), x2: L, y2: y(1), stroke: '#999' }, svg);
+  for (const v of [0, 0.5, 1]) {
+    const lab = el('text', { x: 2, y: y(v) + 4, 'font-size': 10 }, svg); lab.textContent = v.toFixed(1);
+  }
+  const lab = el('text', { x: W - 60, y: H - 4, 'font-size': 10 }, svg); lab.textContent = `${tmax.toFixed(0)} s`;
+  if (rows.length === 0) return;
+  const series = rows[0].length - 1;
+  for (let s = series; s >= 1; --s) {
+    // Steps: a value holds until the next row.
+    let d = `M ${x(0)} ${y(0)}`;
+    for (const r of rows) d += ` H ${x(r[0])} V ${y(r[s])}`;
+    d += ` H ${x(t)}`;
+    el('path', { d, fill: 'none', stroke: s === 1 ? '#111' : `hsl(${(s - 2) * 70}, 60%, 50%)`,
+                 'stroke-width': s === 1 ? 2 : 1, class: s === 1 ? 'mscr-line' : 'ratio-line' }, svg);
+  }
+}
+
+function drawNumbers(state, t) {
+  const m = state.mscr_history.filter(r => r[0] <= t).pop();
+  const mscr = m ? m[1] : 0;
+  const e = text('mscr-value', mscr.toFixed(4)); e.dataset.value = String(mscr);
+  document.getElementById('ratios').textContent = m ? m.slice(2).map((r, i) => `r${i + 1} ${r.toFixed(3)}`).join('  ') : '';
+  const sum = totals(state.counters);
+  const put = (id, v) => { const c = text(id, String(v)); c.dataset.value = String(v); };
+  put('counter-generated', sum.generated);
+  put('counter-delivered', sum.delivered);
+  put('counter-duplicates', sum.duplicates_dropped);
+  put('counter-retransmissions', sum.retransmissions);
+  const table = document.getElementById('buffered');
+  table.replaceChildren();
+  const ids = state.mission ? state.mission.agents.map(a => a.id) : Object.keys(state.counters);
+  for (const id of ids) {
+    const c = state.counters[id];
+    const tr = document.createElement('tr');
+    const th = document.createElement('th'); th.textContent = id;
+    const td = document.createElement('td'); td.textContent = c ? String(c.held) : '–';
+    td.dataset.agent = id;
+    tr.append(th, td); table.appendChild(tr);
+  }
+  text('sim-time', t.toFixed(1));
+  text('mission-name', state.mission ? state.mission.name : '');
+}
+
+let state = emptyState('live');
+let dirty = false;
+function viewTime() { return replay ? replay.t : state.t; }
+function render() {
+  dirty = false;
+  const t = viewTime();
+  drawMap(state, t);
+  drawChart(state, t);
+  drawNumbers(state, t);
+}
+function redraw() { if (!dirty) { dirty = true; requestAnimationFrame(render); } }
+
+function setStatus(cls, label) {
+  const s = document.getElementById('status');
+  s.className = 'status ' + cls; s.textContent = label;
+  document.body.dataset.status = cls;
+}
+
+// Live: a snapshot, then events; EventSource reconnects on its own and the
+// server starts every connection with a fresh snapshot.
+function live() {
+  const source = new EventSource('events');
+  source.addEventListener('snapshot', e => {
+    state = JSON.parse(e.data);
+    setStatus(state.finished ? 'over' : 'live', state.finished ? 'mission over' : 'live');
+    redraw();
+  });
+  source.onmessage = e => {
+    const ev = JSON.parse(e.data);
+    if (ev.seq <= state.seq) return;  // already in the snapshot
+    applyEvent(state, ev);
+    if (state.finished) setStatus('over', 'mission over');
+    redraw();
+  };
+  source.onerror = () => {
+    // The ground station is gone (mission over) or restarting: keep what we
+    // have on screen; EventSource retries.
+    setStatus(state.finished ? 'over' : 'lost', state.finished ? 'mission over (station closed)' : 'reconnecting');
+  };
+}
+
+// Replay: the recorded events, sorted by time; the slider folds a prefix.
+let replay = null;
+async function startReplay() {
+  const events = await (await fetch('api/events')).json();
+  events.sort((a, b) => a.t - b.t || a.seq - b.seq);
+  const end = events.length ? events[events.length - 1].t : 0;
+  replay = { events, applied: 0, t: end, playing: false };
+  setStatus('replay', 'replay');
+  document.getElementById('replay').hidden = false;
+  const slider = document.getElementById('slider');
+  slider.max = String(end); slider.value = String(end);
+  const seek = t => {
+    if (t < replay.t || replay.applied === 0) { state = emptyState('replay'); replay.applied = 0; }
+    replay.t = t;
+    while (replay.applied < events.length && events[replay.applied].t <= t) applyEvent(state, events[replay.applied++]);
+    slider.value = String(t);
+    redraw();
+  };
+  slider.addEventListener('input', () => seek(Number(slider.value)));
+  const button = document.getElementById('play');
+  let last = 0;
+  const tick = now => {
+    if (!replay.playing) return;
+    const speed = Number(document.getElementById('speed').value);
+    const next = Math.min(end, replay.t + (last ? (now - last) / 1000 * speed : 0));
+    last = now;
+    seek(next);
+    if (next >= end) { replay.playing = false; button.textContent = 'play'; return; }
+    requestAnimationFrame(tick);
+  };
+  button.addEventListener('click', () => {
+    replay.playing = !replay.playing;
+    button.textContent = replay.playing ? 'pause' : 'play';
+    if (replay.playing) { if (replay.t >= end) seek(0); last = 0; requestAnimationFrame(tick); }
+  });
+  state = emptyState('replay');
+  seek(end);
+}
+
+fetch('api/state').then(r => r.json()).then(s => {
+  if (s.mode === 'replay') startReplay(); else live();
+}).catch(() => live());

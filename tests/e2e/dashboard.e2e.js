@@ -1,0 +1,131 @@
+// End-to-end: a short mission over DDS, watched in Debian's headless chromium.
+// Usage: node dashboard.e2e.js BIN_DIR SCENARIO OUT_DIR
+// Checks that the page's MSCR and counters equal the run's summary.json, that
+// the map shows every agent, that replay serves the same final state and its
+// slider goes back in time; saves screenshots into OUT_DIR.
+'use strict';
+const { chromium } = require('playwright-core');
+const { spawn } = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+
+const [binDir, scenario, outDir] = process.argv.slice(2);
+if (!outDir) { console.error('usage: dashboard.e2e.js BIN_DIR SCENARIO OUT_DIR'); process.exit(2); }
+const runDir = path.join(outDir, 'run');
+const sleep = ms => new Promise(r => setTimeout(r, ms));
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+async function waitFor(what, fn, ms = 60000) {
+  const end = Date.now() + ms;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error('timed out waiting for ' + what);
+    await sleep(100);
+  }
+}
+
+function exited(child) {
+  return new Promise(resolve => child.on('exit', (code, signal) => resolve(code === null ? signal : code)));
+}
+
+async function pageNumbers(page) {
+  return page.evaluate(() => {
+    const v = id => Number(document.getElementById(id).dataset.value);
+    return {
+      mscr: v('mscr-value'), generated: v('counter-generated'), delivered: v('counter-delivered'),
+      duplicates: v('counter-duplicates'), retransmissions: v('counter-retransmissions'),
+      agents: document.querySelectorAll('#map g.agent[transform]').length,
+      blocks: document.querySelectorAll('#map rect.block').length,
+    };
+  });
+}
+
+(async () => {
+  fs.mkdirSync(outDir, { recursive: true });
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'covernet-chromium-'));
+  // Never a downloaded browser: the system's chromium, isolated, offline.
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    viewport: { width: 1280, height: 860 },
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync'],
+  });
+  const page = context.pages()[0] || await context.newPage();
+  page.on('pageerror', e => { console.log('page error: ' + e.message); failures++; });
+  try {
+    // The page must load while the station still serves: it lingers 20 s after the mission.
+    const run = spawn(path.join(binDir, 'covernet'),
+                      ['run', scenario, '--out', runDir, '--http', '127.0.0.1:8470', '--dashboard-linger', '20', '-q'],
+                      { stdio: ['ignore', 'pipe', 'pipe'] });
+    let runOut = '', runErr = '';
+    run.stdout.on('data', d => runOut += d);
+    run.stderr.on('data', d => runErr += d);
+    const runExit = exited(run);
+    const addressFile = path.join(runDir, 'dashboard', 'address');
+    const url = (await waitFor('the dashboard address', () => fs.existsSync(addressFile) &&
+                               fs.readFileSync(addressFile, 'utf8').trim())).trim();
+    console.log('dashboard at ' + url);
+    await page.goto(url);
+    await page.waitForSelector('body[data-status="over"]', { timeout: 120000 });
+    const code = await runExit;
+    check(code === 0, `covernet run exited ${code}`);
+    check(/dashboard at http:\/\/127\.0\.0\.1:\d+\//.test(runErr), 'covernet run printed the dashboard address');
+    if (code !== 0) console.log(runErr);
+    const summary = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
+    const live = await pageNumbers(page);
+    await page.screenshot({ path: path.join(outDir, 'dashboard.png'), fullPage: true });
+    console.log('page: ' + JSON.stringify(live));
+    check(Math.abs(live.mscr - summary.final_mscr) < 1e-12, `MSCR ${live.mscr} = summary ${summary.final_mscr}`);
+    check(live.generated === summary.generated, `generated ${live.generated} = ${summary.generated}`);
+    check(live.delivered === summary.delivered, `delivered ${live.delivered} = ${summary.delivered}`);
+    check(live.duplicates === summary.duplicates_dropped, `duplicates ${live.duplicates} = ${summary.duplicates_dropped}`);
+    check(live.retransmissions === summary.retransmissions,
+          `retransmissions ${live.retransmissions} = ${summary.retransmissions}`);
+    const agents = Object.keys(summary.agents).length;
+    check(agents > 0 && live.agents === agents, `map shows ${live.agents} agents, the mission has ${agents}`);
+    check(live.blocks > 0, `map shades ${live.blocks} sensed blocks`);
+
+    // Replay the recorded run: same final numbers; the slider goes back in time.
+    const replay = spawn(path.join(binDir, 'covernet'), ['replay', runDir, '--http', '127.0.0.1:0', '--for', '120'],
+                         { stdio: ['ignore', 'pipe', 'inherit'] });
+    const replayExit = exited(replay);
+    let replayOut = '';
+    replay.stdout.on('data', d => replayOut += d);
+    const replayUrl = await waitFor('the replay address', () => (replayOut.match(/dashboard at (\S+)/) || [])[1]);
+    await page.goto(replayUrl);
+    await page.waitForSelector('body[data-status="replay"]');
+    await sleep(300);
+    const end = await pageNumbers(page);
+    check(Math.abs(end.mscr - summary.final_mscr) < 1e-12 && end.delivered === summary.delivered,
+          `replay at the end: MSCR ${end.mscr}, delivered ${end.delivered}`);
+    const half = await page.evaluate(() => {
+      const s = document.getElementById('slider');
+      s.value = String(Number(s.max) / 2);
+      s.dispatchEvent(new Event('input'));
+      return Number(s.max) / 2;
+    });
+    await sleep(300);
+    const mid = await pageNumbers(page);
+    await page.screenshot({ path: path.join(outDir, 'replay-half.png'), fullPage: true });
+    check(mid.mscr < end.mscr && mid.blocks < end.blocks,
+          `replay at t = ${half.toFixed(1)}: MSCR ${mid.mscr} < ${end.mscr}, ${mid.blocks} < ${end.blocks} blocks`);
+    replay.kill('SIGTERM');
+    check((await replayExit) === 0, 'covernet replay stops cleanly on SIGTERM');
+  } catch (e) {
+    console.log('FAIL ' + e.stack);
+    failures++;
+    await page.screenshot({ path: path.join(outDir, 'failure.png'), fullPage: true }).catch(() => {});
+  } finally {
+    await context.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+  }
+  console.log(failures === 0 ? 'e2e: all checks passed' : `e2e: ${failures} check(s) failed`);
+  process.exit(failures === 0 ? 0 : 1);
+})();
