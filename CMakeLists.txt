@@ -25,6 +25,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# Debian builds cpp-httplib as a shared library; its pkg-config file carries
+# the feature defines the library was built with (they change its ABI).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(GTest REQUIRED)
 if(COVERNET_BENCHMARKS)
   find_package(benchmark REQUIRED)

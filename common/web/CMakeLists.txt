@@ -17,5 +17,5 @@ add_custom_command(
 add_library(covernet_web STATIC dashboard_server.cpp ${ASSETS_HEADER})
 target_include_directories(covernet_web PUBLIC ${PROJECT_SOURCE_DIR}/common
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(covernet_web PUBLIC covernet_core Threads::Threads)
+target_link_libraries(covernet_web PUBLIC covernet_core PkgConfig::HTTPLIB Threads::Threads)
 covernet_target_options(covernet_web)

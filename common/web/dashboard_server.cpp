@@ -1,6 +1,7 @@
 #include "web/dashboard_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <stdexcept>
@@ -26,6 +27,13 @@ DashboardServer::DashboardServer(core::DashboardHub& hub, std::optional<std::str
       server_(std::make_unique<httplib::Server>()),
       stopping_(std::make_shared<std::atomic<bool>>(false)) {
   httplib::Server& s = *server_;
+  // httplib's default also sets SO_REUSEPORT, which would let a second
+  // mission's station share the port (and half the requests): address reuse
+  // after a restart only.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   s.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_content(std::string(assets::index_html), "text/html; charset=utf-8");
   });
