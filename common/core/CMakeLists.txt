@@ -37,6 +37,10 @@ add_library(covernet_core STATIC
   mission/area_shape.cpp
   mission/area_simulation.cpp
   mission/area_thresholds.cpp
+  mission/experiment_chart.cpp
+  mission/experiment_table.cpp
+  mission/fault.cpp
+  mission/fault_schedule.cpp
   mission/in_process_runner.cpp
   mission/lockstep_scheduler.cpp
   mission/mission_summary.cpp
@@ -53,6 +57,7 @@ add_library(covernet_core STATIC
   scatter/scatter_gp.cpp
   scatter/scatter_output.cpp
   scatter/smi_planner.cpp
+  scenario/scenario_sweep.cpp
   scenario/value_range.cpp
   scenario/yaml_reader.cpp
 )

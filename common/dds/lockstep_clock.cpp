@@ -74,6 +74,27 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
   spdlog::info("clock: all {} agents ready", agents.size());
 
   const bool lockstep = options_.mode == ClockMode::lockstep;
+  // Between steps: wait until every process started just now has announced
+  // itself. Nothing else can arrive then but stale re-reports, dropped.
+  auto await_rejoin = [&](const std::vector<std::string>& started, std::uint64_t step) {
+    std::set<std::string> missing(started.begin(), started.end());
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.ready_timeout_s);
+    while (!missing.empty()) {
+      check_abort();
+      if (std::chrono::steady_clock::now() > deadline) {
+        throw std::runtime_error(*missing.begin() + " did not rejoin within " +
+                                 std::to_string(options_.ready_timeout_s) + " s after its restart");
+      }
+      io_->done.wait(50ms);
+      reports.clear();
+      io_->done.take(reports);
+      for (const msg::StepDone& d : reports) {
+        if (d.step() == kReadyStep) missing.erase(d.source());
+      }
+    }
+    if (!started.empty()) spdlog::info("clock: {} agent(s) rejoined before step {}", started.size(), step);
+  };
   core::LockstepScheduler scheduler(options_.agents.size(), options_.limit_step,
                                     options_.skip_idle && lockstep);
   std::map<std::string, std::size_t> index;
@@ -121,6 +142,11 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
       const auto due = wall_start + std::chrono::duration<double>(tick.sim_time() / options_.rate);
       std::this_thread::sleep_until(due);
     }
+    if (options_.before_tick) {
+      const std::vector<std::string> active(tick.active().begin(), tick.active().end());
+      const std::vector<std::string> rejoining = options_.before_tick(step, active);
+      if (lockstep) await_rejoin(rejoining, step);
+    }
     io_->ticks.write(tick);
 
     sent_now.clear();
@@ -136,6 +162,9 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
         io_->ticks.write(tick);
         return;
       }
+      // A restarted agent may re-report a step it finished before (without
+      // counters); in lockstep only the current step's reports count.
+      if (lockstep && d.step() != step) return;
       status.counters[d.source()] = from_idl(d.counters());
       if (d.mscr() > 0.0) status.mscr = d.mscr();
       if (d.step() != step || !waiting.erase(d.source())) return;

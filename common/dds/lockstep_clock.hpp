@@ -27,6 +27,13 @@ struct ClockOptions {
   ClockMode mode = ClockMode::lockstep;
   double rate = 1.0;  // real time: sim seconds per wall second
   double ready_timeout_s = 60.0;
+  // Called before each tick is issued, with its step and the agents taking
+  // part; returns the agents it (re)started just now (fault injection). In
+  // lockstep the clock waits for their ready report before issuing the tick,
+  // so a process killed and restarted between steps changes no result.
+  using BeforeTickFn =
+      std::function<std::vector<std::string>(std::uint64_t step, const std::vector<std::string>& active)>;
+  BeforeTickFn before_tick;
 };
 
 struct ClockStatus {

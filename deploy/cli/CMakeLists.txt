@@ -1,6 +1,8 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 add_executable(covernet
   coverage_command.cpp
+  experiment_command.cpp
+  fault_injector.cpp
   figure_command.cpp
   main.cpp
   plan_scatter_command.cpp

@@ -7,6 +7,7 @@
 
 #include "coverage_command.hpp"
 #include "exit_codes.hpp"
+#include "experiment_command.hpp"
 #include "figure_command.hpp"
 #include "plan_scatter_command.hpp"
 #include "run_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   register_sim_command(app, exit_code);
   register_run_command(app, exit_code);
   register_figure_command(app, exit_code);
+  register_experiment_command(app, exit_code);
   register_plan_scatter_command(app, exit_code);
 
   try {

@@ -54,8 +54,29 @@ void ProcessGroup::restart(const std::string& name) {
     if (c.name != name || c.running) continue;
     c.pid = spawn(c.argv, c.log_path);
     c.running = true;
+    c.down_on_purpose = false;
     c.status = 0;
   }
+}
+
+void ProcessGroup::kill_on_purpose(const std::string& name) {
+  for (Child& c : children_) {
+    if (c.name != name || !c.running) continue;
+    kill(c.pid, SIGKILL);
+    int status = 0;
+    waitpid(c.pid, &status, 0);
+    c.running = false;
+    c.down_on_purpose = true;
+    c.status = status;
+  }
+}
+
+bool ProcessGroup::signal(const std::string& name, int sig) {
+  bool sent = false;
+  for (Child& c : children_) {
+    if (c.name == name && c.running) sent = kill(c.pid, sig) == 0 || sent;
+  }
+  return sent;
 }
 
 void ProcessGroup::reap(bool block) {
@@ -85,7 +106,7 @@ std::string ProcessGroup::describe(const Child& c) {
 std::optional<ProcessGroup::Failure> ProcessGroup::first_failure() {
   reap(false);
   for (const Child& c : children_) {
-    if (!c.running) return Failure{c.name, describe(c)};
+    if (!c.running && !c.down_on_purpose) return Failure{c.name, describe(c)};
   }
   return std::nullopt;
 }
@@ -102,6 +123,7 @@ std::vector<std::string> ProcessGroup::finish(std::chrono::milliseconds grace) {
   kill_all();
   std::vector<std::string> failed;
   for (const Child& c : children_) {
+    if (c.down_on_purpose) continue;
     if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) failed.push_back(describe(c));
   }
   return failed;
@@ -109,7 +131,9 @@ std::vector<std::string> ProcessGroup::finish(std::chrono::milliseconds grace) {
 
 void ProcessGroup::kill_all() {
   for (Child& c : children_) {
-    if (c.running) kill(c.pid, SIGTERM);
+    if (!c.running) continue;
+    kill(c.pid, SIGTERM);
+    kill(c.pid, SIGCONT);  // a frozen child must run to act on it
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
   for (;;) {

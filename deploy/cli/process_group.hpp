@@ -31,6 +31,11 @@ class ProcessGroup {
   std::optional<Failure> first_failure();
   // Starts an ended child again with the same command line and log.
   void restart(const std::string& name);
+  // Fault injection: SIGKILLs a running child and reaps it; until restart()
+  // it counts as down on purpose, not as a failure.
+  void kill_on_purpose(const std::string& name);
+  // Sends `signal` (SIGSTOP, SIGCONT) to a running child; false if none runs.
+  bool signal(const std::string& name, int signal);
   // Waits up to `grace` for every child to exit on its own, then kills the
   // rest. Returns the names of children that ended with a non-zero status.
   std::vector<std::string> finish(std::chrono::milliseconds grace);
@@ -45,6 +50,7 @@ class ProcessGroup {
     std::string log_path;
     pid_t pid = -1;
     bool running = true;
+    bool down_on_purpose = false;
     int status = 0;
   };
   void reap(bool block);

@@ -17,6 +17,7 @@
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
+#include "fault_injector.hpp"
 #include "process_group.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
@@ -114,6 +115,10 @@ int run_mission(const RunOptions& o) {
   clock_options.skip_idle = !o.every_step;
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
+  FaultInjector faults(scenario.faults, scenario.dt, clock_options.mode == dds::ClockMode::lockstep, children);
+  clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
+    return faults.before_step(step, active);
+  };
   auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
   // Our own participant maps the segments of the children it talked to: it
   // must be gone before orphaned files can be told from live ones.
@@ -169,6 +174,7 @@ int run_mission(const RunOptions& o) {
     return kExitFailure;
   }
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
+  faults.finish();
   clock->stop_agents();
   // The mission is over and its results are on disk; a process that fails
   // while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
@@ -177,7 +183,7 @@ int run_mission(const RunOptions& o) {
   for (const std::string& f : failed) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
-  close_bus(!failed.empty() || restarts_left != o.restarts);
+  close_bus(!failed.empty() || restarts_left != o.restarts || faults.killed_any());
 
   core::MscrTimeline timeline(scenario.depth);
   try {

@@ -1,6 +1,7 @@
 # Front-door tests: run the real `covernet` binary and check its output and exit codes.
 add_executable(covernet_cli_tests
   test_coverage_command.cpp
+  test_experiment_command.cpp
   test_figure_command.cpp
   test_plan_scatter_command.cpp
 )
@@ -8,7 +9,8 @@ target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
   nlohmann_json::nlohmann_json)
 target_compile_definitions(covernet_cli_tests PRIVATE
   COVERNET_BIN="$<TARGET_FILE:covernet>"
-  COVERNET_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+  COVERNET_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios"
+  COVERNET_TEST_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/integration/scenarios")
 add_dependencies(covernet_cli_tests covernet)
 covernet_target_options(covernet_cli_tests)
 set_target_properties(covernet_cli_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -9,6 +9,9 @@ add_executable(covernet_core_tests
   test_coverage_evaluator.cpp
   test_coverage_functions.cpp
   test_dtn_node.cpp
+  test_experiment_table.cpp
+  test_fault.cpp
+  test_fault_schedule.cpp
   test_gateway_uav_agent.cpp
   test_ground_station_agent.cpp
   test_interval_union.cpp
@@ -21,6 +24,7 @@ add_executable(covernet_core_tests
   test_scatter_gp.cpp
   test_scatter_planner.cpp
   test_scenario_error.cpp
+  test_scenario_sweep.cpp
   test_sensing_plan.cpp
   test_sensing_uav_agent.cpp
   test_sqlite_bundle_store.cpp

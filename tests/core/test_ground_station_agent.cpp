@@ -12,6 +12,7 @@
 
 #include "core/dtn/memory_bundle_store.hpp"
 #include "core/dtn/report_log.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
 #include "store_test_support.hpp"
 
 using namespace covernet::core;
@@ -224,4 +225,25 @@ TEST(GroundStationAgent, LoggedReportIsNotCountedAgainAfterARestart) {
   EXPECT_EQ(log.size(), 2u);
   EXPECT_EQ(restarted.gs.timeline().to_csv(), before);
   EXPECT_EQ(acked(out), (std::vector<BundleId>{BundleId{"sn0", 0}}));  // so the gateway stops
+}
+
+TEST(GroundStationAgent, RejectedCountSurvivesARestart) {
+  covernet::test::TempDir dir;
+  ContactModel contacts{1};
+  {
+    SqliteBundleStore store(dir.file("ground_station.db"));
+    ReportLog log(dir.file("ground_station-reports.db"));
+    GroundStationAgent gs(small_config(), store, contacts, &log);
+    run_step(gs, 1, {report("intruder", 0, 1.0, 1.0), report("sn0", 0, 0.5, 0.5),
+                     report("sn0", 1, -1.0, 0.5)});
+    ASSERT_EQ(gs.rejected(), 2u);
+  }
+  SqliteBundleStore store(dir.file("ground_station.db"));
+  ReportLog log(dir.file("ground_station-reports.db"));
+  GroundStationAgent restarted(small_config(), store, contacts, &log);
+  EXPECT_EQ(restarted.resumed_after(), std::optional<std::uint64_t>{1});
+  EXPECT_EQ(restarted.rejected(), 2u);
+  EXPECT_EQ(restarted.delivered(), 1u);
+  const StepOutput out = run_step(restarted, 2, {report("intruder", 1, 1.0, 1.0)});
+  EXPECT_EQ(out.counters.rejected, 3u);
 }

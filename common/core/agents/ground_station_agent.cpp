@@ -24,7 +24,9 @@ GroundStationAgent::GroundStationAgent(GroundStationConfig config, BundleStore& 
       log_(log) {
   if (log_) restore_from_log();
   if (std::optional<std::string> state = dtn_.agent_state()) {
-    resumed_after_ = state_json::parse(config_.id, *state).at("step").get<std::uint64_t>();
+    const nlohmann::json saved = state_json::parse(config_.id, *state);
+    resumed_after_ = saved.at("step").get<std::uint64_t>();
+    rejected_ = saved.value("rejected", std::uint64_t{0});
   }
 }
 
@@ -82,7 +84,7 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
     if (ContactModel::in_outage(config_.gateway_link, t)) return std::nullopt;
     return config_.gateway_link;
   });
-  dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step}, {"rejected", rejected_}}.dump());
   if (log_batch) log_batch->commit();
   dtn_.end_step();
   if (changed) timeline_.append(MscrRow{t, mscr_.mscr(), mscr_.level_ratios(), delivered()});

@@ -1,6 +1,9 @@
 #include "core/dtn/dtn_node.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 namespace covernet::core {
 
@@ -17,6 +20,43 @@ std::uint64_t ack_key(const std::vector<BundleId>& ids) {
 DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t ack_timeout_steps)
     : store_(store), contacts_(contacts), ack_timeout_steps_(std::max<std::uint64_t>(1, ack_timeout_steps)) {
   for (Bundle& b : store_.held()) held_.emplace(b.id, std::move(b));
+  restore_state();
+}
+
+// Stored form: {"agent": <the agent's state>, "dtn": {...}}.
+void DtnNode::save_agent_state(const std::string& state) {
+  nlohmann::json flights = nlohmann::json::array();
+  for (const auto& [id, step] : in_flight_) flights.push_back({id.origin, id.seq, step});
+  const nlohmann::json dtn{{"in_flight", flights},
+                           {"transmissions", transmissions_},
+                           {"retransmissions", retransmissions_},
+                           {"lost", lost_},
+                           {"duplicates", duplicates_},
+                           {"expired", expired_},
+                           {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
+  store_.save_agent_state("{\"agent\":" + state + ",\"dtn\":" + dtn.dump() + "}");
+  agent_state_ = state;
+}
+
+void DtnNode::restore_state() {
+  const std::optional<std::string> saved = store_.agent_state();
+  if (!saved) return;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(*saved);
+    const nlohmann::json& dtn = j.at("dtn");
+    for (const nlohmann::json& f : dtn.at("in_flight")) {
+      in_flight_[BundleId{f.at(0).get<std::string>(), f.at(1).get<std::uint64_t>()}] = f.at(2).get<std::uint64_t>();
+    }
+    transmissions_ = dtn.at("transmissions").get<std::uint64_t>();
+    retransmissions_ = dtn.at("retransmissions").get<std::uint64_t>();
+    lost_ = dtn.at("lost").get<std::uint64_t>();
+    duplicates_ = dtn.at("duplicates").get<std::uint64_t>();
+    expired_ = dtn.at("expired").get<std::uint64_t>();
+    peak_before_ = dtn.at("peak_held").get<std::uint64_t>();
+    agent_state_ = j.at("agent").dump();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("saved hop state in the store is unreadable (") + e.what() + ")");
+  }
 }
 
 void DtnNode::begin_step(double now) {
@@ -113,7 +153,7 @@ std::uint64_t DtnNode::next_timeout_step() const {
 
 void DtnNode::add_counters(AgentCounters& c) const {
   c.held = held_.size();
-  c.peak_held = store_.stats().peak_held;
+  c.peak_held = std::max<std::uint64_t>(peak_before_, store_.stats().peak_held);
   c.transmissions = transmissions_;
   c.retransmissions = retransmissions_;
   c.lost_transmissions = lost_;

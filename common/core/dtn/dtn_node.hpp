@@ -55,9 +55,13 @@ class DtnNode {
   const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
   void add_counters(AgentCounters& c) const;
 
-  // The agent's saved state, stored in this step's transaction with the bundles.
-  void save_agent_state(const std::string& state) { store_.save_agent_state(state); }
-  std::optional<std::string> agent_state() const { return store_.agent_state(); }
+  // The agent's saved state (a JSON object), stored in this step's
+  // transaction with the bundles and with this node's own state: the
+  // retransmission timers and the counters, so that a restarted hop
+  // retransmits and counts exactly as if it had never stopped.
+  void save_agent_state(const std::string& state);
+  // What the agent saved last, as it gave it; nullopt on a fresh store.
+  std::optional<std::string> agent_state() const { return agent_state_; }
 
   // Groups the step's store writes into one durable transaction, and drops
   // bundles whose lifetime ended by `now` (counted, never forwarded again).
@@ -68,6 +72,8 @@ class DtnNode {
   }
 
  private:
+  void restore_state();
+
   BundleStore& store_;
   std::optional<BundleStore::Batch> batch_;
   const ContactModel& contacts_;
@@ -80,6 +86,8 @@ class DtnNode {
   std::uint64_t lost_ = 0;
   std::uint64_t duplicates_ = 0;
   std::uint64_t expired_ = 0;
+  std::uint64_t peak_before_ = 0;  // peak held before the last restart
+  std::optional<std::string> agent_state_;
 };
 
 }  // namespace covernet::core

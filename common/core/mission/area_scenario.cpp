@@ -11,6 +11,13 @@ std::uint64_t AreaScenario::limit_step() const {
   return static_cast<std::uint64_t>(std::floor(time_limit / dt + 1e-9));
 }
 
+std::vector<std::string> AreaScenario::agent_ids() const {
+  std::vector<std::string> ids;
+  for (int i = 0; i < sn_count(); ++i) ids.push_back(sn_id(i));
+  ids.insert(ids.end(), {kGnId, kGatewayId, kGroundStationId});
+  return ids;
+}
+
 Vec3 AreaScenario::sub_area_origin(int i) const {
   const int row = i / split;
   const int col_in_row = i % split;
@@ -97,6 +104,7 @@ AreaScenario load_area_scenario(YamlReader root) {
     s.ack_timeout_steps = static_cast<std::uint64_t>(
         dtn->optional<int>("ack_timeout_steps", 2, ValueRange::closed(2, 100000)));
   }
+  s.faults = read_faults(root, s.agent_ids(), s.time_limit);
   root.finish();
   return s;
 }

@@ -10,6 +10,7 @@
 #include "core/agents/connection_mode.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/agents/sensing_plan.hpp"
+#include "core/mission/fault.hpp"
 #include "core/scenario/yaml_reader.hpp"
 
 namespace covernet::core {
@@ -42,12 +43,17 @@ struct AreaScenario {
   double bundle_lifetime = 1e300;
   std::uint64_t ack_timeout_steps = 2;
 
+  std::vector<Fault> faults;  // injected by `covernet run`, ordered by time
+
+
   int sn_count() const { return split * split; }
   std::uint64_t limit_step() const;
   // Sub-area i's origin, in the GN's patrol order (boustrophedon over the split).
   Vec3 sub_area_origin(int i) const;
   double sub_area_side() const { return side / split; }
   int sub_area_blocks() const { return (1 << depth) / split; }
+  // Every agent id: SNs, GN, gateway, ground station (AreaMission's order).
+  std::vector<std::string> agent_ids() const;
 };
 
 // Throws ScenarioError naming the key for anything invalid or unknown.

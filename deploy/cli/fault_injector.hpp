@@ -1,0 +1,37 @@
+#pragma once
+// Executes a scenario's faults on the launcher's children at the right sim
+// time: the clock calls before_step() before it issues each tick, and the
+// injector kills (SIGKILL), restarts, freezes (SIGSTOP) or thaws (SIGCONT)
+// processes as the core FaultSchedule says. In lockstep a fault also ends
+// before a step that needs its target, so results equal `covernet sim`.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/mission/fault_schedule.hpp"
+#include "process_group.hpp"
+
+namespace covernet::cli {
+
+class FaultInjector {
+ public:
+  FaultInjector(std::vector<core::Fault> faults, double dt, bool lockstep, ProcessGroup& children);
+
+  // Applies what falls due before `step`; returns the agents it restarted.
+  std::vector<std::string> before_step(std::uint64_t step, const std::vector<std::string>& active);
+  // At the mission's end: thaws frozen processes, and says which faults never came due.
+  void finish();
+  bool killed_any() const { return kills_ > 0; }
+  std::size_t applied() const { return applied_; }
+
+ private:
+  core::FaultSchedule schedule_;
+  double dt_;
+  bool lockstep_;
+  ProcessGroup& children_;
+  std::size_t applied_ = 0;
+  std::size_t kills_ = 0;
+};
+
+}  // namespace covernet::cli

@@ -1,0 +1,106 @@
+// `covernet experiment --engine sim` end to end on a tiny scenario: the grid's
+// run folders, experiment.csv / .md / .svg with the documented columns, and
+// clear errors for a bad --sweep.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "covernet_runner.hpp"
+
+using ::testing::HasSubstr;
+
+namespace {
+
+using covernet::testing::CommandResult;
+
+std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("experiment-tests"); }
+
+CommandResult run_cli(const std::string& args) { return covernet::testing::run_covernet(args, scratch_dir()); }
+
+const std::string kScenario = std::string(COVERNET_TEST_SCENARIO_DIR) + "/small-bfs-mobile.yaml";
+
+std::vector<std::string> lines_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+  return out;
+}
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
+  const auto out = scratch_dir() / "loss";
+  const auto r = run_cli("experiment '" + kScenario +
+                         "' --engine sim --sweep links.sn_gn.loss=0,0.4 --repeat 2 --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("[4/4] links.sn_gn.loss=0.4, repeat 1"));
+  for (const char* setting : {"links.sn_gn.loss=0", "links.sn_gn.loss=0.4"}) {
+    for (const char* repeat : {"0", "1"}) {
+      const auto dir = out / setting / repeat;
+      EXPECT_TRUE(std::filesystem::exists(dir / "summary.json")) << dir;
+      EXPECT_TRUE(std::filesystem::exists(dir / "mscr.csv")) << dir;
+      EXPECT_THAT(text_of(dir / "scenario.yaml"), HasSubstr("loss: " + std::string(setting).substr(17)));
+    }
+  }
+  // Repeats differ in their seed.
+  EXPECT_THAT(text_of(out / "links.sn_gn.loss=0" / "1" / "scenario.yaml"), HasSubstr("seed: 8"));
+
+  const std::vector<std::string> csv = lines_of(out / "experiment.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0],
+            "setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions,peak_held_sn,"
+            "peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s");
+  EXPECT_THAT(csv[1], ::testing::StartsWith("\"links.sn_gn.loss=0\",emulated,2,"));
+  EXPECT_THAT(csv[1], HasSubstr(",0,0,"));  // the baseline's delays
+  EXPECT_THAT(csv[2], ::testing::StartsWith("\"links.sn_gn.loss=0.4\",emulated,2,"));
+  // Everything arrives in both; loss costs retransmissions and never gains time.
+  const std::vector<std::string> base = fields(csv[1]);
+  const std::vector<std::string> lossy = fields(csv[2]);
+  ASSERT_EQ(lossy.size(), 15u);
+  EXPECT_EQ(lossy[3], lossy[4]);                   // generated == delivered
+  EXPECT_EQ(base[6], "0");                         // no retransmissions without loss
+  EXPECT_GT(std::stod(lossy[6]), 0.0);
+  EXPECT_GE(std::stod(lossy[13]), 0.0);            // delay_1.0
+  EXPECT_DOUBLE_EQ(std::stod(lossy[11]) - std::stod(base[11]), std::stod(lossy[13]));
+  EXPECT_THAT(text_of(out / "experiment.md"), HasSubstr("| `links.sn_gn.loss=0.4` | emulated | 2 |"));
+  const std::string svg = text_of(out / "experiment.svg");
+  EXPECT_THAT(svg, HasSubstr("MSCR per setting"));
+  EXPECT_THAT(svg, HasSubstr("Delay against"));
+  std::filesystem::remove_all(scratch_dir());
+}
+
+TEST(ExperimentCommand, BadSweepKeyFailsWithTheScenarioMessage) {
+  const auto out = scratch_dir() / "bad";
+  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep links.sn_gn.loos=0,0.1 --out '" +
+                         out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown key 'loos'"));
+  EXPECT_FALSE(std::filesystem::exists(out / "experiment.csv"));
+  const auto value = run_cli("experiment '" + kScenario + "' --engine sim --sweep links.sn_gn.loss=0,2 --out '" +
+                             out.string() + "'");
+  EXPECT_EQ(value.exit_code, 2);
+  EXPECT_THAT(value.err, HasSubstr("links.sn_gn.loss"));
+  EXPECT_THAT(value.err, HasSubstr("links.sn_gn.loss=2"));  // which setting
+  const auto syntax = run_cli("experiment '" + kScenario + "' --engine sim --sweep loss --out '" + out.string() + "'");
+  EXPECT_EQ(syntax.exit_code, 2);
+  EXPECT_THAT(syntax.err, HasSubstr("expected KEY=V1,V2"));
+  std::filesystem::remove_all(scratch_dir());
+}
+

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Usage: fault_run_test.sh faults|outage BIN_DIR SCENARIO [BASELINE]
+# Must run inside netns_run.sh (it starts DDS processes).
+#   faults: SCENARIO has kill faults on gn0, gateway and ground_station (and may
+#           freeze others). `covernet run` (lockstep) must apply each at its sim
+#           time, every killed process must resume from its store, every report
+#           must arrive exactly once, and mscr.csv must equal `covernet sim`'s
+#           byte for byte (sim ignores the faults).
+#   outage: SCENARIO is BASELINE plus a 200 s GN-gateway outage. In sim the GN
+#           buffers through it and delivers everything afterwards, MSCR 1.0
+#           comes later than in BASELINE and no report reaches the ground
+#           station during the outage; `covernet run` equals sim.
+set -euo pipefail
+kind=$1; bin=$2; scenario=$3; baseline=${4:-}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
+  exit 1
+}
+check_delivery() {
+  local dir=$1 gen del
+  gen=$(field "$dir" generated); del=$(field "$dir" delivered)
+  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
+  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
+  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr), expected 1.0"
+  echo "  $(basename "$dir"): generated $gen, delivered $del, duplicates dropped $(field "$dir" duplicates_dropped)"
+}
+no_children_left() {
+  sleep 0.2
+  ! pgrep -f "bin/covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"
+}
+
+if [[ $kind == faults ]]; then
+  "$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null 2> "$work/sim.err"
+  grep -q "fault(s) ignored" "$work/sim.err" || fail "sim did not say it ignores the faults"
+  check_delivery "$work/sim"
+  status=0
+  timeout 200 "$bin/covernet" run "$scenario" --out "$work/run" -q > /dev/null 2> "$work/run.err" || status=$?
+  cat "$work/run.err"
+  [[ $status -eq 0 ]] || fail "launcher exited $status"
+  check_delivery "$work/run"
+  for target in gn0 gateway ground_station; do
+    grep -Eq "fault [0-9]+: kill $target\$" "$work/run.err" || fail "$target was not killed"
+    grep -Eq "fault [0-9]+: restart $target\$" "$work/run.err" || fail "$target was not restarted"
+    grep -q "resuming after step" "$work/run/logs/$target.log" || fail "$target did not resume from its store"
+  done
+  [[ "$(field "$work/run" delivered)" == "$(field "$work/sim" delivered)" ]] || fail "run and sim delivered differ"
+  [[ "$(field "$work/run" rejected)" == "0" ]] || fail "reports rejected"
+  cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run with faults and sim timelines differ"
+  echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
+  no_children_left
+  # SIGKILLed participants leave shared memory that the launcher removes as
+  # far as it can tell (see area_run_test.sh restart); this namespace's
+  # private /dev/shm goes away with the test. Reported, not failed.
+  echo "  shared-memory files left: $(ls /dev/shm | grep -c fastrtps || true)"
+elif [[ $kind == outage ]]; then
+  "$bin/covernet" sim "$baseline" --out "$work/base" -q > /dev/null
+  "$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
+  check_delivery "$work/base"
+  check_delivery "$work/sim"
+  read -r start end < <(sed -nE 's/.*outages: \[\{start: ([0-9.]+), end: ([0-9.]+)\}\].*/\1 \2/p' "$scenario")
+  [[ -n "$start" ]] || fail "no outage in $scenario"
+  t_base=$(field "$work/base" "t_mscr_1.0"); t_out=$(field "$work/sim" "t_mscr_1.0")
+  awk -v a="$t_out" -v b="$t_base" 'BEGIN { exit !(a > b) }' || fail "MSCR 1.0 at $t_out with the outage, $t_base without"
+  # Nothing crosses the link during the outage: no new report after the
+  # pipeline drains (two hops, a few steps) until the link is back.
+  late=$(awk -F, -v s="$start" -v e="$end" 'NR > 1 && $1 > s + 5 && $1 < e' "$work/sim/mscr.csv" | wc -l)
+  [[ $late -eq 0 ]] || fail "$late MSCR rows during the outage [$start, $end)"
+  after=$(awk -F, -v e="$end" 'NR > 1 && $1 >= e' "$work/sim/mscr.csv" | wc -l)
+  [[ $after -gt 0 ]] || fail "nothing delivered after the outage"
+  peak_base=$(grep -A4 '"gn0"' "$work/base/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
+  peak_out=$(grep -A4 '"gn0"' "$work/sim/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
+  [[ $peak_out -gt $peak_base ]] || fail "GN peak held $peak_out with the outage, $peak_base without"
+  echo "  MSCR 1.0 at $t_out s with the outage, $t_base s without; GN held up to $peak_out bundles (vs $peak_base)"
+  "$bin/covernet" run "$scenario" --out "$work/run" -q > /dev/null
+  check_delivery "$work/run"
+  cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run and sim timelines differ"
+  echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
+  leftover=$(ls /dev/shm | grep -c fastrtps || true)
+  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+  no_children_left
+else
+  echo "unknown kind $kind" >&2; exit 2
+fi
+echo "PASS"

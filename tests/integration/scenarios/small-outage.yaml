@@ -1,0 +1,13 @@
+# small-bfs-mobile with a 200 s outage of the GN-gateway link: the GN keeps
+# every report in custody through it and delivers them when the link is back.
+name: small-outage
+seed: 7
+time: {step: 0.5, limit: 20000}
+area: {side: 256, depth: 3, split: 2}
+sn: {policy: bfs, speed: 5, sensing_time: 10, batch: 5}
+gn: {mode: mobile_intermittent, range: 90.5, speed: 5}
+links:
+  sn_gn: {loss: 0}
+  gn_gateway:
+    loss: 0
+    outages: [{start: 300, end: 500}]
