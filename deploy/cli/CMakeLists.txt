@@ -2,6 +2,8 @@
 add_executable(covernet
   coverage_command.cpp
   dashboard_options.cpp
+  experiment_command.cpp
+  fault_injector.cpp
   figure_command.cpp
   main.cpp
   plan_scatter_command.cpp

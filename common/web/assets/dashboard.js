@@ -82,7 +82,7 @@ function drawMap(state, t) {
   if (!m || m.kind !== 'area') return;
   const side = m.side, n = 1 << m.depth, cell = side / n;
   const pad = side * 0.04;
-  svg.setAttribute('viewBox', `${-pad} ${-pad} ${side * 1.25 + 2 * pad} ${side + 2 * pad}`);
+  svg.setAttribute('viewBox', `${-pad} ${-pad} ${side * 1.4 + 2 * pad} ${side + 2 * pad}`);
   // Field y grows upwards; SVG y grows downwards.
   const world = el('g', { transform: `translate(0 ${side}) scale(1 -1)` }, svg);
   el('rect', { x: 0, y: 0, width: side, height: side, fill: '#fafafa', stroke: '#333', 'stroke-width': side / 400 }, world);
