@@ -1,6 +1,7 @@
-# cmake -DOUTPUT=header.hpp -DASSETS="a.html;b.js" -P embed_assets.cmake
+# cmake -DOUTPUT=header.hpp -DASSETS="a.html|b.js" -P embed_assets.cmake
 # Writes a header with each asset as a raw string literal, so the binary
 # serves the page without any file beside it.
+string(REPLACE "|" ";" ASSETS "${ASSETS}")
 set(body "#pragma once\n// Generated from common/web/assets by cmake/embed_assets.cmake; do not edit.\n#include <string_view>\nnamespace covernet::web::assets {\n")
 foreach(asset IN LISTS ASSETS)
   get_filename_component(name "${asset}" NAME)
@@ -15,3 +16,4 @@ endforeach()
 string(APPEND body "}  // namespace covernet::web::assets\n")
 file(WRITE "${OUTPUT}.tmp" "${body}")
 file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")

@@ -8,12 +8,15 @@ set(DASHBOARD_ASSETS
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/dashboard.js
 )
 set(ASSETS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/web/dashboard_assets.hpp)
+# A ';' would split the command line: the list travels '|'-separated.
+string(REPLACE ";" "|" ASSET_LIST "${DASHBOARD_ASSETS}")
 add_custom_command(
   OUTPUT ${ASSETS_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ASSETS_HEADER} "-DASSETS=${DASHBOARD_ASSETS}"
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${ASSETS_HEADER} -DASSETS=${ASSET_LIST}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
   DEPENDS ${DASHBOARD_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  COMMENT "Embedding the dashboard page")
+  COMMENT "Embedding the dashboard page"
+  VERBATIM)
 add_library(covernet_web STATIC dashboard_server.cpp ${ASSETS_HEADER})
 target_include_directories(covernet_web PUBLIC ${PROJECT_SOURCE_DIR}/common
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -4,6 +4,7 @@ add_executable(covernet_cli_tests
   test_experiment_command.cpp
   test_figure_command.cpp
   test_plan_scatter_command.cpp
+  test_replay_command.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
   nlohmann_json::nlohmann_json)

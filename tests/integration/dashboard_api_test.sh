@@ -21,12 +21,14 @@ status=0
 [[ $status -eq 2 ]] || fail "bad --http: exit $status, expected 2"
 grep -q "port must be a number" "$work/bad.err" || fail "bad --http: no reason given: $(cat "$work/bad.err")"
 
-"$bin/covernet" run "$scenario" --out "$work/run" --http 127.0.0.1:8470 --dashboard-linger 8 -q \
+"$bin/covernet" run "$scenario" --out "$work/run" --http 127.0.0.1:8470 --dashboard-linger 15 -q \
   > "$work/run.out" 2> "$work/run.err" &
 launcher=$!
 for _ in $(seq 300); do [[ -s $work/run/dashboard/address ]] && break; sleep 0.05; done
 url=$(cat "$work/run/dashboard/address") || fail "the ground station wrote no dashboard address"
 [[ $url == http://127.0.0.1:8470/ ]] || fail "dashboard at $url, expected http://127.0.0.1:8470/"
+curl -sfN --max-time 1 "${url}events" > "$work/events.txt" || true
+grep -q "^event: snapshot" "$work/events.txt" || fail "/events did not start with a snapshot: $(head -c 300 "$work/events.txt")"
 curl -sf "${url}api/state" > "$work/state.json" || fail "GET /api/state failed"
 [[ $(json "$work/state.json" 'd["mode"]') == live ]] || fail "state mode is not live"
 [[ $(json "$work/state.json" 'd["mission"]["kind"]') == area ]] || fail "state has no area mission"
@@ -34,8 +36,6 @@ code=$(curl -s -o /dev/null -w '%{http_code}' -X POST -d '{}' "${url}api/state")
 [[ $code == 405 ]] || fail "POST answered $code, expected 405 (read-only)"
 curl -sf "${url}" > "$work/page.html" || fail "GET / failed"
 grep -q '<script src="dashboard.js">' "$work/page.html" || fail "GET / is not the page"
-curl -sfN --max-time 2 "${url}events" > "$work/events.txt" || true
-grep -q "^event: snapshot" "$work/events.txt" || fail "/events did not start with a snapshot: $(head -c 300 "$work/events.txt")"
 wait $launcher || fail "covernet run failed: $(tail -5 "$work/run.err")"
 grep -q "dashboard at http://127.0.0.1:8470/" "$work/run.err" || fail "covernet run did not print the address"
 
