@@ -1,15 +1,29 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
+# The pure parts of the real-link impairments (--netns and transport loss), shared with the unit tests in tests/cli.
+add_library(covernet_cli_netns STATIC
+  netns_fastdds_profile.cpp
+  netns_plan.cpp
+  packet_loss_rules.cpp
+  transport_loss_plan.cpp
+)
+target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(covernet_cli_netns PUBLIC covernet_core covernet_dds)
+covernet_target_options(covernet_cli_netns)
+
 add_executable(covernet
   coverage_command.cpp
   figure_command.cpp
   main.cpp
+  netns_session.cpp
+  netns_topology.cpp
   plan_scatter_command.cpp
   process_group.cpp
   run_command.cpp
   shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp
+  system_tool.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog
+target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog
   nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

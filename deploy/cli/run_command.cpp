@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/mission/area_mission.hpp"
@@ -17,6 +18,9 @@
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
+#include "netns_session.hpp"
+#include "system_tool.hpp"
+#include "transport_loss_plan.hpp"
 #include "process_group.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
@@ -38,6 +42,9 @@ struct RunOptions {
   bool every_step = false;
   bool quiet = false;
   int restarts = 0;
+  bool netns = false;
+  bool no_spawn = false;
+  std::string discovery = "peers";
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -73,7 +80,8 @@ int run_mission(const RunOptions& o) {
   const core::AreaMission mission(scenario);
 
   const fs::path out(o.out);
-  core::reset_run_folder(o.out);
+  // Agents started elsewhere may already have their stores in the folder.
+  if (!o.no_spawn) core::reset_run_folder(o.out);
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
 
@@ -83,6 +91,34 @@ int run_mission(const RunOptions& o) {
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGHUP, on_interrupt);
+
+  // Declared before the children and the bus, so it is torn down after them.
+  std::unique_ptr<NetnsSession> netns;
+  if (o.netns) {
+    try {
+      NetnsSessionOptions netns_options;
+      netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
+      netns_options.lockstep = o.mode != "realtime";
+      netns = std::make_unique<NetnsSession>(mission, out, netns_options);
+    } catch (const std::exception& e) {
+      std::cerr << "covernet run: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+
+  // Without --netns, packet_loss is dropped by each agent's DDS transport.
+  std::map<std::string, std::vector<std::string>> loss_env;
+  if (!netns) {
+    const std::vector<HostLink> links = mission_host_links(mission.agents(), scenario);
+    loss_env = transport_loss_environment(mission.agents(), links);
+    for (const HostLink& l : links) {
+      if (l.spec.bandwidth > 0.0) {
+        std::cerr << "covernet run: note: links." << l.link << ".bandwidth applies with --netns only\n";
+        break;
+      }
+    }
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   ProcessGroup children;
@@ -90,10 +126,15 @@ int run_mission(const RunOptions& o) {
   try {
     for (const core::AgentSpec& spec : mission.agents()) {
       ids.push_back(spec.id);
-      children.start(spec.id,
-                     {(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
-                      "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode},
-                     (out / "logs" / (spec.id + ".log")).string());
+      if (o.no_spawn) continue;
+      std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
+                                    "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
+      if (netns) argv = netns->command_for(spec.id, argv);
+      if (auto env = loss_env.find(spec.id); env != loss_env.end()) {
+        env->second.insert(env->second.begin(), find_tool("env"));
+        argv.insert(argv.begin(), env->second.begin(), env->second.end());
+      }
+      children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -106,6 +147,8 @@ int run_mission(const RunOptions& o) {
 
   dds::ParticipantOptions participant_options;
   participant_options.name = "covernet-clock";
+  if (netns) participant_options.profile_file = netns->enter_clock_host();
+  if (!loss_env.empty()) participant_options.participant_id = kClockParticipantId;
   auto participant = std::make_unique<dds::Participant>(participant_options);
   dds::ClockOptions clock_options;
   clock_options.agents = ids;
@@ -128,6 +171,7 @@ int run_mission(const RunOptions& o) {
   const auto interval = std::chrono::milliseconds(tty ? 250 : 3000);
   auto last_print = std::chrono::steady_clock::now();
   auto progress = [&](const dds::ClockStatus& s) {
+    if (netns) netns->at_sim_time(s.time);
     if (o.quiet) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_print < interval) return;
@@ -147,6 +191,10 @@ int run_mission(const RunOptions& o) {
   int restarts_left = o.restarts;
   auto abort = [&]() -> std::string {
     if (g_interrupted) return "interrupted";
+    if (netns) {
+      if (std::string f = netns->failure(); !f.empty()) return f;
+      netns->poll();
+    }
     if (auto failure = children.first_failure()) {
       if (restarts_left == 0) return failure->description;
       --restarts_left;
@@ -178,6 +226,10 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
   close_bus(!failed.empty() || restarts_left != o.restarts);
+  if (netns && !o.quiet) {
+    std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",
+                 static_cast<unsigned long long>(netns->dropped_packets()));
+  }
 
   core::MscrTimeline timeline(scenario.depth);
   try {
@@ -215,6 +267,16 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Restart a process that dies, up to N times in all; it resumes from its store "
                   "(default 0: a death stops the mission)")
       ->check(CLI::Range(0, 1000));
+  run->add_flag("--netns", o->netns,
+                "Every process in its own network namespace, joined by veths to a bridge (needs root); "
+                "applies the links' packet_loss, bandwidth and outages to real packets");
+  run->add_option("--discovery", o->discovery, "With --netns: DDS discovery by initial peers or a Discovery "
+                                               "Server in the ground station's namespace")
+      ->check(CLI::IsMember({"peers", "server"}));
+  run->add_flag("--no-spawn", o->no_spawn,
+                "Start no agent processes, only the clock: the agents run elsewhere (other machines, "
+                "systemd units; see docs/deploy.md). --out must be the ground station's --run-dir")
+      ->excludes("--netns")->excludes("--restart");
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });

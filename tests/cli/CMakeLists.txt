@@ -13,3 +13,13 @@ add_dependencies(covernet_cli_tests covernet)
 covernet_target_options(covernet_cli_tests)
 set_target_properties(covernet_cli_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_cli_tests)
+
+# The pure parts of `covernet run --netns` (addresses, nft rules, Fast DDS profile), in-process.
+add_executable(covernet_cli_netns_tests
+  test_netns_plan.cpp
+  test_packet_loss_rules.cpp
+)
+target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest::gtest_main)
+covernet_target_options(covernet_cli_netns_tests)
+set_target_properties(covernet_cli_netns_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(covernet_cli_netns_tests)

@@ -49,3 +49,14 @@ if(COVERNET_SANITIZE)
   # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
   set_tests_properties(${AREA_RUN_TESTS} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+
+# `covernet run --netns`: one namespace per process, 30 % real packet loss on
+# SN-GN and GN-gateway, timeline equal to sim, nothing left behind.
+add_test(NAME area_run_netns_packet_loss
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/netns_mode_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml)
+set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240
+  RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(area_run_netns_packet_loss PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()

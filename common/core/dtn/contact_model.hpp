@@ -24,6 +24,10 @@ struct LinkSpec {
   double range = std::numeric_limits<double>::infinity();  // up iff distance <= range
   double loss = 0.0;                                        // P(transmission lost)
   std::vector<Outage> outages;
+  // Transport-level impairments: applied to real packets by `covernet run`
+  // (DDS retransmits underneath), never by this model.
+  double packet_loss = 0.0;  // fraction of UDP packets dropped, each direction
+  double bandwidth = 0.0;    // bytes/s cap on the real link, 0 = none (--netns only)
 };
 
 class ContactModel {

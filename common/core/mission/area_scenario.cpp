@@ -27,6 +27,8 @@ LinkSpec read_link(YamlReader links, const std::string& key, bool has_range) {
   if (!node) return spec;
   if (has_range) spec.range = node->optional<double>("range", spec.range, ValueRange::positive());
   spec.loss = node->optional<double>("loss", 0.0, ValueRange::closed(0.0, 1.0));
+  spec.packet_loss = node->optional<double>("packet_loss", 0.0, ValueRange::closed(0.0, 0.9));
+  spec.bandwidth = node->optional<double>("bandwidth", 0.0, ValueRange::at_least(1000.0));
   for (YamlReader o : node->optional_list("outages")) {
     Outage outage;
     outage.start = o.require<double>("start", ValueRange::non_negative());

@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# Usage: netns_mode_test.sh BIN_DIR SCENARIO
+# Must run inside netns_run.sh as root. `covernet run --netns` with the
+# scenario's real packet loss (30 % on SN-GN and GN-gateway):
+#   - refuses to start without privileges, with a clear message, leaving nothing;
+#   - in lockstep writes the same mscr.csv as `covernet sim`, delivers every
+#     report exactly once and reaches MSCR 1, with peer discovery and with a
+#     Discovery Server, while the nft rules really drop packets;
+#   - removes a crashed run's leftover namespace, and leaves no namespaces,
+#     veths, nft tables or shared-memory files behind, also after SIGINT;
+#   - without --netns, unprivileged, drops the loss at the DDS transport and
+#     still writes sim's timeline;
+#   - prints the wall-time cost of the loss against the same mission at 0 %.
+set -euo pipefail
+bin=$1; scenario=$2
+work=$(mktemp -d)
+chmod 755 "$work"
+trap 'rm -rf "$work"' EXIT
+PATH="$PATH:/usr/sbin:/sbin"
+
+field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
+  exit 1
+}
+check_clean() {
+  local what=$1
+  [[ -z "$(ip netns list)" ]] || fail "$what: namespaces left: $(ip netns list | tr '\n' ' ')"
+  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "$what: interfaces left: $(ip -o link show)"
+  [[ -z "$(nft list tables)" ]] || fail "$what: nft tables left: $(nft list tables)"
+  [[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "$what: shared-memory files left"
+  ! pgrep -f "covernet-(sn|gn|gateway|ground-station) |fast-discovery-server" > /dev/null ||
+    fail "$what: processes left"
+}
+check_delivery() {
+  local dir=$1 gen del
+  gen=$(field "$dir" generated); del=$(field "$dir" delivered)
+  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
+  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
+  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr)"
+}
+wall() { field "$1" wall_s; }
+
+echo "== without privileges"
+mkdir -m 777 "$work/nobody"
+status=0
+setpriv --reuid=65534 --regid=65534 --clear-groups \
+  "$bin/covernet" run "$scenario" --netns --out "$work/nobody/run" -q 2> "$work/err" || status=$?
+cat "$work/err"
+[[ $status -ne 0 ]] || fail "--netns without privileges exited 0"
+grep -q "needs root" "$work/err" || fail "no clear message without privileges"
+check_clean "unprivileged"
+
+echo "== sim (the reference)"
+"$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
+
+# A crashed launcher's namespace: its pid is not running.
+ip netns add covernet-999999-sn0
+
+run_netns() {  # NAME ARGS...: a --netns run, checked against sim
+  local name=$1; shift
+  "$bin/covernet" run "$scenario" --netns --out "$work/$name" "$@" > /dev/null 2> "$work/$name.err" ||
+    { cat "$work/$name.err"; fail "$name: run failed"; }
+  check_delivery "$work/$name"
+  cmp "$work/sim/mscr.csv" "$work/$name/mscr.csv" || fail "$name: timeline differs from sim"
+  dropped=$(sed -nE 's/.*real links dropped ([0-9]+) packets.*/\1/p' "$work/$name.err")
+  echo "  $name: generated $(field "$work/$name" generated), delivered $(field "$work/$name" delivered)," \
+       "mscr.csv identical to sim, $dropped packets dropped, wall $(wall "$work/$name") s"
+  check_clean "$name"
+}
+
+echo "== --netns, 30 % packet loss, peer discovery"
+run_netns loss30-peers
+[[ "$dropped" -gt 0 ]] || fail "the loss rules dropped nothing"
+echo "== --netns, 30 % packet loss, Discovery Server"
+run_netns loss30-server --discovery server
+[[ "$dropped" -gt 0 ]] || fail "the loss rules dropped nothing"
+grep -q . "$work/loss30-server/logs/discovery-server.log" || fail "no Discovery Server log"
+
+echo "== --netns, 0 % packet loss (the wall-time baseline)"
+sed -E '/packet_loss/d; s/^links:$//' "$scenario" > "$work/lossfree.yaml"
+saved=$scenario; scenario=$work/lossfree.yaml
+run_netns loss0-peers
+[[ "$dropped" -eq 0 ]] || fail "loss-free run dropped $dropped packets"
+scenario=$saved
+awk -v a="$(wall "$work/loss30-peers")" -v b="$(wall "$work/loss0-peers")" \
+  'BEGIN { printf "  wall time 30 %% loss / 0 %% loss: %.2f s / %.2f s = %.2f\n", a, b, a / b }'
+
+echo "== without --netns: the same packet loss at the DDS transport, unprivileged"
+mkdir -m 777 "$work/unpriv"
+setpriv --reuid=65534 --regid=65534 --clear-groups \
+  "$bin/covernet" run "$scenario" --out "$work/unpriv/run" -q > /dev/null 2> "$work/err" ||
+  { cat "$work/err"; fail "unprivileged run failed"; }
+check_delivery "$work/unpriv/run"
+cmp "$work/sim/mscr.csv" "$work/unpriv/run/mscr.csv" || fail "transport-loss timeline differs from sim"
+dropped=$(sed -nE 's/.*transport loss dropped ([0-9]+) packets.*/\1/p' "$work/unpriv/run/logs/gn0.log")
+[[ "${dropped:-0}" -gt 0 ]] || fail "the GN's transport dropped nothing"
+echo "  unprivileged: mscr.csv identical to sim, the GN's transport dropped $dropped packets," \
+     "wall $(wall "$work/unpriv/run") s"
+
+echo "== SIGINT mid-run"
+"$bin/covernet" run "$scenario" --netns --out "$work/interrupted" -q > /dev/null 2> "$work/err" &
+launcher=$!
+for _ in $(seq 100); do pgrep -f "covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
+sleep 1
+[[ -n "$(ip netns list)" ]] || fail "no namespaces while running"
+kill -INT $launcher
+status=0; wait $launcher || status=$?
+[[ $status -ne 0 ]] || fail "interrupted run exited 0"
+grep -q "interrupted" "$work/err" || { cat "$work/err"; fail "launcher did not report the interruption"; }
+check_clean "after SIGINT"
+echo "PASS"
