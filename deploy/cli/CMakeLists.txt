@@ -12,6 +12,8 @@ covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet
   coverage_command.cpp
+  experiment_command.cpp
+  fault_injector.cpp
   figure_command.cpp
   main.cpp
   netns_session.cpp
