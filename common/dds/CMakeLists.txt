@@ -6,7 +6,6 @@ add_library(covernet_dds STATIC
   mscr_status_publisher.cpp
   participant.cpp
   qos.cpp
-  transport_loss.cpp
   untyped_writer.cpp
   untyped_reader.cpp
 )

@@ -5,7 +5,6 @@
 #include <limits>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <system_error>
 #include <utility>
 
@@ -20,12 +19,10 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
-#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <spdlog/spdlog.h>
 
 #include "dds/detail/participant_core.hpp"
 #include "dds/error.hpp"
-#include "dds/transport_loss.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -74,33 +71,6 @@ void load_profile_file_once(const std::filesystem::path& file) {
                           " (malformed XML or an invalid element; Fast DDS logs the details)");
     }
     loaded = key;
-}
-
-// Replaces the profile's transports by loopback UDP that drops a fraction of
-// the packets sent to given peers' ports. Shared memory goes too: it would
-// carry the traffic around the loss.
-void install_transport_loss(fdds::DomainParticipantQos& qos, const TransportLoss& loss, std::uint32_t domain,
-                            std::shared_ptr<std::atomic<std::uint64_t>> dropped) {
-    auto by_port = std::make_shared<std::map<std::uint32_t, double>>();
-    for (const auto& [peer, fraction] : loss) {
-        const auto [meta, user] = unicast_ports(domain, peer);
-        (*by_port)[meta] = fraction;
-        (*by_port)[user] = fraction;
-    }
-    auto udp = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.emplace_back("127.0.0.1");
-    udp->maxInitialPeersRange = 120;
-    udp->locator_filter_ = [by_port, dropped](const eprosima::fastdds::rtps::Locator& to) {
-        const auto it = by_port->find(to.port);
-        if (it == by_port->end()) return false;
-        thread_local std::mt19937_64 random{std::random_device{}()};
-        const bool drop = std::uniform_real_distribution<double>(0.0, 1.0)(random) < it->second;
-        if (drop) dropped->fetch_add(1, std::memory_order_relaxed);
-        return drop;
-    };
-    qos.transport().use_builtin_transports = false;
-    qos.transport().user_transports.clear();
-    qos.transport().user_transports.push_back(udp);
 }
 
 }  // namespace
@@ -153,7 +123,7 @@ std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id) {
 namespace detail {
 
 ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id,
-                                 std::string name, std::optional<std::uint32_t> participant_id)
+                                 std::string name)
     : profile_file_(std::move(profile_file)), domain_id_(domain_id), name_(std::move(name)) {
     load_profile_file_once(profile_file_);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -163,14 +133,6 @@ ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32
                           profile_file_.string());
     }
     qos.name(name_);
-    if (!participant_id) participant_id = participant_id_from_env();
-    if (participant_id) qos.wire_protocol().participant_id = static_cast<int32_t>(*participant_id);
-    if (auto loss = transport_loss_from_env()) {
-        install_transport_loss(qos, *loss, domain_id_, dropped_);
-        lossy_ = true;
-        spdlog::info("dds: participant '{}': transport loss {} (peer id:fraction) on loopback UDP", name_,
-                     format_transport_loss(*loss));
-    }
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
     if (participant_ == nullptr) {
         throw DdsError("could not create DDS participant '" + name_ + "' in domain " +
@@ -196,7 +158,6 @@ ParticipantCore::~ParticipantCore() {
         ReturnCode::RETCODE_OK) {
         spdlog::warn("dds: participant '{}' could not be deleted", name_);
     }
-    if (lossy_) spdlog::info("dds: participant '{}': transport loss dropped {} packets", name_, dropped_->load());
 }
 
 fdds::Topic& ParticipantCore::acquire_topic(const std::string& topic_name,
@@ -244,7 +205,7 @@ void ParticipantCore::release_topic(const std::string& topic_name) {
 Participant::Participant(const ParticipantOptions& options)
     : core_(std::make_shared<detail::ParticipantCore>(resolve_profile_file(options.profile_file),
                                                       resolve_domain_id(options.domain_id),
-                                                      options.name, options.participant_id)) {}
+                                                      options.name)) {}
 
 Participant::~Participant() = default;
 

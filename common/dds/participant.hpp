@@ -45,8 +45,6 @@ struct ParticipantOptions {
     std::optional<std::filesystem::path> profile_file{};  ///< see resolve_profile_file
     std::optional<std::uint32_t> domain_id{};             ///< see resolve_domain_id
     std::string name = "covernet";                      ///< shown by discovery tools
-    /// Fixed DDS participant id (hence fixed ports); else $COVERNET_PARTICIPANT_ID, else automatic.
-    std::optional<std::uint32_t> participant_id{};
 };
 
 /// Owns one DomainParticipant plus the publisher/subscriber our endpoints hang off.

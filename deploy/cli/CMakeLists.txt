@@ -1,13 +1,12 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
-# The pure parts of the real-link impairments (--netns and transport loss), shared with the unit tests in tests/cli.
+# The pure parts of --netns (addresses, nft rules, Fast DDS profiles), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
   netns_fastdds_profile.cpp
   netns_plan.cpp
   packet_loss_rules.cpp
-  transport_loss_plan.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(covernet_cli_netns PUBLIC covernet_core covernet_dds)
+target_link_libraries(covernet_cli_netns PUBLIC covernet_core)
 covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet

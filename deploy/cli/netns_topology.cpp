@@ -64,7 +64,7 @@ std::string netns_unavailable_reason(const std::string& subnet) {
   constexpr int kCapSysAdmin = 21;
   if (!has_capability(kCapNetAdmin) || !has_capability(kCapSysAdmin)) {
     return "--netns needs root (CAP_NET_ADMIN and CAP_SYS_ADMIN) to create network namespaces; "
-           "run it with sudo, or drop --netns (impairments are then applied without privileges)";
+           "run it with sudo, or drop --netns (then only the emulated link model applies)";
   }
   if (find_tool("ip").empty()) return "--netns needs the 'ip' tool (Debian package iproute2)";
   if (find_tool("nft").empty()) return "--netns needs the 'nft' tool (Debian package nftables)";

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 #include "core/mission/area_mission.hpp"
@@ -20,8 +19,6 @@
 #include "exit_codes.hpp"
 #include "fault_injector.hpp"
 #include "netns_session.hpp"
-#include "system_tool.hpp"
-#include "transport_loss_plan.hpp"
 #include "process_group.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
@@ -108,14 +105,12 @@ int run_mission(const RunOptions& o) {
     }
   }
 
-  // Without --netns, packet_loss is dropped by each agent's DDS transport.
-  std::map<std::string, std::vector<std::string>> loss_env;
+  // Real-link impairments need real links; the emulated ones apply anyway.
   if (!netns) {
-    const std::vector<HostLink> links = mission_host_links(mission.agents(), scenario);
-    loss_env = transport_loss_environment(mission.agents(), links);
-    for (const HostLink& l : links) {
-      if (l.spec.bandwidth > 0.0) {
-        std::cerr << "covernet run: note: links." << l.link << ".bandwidth applies with --netns only\n";
+    for (const HostLink& l : mission_host_links(mission.agents(), scenario)) {
+      if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) {
+        std::cerr << "covernet run: note: links." << l.link
+                  << ".packet_loss and .bandwidth act on real packets and apply with --netns only\n";
         break;
       }
     }
@@ -131,10 +126,6 @@ int run_mission(const RunOptions& o) {
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
       if (netns) argv = netns->command_for(spec.id, argv);
-      if (auto env = loss_env.find(spec.id); env != loss_env.end()) {
-        env->second.insert(env->second.begin(), find_tool("env"));
-        argv.insert(argv.begin(), env->second.begin(), env->second.end());
-      }
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
   } catch (const std::exception& e) {
@@ -149,7 +140,6 @@ int run_mission(const RunOptions& o) {
   dds::ParticipantOptions participant_options;
   participant_options.name = "covernet-clock";
   if (netns) participant_options.profile_file = netns->enter_clock_host();
-  if (!loss_env.empty()) participant_options.participant_id = kClockParticipantId;
   auto participant = std::make_unique<dds::Participant>(participant_options);
   dds::ClockOptions clock_options;
   clock_options.agents = ids;

@@ -7,7 +7,6 @@
 #include "core/mission/area_mission.hpp"
 #include "core/scenario/yaml_reader.hpp"
 #include "netns_fastdds_profile.hpp"
-#include "transport_loss_plan.hpp"
 
 namespace covernet::cli {
 namespace {
@@ -85,23 +84,6 @@ TEST(HostLinks, EverySnPairsWithTheGnAndTheChainContinuesToTheGroundStation) {
   const auto with_outage = host_rules(links, address, down);
   ASSERT_EQ(with_outage.at("ground_station").size(), 1u);
   EXPECT_TRUE(with_outage.at("ground_station")[0].down);
-}
-
-TEST(TransportLossEnvironment, FixesIdsAndGivesEachLinkEndItsPeers) {
-  const core::AreaScenario s = scenario_from(
-      "links:\n  sn_gn: {packet_loss: 0.3}\n  gn_gateway: {packet_loss: 0.2}\n");
-  const core::AreaMission mission(s);
-  const auto env = transport_loss_environment(mission.agents(), mission_host_links(mission.agents(), s));
-  // Agents in mission order: sn0..sn3 (ids 1-4), gn0 (5), gateway (6), ground_station (7).
-  ASSERT_EQ(env.size(), 7u);
-  EXPECT_EQ(env.at("sn0"), (std::vector<std::string>{"COVERNET_PARTICIPANT_ID=1", "COVERNET_TRANSPORT_LOSS=5:0.3"}));
-  EXPECT_EQ(env.at("gn0")[1], "COVERNET_TRANSPORT_LOSS=1:0.3,2:0.3,3:0.3,4:0.3,6:0.2");
-  EXPECT_EQ(env.at("gateway")[1], "COVERNET_TRANSPORT_LOSS=5:0.2");
-  EXPECT_EQ(env.at("ground_station"), (std::vector<std::string>{"COVERNET_PARTICIPANT_ID=7"}));
-
-  const core::AreaScenario lossless = scenario_from("");
-  const core::AreaMission m2(lossless);
-  EXPECT_TRUE(transport_loss_environment(m2.agents(), mission_host_links(m2.agents(), lossless)).empty());
 }
 
 TEST(ScenarioPacketLoss, IsValidatedWithItsRange) {

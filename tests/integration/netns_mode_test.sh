@@ -8,8 +8,6 @@
 #     Discovery Server, while the nft rules really drop packets;
 #   - removes a crashed run's leftover namespace, and leaves no namespaces,
 #     veths, nft tables or shared-memory files behind, also after SIGINT;
-#   - without --netns, unprivileged, drops the loss at the DDS transport and
-#     still writes sim's timeline;
 #   - prints the wall-time cost of the loss against the same mission at 0 %.
 set -euo pipefail
 bin=$1; scenario=$2
@@ -86,18 +84,6 @@ run_netns loss0-peers
 scenario=$saved
 awk -v a="$(wall "$work/loss30-peers")" -v b="$(wall "$work/loss0-peers")" \
   'BEGIN { printf "  wall time 30 %% loss / 0 %% loss: %.2f s / %.2f s = %.2f\n", a, b, a / b }'
-
-echo "== without --netns: the same packet loss at the DDS transport, unprivileged"
-mkdir -m 777 "$work/unpriv"
-setpriv --reuid=65534 --regid=65534 --clear-groups \
-  "$bin/covernet" run "$scenario" --out "$work/unpriv/run" -q > /dev/null 2> "$work/err" ||
-  { cat "$work/err"; fail "unprivileged run failed"; }
-check_delivery "$work/unpriv/run"
-cmp "$work/sim/mscr.csv" "$work/unpriv/run/mscr.csv" || fail "transport-loss timeline differs from sim"
-dropped=$(sed -nE 's/.*transport loss dropped ([0-9]+) packets.*/\1/p' "$work/unpriv/run/logs/gn0.log")
-[[ "${dropped:-0}" -gt 0 ]] || fail "the GN's transport dropped nothing"
-echo "  unprivileged: mscr.csv identical to sim, the GN's transport dropped $dropped packets," \
-     "wall $(wall "$work/unpriv/run") s"
 
 echo "== SIGINT mid-run"
 "$bin/covernet" run "$scenario" --netns --out "$work/interrupted" -q > /dev/null 2> "$work/err" &

@@ -6,10 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
-#include <atomic>
 #include <map>
 #include <memory>
-#include <optional>
 #include <mutex>
 #include <string>
 
@@ -25,8 +23,7 @@ namespace covernet::dds::detail {
 
 class ParticipantCore {
 public:
-    ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name,
-                    std::optional<std::uint32_t> participant_id = std::nullopt);
+    ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name);
     ~ParticipantCore();
 
     ParticipantCore(const ParticipantCore&) = delete;
@@ -58,10 +55,6 @@ private:
     eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
     eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
     eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-    // Packets the transport-loss filter dropped (see transport_loss.hpp); shared
-    // with the filter, which Fast DDS may call until the participant is gone.
-    std::shared_ptr<std::atomic<std::uint64_t>> dropped_ = std::make_shared<std::atomic<std::uint64_t>>(0);
-    bool lossy_ = false;
     std::mutex topics_mutex_;  // never held while calling into an entity that has a listener
     std::map<std::string, TopicEntry, std::less<>> topics_;
 };
