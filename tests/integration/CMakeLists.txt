@@ -60,10 +60,12 @@ if(COVERNET_SANITIZE)
 endif()
 
 # `covernet run --netns`: one namespace per process, 30 % real packet loss on
-# SN-GN and GN-gateway, timeline equal to sim, nothing left behind.
+# SN-GN and GN-gateway, then a bandwidth cap and a real outage: timeline equal
+# to sim, nothing left behind.
 add_test(NAME area_run_netns_packet_loss
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/netns_mode_test.sh ${CMAKE_BINARY_DIR}/bin
-          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml)
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-outage-bandwidth.yaml)
 set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240
   RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)

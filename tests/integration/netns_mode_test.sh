@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: netns_mode_test.sh BIN_DIR SCENARIO
+# Usage: netns_mode_test.sh BIN_DIR SCENARIO [OUTAGE_BANDWIDTH_SCENARIO]
 # Must run inside netns_run.sh as root. `covernet run --netns` with the
 # scenario's real packet loss (30 % on SN-GN and GN-gateway):
 #   - refuses to start without privileges, with a clear message, leaving nothing;
@@ -8,9 +8,10 @@
 #     Discovery Server, while the nft rules really drop packets;
 #   - removes a crashed run's leftover namespace, and leaves no namespaces,
 #     veths, nft tables or shared-memory files behind, also after SIGINT;
+#   - with a bandwidth cap and a real outage (third scenario), still sim's timeline;
 #   - prints the wall-time cost of the loss against the same mission at 0 %.
 set -euo pipefail
-bin=$1; scenario=$2
+bin=$1; scenario=$2; outage_scenario=${3:-}
 work=$(mktemp -d)
 chmod 755 "$work"
 trap 'rm -rf "$work"' EXIT
@@ -84,6 +85,17 @@ run_netns loss0-peers
 scenario=$saved
 awk -v a="$(wall "$work/loss30-peers")" -v b="$(wall "$work/loss0-peers")" \
   'BEGIN { printf "  wall time 30 %% loss / 0 %% loss: %.2f s / %.2f s = %.2f\n", a, b, a / b }'
+
+if [[ -n $outage_scenario ]]; then
+  echo "== --netns, bandwidth cap and a real outage"
+  "$bin/covernet" sim "$outage_scenario" --out "$work/sim-outage" -q > /dev/null
+  saved=$scenario; scenario=$outage_scenario
+  mv "$work/sim" "$work/sim-loss"; mv "$work/sim-outage" "$work/sim"
+  run_netns outage-bandwidth
+  [[ "$dropped" -gt 0 ]] || fail "the bandwidth and outage rules dropped nothing"
+  mv "$work/sim" "$work/sim-outage"; mv "$work/sim-loss" "$work/sim"
+  scenario=$saved
+fi
 
 echo "== SIGINT mid-run"
 "$bin/covernet" run "$scenario" --netns --out "$work/interrupted" -q > /dev/null 2> "$work/err" &
