@@ -9,6 +9,7 @@
 #   - removes a crashed run's leftover namespace, and leaves no namespaces,
 #     veths, nft tables or shared-memory files behind, also after SIGINT;
 #   - with a bandwidth cap and a real outage (third scenario), still sim's timeline;
+#   - `covernet run --no-spawn` with the agents started separately gives sim's timeline;
 #   - prints the wall-time cost of the loss against the same mission at 0 %.
 set -euo pipefail
 bin=$1; scenario=$2; outage_scenario=${3:-}
@@ -96,6 +97,22 @@ if [[ -n $outage_scenario ]]; then
   mv "$work/sim" "$work/sim-outage"; mv "$work/sim-loss" "$work/sim"
   scenario=$saved
 fi
+
+echo "== --no-spawn: the clock alone, agents started by hand (the several-machines set-up)"
+mkdir -p "$work/nospawn/logs"
+"$bin/covernet" run "$scenario" --no-spawn --domain 42 --out "$work/nospawn" -q > /dev/null 2> "$work/err" &
+clock=$!
+for id in sn0 sn1 sn2 sn3 gn0 gateway ground_station; do
+  case $id in sn*) exe=covernet-sn;; gn*) exe=covernet-gn;; ground_station) exe=covernet-ground-station;; *) exe=covernet-$id;; esac
+  COVERNET_DOMAIN=42 "$bin/$exe" --scenario "$scenario" --id $id --run-dir "$work/nospawn" --mode lockstep \
+    > "$work/nospawn/logs/$id.log" 2>&1 &
+done
+status=0; wait $clock || status=$?
+wait
+[[ $status -eq 0 ]] || { cat "$work/err"; fail "--no-spawn clock exited $status"; }
+check_delivery "$work/nospawn"
+cmp "$work/sim/mscr.csv" "$work/nospawn/mscr.csv" || fail "--no-spawn timeline differs from sim"
+echo "  no-spawn: mscr.csv identical to sim"
 
 echo "== SIGINT mid-run"
 "$bin/covernet" run "$scenario" --netns --out "$work/interrupted" -q > /dev/null 2> "$work/err" &
