@@ -69,3 +69,16 @@ add_test(NAME dashboard_e2e_browser
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e)
 set_tests_properties(dashboard_api PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
 set_tests_properties(dashboard_e2e_browser PROPERTIES LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)
+
+# `covernet run --netns`: one namespace per process, 30 % real packet loss on
+# SN-GN and GN-gateway, then a bandwidth cap and a real outage: timeline equal
+# to sim, nothing left behind.
+add_test(NAME area_run_netns_packet_loss
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/netns_mode_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-outage-bandwidth.yaml)
+set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240
+  RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(area_run_netns_packet_loss PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
