@@ -7,6 +7,7 @@
 #   mission/   scenarios to agents, the lockstep scheduler, in-process simulation, run outputs
 #   scenario/  validating YAML reading
 #   plot/      SVG charts
+#   ropeway/   seed 001: rope placement for rope cameras (proposed, k-means), checker, Tables 2-3
 #   scatter/   seed 002: GP sensor scattering by drone (SMI, MI greedy), Fig. 5 experiment
 add_library(covernet_core STATIC
   agents/connection_mode.cpp
@@ -44,6 +45,21 @@ add_library(covernet_core STATIC
   mscr/mscr_accumulator.cpp
   mscr/mscr_timeline.cpp
   plot/svg_chart.cpp
+  ropeway/kmeans_planner.cpp
+  ropeway/merge_phase.cpp
+  ropeway/monitoring_points_csv.cpp
+  ropeway/nearest_point_index.cpp
+  ropeway/plan_checker.cpp
+  ropeway/plan_completion.cpp
+  ropeway/plan_json.cpp
+  ropeway/plan_metrics.cpp
+  ropeway/plan_svg.cpp
+  ropeway/point_grid.cpp
+  ropeway/proposed_planner.cpp
+  ropeway/rope_parameters.cpp
+  ropeway/rope_plan.cpp
+  ropeway/ropeway_figure.cpp
+  ropeway/ropeway_maps.cpp
   scatter/gauss_hermite.cpp
   scatter/incremental_cholesky.cpp
   scatter/landing_model.cpp
@@ -58,5 +74,5 @@ add_library(covernet_core STATIC
 )
 target_include_directories(covernet_core PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_link_libraries(covernet_core PUBLIC yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen
-  SQLite::SQLite3)
+  SQLite::SQLite3 Threads::Threads)
 covernet_target_options(covernet_core)

@@ -17,6 +17,16 @@ add_executable(covernet_core_tests
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
   test_report_log.cpp
+  ropeway/test_kmeans_planner.cpp
+  ropeway/test_monitoring_points_csv.cpp
+  ropeway/test_nearest_point_index.cpp
+  ropeway/test_plan_checker.cpp
+  ropeway/test_plan_metrics.cpp
+  ropeway/test_point_grid.cpp
+  ropeway/test_proposed_planner.cpp
+  ropeway/test_ropeway_maps.cpp
+  ropeway/test_ropeway_property.cpp
+  ropeway/test_ropeway_reproduction.cpp
   test_scatter_experiment.cpp
   test_scatter_gp.cpp
   test_scatter_planner.cpp

@@ -1,0 +1,71 @@
+#include "core/ropeway/plan_json.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include "core/ropeway/kmeans_planner.hpp"
+#include "core/ropeway/plan_checker.hpp"
+#include "core/ropeway/proposed_planner.hpp"
+
+namespace covernet::core {
+
+PlanReport make_plan_report(const std::string& method, const std::vector<Vec3>& points,
+                            const RopeParameters& params, unsigned threads) {
+  PlanReport r;
+  r.method = method;
+  r.params = params;
+  if (method == "proposed") {
+    ProposedPlan p = plan_proposed(points, params, threads);
+    r.plan = std::move(p.plan);
+    r.detail["initial_point"] = p.initial_point;
+  } else if (method == "kmeans") {
+    const KmeansOptions options;
+    KmeansPlan p = plan_kmeans(points, params, options);
+    r.plan = std::move(p.plan);
+    r.detail["k"] = p.k;
+    r.detail["seed"] = options.seed;
+    r.detail["restarts"] = options.restarts;
+  } else {
+    throw std::invalid_argument("unknown rope planning method '" + method + "'");
+  }
+  r.metrics = plan_metrics(points, params, r.plan);
+  r.violations = check_plan(points, params, r.plan);
+  return r;
+}
+
+nlohmann::json plan_json(const PlanReport& report) {
+  using nlohmann::json;
+  json merged = json::array();
+  for (std::size_t v = 0; v < report.plan.merged_points.size(); ++v) {
+    const MergedPoint& mp = report.plan.merged_points[v];
+    merged.push_back({{"id", v},
+                      {"position", {mp.position.x, mp.position.y, mp.position.z}},
+                      {"members", mp.members}});
+  }
+  json ropes = json::array();
+  for (std::size_t e = 0; e < report.plan.ropes.size(); ++e) {
+    const Rope& r = report.plan.ropes[e];
+    ropes.push_back({{"id", e}, {"endpoints", {r.a, r.b}}, {"length", rope_length(report.plan, r)}});
+  }
+  const PlanMetrics& m = report.metrics;
+  return {{"method", report.method},
+          {"parameters",
+           {{"rd", report.params.rd},
+            {"lmax", report.params.lmax},
+            {"theta_deg", report.params.theta * 180.0 / std::numbers::pi},
+            {"q", report.params.q}}},
+          {"detail", report.detail},
+          {"merged_points", merged},
+          {"ropes", ropes},
+          {"metrics",
+           {{"n_merged", m.n_merged},
+            {"n_ropes", m.n_ropes},
+            {"n_cameras", m.n_cameras},
+            {"angle_rate", m.angle_rate},
+            {"movable_mean", m.movable_mean},
+            {"movable_min", m.movable_min},
+            {"constraints_ok", report.violations.empty()}}},
+          {"violations", report.violations}};
+}
+
+}  // namespace covernet::core
