@@ -2,7 +2,9 @@
 add_executable(covernet
   coverage_command.cpp
   figure_command.cpp
+  figure_ropes_command.cpp
   main.cpp
+  plan_ropes_command.cpp
   plan_scatter_command.cpp
   process_group.cpp
   run_command.cpp

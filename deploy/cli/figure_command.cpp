@@ -13,6 +13,7 @@
 #include "core/mission/area_shape.hpp"
 #include "core/mission/area_thresholds.hpp"
 #include "exit_codes.hpp"
+#include "figure_ropes_command.hpp"
 
 namespace covernet::cli {
 
@@ -89,6 +90,7 @@ void register_figure_command(CLI::App& app, int& exit_code) {
                    "Folder with area-<policy>-<mode>.yaml (default: "
                    "<folder of this binary>/../../deploy/scenarios, right for build/bin)");
   area->callback([options, &exit_code] { exit_code = run_figure_area(*options); });
+  register_figure_ropes_command(*figure, exit_code);
 }
 
 }  // namespace covernet::cli

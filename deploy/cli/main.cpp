@@ -8,6 +8,7 @@
 #include "coverage_command.hpp"
 #include "exit_codes.hpp"
 #include "figure_command.hpp"
+#include "plan_ropes_command.hpp"
 #include "plan_scatter_command.hpp"
 #include "run_command.hpp"
 #include "sim_command.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   register_run_command(app, exit_code);
   register_figure_command(app, exit_code);
   register_plan_scatter_command(app, exit_code);
+  register_plan_ropes_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

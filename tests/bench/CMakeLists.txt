@@ -3,6 +3,7 @@ add_executable(covernet-bench
   bench_coverage.cpp
   bench_main.cpp
   bench_mscr.cpp
+  bench_ropeway.cpp
   bench_scatter.cpp
 )
 target_link_libraries(covernet-bench PRIVATE covernet_core benchmark::benchmark)

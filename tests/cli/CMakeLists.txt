@@ -2,6 +2,7 @@
 add_executable(covernet_cli_tests
   test_coverage_command.cpp
   test_figure_command.cpp
+  test_plan_ropes_command.cpp
   test_plan_scatter_command.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock

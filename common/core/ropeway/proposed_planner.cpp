@@ -77,12 +77,17 @@ RopePlan grow(const std::vector<Vec3>& points, const RopeParameters& p, std::siz
     previous = at;
     current = next;
   }
-  // Leftover phase (§4.4): each point still unmerged, in input order, becomes
+  // Leftover phase (§4.4): each point still unmerged, lowest index first, becomes
   // a merged point roped to the nearest existing one.
   NearestPointIndex index(std::max(p.lmax, 1e-3));
   for (const MergedPoint& m : plan.merged_points) index.add(m.position);
-  for (std::size_t s = 0; s < points.size() && grid.in_play_count() > 0; ++s) {
-    if (!grid.in_play(s)) continue;
+  // The mean shift can carry a merged point away from the point it started
+  // at, so a point is revisited until it has been merged.
+  for (std::size_t s = 0; s < points.size() && grid.in_play_count() > 0;) {
+    if (!grid.in_play(s)) {
+      ++s;
+      continue;
+    }
     const std::size_t v = add_merged(plan, grid, merge_around(points[s], grid, points, radius, std::nullopt));
     const std::size_t before = plan.merged_points.size();
     index.add(plan.merged_points[v].position);

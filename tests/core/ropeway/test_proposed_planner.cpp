@@ -61,6 +61,22 @@ TEST(ProposedPlanner, TheChainGrowsWhenTheMergeRadiusReachesARope) {
   EXPECT_EQ(plan.ropes[1].a, 1u);
 }
 
+TEST(ProposedPlanner, EveryPointIsMergedEvenWhenTheMeanDriftsAwayFromIt) {
+  // Two far-apart clusters, so the second is left to the leftover phase. Its
+  // merge starting at x = 100 drifts to the heavy end and drops x = 100
+  // itself, which must still be merged later.
+  std::vector<Vec3> points;
+  for (double base : {0.0, 100.0}) {
+    points.push_back({base, 0, 0});
+    for (int i = 0; i < 6; ++i) points.push_back({base + 2, 0, 0});
+    for (int i = 0; i < 10; ++i) points.push_back({base + 3.6, 0, 0});
+  }
+  const RopeParameters p{10.0, 10.0, std::numbers::pi / 2, 0.2};
+  const auto plan = plan_proposed(points, p, 1);
+  const auto problems = check_plan(points, p, plan.plan);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 TEST(ProposedPlanner, KeepsTheRestartWithFewestRopesLowestIndexOnTies) {
   const auto points = ropeway_trail_map();
   const auto p = with_q(0.75);
