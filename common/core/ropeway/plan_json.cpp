@@ -11,6 +11,7 @@ namespace covernet::core {
 
 PlanReport make_plan_report(const std::string& method, const std::vector<Vec3>& points,
                             const RopeParameters& params, unsigned threads) {
+  if (const auto problem = validate(params)) throw std::invalid_argument(*problem);
   PlanReport r;
   r.method = method;
   r.params = params;

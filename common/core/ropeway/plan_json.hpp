@@ -24,7 +24,8 @@ struct PlanReport {
   nlohmann::json detail = nlohmann::json::object();  // method-specific: initial_point, k, seed
 };
 
-// Plans with `method`'s planner, then measures and checks the plan.
+// Plans with `method`'s planner, then measures and checks the plan. Throws
+// std::invalid_argument for an unknown method or parameters out of range.
 PlanReport make_plan_report(const std::string& method, const std::vector<Vec3>& points,
                             const RopeParameters& params, unsigned threads = 0);
 

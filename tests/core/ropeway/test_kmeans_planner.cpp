@@ -5,6 +5,7 @@
 
 #include "core/ropeway/kmeans_planner.hpp"
 #include "core/ropeway/plan_checker.hpp"
+#include "core/ropeway/plan_json.hpp"
 
 using namespace covernet::core;
 
@@ -38,6 +39,20 @@ TEST(KmeansPlanner, OnePointGetsTwoPendantRopes) {
   const auto plan = plan_kmeans(points, with_q(0.5));
   EXPECT_EQ(plan.plan.ropes.size(), 2u);
   EXPECT_TRUE(check_plan(points, with_q(0.5), plan.plan).empty());
+}
+
+TEST(RopeParameters, OutOfRangeValuesAreRejectedByName) {
+  const std::vector<Vec3> points{{0, 0, 0}};
+  RopeParameters p = with_q(1.5);
+  EXPECT_THROW(make_plan_report("kmeans", points, p), std::invalid_argument);
+  EXPECT_EQ(validate(p).value_or(""), "q (merging coefficient) must be in [0, 1], got 1.5");
+  p = with_q(0.5);
+  p.theta = 0.0;
+  EXPECT_NE(validate(p).value_or("").find("theta must be in (0, 180]"), std::string::npos);
+  p.theta = 1.0;
+  p.lmax = -2;
+  EXPECT_NE(validate(p).value_or("").find("lmax"), std::string::npos);
+  EXPECT_THROW(make_plan_report("greedy", points, with_q(0.5)), std::invalid_argument);
 }
 
 }  // namespace
