@@ -15,9 +15,11 @@ add_executable(covernet
   experiment_command.cpp
   fault_injector.cpp
   figure_command.cpp
+  figure_ropes_command.cpp
   main.cpp
   netns_session.cpp
   netns_topology.cpp
+  plan_ropes_command.cpp
   plan_scatter_command.cpp
   process_group.cpp
   replay_command.cpp

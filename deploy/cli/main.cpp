@@ -9,6 +9,7 @@
 #include "exit_codes.hpp"
 #include "experiment_command.hpp"
 #include "figure_command.hpp"
+#include "plan_ropes_command.hpp"
 #include "plan_scatter_command.hpp"
 #include "replay_command.hpp"
 #include "run_command.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   register_experiment_command(app, exit_code);
   register_plan_scatter_command(app, exit_code);
   register_replay_command(app, exit_code);
+  register_plan_ropes_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

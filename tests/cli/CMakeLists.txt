@@ -3,6 +3,7 @@ add_executable(covernet_cli_tests
   test_coverage_command.cpp
   test_experiment_command.cpp
   test_figure_command.cpp
+  test_plan_ropes_command.cpp
   test_plan_scatter_command.cpp
   test_replay_command.cpp
 )
