@@ -1,7 +1,8 @@
-# Field agents, one process each: sensing UAVs (SN) and gateway UAVs (GN).
+# Field agents, one process each: sensing UAVs (SN), gateway UAVs (GN), scatter drones (UAV).
 add_executable(covernet-sn sn_main.cpp)
 add_executable(covernet-gn gn_main.cpp)
-foreach(target covernet-sn covernet-gn)
+add_executable(covernet-uav uav_main.cpp)
+foreach(target covernet-sn covernet-gn covernet-uav)
   target_link_libraries(${target} PRIVATE covernet_process)
   covernet_target_options(${target})
 endforeach()

@@ -1,4 +1,5 @@
-// covernet-ground-station: one ground_station agent process (see process/area_agent_process.hpp).
-#include "process/area_agent_process.hpp"
+// covernet-ground-station: the ground_station agent process of an area or a
+// scatter mission (see process/agent_process.hpp).
+#include "process/agent_process.hpp"
 
-int main(int argc, char** argv) { return covernet::process::run_area_agent(argc, argv, "ground_station"); }
+int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "ground_station"); }

@@ -14,6 +14,8 @@ add_library(covernet_core STATIC
   agents/gateway_uav_agent.cpp
   agents/ground_station_agent.cpp
   agents/peer_tracker.cpp
+  agents/scatter_drone_agent.cpp
+  agents/scatter_planner_agent.cpp
   agents/sensing_plan.cpp
   agents/sensing_uav_agent.cpp
   coverage/camera_scenario.cpp
@@ -39,7 +41,13 @@ add_library(covernet_core STATIC
   mission/area_thresholds.cpp
   mission/in_process_runner.cpp
   mission/lockstep_scheduler.cpp
+  mission/mission_kind.cpp
   mission/mission_summary.cpp
+  mission/scatter_map.cpp
+  mission/scatter_mission.cpp
+  mission/scatter_scenario.cpp
+  mission/scatter_simulation.cpp
+  mission/scatter_summary.cpp
   mscr/block_grid.cpp
   mscr/mscr_accumulator.cpp
   mscr/mscr_timeline.cpp
@@ -49,9 +57,12 @@ add_library(covernet_core STATIC
   scatter/landing_model.cpp
   scatter/mi_greedy.cpp
   scatter/rbf_kernel.cpp
+  scatter/scatter_drop.cpp
   scatter/scatter_experiment.cpp
   scatter/scatter_gp.cpp
   scatter/scatter_output.cpp
+  scatter/scatter_random.cpp
+  scatter/scatter_target_chooser.cpp
   scatter/smi_planner.cpp
   scenario/value_range.cpp
   scenario/yaml_reader.cpp

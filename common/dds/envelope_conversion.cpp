@@ -17,6 +17,8 @@ msg::Vec3 to_idl(core::Vec3 v) {
 
 core::Vec3 from_idl(const msg::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+bool finite(core::Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 msg::Bundle to_idl(const core::Bundle& b) {
   msg::Bundle out;
   out.origin(b.id.origin);
@@ -86,6 +88,27 @@ msg::Envelope to_idl(const core::Envelope& e, std::uint64_t step) {
       a.bundles().push_back(bid);
     }
     body.ack(a);
+  } else if (const auto* command = std::get_if<core::ScatterCommand>(&e.payload)) {
+    msg::ScatterCommand c;
+    c.header().source(e.from);
+    c.header().seq(e.seq);
+    c.header().sim_time(e.sent_at);
+    c.drone(e.to);
+    c.sensor(command->sensor);
+    c.target_index(static_cast<std::uint32_t>(command->target_index));
+    c.target(to_idl(command->target));
+    body.scatter_command(c);
+  } else if (const auto* drop = std::get_if<core::DropReport>(&e.payload)) {
+    msg::DropReport d;
+    d.header().source(e.from);
+    d.header().seq(e.seq);
+    d.header().sim_time(e.sent_at);
+    d.drone(e.from);
+    d.sensor(drop->sensor);
+    d.target_index(static_cast<std::uint32_t>(drop->target_index));
+    d.target(to_idl(drop->target));
+    d.landed(to_idl(drop->landed));
+    body.drop_report(d);
   }
   out.body(body);
   return out;
@@ -121,6 +144,26 @@ std::optional<core::Envelope> from_idl(const msg::Envelope& e, std::string& erro
       core::CustodyAck ack;
       for (const msg::BundleId& id : e.body().ack().bundles()) ack.ids.push_back({id.origin(), id.seq()});
       out.payload = std::move(ack);
+      break;
+    }
+    case msg::SCATTER_COMMAND_MSG: {
+      const msg::ScatterCommand& c = e.body().scatter_command();
+      core::ScatterCommand command{c.sensor(), c.target_index(), from_idl(c.target())};
+      if (!finite(command.target)) {
+        error = "scatter command with a non-finite target";
+        return std::nullopt;
+      }
+      out.payload = command;
+      break;
+    }
+    case msg::DROP_REPORT_MSG: {
+      const msg::DropReport& d = e.body().drop_report();
+      core::DropReport drop{d.sensor(), d.target_index(), from_idl(d.target()), from_idl(d.landed())};
+      if (!finite(drop.target) || !finite(drop.landed)) {
+        error = "drop report with a non-finite position";
+        return std::nullopt;
+      }
+      out.payload = drop;
       break;
     }
     default:

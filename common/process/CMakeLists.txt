@@ -1,6 +1,8 @@
 # Process glue shared by the thin agent mains: options, stores, hosting on the bus.
 add_library(covernet_process STATIC
+  agent_process.cpp
   area_agent_process.cpp
+  scatter_agent_process.cpp
 )
 target_include_directories(covernet_process PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_link_libraries(covernet_process PUBLIC covernet_core covernet_dds CLI11::CLI11 spdlog::spdlog)

@@ -2,10 +2,12 @@
 add_executable(covernet
   coverage_command.cpp
   figure_command.cpp
+  launch_plan.cpp
   main.cpp
   plan_scatter_command.cpp
   process_group.cpp
   run_command.cpp
+  scatter_run_output.cpp
   shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp

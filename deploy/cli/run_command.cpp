@@ -11,13 +11,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/mission/area_mission.hpp"
 #include "core/mission/mission_summary.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
+#include "launch_plan.hpp"
 #include "process_group.hpp"
+#include "scatter_run_output.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
 
@@ -62,15 +63,14 @@ std::string read_file(const fs::path& p) {
 }
 
 int run_mission(const RunOptions& o) {
-  core::AreaScenario scenario;
+  LaunchPlan plan;
   try {
-    scenario = core::load_area_scenario_file(o.scenario);
+    plan = load_launch_plan(o.scenario);
   } catch (const core::ScenarioError& e) {
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
-  if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
-  const core::AreaMission mission(scenario);
+  const bool scatter = plan.kind == core::MissionKind::scatter;
 
   const fs::path out(o.out);
   core::reset_run_folder(o.out);
@@ -88,7 +88,7 @@ int run_mission(const RunOptions& o) {
   ProcessGroup children;
   std::vector<std::string> ids;
   try {
-    for (const core::AgentSpec& spec : mission.agents()) {
+    for (const core::AgentSpec& spec : plan.agents) {
       ids.push_back(spec.id);
       children.start(spec.id,
                      {(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
@@ -109,8 +109,8 @@ int run_mission(const RunOptions& o) {
   auto participant = std::make_unique<dds::Participant>(participant_options);
   dds::ClockOptions clock_options;
   clock_options.agents = ids;
-  clock_options.dt = scenario.dt;
-  clock_options.limit_step = scenario.limit_step();
+  clock_options.dt = plan.dt;
+  clock_options.limit_step = plan.limit_step;
   clock_options.skip_idle = !o.every_step;
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
@@ -139,10 +139,16 @@ int run_mission(const RunOptions& o) {
       delivered += c.delivered;
     }
     const double wall = std::chrono::duration<double>(now - wall_start).count();
+    const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
+    if (scatter) {  // its drones "generate" drops and its station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s",
+                   tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
+                   static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
+      return;
+    }
     std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s",
                  tty ? "\r" : "", s.time, s.mscr, static_cast<unsigned long long>(delivered),
-                 static_cast<unsigned long long>(generated),
-                 static_cast<double>(s.steps_executed) / std::max(wall, 1e-9), tty ? "" : "\n");
+                 static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
   };
   int restarts_left = o.restarts;
   auto abort = [&]() -> std::string {
@@ -179,6 +185,13 @@ int run_mission(const RunOptions& o) {
   }
   close_bus(!failed.empty() || restarts_left != o.restarts);
 
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (scatter) {
+    return finish_scatter_run(*plan.scatter, out.string(),
+                              {o.mode, children.size(), result.status.time, result.status.steps_executed,
+                               result.reached_limit, wall_s, result.status.counters});
+  }
+  const core::AreaScenario& scenario = *plan.area;
   core::MscrTimeline timeline(scenario.depth);
   try {
     timeline = core::MscrTimeline::from_csv(read_file(out / "mscr.csv"));
@@ -193,7 +206,7 @@ int run_mission(const RunOptions& o) {
   summary.sim_end = result.status.time;
   summary.steps_executed = result.status.steps_executed;
   summary.reached_time_limit = result.reached_limit;
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_s = wall_s;
   core::write_run_folder(out.string(), summary, timeline, /*write_csv=*/false);
   print_summary(std::cout, summary, out.string());
   return kExitOk;
@@ -202,8 +215,8 @@ int run_mission(const RunOptions& o) {
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Run an area mission as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  CLI::App* run = app.add_subcommand("run", "Run a mission (area or scatter) as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area or scatter)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", o->out, "Run folder to write")->required();
   run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "core/mission/area_simulation.hpp"
+#include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
+#include "scatter_run_output.hpp"
 #include "summary_printer.hpp"
 
 namespace covernet::cli {
@@ -24,6 +26,9 @@ struct SimOptions {
 int run_sim(const SimOptions& o) {
   core::AreaScenario scenario;
   try {
+    if (core::read_mission_kind_file(o.scenario) == core::MissionKind::scatter) {
+      return run_scatter_sim({o.scenario, o.out, o.every_step, o.memory_stores, o.quiet});
+    }
     scenario = core::load_area_scenario_file(o.scenario);
   } catch (const core::ScenarioError& e) {
     std::cerr << "covernet sim: " << e.located(o.scenario) << "\n";
@@ -53,8 +58,8 @@ int run_sim(const SimOptions& o) {
 
 void register_sim_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SimOptions>();
-  CLI::App* sim = app.add_subcommand("sim", "Run an area mission in one process (the reference)");
-  sim->add_option("scenario", options->scenario, "Area scenario file (YAML)")->required();
+  CLI::App* sim = app.add_subcommand("sim", "Run a mission (area or scatter) in one process (the reference)");
+  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area or scatter)")->required();
   sim->add_option("--out", options->out, "Run folder to write")->required();
   sim->add_flag("--every-step", options->every_step,
                 "Execute every step instead of skipping idle stretches (same result, slower)");

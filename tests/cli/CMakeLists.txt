@@ -3,6 +3,7 @@ add_executable(covernet_cli_tests
   test_coverage_command.cpp
   test_figure_command.cpp
   test_plan_scatter_command.cpp
+  test_scatter_sim_command.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
   nlohmann_json::nlohmann_json)

@@ -19,7 +19,10 @@ add_executable(covernet_core_tests
   test_report_log.cpp
   test_scatter_experiment.cpp
   test_scatter_gp.cpp
+  test_scatter_drone_agent.cpp
+  test_scatter_mission.cpp
   test_scatter_planner.cpp
+  test_scatter_planner_agent.cpp
   test_scenario_error.cpp
   test_sensing_plan.cpp
   test_sensing_uav_agent.cpp

@@ -41,6 +41,15 @@ add_test(NAME area_run_child_dies
 add_test(NAME area_run_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
+# Scatter missions over DDS: every drop recorded, and run equals sim, with two drones.
+add_test(NAME scatter_run_equals_sim
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/scatter_run_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-scatter-two-drones.yaml
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/scatter-two-drones.yaml)
+set_tests_properties(scatter_run_equals_sim PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(scatter_run_equals_sim PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
 set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies area_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.

@@ -33,7 +33,25 @@ struct CustodyAck {
   friend bool operator==(const CustodyAck&, const CustodyAck&) = default;
 };
 
-using Payload = std::variant<Telemetry, BundleTransfer, CustodyAck>;
+// Ground station -> scatter drone: drop sensor number `sensor` (0-based, in
+// command order) at candidate `target_index`, position `target`.
+struct ScatterCommand {
+  std::uint64_t sensor = 0;
+  std::uint64_t target_index = 0;
+  Vec3 target;
+  friend bool operator==(const ScatterCommand&, const ScatterCommand&) = default;
+};
+
+// Scatter drone -> ground station: where that sensor actually landed.
+struct DropReport {
+  std::uint64_t sensor = 0;
+  std::uint64_t target_index = 0;
+  Vec3 target;
+  Vec3 landed;
+  friend bool operator==(const DropReport&, const DropReport&) = default;
+};
+
+using Payload = std::variant<Telemetry, BundleTransfer, CustodyAck, ScatterCommand, DropReport>;
 
 struct Envelope {
   std::string from;

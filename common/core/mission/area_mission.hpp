@@ -8,17 +8,13 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/mission/agent_spec.hpp"
 #include "core/mission/area_scenario.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/agents/ground_station_agent.hpp"
 
 namespace covernet::core {
-
-struct AgentSpec {
-  std::string id;
-  std::string role;  // "sn", "gn", "gateway", "ground_station"
-};
 
 class AreaMission {
  public:

@@ -106,7 +106,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 
 void reset_run_folder(const std::string& dir) {
   const std::filesystem::path root(dir);
-  for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg"}) {
+  for (const char* stale : {"stores", "logs", "mscr.csv", "summary.json", "mscr.svg", "scatter_run.csv", "scatter_map.svg"}) {
     std::filesystem::remove_all(root / stale);
   }
   std::filesystem::create_directories(root);

@@ -12,44 +12,18 @@
 
 #include "core/scatter/mi_greedy.hpp"
 #include "core/scatter/scatter_gp.hpp"
+#include "core/scatter/scatter_random.hpp"
 
 namespace covernet::core {
 
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// Box-Muller on the generator's raw bits: unlike std::normal_distribution
-// its output is the same on every standard library.
-Eigen::Vector2d standard_normal_pair(std::mt19937_64& rng) {
-  const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
-  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;          // [0, 1)
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = 2.0 * std::numbers::pi * u2;
-  return {r * std::cos(a), r * std::sin(a)};
-}
-
-// Uniform in [0, n) by rejection, again library-independent.
-std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
-  const std::uint64_t bound = static_cast<std::uint64_t>(n);
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % bound;
-  for (;;) {
-    const std::uint64_t x = rng();
-    if (x < limit) return static_cast<std::size_t>(x % bound);
-  }
-}
-
 LandingModel landing_of(const ScatterConfig& c) {
   return {c.alpha_x, c.alpha_y, c.beta, c.start.value_or(default_scatter_start(c.grid, c.spacing))};
 }
 
-// The candidate nearest the grid's centroid, lowest index on ties.
+}  // namespace
+
 std::size_t centre_candidate(const std::vector<ScatterPoint>& v) {
   ScatterPoint centroid = ScatterPoint::Zero();
   for (const auto& p : v) centroid += p;
@@ -61,14 +35,15 @@ std::size_t centre_candidate(const std::vector<ScatterPoint>& v) {
   return best;
 }
 
+namespace {
+
 ScatterTrial run_trial(const ScatterConfig& config, ScatterMethod method, int trial,
                        const std::vector<ScatterPoint>& candidates,
                        const std::shared_ptr<const SmiNodes>& nodes) {
   const LandingModel landing = landing_of(config);
-  const std::uint64_t trial_seed =
-      splitmix64(config.seed ^ splitmix64(static_cast<std::uint64_t>(trial)));
+  const std::uint64_t trial_seed = scatter_trial_seed(config.seed, trial);
   std::mt19937_64 draws(trial_seed);
-  std::mt19937_64 choices(splitmix64(trial_seed ^ 0x5ca77e7ULL));
+  std::mt19937_64 choices(scatter_choice_seed(trial_seed));
 
   ScatterGp gp(candidates, config.kernel);
   LazyGreedyMi mi;

@@ -24,6 +24,9 @@ std::string to_string(ScatterMethod method);
 
 // grid x grid candidates {0, s, ..., (grid-1) s}^2, row by row from (0, 0).
 std::vector<ScatterPoint> scatter_grid(int grid, double spacing);
+// The candidate nearest the candidates' centroid, lowest index on ties: the
+// first target of SMI and MI.
+std::size_t centre_candidate(const std::vector<ScatterPoint>& candidates);
 // Centred on the grid's lower edge, `outside` below it: (2, -2) for 5 x 5, spacing 1.
 ScatterPoint default_scatter_start(int grid, double spacing, double outside = 2.0);
 

@@ -1,0 +1,31 @@
+#pragma once
+// What the launcher needs from a scenario file of any mission kind: the
+// agents to start (one process each), the clock's step and limit, and the
+// loaded scenario itself for writing the run folder afterwards.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mission/agent_spec.hpp"
+#include "core/mission/area_scenario.hpp"
+#include "core/mission/mission_kind.hpp"
+#include "core/mission/scatter_scenario.hpp"
+
+namespace covernet::cli {
+
+struct LaunchPlan {
+  core::MissionKind kind = core::MissionKind::area;
+  std::string name;  // the scenario's name, else the file's stem
+  double dt = 0.5;
+  std::uint64_t limit_step = 0;
+  std::vector<core::AgentSpec> agents;
+  std::optional<core::AreaScenario> area;        // set for kind area
+  std::optional<core::ScatterScenario> scatter;  // set for kind scatter
+};
+
+// Throws core::ScenarioError for a bad scenario file.
+LaunchPlan load_launch_plan(const std::string& path);
+
+}  // namespace covernet::cli

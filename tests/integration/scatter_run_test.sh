@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Usage: scatter_run_test.sh BIN_DIR SCENARIO...
+# Must run inside netns_run.sh (it starts DDS processes).
+# For each scatter scenario, `covernet run` (lockstep, one process per drone
+# plus the ground station) must record every drop and write the same
+# scatter_run.csv and summary.json as `covernet sim`, byte for byte, except the
+# three lines that describe the execution itself (mode, processes, wall_s).
+set -euo pipefail
+bin=$1; shift
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
+fail() {
+  echo "FAIL: $*" >&2
+  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
+  exit 1
+}
+execution_lines='^  "(mode|processes|wall_s)": '
+
+for scenario in "$@"; do
+  name=$(basename "$scenario" .yaml)
+  echo "== $name"
+  "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
+  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out"
+  cat "$work/$name-run.out"
+  sensors=$(field "$work/$name-run" sensors)
+  [[ "$(field "$work/$name-run" drops_recorded)" == "$sensors" ]] || fail "$name: not every drop recorded"
+  [[ "$(field "$work/$name-run" drops_made)" == "$sensors" ]] || fail "$name: drones made $(field "$work/$name-run" drops_made) drops"
+  [[ "$(field "$work/$name-run" mode)" == '"lockstep"' ]] || fail "$name: mode not recorded"
+  [[ $(($(wc -l < "$work/$name-run/scatter_run.csv") - 1)) -eq "$sensors" ]] || fail "$name: scatter_run.csv rows"
+  cmp "$work/$name-sim/scatter_run.csv" "$work/$name-run/scatter_run.csv" || fail "$name: run and sim drops differ"
+  cmp <(grep -Ev "$execution_lines" "$work/$name-sim/summary.json") \
+      <(grep -Ev "$execution_lines" "$work/$name-run/summary.json") || fail "$name: run and sim summaries differ"
+  cmp "$work/$name-sim/scatter_map.svg" "$work/$name-run/scatter_map.svg" || fail "$name: maps differ"
+  echo "  $sensors drops recorded; scatter_run.csv, summary.json and scatter_map.svg equal sim"
+  for log in "$work/$name-run"/logs/*.log; do
+    grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
+  done
+done
+leftover=$(ls /dev/shm | grep -c fastrtps || true)
+[[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+echo "PASS"
