@@ -39,6 +39,10 @@ add_library(covernet_core STATIC
   mission/area_shape.cpp
   mission/area_simulation.cpp
   mission/area_thresholds.cpp
+  mission/experiment_chart.cpp
+  mission/experiment_table.cpp
+  mission/fault.cpp
+  mission/fault_schedule.cpp
   mission/in_process_runner.cpp
   mission/lockstep_scheduler.cpp
   mission/mission_kind.cpp
@@ -64,6 +68,7 @@ add_library(covernet_core STATIC
   scatter/scatter_random.cpp
   scatter/scatter_target_chooser.cpp
   scatter/smi_planner.cpp
+  scenario/scenario_sweep.cpp
   scenario/value_range.cpp
   scenario/yaml_reader.cpp
 )
