@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop = true; }
+extern "C" void on_scatter_stop_signal(int) { g_stop = true; }
 
 void append(std::ofstream& out, const std::vector<core::ScatterDrop>& drops) {
   for (const core::ScatterDrop& d : drops) out << core::scatter_drop_csv_row(d);
@@ -48,8 +48,8 @@ int run_scatter_agent(int argc, char** argv, const char* role) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
-  std::signal(SIGTERM, on_stop_signal);
-  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_scatter_stop_signal);
+  std::signal(SIGINT, on_scatter_stop_signal);
 
   try {
     const core::ScatterMission mission(core::load_scatter_scenario_file(scenario_path));
