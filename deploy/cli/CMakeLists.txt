@@ -16,6 +16,7 @@ add_executable(covernet
   fault_injector.cpp
   figure_command.cpp
   figure_ropes_command.cpp
+  launch_plan.cpp
   main.cpp
   netns_session.cpp
   netns_topology.cpp
@@ -24,6 +25,7 @@ add_executable(covernet
   process_group.cpp
   replay_command.cpp
   run_command.cpp
+  scatter_run_output.cpp
   shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp

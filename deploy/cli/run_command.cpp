@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "core/mission/area_mission.hpp"
@@ -19,8 +20,10 @@
 #include "dashboard_options.hpp"
 #include "exit_codes.hpp"
 #include "fault_injector.hpp"
+#include "launch_plan.hpp"
 #include "netns_session.hpp"
 #include "process_group.hpp"
+#include "scatter_run_output.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
 
@@ -69,15 +72,14 @@ std::string read_file(const fs::path& p) {
 }
 
 int run_mission(const RunOptions& o) {
-  core::AreaScenario scenario;
+  LaunchPlan plan;
   try {
-    scenario = core::load_area_scenario_file(o.scenario);
+    plan = load_launch_plan(o.scenario);
   } catch (const core::ScenarioError& e) {
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
-  if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
-  const core::AreaMission mission(scenario);
+  const bool scatter = plan.kind == core::MissionKind::scatter;
   std::vector<std::string> dashboard_args;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
@@ -101,13 +103,19 @@ int run_mission(const RunOptions& o) {
   std::signal(SIGHUP, on_interrupt);
 
   // Declared before the children and the bus, so it is torn down after them.
+  std::optional<core::AreaMission> mission;
+  if (plan.area) mission.emplace(*plan.area);
   std::unique_ptr<NetnsSession> netns;
+  if (o.netns && scatter) {
+    std::cerr << "covernet run: --netns supports area missions only so far\n";
+    return kExitBadInput;
+  }
   if (o.netns) {
     try {
       NetnsSessionOptions netns_options;
       netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
       netns_options.lockstep = o.mode != "realtime";
-      netns = std::make_unique<NetnsSession>(mission, out, netns_options);
+      netns = std::make_unique<NetnsSession>(*mission, out, netns_options);
     } catch (const std::exception& e) {
       std::cerr << "covernet run: " << e.what() << "\n";
       return kExitFailure;
@@ -115,8 +123,8 @@ int run_mission(const RunOptions& o) {
   }
 
   // Real-link impairments need real links; the emulated ones apply anyway.
-  if (!netns) {
-    for (const HostLink& l : mission_host_links(mission.agents(), scenario)) {
+  if (!netns && mission) {
+    for (const HostLink& l : mission_host_links(mission->agents(), *plan.area)) {
       if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) {
         std::cerr << "covernet run: note: links." << l.link
                   << ".packet_loss and .bandwidth act on real packets and apply with --netns only\n";
@@ -129,7 +137,7 @@ int run_mission(const RunOptions& o) {
   ProcessGroup children;
   std::vector<std::string> ids;
   try {
-    for (const core::AgentSpec& spec : mission.agents()) {
+    for (const core::AgentSpec& spec : plan.agents) {
       ids.push_back(spec.id);
       if (o.no_spawn) continue;
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
@@ -153,12 +161,14 @@ int run_mission(const RunOptions& o) {
   auto participant = std::make_unique<dds::Participant>(participant_options);
   dds::ClockOptions clock_options;
   clock_options.agents = ids;
-  clock_options.dt = scenario.dt;
-  clock_options.limit_step = scenario.limit_step();
+  clock_options.dt = plan.dt;
+  clock_options.limit_step = plan.limit_step;
   clock_options.skip_idle = !o.every_step;
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
-  FaultInjector faults(scenario.faults, scenario.dt, clock_options.mode == dds::ClockMode::lockstep, children);
+  // Scatter scenarios have no faults key (yet).
+  FaultInjector faults(plan.area ? plan.area->faults : std::vector<core::Fault>{}, plan.dt,
+                       clock_options.mode == dds::ClockMode::lockstep, children);
   clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
     return faults.before_step(step, active);
   };
@@ -190,10 +200,16 @@ int run_mission(const RunOptions& o) {
       delivered += c.delivered;
     }
     const double wall = std::chrono::duration<double>(now - wall_start).count();
+    const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
+    if (scatter) {  // its drones "generate" drops and its station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s",
+                   tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
+                   static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
+      return;
+    }
     std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s",
                  tty ? "\r" : "", s.time, s.mscr, static_cast<unsigned long long>(delivered),
-                 static_cast<unsigned long long>(generated),
-                 static_cast<double>(s.steps_executed) / std::max(wall, 1e-9), tty ? "" : "\n");
+                 static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
   };
   int restarts_left = o.restarts;
   auto abort = [&]() -> std::string {
@@ -241,6 +257,13 @@ int run_mission(const RunOptions& o) {
                  static_cast<unsigned long long>(netns->dropped_packets()));
   }
 
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (scatter) {
+    return finish_scatter_run(*plan.scatter, out.string(),
+                              {o.mode, children.size(), result.status.time, result.status.steps_executed,
+                               result.reached_limit, wall_s, result.status.counters});
+  }
+  const core::AreaScenario& scenario = *plan.area;
   core::MscrTimeline timeline(scenario.depth);
   try {
     timeline = core::MscrTimeline::from_csv(read_file(out / "mscr.csv"));
@@ -255,7 +278,7 @@ int run_mission(const RunOptions& o) {
   summary.sim_end = result.status.time;
   summary.steps_executed = result.status.steps_executed;
   summary.reached_time_limit = result.reached_limit;
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_s = wall_s;
   core::write_run_folder(out.string(), summary, timeline, /*write_csv=*/false);
   print_summary(std::cout, summary, out.string());
   return kExitOk;
@@ -264,8 +287,8 @@ int run_mission(const RunOptions& o) {
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Run an area mission as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  CLI::App* run = app.add_subcommand("run", "Run a mission (area or scatter) as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area or scatter)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", o->out, "Run folder to write")->required();
   run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));

@@ -38,7 +38,10 @@ add_executable(covernet_core_tests
   ropeway/test_ropeway_reproduction.cpp
   test_scatter_experiment.cpp
   test_scatter_gp.cpp
+  test_scatter_drone_agent.cpp
+  test_scatter_mission.cpp
   test_scatter_planner.cpp
+  test_scatter_planner_agent.cpp
   test_scenario_error.cpp
   test_scenario_sweep.cpp
   test_sensing_plan.cpp

@@ -41,6 +41,15 @@ add_test(NAME area_run_child_dies
 add_test(NAME area_run_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
+# Scatter missions over DDS: every drop recorded, and run equals sim, with two drones.
+add_test(NAME scatter_run_equals_sim
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/scatter_run_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-scatter-two-drones.yaml
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/scatter-two-drones.yaml)
+set_tests_properties(scatter_run_equals_sim PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(scatter_run_equals_sim PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
 # Faults from the scenario (kill -9 and restart of GN, gateway, ground station; a
 # frozen SN) and a 200 s GN-gateway outage: nothing lost or counted twice, run = sim.
 add_test(NAME fault_run_kill_restart
