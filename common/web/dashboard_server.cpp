@@ -119,7 +119,14 @@ core::HttpAddress DashboardServer::start(const core::HttpAddress& address, bool 
     }
   }
   if (!ok) throw std::runtime_error("dashboard: cannot listen on " + address.host + ":" + std::to_string(address.port));
-  thread_ = std::thread([this] { server_->listen_after_bind(); });
+  auto ended = std::make_shared<std::atomic<bool>>(false);
+  thread_ = std::thread([this, ended] {
+    server_->listen_after_bind();
+    ended->store(true);
+  });
+  // httplib's stop() is a no-op until the loop runs: a stop right after start
+  // would otherwise leave the thread listening and the join waiting forever.
+  while (!server_->is_running() && !ended->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return bound;
 }
 

@@ -72,8 +72,8 @@ elif [[ $kind == outage ]]; then
   [[ $late -eq 0 ]] || fail "$late MSCR rows during the outage [$start, $end)"
   after=$(awk -F, -v e="$end" 'NR > 1 && $1 >= e' "$work/sim/mscr.csv" | wc -l)
   [[ $after -gt 0 ]] || fail "nothing delivered after the outage"
-  peak_base=$(grep -A4 '"gn0"' "$work/base/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
-  peak_out=$(grep -A4 '"gn0"' "$work/sim/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
+  peak_base=$(sed -n '/"gn0": {/,/}/p' "$work/base/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
+  peak_out=$(sed -n '/"gn0": {/,/}/p' "$work/sim/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
   [[ $peak_out -gt $peak_base ]] || fail "GN peak held $peak_out with the outage, $peak_base without"
   echo "  MSCR 1.0 at $t_out s with the outage, $t_base s without; GN held up to $peak_out bundles (vs $peak_base)"
   "$bin/covernet" run "$scenario" --out "$work/run" -q > /dev/null
