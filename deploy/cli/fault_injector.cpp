@@ -10,6 +10,17 @@ FaultInjector::FaultInjector(std::vector<core::Fault> faults, double dt, bool lo
                              ProcessGroup& children)
     : schedule_(std::move(faults), dt), dt_(dt), lockstep_(lockstep), children_(children) {}
 
+std::string FaultInjector::unsupported(const std::vector<core::Fault>& faults, bool lockstep) {
+  if (lockstep) return {};
+  for (const core::Fault& f : faults) {
+    if (f.action == core::FaultAction::kill) {
+      return "the kill fault on '" + f.target + "' needs --mode lockstep (in real time only freeze is "
+             "supported: a killed process stalls the bus until its DDS lease ends)";
+    }
+  }
+  return {};
+}
+
 std::vector<std::string> FaultInjector::before_step(std::uint64_t step,
                                                     const std::vector<std::string>& active) {
   // Real time never waits for anybody: a fault lasts its full time there.

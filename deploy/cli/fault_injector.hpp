@@ -18,6 +18,11 @@ class FaultInjector {
  public:
   FaultInjector(std::vector<core::Fault> faults, double dt, bool lockstep, ProcessGroup& children);
 
+  // Why these faults cannot run in this mode, or "" if they can. Real time
+  // takes freezes only: a killed participant stays matched on the bus until
+  // its DDS lease ends and stalls the clock's writers (Fast DDS 2.9).
+  static std::string unsupported(const std::vector<core::Fault>& faults, bool lockstep);
+
   // Applies what falls due before `step`; returns the agents it restarted.
   std::vector<std::string> before_step(std::uint64_t step, const std::vector<std::string>& active);
   // At the mission's end: thaws frozen processes, and says which faults never came due.

@@ -71,6 +71,10 @@ int run_mission(const RunOptions& o) {
     return kExitBadInput;
   }
   if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
+  if (const std::string why = FaultInjector::unsupported(scenario.faults, o.mode == "lockstep"); !why.empty()) {
+    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
+  }
   const core::AreaMission mission(scenario);
 
   const fs::path out(o.out);

@@ -46,11 +46,14 @@ add_test(NAME area_run_restart
 add_test(NAME fault_run_kill_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh faults ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-faults.yaml)
+add_test(NAME fault_run_realtime_freeze
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh realtime-freeze ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-freeze.yaml)
 add_test(NAME fault_run_outage
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh outage ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-outage.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
 set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies area_run_restart
-    fault_run_kill_restart fault_run_outage)
+    fault_run_kill_restart fault_run_realtime_freeze fault_run_outage)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Usage: fault_run_test.sh faults|outage BIN_DIR SCENARIO [BASELINE]
+# Usage: fault_run_test.sh faults|realtime-freeze|outage BIN_DIR SCENARIO [BASELINE]
 # Must run inside netns_run.sh (it starts DDS processes).
 #   faults: SCENARIO has kill faults on gn0, gateway and ground_station (and may
 #           freeze others). `covernet run` (lockstep) must apply each at its sim
 #           time, every killed process must resume from its store, every report
 #           must arrive exactly once, and mscr.csv must equal `covernet sim`'s
-#           byte for byte (sim ignores the faults).
+#           byte for byte (sim ignores the faults). Real time refuses kills.
+#   realtime-freeze: SCENARIO freezes processes; a real-time run must still
+#           deliver every report exactly once.
 #   outage: SCENARIO is BASELINE plus a 200 s GN-gateway outage. In sim the GN
 #           buffers through it and delivers everything afterwards, MSCR 1.0
 #           comes later than in BASELINE and no report reaches the ground
@@ -48,15 +50,35 @@ if [[ $kind == faults ]]; then
     grep -Eq "fault [0-9]+: restart $target\$" "$work/run.err" || fail "$target was not restarted"
     grep -q "resuming after step" "$work/run/logs/$target.log" || fail "$target did not resume from its store"
   done
-  [[ "$(field "$work/run" delivered)" == "$(field "$work/sim" delivered)" ]] || fail "run and sim delivered differ"
+  # Restarted hops resume their retransmission timers and counters: the
+  # totals equal sim's, as if nobody had died.
+  for f in delivered duplicates_dropped retransmissions lost_transmissions; do
+    [[ "$(field "$work/run" $f)" == "$(field "$work/sim" $f)" ]] || fail "$f: run $(field "$work/run" $f), sim $(field "$work/sim" $f)"
+  done
   [[ "$(field "$work/run" rejected)" == "0" ]] || fail "reports rejected"
   cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run with faults and sim timelines differ"
   echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
   no_children_left
+  status=0
+  "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime -q > /dev/null 2> "$work/rt.err" || status=$?
+  [[ $status -eq 2 ]] || fail "real time with kill faults exited $status, expected 2"
+  grep -q "needs --mode lockstep" "$work/rt.err" || fail "real time did not say why it refuses kills"
   # SIGKILLed participants leave shared memory that the launcher removes as
   # far as it can tell (see area_run_test.sh restart); this namespace's
   # private /dev/shm goes away with the test. Reported, not failed.
   echo "  shared-memory files left: $(ls /dev/shm | grep -c fastrtps || true)"
+elif [[ $kind == realtime-freeze ]]; then
+  status=0
+  timeout 120 "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime --rate 50 -q > /dev/null 2> "$work/rt.err" || status=$?
+  cat "$work/rt.err"
+  [[ $status -eq 0 ]] || fail "launcher exited $status"
+  grep -Eq "fault [0-9]+: freeze gn0" "$work/rt.err" || fail "gn0 was not frozen"
+  grep -Eq "fault [0-9]+: thaw gn0" "$work/rt.err" || fail "gn0 was not thawed"
+  check_delivery "$work/rt"
+  for log in "$work"/rt/logs/*.log; do
+    grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
+  done
+  no_children_left
 elif [[ $kind == outage ]]; then
   "$bin/covernet" sim "$baseline" --out "$work/base" -q > /dev/null
   "$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
@@ -72,8 +94,8 @@ elif [[ $kind == outage ]]; then
   [[ $late -eq 0 ]] || fail "$late MSCR rows during the outage [$start, $end)"
   after=$(awk -F, -v e="$end" 'NR > 1 && $1 >= e' "$work/sim/mscr.csv" | wc -l)
   [[ $after -gt 0 ]] || fail "nothing delivered after the outage"
-  peak_base=$(grep -A4 '"gn0"' "$work/base/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
-  peak_out=$(grep -A4 '"gn0"' "$work/sim/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p')
+  gn_peak() { grep -A12 '"gn0"' "$1/summary.json" | sed -nE 's/.*"peak_held": ([0-9]+).*/\1/p' | head -1; }
+  peak_base=$(gn_peak "$work/base"); peak_out=$(gn_peak "$work/sim")
   [[ $peak_out -gt $peak_base ]] || fail "GN peak held $peak_out with the outage, $peak_base without"
   echo "  MSCR 1.0 at $t_out s with the outage, $t_base s without; GN held up to $peak_out bundles (vs $peak_base)"
   "$bin/covernet" run "$scenario" --out "$work/run" -q > /dev/null
