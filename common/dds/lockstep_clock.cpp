@@ -78,13 +78,18 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
   // itself. Nothing else can arrive then but stale re-reports, dropped.
   auto await_rejoin = [&](const std::vector<std::string>& started, std::uint64_t step) {
     std::set<std::string> missing(started.begin(), started.end());
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.ready_timeout_s);
+    const auto timeout = std::chrono::duration<double>(options_.rejoin_timeout_s);
+    auto deadline = std::chrono::steady_clock::now() + timeout;
     while (!missing.empty()) {
       check_abort();
       if (std::chrono::steady_clock::now() > deadline) {
-        throw std::runtime_error(*missing.begin() + " did not rejoin within " +
-                                 std::to_string(options_.ready_timeout_s) + " s after its restart");
+        const std::string& late = *missing.begin();
+        if (!options_.retry_rejoin || !options_.retry_rejoin(late)) {
+          throw std::runtime_error(late + " did not rejoin within " + std::to_string(options_.rejoin_timeout_s) +
+                                   " s after its restart");
+        }
+        spdlog::warn("clock: {} did not rejoin within {} s; started it again", late, options_.rejoin_timeout_s);
+        deadline = std::chrono::steady_clock::now() + timeout;
       }
       io_->done.wait(50ms);
       reports.clear();

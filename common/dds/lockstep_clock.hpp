@@ -34,6 +34,13 @@ struct ClockOptions {
   using BeforeTickFn =
       std::function<std::vector<std::string>(std::uint64_t step, const std::vector<std::string>& active)>;
   BeforeTickFn before_tick;
+  // When a process started by before_tick has not rejoined within
+  // rejoin_timeout_s, the clock asks this to start it once more (true if it
+  // did) rather than give up: now and then (Fast DDS 2.9, a participant
+  // replacing a SIGKILLed one) the new process is never discovered.
+  using RetryRejoinFn = std::function<bool(const std::string& agent)>;
+  RetryRejoinFn retry_rejoin;
+  double rejoin_timeout_s = 15.0;
 };
 
 struct ClockStatus {

@@ -51,6 +51,15 @@ std::vector<std::string> FaultInjector::before_step(std::uint64_t step,
   return restarted;
 }
 
+bool FaultInjector::retry_restart(const std::string& agent) {
+  if (retries_left_ == 0) return false;
+  --retries_left_;
+  std::fprintf(stderr, "covernet run: %s did not rejoin after its restart; starting it again\n", agent.c_str());
+  children_.kill_on_purpose(agent);
+  children_.restart(agent);
+  return true;
+}
+
 void FaultInjector::finish() {
   for (const core::FaultStep& f : schedule_.finish()) {
     // A process killed for longer than the mission stays down; a frozen one

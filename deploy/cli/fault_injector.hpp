@@ -25,6 +25,9 @@ class FaultInjector {
 
   // Applies what falls due before `step`; returns the agents it restarted.
   std::vector<std::string> before_step(std::uint64_t step, const std::vector<std::string>& active);
+  // A restarted process that never rejoined: kill and start it again, up to
+  // three times per mission; false once those are used up.
+  bool retry_restart(const std::string& agent);
   // At the mission's end: thaws frozen processes, and says which faults never came due.
   void finish();
   bool killed_any() const { return kills_ > 0; }
@@ -37,6 +40,7 @@ class FaultInjector {
   ProcessGroup& children_;
   std::size_t applied_ = 0;
   std::size_t kills_ = 0;
+  int retries_left_ = 3;
 };
 
 }  // namespace covernet::cli

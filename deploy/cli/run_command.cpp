@@ -123,6 +123,7 @@ int run_mission(const RunOptions& o) {
   clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
     return faults.before_step(step, active);
   };
+  clock_options.retry_rejoin = [&](const std::string& agent) { return faults.retry_restart(agent); };
   auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
   // Our own participant maps the segments of the children it talked to: it
   // must be gone before orphaned files can be told from live ones.
