@@ -79,6 +79,7 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
+<<<<<<< HEAD
   const bool scatter = plan.kind == core::MissionKind::scatter;
   std::vector<std::string> dashboard_args;
   try {
@@ -87,6 +88,14 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
+=======
+  if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
+  if (const std::string why = FaultInjector::unsupported(scenario.faults, o.mode == "lockstep"); !why.empty()) {
+    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
+  }
+  const core::AreaMission mission(scenario);
+>>>>>>> faults
 
   const fs::path out(o.out);
   // Agents started elsewhere may already have their stores in the folder.
@@ -173,6 +182,7 @@ int run_mission(const RunOptions& o) {
   clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
     return faults.before_step(step, active);
   };
+  clock_options.retry_rejoin = [&](const std::string& agent) { return faults.retry_restart(agent); };
   auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
   // Our own participant maps the segments of the children it talked to: it
   // must be gone before orphaned files can be told from live ones.
