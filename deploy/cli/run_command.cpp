@@ -79,7 +79,6 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
-<<<<<<< HEAD
   const bool scatter = plan.kind == core::MissionKind::scatter;
   std::vector<std::string> dashboard_args;
   try {
@@ -88,14 +87,12 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
-=======
-  if (scenario.name.empty()) scenario.name = fs::path(o.scenario).stem().string();
-  if (const std::string why = FaultInjector::unsupported(scenario.faults, o.mode == "lockstep"); !why.empty()) {
-    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
-    return kExitBadInput;
+  if (plan.area) {
+    if (const std::string why = FaultInjector::unsupported(plan.area->faults, o.mode == "lockstep"); !why.empty()) {
+      std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+      return kExitBadInput;
+    }
   }
-  const core::AreaMission mission(scenario);
->>>>>>> faults
 
   const fs::path out(o.out);
   // Agents started elsewhere may already have their stores in the folder.
