@@ -1,4 +1,4 @@
-// covernet-gn: one gn agent process (see process/area_agent_process.hpp).
-#include "process/area_agent_process.hpp"
+// covernet-gn: one gateway UAV of an area mission (see process/agent_process.hpp).
+#include "process/agent_process.hpp"
 
-int main(int argc, char** argv) { return covernet::process::run_area_agent(argc, argv, "gn"); }
+int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "gn"); }

@@ -1,5 +1,4 @@
-// covernet-ground-station: the ground_station agent process of an area or a
-// scatter mission (see process/agent_process.hpp).
+// covernet-ground-station: the ground station of any mission kind (see process/agent_process.hpp).
 #include "process/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "ground_station"); }

@@ -61,6 +61,7 @@ add_library(covernet_core STATIC
   mission/scatter_mission.cpp
   mission/scatter_scenario.cpp
   mission/scatter_simulation.cpp
+  mission/simulated_agents.cpp
   mission/scatter_summary.cpp
   mscr/block_grid.cpp
   mscr/mscr_accumulator.cpp

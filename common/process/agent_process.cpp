@@ -1,36 +1,42 @@
 #include "process/agent_process.hpp"
 
-#include <string>
+#include <spdlog/spdlog.h>
 
 #include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "process/agent_process_options.hpp"
 #include "process/area_agent_process.hpp"
+#include "process/hosted_agent.hpp"
 #include "process/scatter_agent_process.hpp"
+#include "process/stop_signal.hpp"
 
 namespace covernet::process {
 
-namespace {
-// The value of --scenario, without parsing the rest (each body parses all).
-std::string scenario_argument(int argc, char** argv) {
-  const std::string flag = "--scenario";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == flag && i + 1 < argc) return argv[i + 1];
-    if (arg.rfind(flag + "=", 0) == 0) return arg.substr(flag.size() + 1);
-  }
-  return {};
-}
-}  // namespace
-
 int run_agent_process(int argc, char** argv, const char* role) {
-  const std::string scenario = scenario_argument(argc, argv);
-  bool scatter = false;
+  AgentProcessOptions options;
+  if (const std::optional<int> exit_now = parse_agent_process_options(argc, argv, role, options)) return *exit_now;
+  spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
+  const std::atomic<bool>& stop = install_stop_signal();
   try {
-    scatter = !scenario.empty() && core::read_mission_kind_file(scenario) == core::MissionKind::scatter;
-  } catch (const core::ScenarioError&) {
-    // Unreadable or a bad kind: the area body reports it with its usual message.
+    switch (core::read_mission_kind_file(options.scenario_path)) {
+      case core::MissionKind::area:
+        run_area_agent(options, stop);
+        break;
+      case core::MissionKind::scatter:
+        run_scatter_agent(options, stop);
+        break;
+    }
+    return 0;
+  } catch (const core::ScenarioError& e) {
+    spdlog::error("{}", e.located(options.scenario_path));
+    return 2;
+  } catch (const WrongAgentError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", options.id, e.what());
+    return 1;
   }
-  return scatter ? run_scatter_agent(argc, argv, role) : run_area_agent(argc, argv, role);
 }
 
 }  // namespace covernet::process

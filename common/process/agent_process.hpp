@@ -1,11 +1,12 @@
 #pragma once
-// The entry of an agent process main that serves more than one mission kind
-// (the ground station): runs the area or the scatter agent body according to
-// the `kind` of the scenario named by --scenario.
+// The body of every agent process main (`covernet-<role>`): reads the common
+// options, picks the mission kind from the scenario's `kind`, runs that
+// kind's agent body, and turns errors into exit codes (2: bad input, 1: a
+// failure while running).
 
 namespace covernet::process {
 
-// Returns the exit code.
+// role: "sn", "gn", "gateway", "uav" or "ground_station". Returns the exit code.
 int run_agent_process(int argc, char** argv, const char* role);
 
 }  // namespace covernet::process

@@ -1,12 +1,16 @@
 #pragma once
-// The body every area-mission process main shares: read the options, build
-// this process's agent from the scenario with its persistent store, and host
-// it on the bus until the clock says stop. Each `covernet-<role>` main is one
-// call to this with its role.
+// The area mission's agent body: builds this process's agent (SN, GN,
+// gateway or ground station) from the scenario with its persistent store and
+// hosts it on the bus. The ground station also appends its MSCR rows to
+// <run>/mscr.csv as they happen and feeds the dashboard.
+
+#include <atomic>
+
+#include "process/agent_process_options.hpp"
 
 namespace covernet::process {
 
-// role: "sn", "gn", "gateway" or "ground_station". Returns the exit code.
-int run_area_agent(int argc, char** argv, const char* role);
+// Throws ScenarioError, WrongAgentError or std::exception (see agent_process.hpp).
+void run_area_agent(const AgentProcessOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace covernet::process

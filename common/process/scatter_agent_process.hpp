@@ -1,13 +1,16 @@
 #pragma once
-// The process body of a scatter mission's agents: a scatter drone
-// (`covernet-uav`) or the ground station running the planner. Takes the same
-// options as an area agent (--scenario, --id, --run-dir, --mode); the ground
-// station appends each recorded drop to <run-dir>/scatter_run.csv as it
-// happens, so a killed station leaves every drop up to its last step on disk.
+// The scatter mission's agent body: a scatter drone (`covernet-uav`) or the
+// ground station running the planner. The ground station appends each
+// recorded drop to <run>/scatter_run.csv as it happens, so a killed station
+// leaves every drop up to its last step on disk.
+
+#include <atomic>
+
+#include "process/agent_process_options.hpp"
 
 namespace covernet::process {
 
-// role: "uav" or "ground_station". Returns the exit code.
-int run_scatter_agent(int argc, char** argv, const char* role);
+// Throws ScenarioError, WrongAgentError or std::exception (see agent_process.hpp).
+void run_scatter_agent(const AgentProcessOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace covernet::process

@@ -46,11 +46,11 @@ inline std::filesystem::path scratch_dir(const std::string& tag) {
 
 inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// `covernet <args>`; stderr goes through a file in `scratch`.
-inline CommandResult run_covernet(const std::string& args, const std::filesystem::path& scratch) {
+// `<binary> <args>`; stderr goes through a file in `scratch`.
+inline CommandResult run_program(const std::string& binary, const std::string& args,
+                                 const std::filesystem::path& scratch) {
   const auto err_file = scratch / "stderr.txt";
-  const std::string command =
-      quoted(COVERNET_BIN) + " " + args + " 2>" + quoted(err_file.string()) + " </dev/null";
+  const std::string command = quoted(binary) + " " + args + " 2>" + quoted(err_file.string()) + " </dev/null";
   CommandResult run;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
@@ -65,5 +65,12 @@ inline CommandResult run_covernet(const std::string& args, const std::filesystem
   run.err = text.str();
   return run;
 }
+
+#ifdef COVERNET_BIN
+// `covernet <args>`.
+inline CommandResult run_covernet(const std::string& args, const std::filesystem::path& scratch) {
+  return run_program(COVERNET_BIN, args, scratch);
+}
+#endif
 
 }  // namespace covernet::testing

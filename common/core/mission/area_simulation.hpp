@@ -3,22 +3,12 @@
 // in-memory queues, each hop with its own bundle store. The reference that a
 // distributed lockstep run must reproduce byte for byte.
 
-#include <filesystem>
-#include <functional>
-#include <optional>
-
 #include "core/mission/area_scenario.hpp"
 #include "core/mission/in_process_runner.hpp"
 #include "core/mission/mission_summary.hpp"
+#include "core/mission/simulation_options.hpp"
 
 namespace covernet::core {
-
-struct SimulationOptions {
-  // Where each hop's store goes (<dir>/stores/<id>.db); nullopt keeps them in memory.
-  std::optional<std::filesystem::path> store_dir;
-  bool skip_idle = true;
-  InProcessRunner::ProgressFn progress;
-};
 
 struct SimulationResult {
   MissionSummary summary;

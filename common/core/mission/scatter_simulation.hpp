@@ -5,9 +5,10 @@
 
 #include <vector>
 
-#include "core/mission/area_simulation.hpp"
+#include "core/mission/in_process_runner.hpp"
 #include "core/mission/scatter_scenario.hpp"
 #include "core/mission/scatter_summary.hpp"
+#include "core/mission/simulation_options.hpp"
 
 namespace covernet::core {
 

@@ -1,0 +1,18 @@
+#pragma once
+// How `covernet sim` runs any mission kind in this process.
+
+#include <filesystem>
+#include <optional>
+
+#include "core/mission/in_process_runner.hpp"
+
+namespace covernet::core {
+
+struct SimulationOptions {
+  // Where each agent's store goes (<dir>/<id>.db); nullopt keeps them in memory.
+  std::optional<std::filesystem::path> store_dir;
+  bool skip_idle = true;
+  InProcessRunner::ProgressFn progress;
+};
+
+}  // namespace covernet::core

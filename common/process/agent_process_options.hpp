@@ -1,0 +1,31 @@
+#pragma once
+// The command line every agent process takes, whatever its mission kind:
+// which scenario, which agent, where the run folder is, the clock mode, and
+// for a ground station where to serve the dashboard.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/dashboard/http_address.hpp"
+#include "dds/lockstep_agent_host.hpp"
+
+namespace covernet::process {
+
+struct AgentProcessOptions {
+  std::string role;  // from the main: "sn", "gn", "gateway", "uav", "ground_station"
+  std::string scenario_path;
+  std::string id;
+  std::string run_dir;
+  dds::ClockMode clock_mode = dds::ClockMode::lockstep;
+  std::optional<core::HttpAddress> http;  // ground station only
+  double linger_s = 0.0;                  // ground station only
+
+  std::filesystem::path stores() const { return std::filesystem::path(run_dir) / "stores"; }
+};
+
+// Fills `out` from argv. Returns an exit code when the process must end now
+// (--help: 0; a bad flag: 2, with the reason printed), else nullopt.
+std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role, AgentProcessOptions& out);
+
+}  // namespace covernet::process

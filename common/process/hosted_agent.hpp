@@ -1,0 +1,38 @@
+#pragma once
+// What every mission kind's process body does the same way: check that the
+// id names an agent of this role, open its persistent store and its
+// participant, and host a field agent on the bus until the clock says stop.
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/agents/agent.hpp"
+#include "core/dtn/sqlite_bundle_store.hpp"
+#include "core/mission/agent_spec.hpp"
+#include "dds/participant.hpp"
+#include "process/agent_process_options.hpp"
+
+namespace covernet::process {
+
+// The id is not an agent of this role in the scenario: exit code 2.
+class WrongAgentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws WrongAgentError unless `o.id` is one of `agents` with role `o.role`.
+void require_agent(const std::vector<core::AgentSpec>& agents, const AgentProcessOptions& o);
+
+// <run>/stores/<id>.db, created if needed.
+std::unique_ptr<core::SqliteBundleStore> open_agent_store(const AgentProcessOptions& o);
+
+// A participant named after the agent.
+std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o);
+
+// Steps `agent` under the clock until it says stop or `stop` turns true.
+void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
+                      const std::atomic<bool>& stop);
+
+}  // namespace covernet::process

@@ -1,0 +1,18 @@
+#include "process/stop_signal.hpp"
+
+#include <csignal>
+
+namespace covernet::process {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+}  // namespace
+
+const std::atomic<bool>& install_stop_signal() {
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
+  return g_stop;
+}
+
+}  // namespace covernet::process
