@@ -16,6 +16,8 @@ add_library(covernet_core STATIC
   agents/gateway_uav_agent.cpp
   agents/ground_station_agent.cpp
   agents/peer_tracker.cpp
+  agents/rope_camera_agent.cpp
+  agents/ropeway_station_agent.cpp
   agents/scatter_drone_agent.cpp
   agents/scatter_planner_agent.cpp
   agents/sensing_plan.cpp
@@ -25,6 +27,7 @@ add_library(covernet_core STATIC
   coverage/coverage_evaluator.cpp
   coverage/coverage_functions.cpp
   coverage/interval_union.cpp
+  coverage/quota_coverage.cpp
   dashboard/area_dashboard_feed.cpp
   dashboard/client_queue.cpp
   dashboard/dashboard_event.cpp
@@ -54,9 +57,15 @@ add_library(covernet_core STATIC
   mission/fault.cpp
   mission/fault_schedule.cpp
   mission/in_process_runner.cpp
+  mission/link_spec_reader.cpp
   mission/lockstep_scheduler.cpp
+  mission/loss_announcer.cpp
   mission/mission_kind.cpp
   mission/mission_summary.cpp
+  mission/ropeway_mission.cpp
+  mission/ropeway_output.cpp
+  mission/ropeway_scenario.cpp
+  mission/ropeway_simulation.cpp
   mission/scatter_map.cpp
   mission/scatter_mission.cpp
   mission/scatter_scenario.cpp
@@ -79,6 +88,7 @@ add_library(covernet_core STATIC
   ropeway/point_grid.cpp
   ropeway/proposed_planner.cpp
   ropeway/rope_parameters.cpp
+  ropeway/rope_schedule.cpp
   ropeway/rope_plan.cpp
   ropeway/ropeway_figure.cpp
   ropeway/ropeway_maps.cpp

@@ -1,5 +1,7 @@
 # covernet_dds: the only code in covernet that includes Fast DDS headers.
 add_library(covernet_dds STATIC
+  agent_liveliness.cpp
+  coverage_status_publisher.cpp
   envelope_conversion.cpp
   lockstep_agent_host.cpp
   lockstep_clock.cpp

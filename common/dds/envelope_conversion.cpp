@@ -26,6 +26,21 @@ msg::Bundle to_idl(const core::Bundle& b) {
   out.destination(b.destination);
   out.created(b.created);
   out.lifetime(b.lifetime);
+  if (b.observation) {
+    msg::CameraObservation o;
+    o.header().source(b.id.origin);
+    o.header().seq(b.id.seq);
+    o.header().sim_time(b.report.sensed_at);
+    o.t_start(b.observation->motion.t_begin);
+    o.t_end(b.observation->motion.t_end);
+    o.from(to_idl(b.observation->motion.from));
+    o.to(to_idl(b.observation->motion.to));
+    o.range(b.observation->range);
+    msg::Payload payload;
+    payload.observation(o);
+    out.payload(payload);
+    return out;
+  }
   msg::SensingReport report;
   report.header().source(b.id.origin);
   report.header().seq(b.id.seq);
@@ -38,17 +53,29 @@ msg::Bundle to_idl(const core::Bundle& b) {
 }
 
 std::optional<core::Bundle> from_idl(const msg::Bundle& b, std::string& error) {
-  if (b.payload()._d() != msg::SENSING_REPORT) {
-    error = "bundle payload is not a sensing report";
-    return std::nullopt;
-  }
   core::Bundle out;
   out.id = core::BundleId{b.origin(), b.seq()};
   out.destination = b.destination();
   out.created = b.created();
   out.lifetime = b.lifetime();
-  const msg::SensingReport& r = b.payload().report();
-  out.report = core::SensingReport{from_idl(r.position()), r.header().sim_time()};
+  if (b.payload()._d() == msg::CAMERA_OBSERVATION) {
+    const msg::CameraObservation& o = b.payload().observation();
+    const core::MotionSegment m{o.t_start(), o.t_end(), from_idl(o.from()), from_idl(o.to())};
+    if (!std::isfinite(m.t_begin) || !std::isfinite(m.t_end) || !finite(m.from) || !finite(m.to) ||
+        !std::isfinite(o.range())) {
+      error = "camera observation " + core::to_string(out.id) + " has a non-finite value";
+      return std::nullopt;
+    }
+    // The report mirrors what the camera put there (where the leg ended, when).
+    out.report = core::SensingReport{m.to, o.header().sim_time()};
+    out.observation = core::CameraObservation{m, o.range()};
+  } else if (b.payload()._d() == msg::SENSING_REPORT) {
+    const msg::SensingReport& r = b.payload().report();
+    out.report = core::SensingReport{from_idl(r.position()), r.header().sim_time()};
+  } else {
+    error = "bundle payload is neither a sensing report nor a camera observation";
+    return std::nullopt;
+  }
   if (!std::isfinite(out.created) || std::isnan(out.lifetime)) {
     error = "bundle " + core::to_string(out.id) + " has a non-finite creation time or lifetime";
     return std::nullopt;
@@ -109,6 +136,13 @@ msg::Envelope to_idl(const core::Envelope& e, std::uint64_t step) {
     d.target(to_idl(drop->target));
     d.landed(to_idl(drop->landed));
     body.drop_report(d);
+  } else if (const auto* lost = std::get_if<core::AgentLost>(&e.payload)) {
+    msg::AgentLost l;
+    l.header().source(e.from);
+    l.header().seq(e.seq);
+    l.header().sim_time(e.sent_at);
+    l.agent(lost->agent);
+    body.agent_lost(l);
   }
   out.body(body);
   return out;
@@ -164,6 +198,15 @@ std::optional<core::Envelope> from_idl(const msg::Envelope& e, std::string& erro
         return std::nullopt;
       }
       out.payload = drop;
+      break;
+    }
+    case msg::AGENT_LOST_MSG: {
+      const std::string& agent = e.body().agent_lost().agent();
+      if (agent.empty()) {
+        error = "agent-lost notice naming no agent";
+        return std::nullopt;
+      }
+      out.payload = core::AgentLost{agent};
       break;
     }
     default:

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "covernet.h"
+#include "dds/agent_liveliness.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
@@ -20,8 +21,9 @@ namespace covernet::dds {
 using namespace std::chrono_literals;
 
 struct LockstepAgentHost::Endpoints {
-  explicit Endpoints(const Participant& p)
-      : ticks(p, topic::clock_tick, reliable_stream()),
+  Endpoints(const Participant& p, const std::string& agent)
+      : alive(p, agent),
+        ticks(p, topic::clock_tick, reliable_stream()),
         inbox(p, topic::envelope, reliable_stream()),
         outbox(p, topic::envelope, reliable_stream(), kCloseTimeout),
         done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}
@@ -29,6 +31,7 @@ struct LockstepAgentHost::Endpoints {
   // waiting long for acknowledgements (e.g. from the ghost of a killed peer,
   // still matched until its lease ends) only delays the exit.
   static constexpr std::chrono::milliseconds kCloseTimeout{500};
+  AgentAliveBeacon alive;  // the clock learns of our death from its DDS liveliness
   Reader<msg::ClockTick> ticks;
   Reader<msg::Envelope> inbox;
   Writer<msg::Envelope> outbox;
@@ -51,8 +54,8 @@ std::uint64_t expected_for(const msg::ClockTick& tick, const std::string& me) {
 }  // namespace
 
 AgentHostStats LockstepAgentHost::run() {
-  Endpoints io(participant_);
   const std::string& me = agent_.id();
+  Endpoints io(participant_, me);
   AgentHostStats stats;
 
   msg::StepDone ready;

@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "core/mission/lockstep_scheduler.hpp"
+#include "core/mission/loss_announcer.hpp"
+#include "dds/agent_liveliness.hpp"
 #include "covernet.h"
 #include "dds/envelope_conversion.hpp"
 #include "dds/participant.hpp"
@@ -23,9 +25,13 @@ using namespace std::chrono_literals;
 struct LockstepClock::Endpoints {
   explicit Endpoints(const Participant& p)
       : ticks(p, topic::clock_tick, reliable_stream(), std::chrono::milliseconds(500)),
-        done(p, topic::step_done, reliable_stream()) {}
+        done(p, topic::step_done, reliable_stream()),
+        notices(p, topic::envelope, reliable_stream(), std::chrono::milliseconds(500)),
+        liveliness(p) {}
   Writer<msg::ClockTick> ticks;
   Reader<msg::StepDone> done;
+  Writer<msg::Envelope> notices;  // AgentLost, from core::kClockSender
+  LivelinessMonitor liveliness;
 };
 
 LockstepClock::LockstepClock(const Participant& participant, ClockOptions options)
@@ -112,6 +118,31 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
   // What each agent announced it sent in the previous step, by recipient.
   std::map<std::string, std::map<std::string, std::uint64_t>> sent_before;
   std::map<std::string, std::map<std::string, std::uint64_t>> sent_now;
+  core::LossAnnouncer announcer;
+  // Declares the agents killed for good before this step lost, once DDS
+  // liveliness confirms it; returns the notices sent, per recipient.
+  auto announce_losses = [&](std::uint64_t previous_step, double t) {
+    std::map<std::string, std::uint64_t> notices;
+    if (!options_.take_killed) return notices;
+    for (const std::string& dead : options_.take_killed()) {
+      const auto deadline =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.liveliness_timeout_s);
+      while (!io_->liveliness.wait_lost(dead, 50ms)) {
+        check_abort();
+        if (std::chrono::steady_clock::now() > deadline) {
+          throw std::runtime_error(dead + " was killed but its DDS liveliness was not lost within " +
+                                   std::to_string(options_.liveliness_timeout_s) + " s");
+        }
+      }
+      for (const core::Envelope& e : announcer.announce(scheduler, options_.agents, dead, t)) {
+        io_->notices.write(to_idl(e, previous_step));
+        ++notices[e.to];
+      }
+      status.lost.push_back(dead);
+      spdlog::info("clock: {} lost before step {}; told the other agents", dead, step);
+    }
+    return notices;
+  };
 
   for (;;) {
     msg::ClockTick tick;
@@ -122,6 +153,7 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     tick.revision(0);
     std::set<std::string> waiting;
     std::set<std::string> restarted;
+    std::map<std::string, std::uint64_t> notices;  // loss notices sent for this step
     // The inbox each active agent must hold, less what restarted senders
     // announced: a process killed after announcing may never have sent it.
     auto fill_expected = [&] {
@@ -130,6 +162,7 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
         if (!scheduler.active(i, step)) continue;
         std::uint64_t n = scheduler.inbox(i);
         for (const std::string& r : restarted) n -= std::min(n, sent_before[r][options_.agents[i]]);
+        n += notices[options_.agents[i]];
         if (n == 0) continue;
         msg::SentCount c;
         c.recipient(options_.agents[i]);
@@ -137,11 +170,16 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
         tick.expected().push_back(c);
       }
     };
-    for (std::size_t i = 0; i < options_.agents.size(); ++i) {
-      if (!scheduler.active(i, step)) continue;
-      waiting.insert(options_.agents[i]);
-      tick.active().push_back(options_.agents[i]);
-    }
+    auto fill_active = [&] {
+      waiting.clear();
+      tick.active().clear();
+      for (std::size_t i = 0; i < options_.agents.size(); ++i) {
+        if (!scheduler.active(i, step)) continue;
+        waiting.insert(options_.agents[i]);
+        tick.active().push_back(options_.agents[i]);
+      }
+    };
+    fill_active();
     fill_expected();
     if (!lockstep) {
       const auto due = wall_start + std::chrono::duration<double>(tick.sim_time() / options_.rate);
@@ -151,6 +189,11 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
       const std::vector<std::string> active(tick.active().begin(), tick.active().end());
       const std::vector<std::string> rejoining = options_.before_tick(step, active);
       if (lockstep) await_rejoin(rejoining, step);
+      notices = announce_losses(previous, tick.sim_time());
+      if (!notices.empty()) {
+        fill_active();
+        fill_expected();
+      }
     }
     io_->ticks.write(tick);
 

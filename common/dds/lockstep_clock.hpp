@@ -41,6 +41,13 @@ struct ClockOptions {
   using RetryRejoinFn = std::function<bool(const std::string& agent)>;
   RetryRejoinFn retry_rejoin;
   double rejoin_timeout_s = 15.0;
+  // Called after before_tick: the agents it just killed for good (a rope
+  // camera without restart). The clock waits until DDS liveliness reports each
+  // one lost (LivelinessMonitor), then has core::LossAnnouncer tell every live
+  // agent in this very step, as `covernet sim` does from the same schedule.
+  using KilledFn = std::function<std::vector<std::string>()>;
+  KilledFn take_killed;
+  double liveliness_timeout_s = 15.0;
 };
 
 struct ClockStatus {
@@ -49,6 +56,7 @@ struct ClockStatus {
   std::uint64_t steps_executed = 0;
   double mscr = 0.0;  // the latest one any agent reported
   std::map<std::string, core::AgentCounters> counters;
+  std::vector<std::string> lost;  // agents declared dead, in order
 };
 
 struct ClockResult {

@@ -23,6 +23,8 @@ inline constexpr std::string_view step_done = "covernet/step_done";
 inline constexpr std::string_view mscr_status = "covernet/mscr_status";
 inline constexpr std::string_view coverage_status = "covernet/coverage_status";
 inline constexpr std::string_view link_status = "covernet/link_status";
+/// One sample per agent process; its writer's DDS liveliness says the process is alive.
+inline constexpr std::string_view agent_alive = "covernet/agent_alive";
 /// Diagnostics only: the probe processes and DDS-layer tests use it.
 inline constexpr std::string_view probe = "covernet/probe";
 

@@ -21,6 +21,7 @@ struct PubSubTypeOf {
         using type = covernet::msg::T##PubSubType; \
     }
 
+COVERNET_DDS_PUBSUB(Header);
 COVERNET_DDS_PUBSUB(Telemetry);
 COVERNET_DDS_PUBSUB(SensingReport);
 COVERNET_DDS_PUBSUB(CameraObservation);

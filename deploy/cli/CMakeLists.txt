@@ -24,6 +24,7 @@ add_executable(covernet
   plan_scatter_command.cpp
   process_group.cpp
   replay_command.cpp
+  ropeway_run_output.cpp
   run_command.cpp
   scatter_run_output.cpp
   shm_janitor.cpp

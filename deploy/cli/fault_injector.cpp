@@ -34,6 +34,7 @@ std::vector<std::string> FaultInjector::before_step(std::uint64_t step,
       case core::FaultEvent::kill:
         children_.kill_on_purpose(f.target);
         ++kills_;
+        if (schedule_.faults()[f.fault].permanent()) killed_for_good_.push_back(f.target);
         break;
       case core::FaultEvent::restart:
         children_.restart(f.target);

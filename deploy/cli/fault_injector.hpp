@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mission/fault_schedule.hpp"
@@ -25,6 +26,8 @@ class FaultInjector {
 
   // Applies what falls due before `step`; returns the agents it restarted.
   std::vector<std::string> before_step(std::uint64_t step, const std::vector<std::string>& active);
+  // The agents killed for good (no restart) since the last call.
+  std::vector<std::string> take_killed_for_good() { return std::exchange(killed_for_good_, {}); }
   // A restarted process that never rejoined: kill and start it again, up to
   // three times per mission; false once those are used up.
   bool retry_restart(const std::string& agent);
@@ -41,6 +44,7 @@ class FaultInjector {
   std::size_t applied_ = 0;
   std::size_t kills_ = 0;
   int retries_left_ = 3;
+  std::vector<std::string> killed_for_good_;
 };
 
 }  // namespace covernet::cli

@@ -10,7 +10,9 @@
 
 #include "core/mission/agent_spec.hpp"
 #include "core/mission/area_scenario.hpp"
+#include "core/mission/fault.hpp"
 #include "core/mission/mission_kind.hpp"
+#include "core/mission/ropeway_scenario.hpp"
 #include "core/mission/scatter_scenario.hpp"
 
 namespace covernet::cli {
@@ -23,6 +25,8 @@ struct LaunchPlan {
   std::vector<core::AgentSpec> agents;
   std::optional<core::AreaScenario> area;        // set for kind area
   std::optional<core::ScatterScenario> scatter;  // set for kind scatter
+  std::optional<core::RopewayScenario> ropeway;  // set for kind ropeway
+  std::vector<core::Fault> faults;               // the scenario's faults: (none for scatter)
 };
 
 // Throws core::ScenarioError for a bad scenario file.

@@ -23,6 +23,7 @@
 #include "launch_plan.hpp"
 #include "netns_session.hpp"
 #include "process_group.hpp"
+#include "ropeway_run_output.hpp"
 #include "scatter_run_output.hpp"
 #include "shm_janitor.hpp"
 #include "summary_printer.hpp"
@@ -61,6 +62,7 @@ fs::path bin_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 std::string executable_for(const std::string& role) {
   if (role == "ground_station") return "covernet-ground-station";
+  if (role == "rope_camera") return "covernet-rope-camera";
   return "covernet-" + role;
 }
 
@@ -80,6 +82,7 @@ int run_mission(const RunOptions& o) {
     return kExitBadInput;
   }
   const bool scatter = plan.kind == core::MissionKind::scatter;
+  const bool ropeway = plan.kind == core::MissionKind::ropeway;
   std::vector<std::string> dashboard_args;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
@@ -87,11 +90,9 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (plan.area) {
-    if (const std::string why = FaultInjector::unsupported(plan.area->faults, o.mode == "lockstep"); !why.empty()) {
-      std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
-      return kExitBadInput;
-    }
+  if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
+    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
   }
 
   const fs::path out(o.out);
@@ -112,7 +113,7 @@ int run_mission(const RunOptions& o) {
   std::optional<core::AreaMission> mission;
   if (plan.area) mission.emplace(*plan.area);
   std::unique_ptr<NetnsSession> netns;
-  if (o.netns && scatter) {
+  if (o.netns && (scatter || ropeway)) {
     std::cerr << "covernet run: --netns supports area missions only so far\n";
     return kExitBadInput;
   }
@@ -148,8 +149,8 @@ int run_mission(const RunOptions& o) {
       if (o.no_spawn) continue;
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
-      // The scatter station has no dashboard panel yet.
-      if (spec.role == "ground_station" && !scatter) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      // The scatter and ropeway stations have no dashboard panel yet.
+      if (spec.role == "ground_station" && !scatter && !ropeway) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
@@ -174,12 +175,12 @@ int run_mission(const RunOptions& o) {
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
   // Scatter scenarios have no faults key (yet).
-  FaultInjector faults(plan.area ? plan.area->faults : std::vector<core::Fault>{}, plan.dt,
-                       clock_options.mode == dds::ClockMode::lockstep, children);
+  FaultInjector faults(plan.faults, plan.dt, clock_options.mode == dds::ClockMode::lockstep, children);
   clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
     return faults.before_step(step, active);
   };
   clock_options.retry_rejoin = [&](const std::string& agent) { return faults.retry_restart(agent); };
+  clock_options.take_killed = [&] { return faults.take_killed_for_good(); };
   auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
   // Our own participant maps the segments of the children it talked to: it
   // must be gone before orphaned files can be told from live ones.
@@ -209,6 +210,12 @@ int run_mission(const RunOptions& o) {
     }
     const double wall = std::chrono::duration<double>(now - wall_start).count();
     const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
+    if (ropeway) {  // cameras "generate" observations, the station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s %s",
+                   tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
+                   static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
+      return;
+    }
     if (scatter) {  // its drones "generate" drops and its station "delivers" them
       std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s",
                    tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
@@ -266,6 +273,17 @@ int run_mission(const RunOptions& o) {
   }
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (ropeway) {
+    core::RopewayRunInfo info;
+    info.mode = o.mode;
+    info.processes = children.size();
+    info.sim_end = result.status.time;
+    info.steps_executed = result.status.steps_executed;
+    info.reached_time_limit = result.reached_limit;
+    info.wall_s = wall_s;
+    info.agents = result.status.counters;
+    return finish_ropeway_run(*plan.ropeway, out.string(), info);
+  }
   if (scatter) {
     return finish_scatter_run(*plan.scatter, out.string(),
                               {o.mode, children.size(), result.status.time, result.status.steps_executed,
@@ -295,8 +313,8 @@ int run_mission(const RunOptions& o) {
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Run a mission (area or scatter) as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area or scatter)")->required()->check(CLI::ExistingFile);
+  CLI::App* run = app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", o->out, "Run folder to write")->required();
   run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));

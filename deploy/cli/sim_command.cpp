@@ -9,6 +9,7 @@
 #include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
+#include "ropeway_run_output.hpp"
 #include "scatter_run_output.hpp"
 #include "summary_printer.hpp"
 
@@ -26,8 +27,12 @@ struct SimOptions {
 int run_sim(const SimOptions& o) {
   core::AreaScenario scenario;
   try {
-    if (core::read_mission_kind_file(o.scenario) == core::MissionKind::scatter) {
+    const core::MissionKind kind = core::read_mission_kind_file(o.scenario);
+    if (kind == core::MissionKind::scatter) {
       return run_scatter_sim({o.scenario, o.out, o.every_step, o.memory_stores, o.quiet});
+    }
+    if (kind == core::MissionKind::ropeway) {
+      return run_ropeway_sim({o.scenario, o.out, o.every_step, o.memory_stores, o.quiet});
     }
     scenario = core::load_area_scenario_file(o.scenario);
   } catch (const core::ScenarioError& e) {
@@ -62,8 +67,8 @@ int run_sim(const SimOptions& o) {
 
 void register_sim_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SimOptions>();
-  CLI::App* sim = app.add_subcommand("sim", "Run a mission (area or scatter) in one process (the reference)");
-  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area or scatter)")->required();
+  CLI::App* sim = app.add_subcommand("sim", "Run a mission (area, scatter or ropeway) in one process (the reference)");
+  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required();
   sim->add_option("--out", options->out, "Run folder to write")->required();
   sim->add_flag("--every-step", options->every_step,
                 "Execute every step instead of skipping idle stretches (same result, slower)");

@@ -25,7 +25,11 @@ add_executable(covernet_core_tests
   test_memory_bundle_store.cpp
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
+  test_quota_coverage.cpp
   test_report_log.cpp
+  test_rope_camera_agent.cpp
+  test_rope_schedule.cpp
+  test_ropeway_mission.cpp
   ropeway/test_kmeans_planner.cpp
   ropeway/test_monitoring_points_csv.cpp
   ropeway/test_nearest_point_index.cpp

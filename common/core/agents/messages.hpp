@@ -51,7 +51,17 @@ struct DropReport {
   friend bool operator==(const DropReport&, const DropReport&) = default;
 };
 
-using Payload = std::variant<Telemetry, BundleTransfer, CustodyAck, ScatterCommand, DropReport>;
+// Clock -> every live agent: `agent` died (its DDS liveliness was lost, or the
+// fault schedule killed it in `covernet sim`) and takes no further part.
+struct AgentLost {
+  std::string agent;
+  friend bool operator==(const AgentLost&, const AgentLost&) = default;
+};
+
+// The sender id of what the clock itself sends (AgentLost).
+inline const std::string kClockSender = "clock";
+
+using Payload = std::variant<Telemetry, BundleTransfer, CustodyAck, ScatterCommand, DropReport, AgentLost>;
 
 struct Envelope {
   std::string from;

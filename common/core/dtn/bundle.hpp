@@ -1,5 +1,6 @@
 #pragma once
-// Delay-tolerant store-and-forward unit (SPEC §4): a sensing report wrapped
+// Delay-tolerant store-and-forward unit (SPEC §4): a sensing report (or a
+// camera's observation segment) wrapped
 // with a system-wide unique id, its creation time and lifetime.
 
 #include <compare>
@@ -7,6 +8,9 @@
 #include <limits>
 #include <string>
 
+#include <optional>
+
+#include "core/geometry/motion_segment.hpp"
 #include "core/geometry/vec3.hpp"
 
 namespace covernet::core {
@@ -29,12 +33,21 @@ struct SensingReport {
   friend bool operator==(const SensingReport&, const SensingReport&) = default;
 };
 
+// What a rope camera saw: it moved along `motion` and saw every point
+// strictly closer than `range` (SPEC §5, §6).
+struct CameraObservation {
+  MotionSegment motion;
+  double range = 0.0;
+  friend bool operator==(const CameraObservation&, const CameraObservation&) = default;
+};
+
 struct Bundle {
   BundleId id;
   std::string destination;
   double created = 0.0;
   double lifetime = std::numeric_limits<double>::infinity();
-  SensingReport report;
+  SensingReport report;                          // a sensing UAV's bundle
+  std::optional<CameraObservation> observation;  // set: a rope camera's bundle instead
 
   bool expired_at(double t) const { return t > created + lifetime; }
   friend bool operator==(const Bundle&, const Bundle&) = default;

@@ -1,6 +1,9 @@
 #include "core/dtn/sqlite_bundle_store.hpp"
 
+#include <cstdio>
+#include <cstring>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -25,6 +28,7 @@ CREATE TABLE held (
   y_bits INTEGER NOT NULL,
   z_bits INTEGER NOT NULL,
   sensed_at_bits INTEGER NOT NULL,
+  observation TEXT NOT NULL,  -- '' or a camera observation (observation_text)
   PRIMARY KEY (origin, seq)
 ) WITHOUT ROWID;
 -- Every id ever taken into custody, held now or not.
@@ -43,11 +47,43 @@ CREATE TABLE agent_state (
 constexpr SqliteSchema kSchema{SqliteBundleStore::kApplicationId, SqliteBundleStore::kSchemaVersion,
                                "bundle store", kCreateSql};
 
+// A camera observation as the bit patterns of its nine doubles in hex
+// (t_begin t_end from.xyz to.xyz range): exact, like the *_bits columns.
+std::string observation_text(const std::optional<CameraObservation>& o) {
+  if (!o) return "";
+  const double values[9] = {o->motion.t_begin, o->motion.t_end, o->motion.from.x, o->motion.from.y, o->motion.from.z,
+                            o->motion.to.x,    o->motion.to.y,  o->motion.to.z,   o->range};
+  std::string out;
+  char buf[20];
+  for (double v : values) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    std::snprintf(buf, sizeof buf, "%s%016llx", out.empty() ? "" : " ", static_cast<unsigned long long>(bits));
+    out += buf;
+  }
+  return out;
+}
+
+std::optional<CameraObservation> parse_observation(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  double values[9];
+  std::istringstream in(text);
+  for (double& v : values) {
+    std::string word;
+    if (!(in >> word)) throw std::runtime_error("bundle store: truncated camera observation '" + text + "'");
+    const std::uint64_t bits = std::stoull(word, nullptr, 16);
+    std::memcpy(&v, &bits, sizeof v);
+  }
+  return CameraObservation{MotionSegment{values[0], values[1], {values[2], values[3], values[4]},
+                                         {values[5], values[6], values[7]}},
+                           values[8]};
+}
+
 std::vector<Bundle> load_held(SqliteDatabase& db) {
   std::vector<Bundle> out;
   SqliteStatement select(db,
                          "SELECT origin, seq, destination, created_bits, lifetime_bits, x_bits, "
-                         "y_bits, z_bits, sensed_at_bits FROM held");
+                         "y_bits, z_bits, sensed_at_bits, observation FROM held");
   select.each_row([&](const SqliteStatement& row) {
     Bundle& b = out.emplace_back();
     b.id = {row.column_text(0), row.column_uint64(1)};
@@ -57,6 +93,7 @@ std::vector<Bundle> load_held(SqliteDatabase& db) {
     b.report.position = {row.column_double_bits(5), row.column_double_bits(6),
                          row.column_double_bits(7)};
     b.report.sensed_at = row.column_double_bits(8);
+    b.observation = parse_observation(row.column_text(9));
   });
   return out;
 }
@@ -81,8 +118,8 @@ struct SqliteBundleStore::Impl {
       : db(path, kSchema),
         insert_held(db,
                     "INSERT INTO held (origin, seq, destination, created_bits, lifetime_bits, "
-                    "x_bits, y_bits, z_bits, sensed_at_bits) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, "
-                    "?8, ?9)"),
+                    "x_bits, y_bits, z_bits, sensed_at_bits, observation) VALUES (?1, ?2, ?3, ?4, ?5, "
+                    "?6, ?7, ?8, ?9, ?10)"),
         insert_seen(db, "INSERT INTO seen (origin, seq) VALUES (?1, ?2)"),
         delete_held(db, "DELETE FROM held WHERE origin = ?1 AND seq = ?2"),
         upsert_state(db, "INSERT OR REPLACE INTO agent_state (id, state) VALUES (0, ?1)"),
@@ -101,6 +138,7 @@ struct SqliteBundleStore::Impl {
         .bind_double_bits(7, b.report.position.y)
         .bind_double_bits(8, b.report.position.z)
         .bind_double_bits(9, b.report.sensed_at)
+        .bind_text(10, observation_text(b.observation))
         .run();
     insert_seen.bind_text(1, b.id.origin).bind_uint64(2, b.id.seq).run();
   }

@@ -1,4 +1,5 @@
 #include "core/mission/area_scenario.hpp"
+#include "core/mission/link_spec_reader.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -27,24 +28,6 @@ Vec3 AreaScenario::sub_area_origin(int i) const {
 }
 
 namespace {
-
-LinkSpec read_link(YamlReader links, const std::string& key, bool has_range) {
-  LinkSpec spec;
-  auto node = links.optional_child(key);
-  if (!node) return spec;
-  if (has_range) spec.range = node->optional<double>("range", spec.range, ValueRange::positive());
-  spec.loss = node->optional<double>("loss", 0.0, ValueRange::closed(0.0, 1.0));
-  spec.packet_loss = node->optional<double>("packet_loss", 0.0, ValueRange::closed(0.0, 0.9));
-  spec.bandwidth = node->optional<double>("bandwidth", 0.0, ValueRange::at_least(1000.0));
-  for (YamlReader o : node->optional_list("outages")) {
-    Outage outage;
-    outage.start = o.require<double>("start", ValueRange::non_negative());
-    outage.end = o.require<double>("end", ValueRange::non_negative());
-    if (outage.end <= outage.start) o.fail("end must be greater than start");
-    spec.outages.push_back(outage);
-  }
-  return spec;
-}
 
 bool is_power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
 
@@ -95,10 +78,10 @@ AreaScenario load_area_scenario(YamlReader root) {
 
   if (auto links = root.optional_child("links")) {
     const double range = s.sn_gn.range;
-    s.sn_gn = read_link(*links, "sn_gn", false);
+    s.sn_gn = read_link_spec(*links, "sn_gn", false);
     s.sn_gn.range = range;
-    s.gn_gateway = read_link(*links, "gn_gateway", false);
-    s.gateway_ground = read_link(*links, "gateway_ground", false);
+    s.gn_gateway = read_link_spec(*links, "gn_gateway", false);
+    s.gateway_ground = read_link_spec(*links, "gateway_ground", false);
   }
 
   if (auto dtn = root.optional_child("dtn")) {

@@ -1,6 +1,7 @@
 #include "core/mission/fault.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace covernet::core {
 
@@ -15,7 +16,7 @@ std::string joined(const std::vector<std::string>& items) {
 }  // namespace
 
 std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& agents,
-                               double time_limit) {
+                               double time_limit, const std::vector<std::string>& permanent_targets) {
   std::vector<Fault> faults;
   std::vector<YamlReader> nodes = root.optional_list("faults");
   for (YamlReader node : nodes) {
@@ -30,9 +31,15 @@ std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& 
     f.at = node.require<double>("at", ValueRange::closed(0.0, time_limit));
     // The key says what the time means: a killed process is restarted, a
     // frozen one resumes.
-    f.duration = f.action == FaultAction::kill
-                     ? node.require<double>("restart_after", ValueRange::closed(0.0, 1e7))
-                     : node.require<double>("duration", ValueRange::closed(0.0, 1e7));
+    const bool may_stay_dead =
+        std::find(permanent_targets.begin(), permanent_targets.end(), f.target) != permanent_targets.end();
+    if (f.action == FaultAction::kill && may_stay_dead && !node.has("restart_after")) {
+      f.duration = std::numeric_limits<double>::infinity();
+    } else {
+      f.duration = f.action == FaultAction::kill
+                       ? node.require<double>("restart_after", ValueRange::closed(0.0, 1e7))
+                       : node.require<double>("duration", ValueRange::closed(0.0, 1e7));
+    }
     faults.push_back(f);
   }
   for (std::size_t i = 0; i < faults.size(); ++i) {

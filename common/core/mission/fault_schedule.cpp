@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace covernet::core {
 
@@ -34,12 +35,14 @@ FaultEvent FaultSchedule::end_event(const Fault& f) {
 
 std::uint64_t FaultSchedule::start_step(std::size_t i) const { return step_at_or_after(faults_[i].at, dt_); }
 std::uint64_t FaultSchedule::end_step(std::size_t i) const {
+  if (faults_[i].permanent()) return std::numeric_limits<std::uint64_t>::max();
   return std::max(start_step(i), step_at_or_after(faults_[i].end(), dt_));
 }
 
 std::vector<FaultStep> FaultSchedule::due(std::uint64_t step, const std::vector<std::string>& needed) {
   std::vector<FaultStep> out;
   auto ends_now = [&](std::size_t i) {
+    if (faults_[i].permanent()) return false;  // the mission carries on without it
     const bool is_needed = std::find(needed.begin(), needed.end(), faults_[i].target) != needed.end();
     return step >= end_step(i) || is_needed;
   };
@@ -68,6 +71,10 @@ std::vector<FaultStep> FaultSchedule::finish() {
   std::vector<FaultStep> out;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (phase_[i] != Phase::active) continue;
+    if (faults_[i].permanent()) {
+      phase_[i] = Phase::over;  // it stays dead
+      continue;
+    }
     out.push_back({end_event(faults_[i]), faults_[i].target, i});
     phase_[i] = Phase::over;
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/mission/loss_announcer.hpp"
+
 namespace covernet::core {
 
 InProcessRunner::InProcessRunner(std::vector<Agent*> agents, double dt, std::uint64_t limit_step,
@@ -14,6 +16,9 @@ RunResult InProcessRunner::run(const ProgressFn& progress) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < agents_.size(); ++i) index[agents_[i]->id()] = i;
   std::vector<std::vector<Envelope>> inboxes(agents_.size());
+  std::vector<std::string> ids;
+  for (Agent* a : agents_) ids.push_back(a->id());
+  LossAnnouncer announcer;
 
   std::uint64_t step = 0;
   for (;;) {
@@ -21,6 +26,14 @@ RunResult InProcessRunner::run(const ProgressFn& progress) {
     StepInput input;
     input.step = step;
     input.time = static_cast<double>(step) * dt_;
+    if (losses_) {
+      for (const std::string& lost : losses_(step)) {
+        for (Envelope& e : announcer.announce(scheduler_, ids, lost, input.time)) {
+          inboxes[index.at(e.to)].push_back(std::move(e));
+        }
+        if (auto it = index.find(lost); it != index.end()) inboxes[it->second].clear();
+      }
+    }
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       if (!scheduler_.active(i, step)) continue;
       input.inbox = std::exchange(inboxes[i], {});

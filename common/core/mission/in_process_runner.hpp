@@ -31,6 +31,11 @@ class InProcessRunner {
  public:
   InProcessRunner(std::vector<Agent*> agents, double dt, std::uint64_t limit_step, bool skip_idle);
 
+  // Called before each step: the agents that died just before it (for good).
+  // They are marked lost and every other agent is told in that step.
+  using LossFn = std::function<std::vector<std::string>(std::uint64_t step)>;
+  void on_losses(LossFn fn) { losses_ = std::move(fn); }
+
   using ProgressFn = std::function<void(const RunProgress&)>;
   // progress is called after every executed step.
   RunResult run(const ProgressFn& progress = {});
@@ -39,6 +44,7 @@ class InProcessRunner {
   std::vector<Agent*> agents_;
   double dt_;
   LockstepScheduler scheduler_;
+  LossFn losses_;
 };
 
 }  // namespace covernet::core

@@ -10,9 +10,18 @@ LockstepScheduler::LockstepScheduler(std::size_t agents, std::uint64_t limit_ste
     : state_(agents), limit_step_(limit_step), skip_idle_(skip_idle) {}
 
 bool LockstepScheduler::active(std::size_t agent, std::uint64_t step) const {
-  if (!skip_idle_ || first_) return true;  // everyone runs step 0 to announce itself
   const AgentState& a = state_[agent];
+  if (a.lost) return false;
+  if (!skip_idle_ || first_ || a.woken) return true;  // everyone runs step 0 to announce itself
   return a.inbox > 0 || a.next_event <= step;
+}
+
+void LockstepScheduler::lose(std::size_t agent) {
+  AgentState& a = state_[agent];
+  a = AgentState{};
+  a.lost = true;
+  a.finished = true;
+  a.next_event = kNoEvent;
 }
 
 void LockstepScheduler::report(std::size_t agent, std::uint64_t next_event_step, bool finished) {
@@ -21,7 +30,7 @@ void LockstepScheduler::report(std::size_t agent, std::uint64_t next_event_step,
 }
 
 void LockstepScheduler::deliver(std::size_t agent, std::uint64_t count) {
-  state_[agent].pending += count;
+  if (!state_[agent].lost) state_[agent].pending += count;
 }
 
 std::optional<std::uint64_t> LockstepScheduler::next_step() {
@@ -29,6 +38,7 @@ std::optional<std::uint64_t> LockstepScheduler::next_step() {
   bool all_finished = true;
   std::uint64_t earliest = kNoEvent;
   for (AgentState& a : state_) {
+    a.woken = false;
     a.inbox = a.pending;
     a.pending = 0;
     sent += a.inbox;

@@ -27,6 +27,14 @@ class LockstepScheduler {
   // Envelopes agent i must hold at the next step (those sent to it now).
   std::uint64_t inbox(std::size_t agent) const { return state_[agent].inbox; }
 
+  // Agent i died for good (a camera whose process was lost): it never runs
+  // again, counts as finished, and what is sent to it is dropped.
+  void lose(std::size_t agent);
+  bool lost(std::size_t agent) const { return state_[agent].lost; }
+  // Agent i takes part in the current step after all (it was just handed an
+  // envelope that did not come from an agent's step: a loss notice).
+  void wake(std::size_t agent) { state_[agent].woken = true; }
+
   // Closes the current step: the step to run next, or nullopt when the mission is over.
   std::optional<std::uint64_t> next_step();
   bool reached_limit() const { return reached_limit_; }
@@ -37,6 +45,8 @@ class LockstepScheduler {
     bool finished = false;
     std::uint64_t inbox = 0;      // for the step being decided
     std::uint64_t pending = 0;    // collected during the current step
+    bool lost = false;
+    bool woken = false;           // for the current step only
   };
   std::vector<AgentState> state_;
   std::uint64_t limit_step_;

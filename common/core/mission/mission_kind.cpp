@@ -6,8 +6,10 @@ namespace covernet::core {
 
 MissionKind read_mission_kind_file(const std::string& path) {
   YamlReader root = YamlReader::load_file(path);
-  return root.optional_choice("kind", {"area", "scatter"}, "area") == "scatter" ? MissionKind::scatter
-                                                                               : MissionKind::area;
+  const std::string kind = root.optional_choice("kind", {"area", "scatter", "ropeway"}, "area");
+  if (kind == "scatter") return MissionKind::scatter;
+  if (kind == "ropeway") return MissionKind::ropeway;
+  return MissionKind::area;
 }
 
 }  // namespace covernet::core

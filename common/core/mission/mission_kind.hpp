@@ -1,13 +1,13 @@
 #pragma once
 // Which mission a scenario file describes (its `kind` key: area, the default,
-// or scatter), so that `covernet sim`, `covernet run` and the agent processes
+// scatter or ropeway), so that `covernet sim`, `covernet run` and the agent processes
 // can hand it to the right mission type.
 
 #include <string>
 
 namespace covernet::core {
 
-enum class MissionKind { area, scatter };
+enum class MissionKind { area, scatter, ropeway };
 
 // Reads only `kind`; the mission's own loader validates the rest. Throws
 // ScenarioError if the file cannot be read, is not YAML or names another kind.

@@ -27,8 +27,9 @@ class SimulatedAgents {
   // The agent made for `id`; throws std::invalid_argument for an unknown id.
   Agent& agent(const std::string& id) const;
 
-  // Runs the mission to its end or the limit step.
-  RunResult run(double dt, std::uint64_t limit_step) const;
+  // Runs the mission to its end or the limit step; `losses` (optional) names
+  // the agents that die for good before a step (InProcessRunner::on_losses).
+  RunResult run(double dt, std::uint64_t limit_step, const InProcessRunner::LossFn& losses = {}) const;
 
  private:
   SimulationOptions options_;

@@ -70,3 +70,38 @@ nlohmann::json plan_json(const PlanReport& report) {
 }
 
 }  // namespace covernet::core
+
+namespace covernet::core {
+
+LoadedPlan plan_from_json(const nlohmann::json& j) {
+  LoadedPlan out;
+  try {
+    out.method = j.value("method", std::string{});
+    const nlohmann::json& p = j.at("parameters");
+    out.params.rd = p.at("rd").get<double>();
+    out.params.lmax = p.at("lmax").get<double>();
+    out.params.theta = p.at("theta_deg").get<double>() * std::numbers::pi / 180.0;
+    out.params.q = p.at("q").get<double>();
+    const nlohmann::json& merged = j.at("merged_points");
+    for (std::size_t v = 0; v < merged.size(); ++v) {
+      const nlohmann::json& m = merged.at(v);
+      if (m.at("id").get<std::size_t>() != v) throw std::invalid_argument("merged_points[" + std::to_string(v) + "].id is not " + std::to_string(v));
+      const auto xyz = m.at("position").get<std::vector<double>>();
+      if (xyz.size() != 3) throw std::invalid_argument("merged_points[" + std::to_string(v) + "].position needs 3 numbers");
+      out.plan.merged_points.push_back({Vec3{xyz[0], xyz[1], xyz[2]}, m.at("members").get<std::vector<std::size_t>>()});
+    }
+    for (const nlohmann::json& r : j.at("ropes")) {
+      const auto ends = r.at("endpoints").get<std::vector<std::size_t>>();
+      if (ends.size() != 2 || ends[0] >= merged.size() || ends[1] >= merged.size()) {
+        throw std::invalid_argument("rope " + r.value("id", nlohmann::json()).dump() + " has bad endpoints");
+      }
+      out.plan.ropes.push_back({ends[0], ends[1]});
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not a covernet plan.json: ") + e.what());
+  }
+  if (const auto problem = validate(out.params)) throw std::invalid_argument("parameters: " + *problem);
+  return out;
+}
+
+}  // namespace covernet::core

@@ -31,4 +31,13 @@ PlanReport make_plan_report(const std::string& method, const std::vector<Vec3>& 
 
 nlohmann::json plan_json(const PlanReport& report);
 
+// The plan and parameters of a plan.json, read back (what plan_json wrote).
+// Throws std::invalid_argument naming the field that is missing or wrong.
+struct LoadedPlan {
+  std::string method;
+  RopeParameters params;
+  RopePlan plan;
+};
+LoadedPlan plan_from_json(const nlohmann::json& j);
+
 }  // namespace covernet::core

@@ -1,0 +1,149 @@
+#include "dds/agent_liveliness.hpp"
+
+#include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <spdlog/spdlog.h>
+
+#include "covernet.h"
+#include "covernetPubSubTypes.h"
+#include "dds/detail/participant_core.hpp"
+#include "dds/error.hpp"
+#include "dds/participant.hpp"
+#include "dds/topic_names.hpp"
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+namespace covernet::dds {
+
+namespace {
+const std::string kTopic(topic::agent_alive);
+
+eprosima::fastrtps::Duration_t lease() { return {0, static_cast<std::uint32_t>(kAgentLeaseMs) * 1'000'000u}; }
+
+fdds::LivelinessQosPolicy liveliness() {
+  fdds::LivelinessQosPolicy p;
+  p.kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  p.lease_duration = lease();
+  p.announcement_period = {0, static_cast<std::uint32_t>(kAgentLeaseMs / 4) * 1'000'000u};
+  return p;
+}
+
+std::string handle_key(const fdds::InstanceHandle_t& h) {
+  std::string key(16, '\0');
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<char>(h.value[i]);
+  return key;
+}
+}  // namespace
+
+struct AgentAliveBeacon::Impl {
+  std::shared_ptr<detail::ParticipantCore> core;
+  fdds::DataWriter* writer = nullptr;
+};
+
+AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::string& agent)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->core = participant.core();
+  fdds::Topic& topic = impl_->core->acquire_topic(kTopic, std::make_unique<msg::HeaderPubSubType>());
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().depth = 1;
+  q.data_sharing().off();
+  q.liveliness(liveliness());
+  impl_->writer = impl_->core->publisher().create_datawriter(&topic, q);
+  if (impl_->writer == nullptr) {
+    impl_->core->release_topic(kTopic);
+    throw DdsError("could not create the liveliness beacon on " + kTopic);
+  }
+  msg::Header h;
+  h.source(agent);
+  if (!impl_->writer->write(&h)) throw DdsError("could not write the liveliness beacon of " + agent);
+}
+
+AgentAliveBeacon::~AgentAliveBeacon() {
+  impl_->core->publisher().delete_datawriter(impl_->writer);
+  impl_->core->release_topic(kTopic);
+}
+
+struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
+  std::shared_ptr<detail::ParticipantCore> core;
+  fdds::DataReader* reader = nullptr;
+  mutable std::mutex mutex;
+  mutable std::condition_variable changed;
+  std::map<std::string, std::string> agent_of;  // writer handle -> agent
+  std::set<std::string> lost_handles;           // lost before their sample was read
+  std::set<std::string> lost;
+
+  void on_data_available(fdds::DataReader* r) override {
+    msg::Header h;
+    fdds::SampleInfo info;
+    while (r->take_next_sample(&h, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(mutex);
+      const std::string key = handle_key(info.publication_handle);
+      agent_of[key] = h.source();
+      if (lost_handles.erase(key)) mark_lost(h.source());
+    }
+  }
+
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change <= 0) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    const std::string key = handle_key(status.last_publication_handle);
+    auto agent = agent_of.find(key);
+    if (agent == agent_of.end()) {
+      lost_handles.insert(key);
+      return;
+    }
+    mark_lost(agent->second);
+  }
+
+  void mark_lost(const std::string& agent) {
+    if (lost.insert(agent).second) spdlog::info("clock: DDS liveliness of {} lost", agent);
+    changed.notify_all();
+  }
+};
+
+LivelinessMonitor::LivelinessMonitor(const Participant& participant) : impl_(std::make_unique<Impl>()) {
+  impl_->core = participant.core();
+  fdds::Topic& topic = impl_->core->acquire_topic(kTopic, std::make_unique<msg::HeaderPubSubType>());
+  fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
+  q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  q.data_sharing().off();
+  q.liveliness(liveliness());
+  fdds::StatusMask mask = fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed();
+  impl_->reader = impl_->core->subscriber().create_datareader(&topic, q, impl_.get(), mask);
+  if (impl_->reader == nullptr) {
+    impl_->core->release_topic(kTopic);
+    throw DdsError("could not create the liveliness monitor on " + kTopic);
+  }
+}
+
+LivelinessMonitor::~LivelinessMonitor() {
+  // Detach the listener before deleting (it runs under the reader's lock).
+  impl_->reader->set_listener(nullptr);
+  impl_->core->subscriber().delete_datareader(impl_->reader);
+  impl_->core->release_topic(kTopic);
+}
+
+std::set<std::string> LivelinessMonitor::lost() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->lost;
+}
+
+bool LivelinessMonitor::wait_lost(const std::string& agent, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->changed.wait_for(lock, timeout, [&] { return impl_->lost.count(agent) > 0; });
+}
+
+}  // namespace covernet::dds

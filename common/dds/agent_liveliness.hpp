@@ -1,0 +1,54 @@
+#pragma once
+// Which agent processes are alive, by DDS liveliness (not a timer of ours):
+// every agent process keeps an AgentAliveBeacon, a writer on
+// covernet/agent_alive whose liveliness is AUTOMATIC with a lease of
+// kAgentLeaseMs (Fast DDS asserts it while the process runs); the clock's
+// LivelinessMonitor maps each such writer to its agent from the one sample
+// it wrote, and reports the agent lost when Fast DDS reports that writer's
+// liveliness lost (on_liveliness_changed) — a SIGKILLed process within about
+// one lease.
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace covernet::dds {
+
+class Participant;
+
+inline constexpr int kAgentLeaseMs = 1000;
+
+class AgentAliveBeacon {
+ public:
+  AgentAliveBeacon(const Participant& participant, const std::string& agent);
+  ~AgentAliveBeacon();
+  AgentAliveBeacon(const AgentAliveBeacon&) = delete;
+  AgentAliveBeacon& operator=(const AgentAliveBeacon&) = delete;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class LivelinessMonitor {
+ public:
+  explicit LivelinessMonitor(const Participant& participant);
+  ~LivelinessMonitor();
+  LivelinessMonitor(const LivelinessMonitor&) = delete;
+  LivelinessMonitor& operator=(const LivelinessMonitor&) = delete;
+
+  // Agents whose beacon's liveliness was lost since the monitor started.
+  std::set<std::string> lost() const;
+  // Blocks until `agent`'s liveliness is lost or `timeout` passes; true if lost.
+  bool wait_lost(const std::string& agent, std::chrono::milliseconds timeout) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace covernet::dds

@@ -1,0 +1,33 @@
+#include "dds/coverage_status_publisher.hpp"
+
+#include "covernet.h"
+#include "dds/qos.hpp"
+#include "dds/topic_names.hpp"
+#include "dds/typed_writer.hpp"
+
+namespace covernet::dds {
+
+struct CoverageStatusPublisher::Writer {
+  explicit Writer(const Participant& p) : w(p, topic::coverage_status, state()) {}
+  dds::Writer<msg::CoverageStatus> w;
+};
+
+CoverageStatusPublisher::CoverageStatusPublisher(const Participant& participant)
+    : writer_(std::make_unique<Writer>(participant)) {}
+
+CoverageStatusPublisher::~CoverageStatusPublisher() = default;
+
+void CoverageStatusPublisher::publish(double t, const std::vector<double>& coverage,
+                                      const core::CoverageScores& scores) {
+  msg::CoverageStatus s;
+  s.sim_time(t);
+  s.coverage(coverage);
+  s.h1(scores.h1_mean);
+  s.h2(scores.h2_quota_achieved);
+  s.h3(scores.h3_deviation);
+  s.h4(scores.h4_uncovered_reduction);
+  s.h5(scores.h5_quota_shortfall);
+  writer_->w.write(s);
+}
+
+}  // namespace covernet::dds

@@ -1,0 +1,33 @@
+#pragma once
+// The ropeway mission's end of `covernet sim` and `covernet run`: run the
+// in-process reference, or turn a finished distributed run (the ground
+// station's coverage.csv and coverage.json plus the clock's counters) into
+// summary.json, and print the coverage summary (final H1-H5, and before and
+// after a lost camera).
+
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/mission/ropeway_output.hpp"
+
+namespace covernet::cli {
+
+struct RopewaySimOptions {
+  std::string scenario;
+  std::string out;
+  bool every_step = false;
+  bool memory_stores = false;
+  bool quiet = false;
+};
+
+// `covernet sim` of a ropeway scenario; returns the exit code.
+int run_ropeway_sim(const RopewaySimOptions& options);
+
+// After `covernet run`: reads <out>/coverage.json, writes summary.json, prints; returns the exit code.
+int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RopewayRunInfo& run);
+
+void print_ropeway_summary(std::ostream& out, const nlohmann::json& summary, const std::string& dir);
+
+}  // namespace covernet::cli
