@@ -1,5 +1,7 @@
 #include "dds/agent_liveliness.hpp"
 
+#include <thread>
+
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -25,13 +27,19 @@ namespace covernet::dds {
 namespace {
 const std::string kTopic(topic::agent_alive);
 
-eprosima::fastrtps::Duration_t lease() { return {0, static_cast<std::uint32_t>(kAgentLeaseMs) * 1'000'000u}; }
+// Seconds and nanoseconds apart: Fast DDS loops forever on nanoseconds >= 1e9.
+eprosima::fastrtps::Duration_t millis(int ms) {
+  return eprosima::fastrtps::Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1'000'000u);
+}
 
 fdds::LivelinessQosPolicy liveliness() {
   fdds::LivelinessQosPolicy p;
-  p.kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  p.lease_duration = lease();
-  p.announcement_period = {0, static_cast<std::uint32_t>(kAgentLeaseMs / 4) * 1'000'000u};
+  // MANUAL_BY_TOPIC, asserted by the beacon's own thread: AUTOMATIC liveliness
+  // of a SIGKILLed process was never reported lost by Fast DDS 2.9 here (only
+  // its participant's 20 s lease would end it).
+  p.kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+  p.lease_duration = millis(kAgentLeaseMs);
+  p.announcement_period = millis(kAgentLeaseMs / 4);
   return p;
 }
 
@@ -45,6 +53,10 @@ std::string handle_key(const fdds::InstanceHandle_t& h) {
 struct AgentAliveBeacon::Impl {
   std::shared_ptr<detail::ParticipantCore> core;
   fdds::DataWriter* writer = nullptr;
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool stop = false;
+  std::thread asserter;
 };
 
 AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::string& agent)
@@ -66,9 +78,21 @@ AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::st
   msg::Header h;
   h.source(agent);
   if (!impl_->writer->write(&h)) throw DdsError("could not write the liveliness beacon of " + agent);
+  impl_->asserter = std::thread([impl = impl_.get()] {
+    std::unique_lock<std::mutex> lock(impl->mutex);
+    while (!impl->wake.wait_for(lock, std::chrono::milliseconds(kAgentLeaseMs / 4), [impl] { return impl->stop; })) {
+      impl->writer->assert_liveliness();
+    }
+  });
 }
 
 AgentAliveBeacon::~AgentAliveBeacon() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop = true;
+  }
+  impl_->wake.notify_all();
+  impl_->asserter.join();
   impl_->core->publisher().delete_datawriter(impl_->writer);
   impl_->core->release_topic(kTopic);
 }
@@ -121,7 +145,8 @@ LivelinessMonitor::LivelinessMonitor(const Participant& participant) : impl_(std
   q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
   q.data_sharing().off();
   q.liveliness(liveliness());
-  fdds::StatusMask mask = fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed();
+  fdds::StatusMask mask = fdds::StatusMask::none();
+  mask << fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed();
   impl_->reader = impl_->core->subscriber().create_datareader(&topic, q, impl_.get(), mask);
   if (impl_->reader == nullptr) {
     impl_->core->release_topic(kTopic);

@@ -1,8 +1,9 @@
 #pragma once
 // Which agent processes are alive, by DDS liveliness (not a timer of ours):
 // every agent process keeps an AgentAliveBeacon, a writer on
-// covernet/agent_alive whose liveliness is AUTOMATIC with a lease of
-// kAgentLeaseMs (Fast DDS asserts it while the process runs); the clock's
+// covernet/agent_alive whose liveliness is MANUAL_BY_TOPIC with a lease of
+// kAgentLeaseMs, asserted by a thread of its own every quarter lease while
+// the process runs; the clock's
 // LivelinessMonitor maps each such writer to its agent from the one sample
 // it wrote, and reports the agent lost when Fast DDS reports that writer's
 // liveliness lost (on_liveliness_changed) — a SIGKILLed process within about

@@ -5,6 +5,7 @@ add_library(covernet_process STATIC
   area_agent_process.cpp
   ground_station_dashboard.cpp
   hosted_agent.cpp
+  ropeway_agent_process.cpp
   scatter_agent_process.cpp
   stop_signal.cpp
 )

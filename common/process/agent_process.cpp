@@ -7,6 +7,7 @@
 #include "process/agent_process_options.hpp"
 #include "process/area_agent_process.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/ropeway_agent_process.hpp"
 #include "process/scatter_agent_process.hpp"
 #include "process/stop_signal.hpp"
 
@@ -24,6 +25,9 @@ int run_agent_process(int argc, char** argv, const char* role) {
         break;
       case core::MissionKind::scatter:
         run_scatter_agent(options, stop);
+        break;
+      case core::MissionKind::ropeway:
+        run_ropeway_agent(options, stop);
         break;
     }
     return 0;

@@ -50,6 +50,20 @@ set_tests_properties(scatter_run_equals_sim PROPERTIES LABELS "dds;integration" 
 if(COVERNET_SANITIZE)
   set_tests_properties(scatter_run_equals_sim PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+# Ropeway missions over DDS: one covernet-rope-camera per rope, run equals sim;
+# a camera killed for good is detected by DDS liveliness and its points stay covered.
+add_test(NAME ropeway_run_equals_sim
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-ropeway.yaml)
+add_test(NAME ropeway_run_camera_killed
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-ropeway-kill.yaml)
+set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+  LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
 # Faults from the scenario (kill -9 and restart of GN, gateway, ground station; a
 # frozen SN) and a 200 s GN-gateway outage: nothing lost or counted twice, run = sim.
 add_test(NAME fault_run_kill_restart

@@ -1,0 +1,60 @@
+#include "process/ropeway_agent_process.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "core/mission/mission_summary.hpp"
+#include "core/mission/ropeway_mission.hpp"
+#include "core/mission/ropeway_output.hpp"
+#include "dds/coverage_status_publisher.hpp"
+#include "dds/lockstep_agent_host.hpp"
+#include "process/hosted_agent.hpp"
+
+namespace covernet::process {
+
+namespace fs = std::filesystem;
+
+void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
+  const core::RopewayMission mission(core::load_ropeway_scenario_file(o.scenario_path));
+  require_agent(mission.agents(), o);
+  const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
+  const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
+
+  if (o.role != "ground_station") {
+    const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
+    host_field_agent(*participant, *agent, o, stop);
+    return;
+  }
+  if (o.http) spdlog::warn("{}: the dashboard does not cover ropeway missions yet; --http ignored", o.id);
+  core::RopewayStationAgent station(mission.station_config(), *store, mission.contacts());
+  const fs::path csv = fs::path(o.run_dir) / "coverage.csv";
+  std::ofstream out(csv, std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + csv.string());
+  out << core::coverage_csv_header();
+  dds::CoverageStatusPublisher status(*participant);
+  std::size_t lost_reported = 0;
+  dds::LockstepAgentHost host(*participant, station, o.clock_mode);
+  host.on_step([&](const core::StepInput& in, const core::StepOutput&) {
+    const std::vector<core::CoverageRow> rows = station.take_new_rows();
+    for (const core::CoverageRow& row : rows) out << core::coverage_csv_row(row);
+    if (!rows.empty()) {
+      out.flush();
+      const double until = std::min(in.time, mission.scenario().horizon);
+      status.publish(in.time, station.coverage().ratios(0.0, until), rows.back().scores);
+    }
+    for (; lost_reported < station.lost().size(); ++lost_reported) {
+      spdlog::warn("{}: camera {} lost at t = {} s", o.id, station.lost()[lost_reported].camera, in.time);
+    }
+  });
+  host.stop_when(&stop);
+  host.run();
+  core::write_text_file(fs::path(o.run_dir) / "coverage.json",
+                        core::coverage_json(mission.scenario(), station).dump(2) + "\n");
+  spdlog::info("{}: {} observations, coverage.json written", o.id, station.observations());
+}
+
+}  // namespace covernet::process
