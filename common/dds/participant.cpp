@@ -120,6 +120,18 @@ std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id) {
     return static_cast<std::uint32_t>(value);
 }
 
+std::optional<std::uint32_t> resolve_participant_id() {
+    const char* env = std::getenv(kParticipantIdEnv);
+    if (env == nullptr || *env == '\0') return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(env, &end, 10);
+    if (errno != 0 || end == env || *end != '\0' || value < 0 || value > 119) {
+        throw ConfigError(std::string("$") + kParticipantIdEnv + "='" + env + "' is not a participant id in [0, 119]");
+    }
+    return static_cast<std::uint32_t>(value);
+}
+
 namespace detail {
 
 ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id,
@@ -133,6 +145,9 @@ ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32
                           profile_file_.string());
     }
     qos.name(name_);
+    if (const std::optional<std::uint32_t> id = resolve_participant_id()) {
+        qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
+    }
     participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
     if (participant_ == nullptr) {
         throw DdsError("could not create DDS participant '" + name_ + "' in domain " +

@@ -23,6 +23,8 @@ class ParticipantCore;
 inline constexpr const char* kProfileEnv = "COVERNET_FASTDDS_PROFILE";
 /// Environment variable holding the DDS domain id (0..232).
 inline constexpr const char* kDomainEnv = "COVERNET_DOMAIN";
+/// Set by the launcher for a restarted process (see cli::ProcessGroup).
+inline constexpr const char* kParticipantIdEnv = "COVERNET_PARTICIPANT_ID";
 /// Name of the participant profile every covernet profile file must define.
 inline constexpr const char* kParticipantProfile = "covernet_participant";
 /// Largest domain id for which the RTPS port formula stays below 65535.
@@ -40,6 +42,12 @@ std::filesystem::path resolve_profile_file(
 /// The domain id to join: `explicit_id` if given, else $COVERNET_DOMAIN if set, else 0.
 /// Throws ConfigError if the value is not an integer in [0, kMaxDomainId].
 std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id = std::nullopt);
+
+/// The RTPS participant id to take: $COVERNET_PARTICIPANT_ID if set, else
+/// nullopt (Fast DDS picks the lowest free one). Throws ConfigError if the
+/// value is not an integer in [0, 119] (the ids the localhost profile's
+/// discovery reaches).
+std::optional<std::uint32_t> resolve_participant_id();
 
 struct ParticipantOptions {
     std::optional<std::filesystem::path> profile_file{};  ///< see resolve_profile_file

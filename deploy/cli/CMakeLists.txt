@@ -1,9 +1,11 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
-# The pure parts of --netns (addresses, nft rules, Fast DDS profiles), shared with the unit tests in tests/cli.
+# The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
+# profiles; the process group), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
   netns_fastdds_profile.cpp
   netns_plan.cpp
   packet_loss_rules.cpp
+  process_group.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(covernet_cli_netns PUBLIC covernet_core)
@@ -22,7 +24,6 @@ add_executable(covernet
   netns_topology.cpp
   plan_ropes_command.cpp
   plan_scatter_command.cpp
-  process_group.cpp
   replay_command.cpp
   run_command.cpp
   scatter_run_output.cpp

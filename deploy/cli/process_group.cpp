@@ -14,7 +14,19 @@ namespace covernet::cli {
 
 ProcessGroup::~ProcessGroup() { kill_all(); }
 
-pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path) {
+pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path,
+                          std::optional<unsigned> participant_id) {
+  // Built before fork: between fork and exec the child may only make
+  // async-signal-safe calls (the launcher has DDS threads), so no setenv.
+  const std::string id_var = "COVERNET_PARTICIPANT_ID=";
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (!participant_id || std::strncmp(*e, id_var.c_str(), id_var.size()) != 0) env_text.emplace_back(*e);
+  }
+  if (participant_id) env_text.push_back(id_var + std::to_string(*participant_id));
+  std::vector<char*> env;
+  for (std::string& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
   const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
   std::vector<char*> args;
@@ -31,7 +43,7 @@ pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::strin
     // Its own process group: a Ctrl-C at the terminal reaches the launcher,
     // which then stops the children in order instead of all dying at once.
     setpgid(0, 0);
-    execv(args[0], args.data());
+    execve(args[0], args.data(), env.data());
     std::fprintf(stderr, "exec %s failed: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
@@ -52,11 +64,19 @@ void ProcessGroup::start(const std::string& name, const std::vector<std::string>
 void ProcessGroup::restart(const std::string& name) {
   for (Child& c : children_) {
     if (c.name != name || c.running) continue;
-    c.pid = spawn(c.argv, c.log_path);
+    std::optional<unsigned> id;
+    if (fresh_ids_ && next_participant_id_ <= last_participant_id_) id = next_participant_id_++;
+    c.pid = spawn(c.argv, c.log_path, id);
     c.running = true;
     c.down_on_purpose = false;
     c.status = 0;
   }
+}
+
+void ProcessGroup::fresh_participant_ids_on_restart(unsigned first, unsigned last) {
+  fresh_ids_ = true;
+  next_participant_id_ = first;
+  last_participant_id_ = last;
 }
 
 void ProcessGroup::kill_on_purpose(const std::string& name) {

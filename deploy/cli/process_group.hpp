@@ -31,6 +31,12 @@ class ProcessGroup {
   std::optional<Failure> first_failure();
   // Starts an ended child again with the same command line and log.
   void restart(const std::string& name);
+  // From now on a restarted child gets $COVERNET_PARTICIPANT_ID = the next
+  // unused id of [first, last] (then Fast DDS's own choice again). With
+  // shared memory, a restart that takes its killed predecessor's id reopens
+  // that one's port segment, while peers keep writing to the old one: Fast
+  // DDS 2.9 then never delivers to the new process.
+  void fresh_participant_ids_on_restart(unsigned first, unsigned last);
   // Fault injection: SIGKILLs a running child and reaps it; until restart()
   // it counts as down on purpose, not as a failure.
   void kill_on_purpose(const std::string& name);
@@ -54,10 +60,15 @@ class ProcessGroup {
     int status = 0;
   };
   void reap(bool block);
-  static pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path);
+  // participant_id: the child's $COVERNET_PARTICIPANT_ID, if any.
+  static pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path,
+                     std::optional<unsigned> participant_id = std::nullopt);
   static std::string describe(const Child& c);
 
   std::vector<Child> children_;
+  unsigned next_participant_id_ = 0;
+  unsigned last_participant_id_ = 0;
+  bool fresh_ids_ = false;
 };
 
 }  // namespace covernet::cli

@@ -141,6 +141,13 @@ int run_mission(const RunOptions& o) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   ProcessGroup children;
+  // Over shared memory a restart must not reuse its predecessor's participant
+  // id (see ProcessGroup). The first lives take the lowest ids (each agent
+  // one, the launcher a few); restarts take ids above them, up to the 119
+  // that the localhost profile's discovery reaches.
+  if (!netns && plan.agents.size() + 8 < 119) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
+  }
   std::vector<std::string> ids;
   try {
     for (const core::AgentSpec& spec : plan.agents) {

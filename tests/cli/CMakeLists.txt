@@ -19,10 +19,12 @@ covernet_target_options(covernet_cli_tests)
 set_target_properties(covernet_cli_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_cli_tests)
 
-# The pure parts of `covernet run --netns` (addresses, nft rules, Fast DDS profile), in-process.
+# The parts of `covernet run` that need no DDS (--netns addresses, nft rules,
+# Fast DDS profile; the process group), in-process.
 add_executable(covernet_cli_netns_tests
   test_netns_plan.cpp
   test_packet_loss_rules.cpp
+  test_process_group.cpp
 )
 target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest::gtest_main)
 covernet_target_options(covernet_cli_netns_tests)

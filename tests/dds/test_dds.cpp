@@ -212,6 +212,26 @@ TEST(DomainId, InvalidValuesAreRejectedWithTheVariableName) {
     EXPECT_THROW(dds::resolve_domain_id(dds::kMaxDomainId + 1), dds::ConfigError);
 }
 
+TEST(ParticipantId, ComesFromTheEnvironmentAndIsChecked) {
+    {
+        ScopedEnv env(dds::kParticipantIdEnv, std::nullopt);
+        EXPECT_EQ(dds::resolve_participant_id(), std::nullopt);
+    }
+    {
+        ScopedEnv env(dds::kParticipantIdEnv, "37");
+        EXPECT_EQ(dds::resolve_participant_id(), 37u);
+    }
+    for (const char* bad : {"x", "-2", "120", "5 "}) {
+        ScopedEnv env(dds::kParticipantIdEnv, bad);
+        try {
+            dds::resolve_participant_id();
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const dds::ConfigError& e) {
+            EXPECT_TRUE(contains(e.what(), dds::kParticipantIdEnv)) << e.what();
+        }
+    }
+}
+
 TEST(DomainId, ParticipantJoinsTheRequestedDomain) {
     dds::Participant p({.domain_id = 5u, .name = "domain-test"});
     EXPECT_EQ(p.domain_id(), 5u);
