@@ -43,22 +43,17 @@ class TimelineFile {
 
 void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
   const core::AreaMission mission(core::load_area_scenario_file(o.scenario_path));
-  require_agent(mission.agents(), o);
-  const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
-  const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
-
-  if (o.role != "ground_station") {
-    const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
-    host_field_agent(*participant, *agent, o, stop);
-    return;
-  }
+  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop);
+  if (!station_resources) return;
+  core::SqliteBundleStore& store = *station_resources->store;
+  const dds::Participant& participant = *station_resources->participant;
   core::ReportLog log(o.stores() / (o.id + "-reports.db"));
-  core::GroundStationAgent station(mission.ground_station_config(), *store, mission.contacts(), &log);
+  core::GroundStationAgent station(mission.ground_station_config(), store, mission.contacts(), &log);
   spdlog::info("{}: {} reports on record, MSCR {:.4f}", o.id, station.delivered(), station.mscr().mscr());
   TimelineFile timeline(fs::path(o.run_dir) / "mscr.csv", station.timeline());
-  GroundStationDashboard dashboard(mission, *participant, station, o.run_dir, o.http);
-  dds::LockstepAgentHost host(*participant, station, o.clock_mode);
-  dds::MscrStatusPublisher status(*participant);
+  GroundStationDashboard dashboard(mission, participant, station, o.run_dir, o.http);
+  dds::LockstepAgentHost host(participant, station, o.clock_mode);
+  dds::MscrStatusPublisher status(participant);
   host.on_step([&](const core::StepInput&, const core::StepOutput& out) {
     const std::vector<core::MscrRow> rows = station.take_new_rows();
     timeline.append(rows);

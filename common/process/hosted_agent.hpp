@@ -3,7 +3,9 @@
 // id names an agent of this role, open its persistent store and its
 // participant, and host a field agent on the bus until the clock says stop.
 
+#include <atomic>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,5 +36,26 @@ std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptio
 // Steps `agent` under the clock until it says stop or `stop` turns true.
 void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
                       const std::atomic<bool>& stop);
+
+// What the ground station's body of each mission kind builds its station on.
+struct GroundStationResources {
+  std::unique_ptr<core::SqliteBundleStore> store;
+  std::unique_ptr<dds::Participant> participant;
+};
+
+// The start of every mission kind's body: checks the id, opens its store and
+// participant, and hosts a field agent (made by `mission.make_agent`) to the
+// end. Returns the resources when `o` names the ground station instead,
+// whose body differs per kind.
+template <class Mission>
+std::optional<GroundStationResources> host_unless_ground_station(const Mission& mission, const AgentProcessOptions& o,
+                                                                 const std::atomic<bool>& stop) {
+  require_agent(mission.agents(), o);
+  GroundStationResources r{open_agent_store(o), open_agent_participant(o)};
+  if (o.role == "ground_station") return r;
+  const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *r.store);
+  host_field_agent(*r.participant, *agent, o, stop);
+  return std::nullopt;
+}
 
 }  // namespace covernet::process

@@ -26,24 +26,19 @@ void append(std::ofstream& out, const std::vector<core::ScatterDrop>& drops) {
 
 void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
   const core::ScatterMission mission(core::load_scatter_scenario_file(o.scenario_path));
-  require_agent(mission.agents(), o);
-  const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
-  const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
-
-  if (o.role != "ground_station") {
-    const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
-    host_field_agent(*participant, *agent, o, stop);
-    return;
-  }
+  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop);
+  if (!station_resources) return;
+  core::SqliteBundleStore& store = *station_resources->store;
+  const dds::Participant& participant = *station_resources->participant;
   if (o.http) spdlog::warn("{}: the dashboard does not cover scatter missions yet; --http ignored", o.id);
-  core::ScatterPlannerAgent planner(mission.planner_config(), *store);
+  core::ScatterPlannerAgent planner(mission.planner_config(), store);
   spdlog::info("{}: {} drops on record", o.id, planner.drops().size());
   const fs::path csv = fs::path(o.run_dir) / "scatter_run.csv";
   std::ofstream out(csv, std::ios::trunc);
   if (!out) throw std::runtime_error("cannot write " + csv.string());
   out << core::scatter_drop_csv_header();
   append(out, planner.take_new_drops());
-  dds::LockstepAgentHost host(*participant, planner, o.clock_mode);
+  dds::LockstepAgentHost host(participant, planner, o.clock_mode);
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {
     const std::vector<core::ScatterDrop> drops = planner.take_new_drops();
     for (const core::ScatterDrop& d : drops) {

@@ -21,16 +21,6 @@ std::string num(double v) {
   return buf;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 }  // namespace
 
 std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates, const std::vector<ScatterPoint>& homes,
@@ -58,7 +48,7 @@ std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates, const s
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
                     num(height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += "<text x=\"" + num(f.margin) + "\" y=\"28\" font-size=\"16\">" + escape(title) + "</text>\n";
+  svg += "<text x=\"" + num(f.margin) + "\" y=\"28\" font-size=\"16\">" + xml_escape(title) + "</text>\n";
   const auto& palette = chart_palette();
   svg += "<g id=\"candidates\" fill=\"#bbbbbb\">\n";
   for (const auto& c : candidates) {

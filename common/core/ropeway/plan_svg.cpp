@@ -3,20 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace covernet::core {
+#include "core/plot/svg_chart.hpp"  // xml_escape
 
-namespace {
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-}  // namespace
+namespace covernet::core {
 
 std::string plan_svg(const std::vector<Vec3>& points, const RopePlan& plan, const std::string& title) {
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
@@ -47,7 +36,7 @@ std::string plan_svg(const std::vector<Vec3>& points, const RopePlan& plan, cons
   out += buf;
   out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"22\" font-size=\"15\">", margin);
-  out += buf + escape(title) + "</text>\n";
+  out += buf + xml_escape(title) + "</text>\n";
   std::snprintf(buf, sizeof buf,
                 "<text x=\"%.1f\" y=\"40\" font-size=\"11\" fill=\"#555\">plan view, 1 m = %.2f px; "
                 "blue: ropes, orange: merged points (hollow: empty), black: monitoring points</text>\n",
