@@ -12,24 +12,7 @@
 #               counted twice, and the mission completes.
 set -euo pipefail
 kind=$1; bin=$2; shift 2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
-  exit 1
-}
-
-check_delivery() {
-  local dir=$1 gen del dup
-  gen=$(field "$dir" generated); del=$(field "$dir" delivered); dup=$(field "$dir" duplicates_dropped)
-  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
-  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
-  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr), expected 1.0"
-  echo "  $dir: generated $gen, delivered $del, duplicates dropped $dup"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)

@@ -14,23 +14,7 @@
 #           station during the outage; `covernet run` equals sim.
 set -euo pipefail
 kind=$1; bin=$2; scenario=$3; baseline=${4:-}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
-  exit 1
-}
-check_delivery() {
-  local dir=$1 gen del
-  gen=$(field "$dir" generated); del=$(field "$dir" delivered)
-  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
-  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
-  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr), expected 1.0"
-  echo "  $(basename "$dir"): generated $gen, delivered $del, duplicates dropped $(field "$dir" duplicates_dropped)"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 no_children_left() {
   sleep 0.2
   ! pgrep -f "bin/covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"

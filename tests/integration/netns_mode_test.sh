@@ -13,17 +13,10 @@
 #   - prints the wall-time cost of the loss against the same mission at 0 %.
 set -euo pipefail
 bin=$1; scenario=$2; outage_scenario=${3:-}
-work=$(mktemp -d)
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 chmod 755 "$work"
-trap 'rm -rf "$work"' EXIT
 PATH="$PATH:/usr/sbin:/sbin"
 
-field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
-  exit 1
-}
 check_clean() {
   local what=$1
   [[ -z "$(ip netns list)" ]] || fail "$what: namespaces left: $(ip netns list | tr '\n' ' ')"
@@ -32,13 +25,6 @@ check_clean() {
   [[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "$what: shared-memory files left"
   ! pgrep -f "covernet-(sn|gn|gateway|ground-station) |fast-discovery-server" > /dev/null ||
     fail "$what: processes left"
-}
-check_delivery() {
-  local dir=$1 gen del
-  gen=$(field "$dir" generated); del=$(field "$dir" delivered)
-  [[ "$gen" -gt 0 ]] || fail "$dir: nothing generated"
-  [[ "$gen" == "$del" ]] || fail "$dir: generated $gen but delivered $del"
-  [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr)"
 }
 wall() { field "$1" wall_s; }
 

@@ -7,15 +7,7 @@
 # three lines that describe the execution itself (mode, processes, wall_s).
 set -euo pipefail
 bin=$1; shift
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
-  exit 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 execution_lines='^  "(mode|processes|wall_s)": '
 
 for scenario in "$@"; do
