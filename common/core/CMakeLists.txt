@@ -29,9 +29,11 @@ add_library(covernet_core STATIC
   dashboard/client_queue.cpp
   dashboard/dashboard_event.cpp
   dashboard/dashboard_hub.cpp
+  dashboard/dashboard_json.cpp
   dashboard/dashboard_state.cpp
   dashboard/event_log.cpp
   dashboard/http_address.cpp
+  dashboard/scatter_dashboard_feed.cpp
   dashboard/sse_frame.cpp
   dtn/bundle.cpp
   dtn/bundle_store.cpp

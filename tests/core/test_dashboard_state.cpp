@@ -40,7 +40,12 @@ TEST(DashboardState, FoldsEachKind) {
   EXPECT_EQ(j["links"]["sn0|gn0"]["up"], true);
   EXPECT_EQ(s.seq(), 6u);
   EXPECT_DOUBLE_EQ(j["t"].get<double>(), 6.0);
-  s.apply(ev(7, "end", 6));
+  s.apply(ev(7, "drop", 6.5, {{"sensor", 0}, {"landed", {1.5, 2}}, {"cumulative_delta", 0.25}}));
+  ASSERT_EQ(s.snapshot()["drops"].size(), 1u);
+  EXPECT_EQ(s.snapshot()["drops"][0]["landed"], json::array({1.5, 2}));
+  EXPECT_DOUBLE_EQ(s.snapshot()["drops"][0]["t"].get<double>(), 6.5);
+  EXPECT_FALSE(s.snapshot()["latest"].contains("drop"));
+  s.apply(ev(8, "end", 6.5));
   EXPECT_TRUE(s.snapshot()["finished"].get<bool>());
 }
 

@@ -3,22 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/dashboard/dashboard_json.hpp"
+
 namespace covernet::core {
-
-namespace {
-nlohmann::json xyz(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
-// JSON has no infinity: an endless segment or range-less link is null.
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},         {"held", c.held},
-          {"peak_held", c.peak_held},         {"transmissions", c.transmissions},
-          {"retransmissions", c.retransmissions}, {"lost_transmissions", c.lost_transmissions},
-          {"duplicates_dropped", c.duplicates_dropped}, {"expired", c.expired},
-          {"delivered", c.delivered},         {"rejected", c.rejected}};
-}
-}  // namespace
 
 AreaDashboardFeed::AreaDashboardFeed(const AreaMission& mission, DashboardHub& hub)
     : mission_(mission), hub_(hub), grid_(mission.scenario().side, mission.scenario().depth) {
@@ -35,8 +22,8 @@ void AreaDashboardFeed::publish_mission() {
     nlohmann::json j = {{"id", a.id}, {"role", a.role}};
     // The gateway and the ground station have no place in the scenario (their
     // links have no range); the page draws them beside the area.
-    if (a.role == "gateway") j["display"] = xyz({s.side * 1.08, s.side * 0.30, 0.0});
-    if (a.role == "ground_station") j["display"] = xyz({s.side * 1.08, s.side * 0.08, 0.0});
+    if (a.role == "gateway") j["display"] = xyz_json({s.side * 1.08, s.side * 0.30, 0.0});
+    if (a.role == "ground_station") j["display"] = xyz_json({s.side * 1.08, s.side * 0.08, 0.0});
     agents.push_back(std::move(j));
   }
   nlohmann::json links = nlohmann::json::array();
@@ -61,12 +48,11 @@ void AreaDashboardFeed::on_telemetry(const std::string& agent, const Telemetry& 
   if (it != motion_.end() && it->second == telemetry) return;
   motion_[agent] = telemetry;
   latest_t_ = std::max(latest_t_, t);
-  const MotionSegment& m = telemetry.motion;
   hub_.publish("telemetry", t,
                {{"agent", agent},
                 {"role", telemetry.role},
                 {"activity", telemetry.activity},
-                {"segment", {{"t0", m.t_begin}, {"t1", finite_or_null(m.t_end)}, {"from", xyz(m.from)}, {"to", xyz(m.to)}}}});
+                {"segment", segment_json(telemetry.motion)}});
   update_links(t);
 }
 

@@ -16,6 +16,7 @@ DashboardState::DashboardState(std::string mode) {
             {"mscr_history", nlohmann::json::array()},
             {"blocks", nlohmann::json::array()},
             {"links", nlohmann::json::object()},
+            {"drops", nlohmann::json::array()},
             {"latest", nlohmann::json::object()}};
 }
 
@@ -52,6 +53,10 @@ void DashboardState::apply(const DashboardEvent& e) {
     const std::string a = f.value("a", "");
     const std::string b = f.value("b", "");
     state_["links"][a + "|" + b] = {{"a", a}, {"b", b}, {"up", f.value("up", false)}, {"t", e.t}};
+  } else if (e.kind == "drop") {
+    nlohmann::json d = f;
+    d["t"] = e.t;
+    state_["drops"].push_back(std::move(d));
   } else if (e.kind == "end") {
     state_["finished"] = true;
   } else {

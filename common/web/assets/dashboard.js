@@ -10,7 +10,7 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 
 function emptyState(mode) {
   return { mode, seq: 0, t: 0, finished: false, mission: null, agents: {}, counters: {},
-           mscr: null, mscr_history: [], blocks: [], links: {}, latest: {} };
+           mscr: null, mscr_history: [], blocks: [], links: {}, drops: [], latest: {} };
 }
 
 function applyEvent(state, ev) {
@@ -32,9 +32,14 @@ function applyEvent(state, ev) {
       break;
     case 'block': state.blocks.push([ev.col, ev.row, ev.t]); break;
     case 'link': state.links[ev.a + '|' + ev.b] = { a: ev.a, b: ev.b, up: ev.up, t: ev.t }; break;
+    case 'drop': {
+      const d = Object.assign({}, ev); delete d.seq; delete d.kind;
+      state.drops.push(d);
+      break;
+    }
     case 'end': state.finished = true; break;
     default: {
-      // A later panel's kind (scatter, ropeway): kept, drawn by its panel if any.
+      // A later panel's kind (ropeway): kept, drawn by its panel if any.
       const copy = Object.assign({}, ev); delete copy.seq; delete copy.kind;
       state.latest[ev.kind] = copy;
     }
@@ -67,7 +72,7 @@ function shade(f) {
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
-const ROLE_COLOUR = { sn: '#d9480f', gn: '#1971c2', gateway: '#5f3dc4', ground_station: '#2b8a3e' };
+const ROLE_COLOUR = { sn: '#d9480f', gn: '#1971c2', gateway: '#5f3dc4', ground_station: '#2b8a3e', uav: '#1971c2' };
 
 function totals(counters) {
   const sum = { generated: 0, delivered: 0, duplicates_dropped: 0, retransmissions: 0 };
@@ -148,6 +153,128 @@ function drawMap(state, t) {
   }
 }
 
+// Scatter mission: the candidate grid, each drone's home, where it is and the
+// target it flies to, and per recorded drop its target, its true landing
+// (numbered by sensor) and the line between them.
+function drawScatterMap(state, t) {
+  const svg = document.getElementById('scatter-map');
+  svg.replaceChildren();
+  const m = state.mission;
+  if (!m || m.kind !== 'scatter') return;
+  const pts = m.candidates.concat(m.agents.filter(a => a.home).map(a => a.home));
+  const xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
+  const pad = Math.max(m.spacing, 0.5);
+  const x0 = Math.min(...xs) - pad, x1 = Math.max(...xs) + pad, y0 = Math.min(...ys) - pad, y1 = Math.max(...ys) + pad;
+  const size = Math.max(x1 - x0, y1 - y0);
+  svg.setAttribute('viewBox', `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
+  const world = el('g', { transform: 'scale(1 -1)' }, svg);  // field y grows upwards
+  const r = size / 90, stroke = size / 500;
+  const label = (g, x, y, s, cls) => {
+    // Inline style: the page's `.agent text` rule is sized for the area map.
+    const e = el('text', { x, y: -y, transform: 'scale(1 -1)', style: `font-size: ${size / 36}px`, class: cls || '' }, g);
+    e.textContent = s;
+  };
+  for (const c of m.candidates) el('circle', { cx: c[0], cy: c[1], r: r * 0.6, fill: '#adb5bd', class: 'candidate' }, world);
+  for (const a of m.agents) {
+    if (!a.home) continue;
+    el('rect', { x: a.home[0] - r, y: a.home[1] - r, width: 2 * r, height: 2 * r, fill: 'none', stroke: '#1971c2',
+                 'stroke-width': stroke, class: 'home' }, world);
+  }
+  const drops = state.drops.filter(d => d.t <= t);
+  for (const d of drops) {
+    el('line', { x1: d.target[0], y1: d.target[1], x2: d.landed[0], y2: d.landed[1], stroke: '#868e96',
+                 'stroke-width': stroke, 'stroke-dasharray': `${size / 150} ${size / 200}` }, world);
+    const k = r * 0.9;
+    el('path', { d: `M ${d.target[0] - k} ${d.target[1] - k} L ${d.target[0] + k} ${d.target[1] + k} ` +
+                    `M ${d.target[0] - k} ${d.target[1] + k} L ${d.target[0] + k} ${d.target[1] - k}`,
+                 stroke: '#c92a2a', 'stroke-width': stroke * 2, class: 'target' }, world);
+    const g = el('g', { class: 'landing', 'data-sensor': String(d.sensor) }, world);
+    el('circle', { cx: d.landed[0], cy: d.landed[1], r, fill: '#e8590c', stroke: '#fff', 'stroke-width': stroke }, g);
+    label(g, d.landed[0] + r, d.landed[1] + r, String(d.sensor + 1));
+  }
+  for (const a of m.agents) {
+    if (a.role !== 'uav') continue;
+    const live = state.agents[a.id];
+    const p = live && live.segment ? positionAt(live.segment, t) : a.home;
+    if (live && live.activity === 'to target' && live.segment && t < (live.segment.t1 ?? Infinity)) {
+      const to = live.segment.to;
+      el('circle', { cx: to[0], cy: to[1], r: r * 1.8, fill: 'none', stroke: '#c92a2a', 'stroke-width': stroke,
+                     class: 'current-target' }, world);
+    }
+    if (live) {
+      const tr = live.track.filter(q => q[0] <= t).map(q => `${q[1]},${q[2]}`);
+      if (p) tr.push(`${p[0]},${p[1]}`);
+      if (tr.length > 1) {
+        el('polyline', { points: tr.join(' '), fill: 'none', stroke: ROLE_COLOUR.uav, 'stroke-width': stroke,
+                         'stroke-opacity': 0.4, class: 'track' }, world);
+      }
+    }
+    if (!p) continue;
+    const g = el('g', { class: 'agent', 'data-agent': a.id, 'data-role': a.role,
+                        transform: `translate(${p[0]} ${p[1]})` }, world);
+    el('path', { d: `M 0 ${1.6 * r} L ${1.4 * r} ${-r} L ${-1.4 * r} ${-r} Z`, fill: ROLE_COLOUR.uav, stroke: '#fff',
+                 'stroke-width': stroke }, g);
+    label(g, 1.6 * r, 1.6 * r, a.id);
+  }
+}
+
+// Cumulative delta against the number of sensors recorded.
+function drawDeltaChart(state, t) {
+  const svg = document.getElementById('delta-chart');
+  svg.replaceChildren();
+  const m = state.mission;
+  if (!m || m.kind !== 'scatter') return;
+  const W = 400, H = 180, L = 36, B = 18;
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const drops = state.drops.filter(d => d.t <= t);
+  const all = state.drops.map(d => d.cumulative_delta);
+  const ymax = Math.max(1e-9, ...all);
+  const n = Math.max(m.sensors, 1);
+  const x = i => L + (W - L - 8) * i / n, y = v => (H - B) - (H - B - 8) * v / ymax;
+  el('line', { x1: L, y1: y(0), x2: W - 5, y2: y(0), stroke: '#999' }, svg);
+  el('line', { x1: L, y1: y(0), x2: L, y2: 5, stroke: '#999' }, svg);
+  const lab = (x0, y0, s) => { const e = el('text', { x: x0, y: y0, 'font-size': 10 }, svg); e.textContent = s; };
+  lab(2, y(0) + 4, '0'); lab(2, y(ymax) + 4, ymax.toPrecision(3));
+  lab(W - 70, H - 4, `${n} sensors`);
+  if (drops.length === 0) return;
+  let d = `M ${x(0)} ${y(0)}`;
+  drops.forEach((q, i) => { d += ` L ${x(i + 1)} ${y(q.cumulative_delta)}`; });
+  el('path', { d, fill: 'none', stroke: '#111', 'stroke-width': 2, class: 'delta-line' }, svg);
+  drops.forEach((q, i) => el('circle', { cx: x(i + 1), cy: y(q.cumulative_delta), r: 2.5, fill: '#e8590c' }, svg));
+}
+
+function drawScatterNumbers(state, t) {
+  const m = state.mission;
+  if (!m || m.kind !== 'scatter') return;
+  const drops = state.drops.filter(d => d.t <= t);
+  const last = drops[drops.length - 1];
+  const cum = last ? last.cumulative_delta : 0;
+  const c = text('scatter-delta', cum.toFixed(4)); c.dataset.value = String(cum);
+  const n = text('scatter-drops', String(drops.length)); n.dataset.value = String(drops.length);
+  text('scatter-planned', String(m.sensors));
+  text('scatter-method', m.method);
+  const table = document.getElementById('drop-table');
+  table.replaceChildren();
+  const head = document.createElement('tr');
+  for (const h of ['sensor', 'drone', 'target', 'landed', 'δ', 'Σδ']) {
+    const th = document.createElement('th'); th.textContent = h; head.appendChild(th);
+  }
+  table.appendChild(head);
+  const xy = p => `(${p[0].toFixed(2)}, ${p[1].toFixed(2)})`;
+  for (const d of drops) {
+    const tr = document.createElement('tr');
+    tr.className = 'drop-row';
+    tr.dataset.sensor = String(d.sensor);
+    tr.dataset.landedX = String(d.landed[0]); tr.dataset.landedY = String(d.landed[1]);
+    tr.dataset.delta = String(d.delta); tr.dataset.cumulative = String(d.cumulative_delta);
+    for (const v of [String(d.sensor + 1), d.drone, `#${d.target_index} ${xy(d.target)}`, xy(d.landed),
+                     d.delta.toFixed(4), d.cumulative_delta.toFixed(4)]) {
+      const td = document.createElement('td'); td.textContent = v; tr.appendChild(td);
+    }
+    table.appendChild(tr);
+  }
+}
+
 function drawChart(state, t) {
   const svg = document.getElementById('chart');
   svg.replaceChildren();
@@ -206,9 +333,13 @@ function viewTime() { return replay ? replay.t : state.t; }
 function render() {
   dirty = false;
   const t = viewTime();
+  document.body.dataset.mission = state.mission ? state.mission.kind : '';
   drawMap(state, t);
   drawChart(state, t);
   drawNumbers(state, t);
+  drawScatterMap(state, t);
+  drawDeltaChart(state, t);
+  drawScatterNumbers(state, t);
 }
 function redraw() { if (!dirty) { dirty = true; requestAnimationFrame(render); } }
 
