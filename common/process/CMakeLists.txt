@@ -6,6 +6,8 @@ add_library(covernet_process STATIC
   ground_station_dashboard.cpp
   hosted_agent.cpp
   scatter_agent_process.cpp
+  scatter_station_dashboard.cpp
+  station_dashboard.cpp
   stop_signal.cpp
 )
 target_include_directories(covernet_process PUBLIC ${PROJECT_SOURCE_DIR}/common)

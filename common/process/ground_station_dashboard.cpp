@@ -2,28 +2,15 @@
 
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
-#include <chrono>
-#include <fstream>
-#include <thread>
-
-#include "core/dashboard/event_log.hpp"
+#include <vector>
 
 namespace covernet::process {
-
-namespace {
-core::DashboardHubOptions hub_options(const std::filesystem::path& run_dir) {
-  core::DashboardHubOptions o;
-  o.log_path = run_dir / core::kDashboardEventLog;
-  return o;
-}
-}  // namespace
 
 GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission, const dds::Participant& participant,
                                                const core::GroundStationAgent& station,
                                                const std::filesystem::path& run_dir,
                                                const std::optional<core::HttpAddress>& http)
-    : station_(station), hub_(hub_options(run_dir)), feed_(mission, hub_) {
+    : station_(station), service_(run_dir), feed_(mission, service_.hub()) {
   feed_.publish_mission();
   // A restarted station starts its log over with what it already holds.
   feed_.on_reports(station.accepted());
@@ -36,19 +23,12 @@ GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission,
   callbacks.step_done = [this](const std::string& agent, std::uint64_t step, const core::AgentCounters& c) {
     feed_.on_step_done(agent, step, c);
   };
-  monitor_ = std::make_unique<dds::MissionMonitor>(participant, std::move(callbacks));
-  if (http) {
-    server_ = std::make_unique<web::DashboardServer>(hub_);
-    // The default port may be taken (another mission): any free one will do, it is printed.
-    const core::HttpAddress bound = server_->start(*http, /*fallback_to_any_port=*/true);
-    std::ofstream(run_dir / "dashboard" / "address") << bound.url() << "\n";
-    spdlog::info("dashboard: {}", bound.url());
-  }
+  service_.start(participant, std::move(callbacks), http);
 }
 
 GroundStationDashboard::~GroundStationDashboard() {
   try {
-    if (!finished_) finish();
+    finish();
   } catch (const std::exception& e) {
     spdlog::warn("dashboard: {}", e.what());
   }
@@ -64,22 +44,7 @@ void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_ro
 }
 
 void GroundStationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
-  finished_ = true;
-  // The clock had every last step-done report before it said stop; ours may
-  // still be on the way.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  monitor_.reset();  // takes what has arrived, then stops
-  feed_.publish_end();
-  hub_.flush();
-  if (server_) {
-    // Open pages get the end event before the streams close; a late page can
-    // still load the final state while we linger.
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(linger_s, 0.3));
-    while (std::chrono::steady_clock::now() < until && !(stop && stop->load())) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    server_->stop();
-  }
+  service_.finish([this] { feed_.publish_end(); }, linger_s, stop);
 }
 
 }  // namespace covernet::process

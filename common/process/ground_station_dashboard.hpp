@@ -1,5 +1,5 @@
 #pragma once
-// The ground station's dashboard: records the event stream into
+// An area mission's ground-station dashboard: records the event stream into
 // <run>/dashboard/events.jsonl and, when given an address, serves the page.
 // Fed from the station's step hook (MSCR rows, new reports) and from a
 // MissionMonitor (segments, counters of every agent); the step hook only
@@ -8,16 +8,13 @@
 #include <atomic>
 #include <cstddef>
 #include <filesystem>
-#include <memory>
 #include <optional>
 
 #include "core/agents/ground_station_agent.hpp"
 #include "core/dashboard/area_dashboard_feed.hpp"
-#include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/http_address.hpp"
 #include "core/mission/area_mission.hpp"
-#include "dds/mission_monitor.hpp"
-#include "web/dashboard_server.hpp"
+#include "process/station_dashboard.hpp"
 
 namespace covernet::process {
 
@@ -38,12 +35,9 @@ class GroundStationDashboard {
 
  private:
   const core::GroundStationAgent& station_;
-  core::DashboardHub hub_;
+  StationDashboard service_;
   core::AreaDashboardFeed feed_;
   std::size_t reports_seen_ = 0;
-  std::unique_ptr<dds::MissionMonitor> monitor_;
-  std::unique_ptr<web::DashboardServer> server_;
-  bool finished_ = false;
 };
 
 }  // namespace covernet::process

@@ -12,6 +12,7 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/scatter_station_dashboard.hpp"
 
 namespace covernet::process {
 
@@ -35,7 +36,6 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
     host_field_agent(*participant, *agent, o, stop);
     return;
   }
-  if (o.http) spdlog::warn("{}: the dashboard does not cover scatter missions yet; --http ignored", o.id);
   core::ScatterPlannerAgent planner(mission.planner_config(), *store);
   spdlog::info("{}: {} drops on record", o.id, planner.drops().size());
   const fs::path csv = fs::path(o.run_dir) / "scatter_run.csv";
@@ -43,6 +43,7 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   if (!out) throw std::runtime_error("cannot write " + csv.string());
   out << core::scatter_drop_csv_header();
   append(out, planner.take_new_drops());
+  ScatterStationDashboard dashboard(mission, *participant, planner, o.run_dir, o.http);
   dds::LockstepAgentHost host(*participant, planner, o.clock_mode);
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {
     const std::vector<core::ScatterDrop> drops = planner.take_new_drops();
@@ -51,9 +52,11 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
                    d.landed.x, d.landed.y, d.delta);
     }
     append(out, drops);
+    dashboard.after_step();
   });
   host.stop_when(&stop);
   host.run();
+  dashboard.finish(o.linger_s, &stop);
   spdlog::info("{}: {} of {} drops recorded", o.id, planner.drops().size(), mission.scenario().sensors);
 }
 

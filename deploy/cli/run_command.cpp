@@ -148,8 +148,7 @@ int run_mission(const RunOptions& o) {
       if (o.no_spawn) continue;
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
-      // The scatter station has no dashboard panel yet.
-      if (spec.role == "ground_station" && !scatter) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }

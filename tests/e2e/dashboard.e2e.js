@@ -1,8 +1,12 @@
 // End-to-end: a short mission over DDS, watched in Debian's headless chromium.
 // Usage: node dashboard.e2e.js BIN_DIR SCENARIO OUT_DIR
-// Checks that the page's MSCR and counters equal the run's summary.json, that
-// the map shows every agent, that replay serves the same final state and its
-// slider goes back in time; saves screenshots into OUT_DIR.
+// Area scenario: checks that the page's MSCR and counters equal the run's
+// summary.json, that the map shows every agent, that replay serves the same
+// final state and its slider goes back in time. Scatter scenario (`kind:
+// scatter`): the page's drops (landings, delta, cumulative delta) equal
+// scatter_run.csv and summary.json, the map shows every drone, every
+// candidate and every landing, and replay's slider goes back in time. Saves
+// screenshots into OUT_DIR.
 'use strict';
 const { chromium } = require('playwright-core');
 const { spawn } = require('child_process');
@@ -32,6 +36,74 @@ async function waitFor(what, fn, ms = 60000) {
 
 function exited(child) {
   return new Promise(resolve => child.on('exit', (code, signal) => resolve(code === null ? signal : code)));
+}
+
+const scatter = /^kind:\s*scatter\b/m.test(fs.readFileSync(scenario, 'utf8'));
+
+async function scatterNumbers(page) {
+  return page.evaluate(() => ({
+    mission: document.body.dataset.mission,
+    delta: Number(document.getElementById('scatter-delta').dataset.value),
+    drops: Number(document.getElementById('scatter-drops').dataset.value),
+    rows: [...document.querySelectorAll('#drop-table tr.drop-row')].map(r => ({
+      sensor: Number(r.dataset.sensor), x: Number(r.dataset.landedX), y: Number(r.dataset.landedY),
+      delta: Number(r.dataset.delta), cumulative: Number(r.dataset.cumulative) })),
+    drones: document.querySelectorAll('#scatter-map g.agent[data-role="uav"]').length,
+    candidates: document.querySelectorAll('#scatter-map circle.candidate').length,
+    landings: document.querySelectorAll('#scatter-map g.landing').length,
+    areaShown: document.getElementById('map').getClientRects().length > 0,
+  }));
+}
+
+function readCsv(file) {
+  const [head, ...lines] = fs.readFileSync(file, 'utf8').trim().split('\n');
+  const keys = head.split(',');
+  return lines.map(l => Object.fromEntries(l.split(',').map((v, i) => [keys[i], keys[i] === 'drone' ? v : Number(v)])));
+}
+
+const close = (a, b) => Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b));
+
+async function checkScatter(page, summary) {
+  const csv = readCsv(path.join(runDir, 'scatter_run.csv'));
+  const live = await scatterNumbers(page);
+  await page.screenshot({ path: path.join(outDir, 'scatter.png'), fullPage: true });
+  console.log('page: ' + JSON.stringify(Object.assign({}, live, { rows: live.rows.length })));
+  check(live.mission === 'scatter' && !live.areaShown, 'the page shows the scatter panel, not the area map');
+  check(summary.drops_recorded > 0 && live.drops === summary.drops_recorded && csv.length === live.drops,
+        `drops on the page ${live.drops} = summary ${summary.drops_recorded} = scatter_run.csv ${csv.length}`);
+  check(close(live.delta, summary.cumulative_delta), `cumulative delta ${live.delta} = summary ${summary.cumulative_delta}`);
+  const same = csv.length === live.rows.length && csv.every((c, i) => {
+    const r = live.rows[i];
+    return r.sensor === c.sensor && close(r.x, c.landed_x) && close(r.y, c.landed_y) && close(r.delta, c.delta) &&
+           close(r.cumulative, c.cumulative_delta);
+  });
+  check(same, 'every drop on the page (sensor, landing, delta, cumulative delta) equals scatter_run.csv');
+  check(live.drones === summary.drones, `map shows ${live.drones} drones, the mission has ${summary.drones}`);
+  check(live.landings === csv.length, `map shows ${live.landings} landings`);
+  check(live.candidates > 0, `map shows ${live.candidates} candidates`);
+  return live;
+}
+
+async function checkScatterReplay(page, summary) {
+  const end = await scatterNumbers(page);
+  check(end.drops === summary.drops_recorded && close(end.delta, summary.cumulative_delta),
+        `replay at the end: ${end.drops} drops, cumulative delta ${end.delta}`);
+  const half = await slideToHalf(page);
+  const mid = await scatterNumbers(page);
+  await page.screenshot({ path: path.join(outDir, 'scatter-replay-half.png'), fullPage: true });
+  check(mid.drops < end.drops && mid.landings === mid.drops && mid.delta < end.delta,
+        `replay at t = ${half.toFixed(1)}: ${mid.drops} < ${end.drops} drops, delta ${mid.delta} < ${end.delta}`);
+}
+
+async function slideToHalf(page) {
+  const half = await page.evaluate(() => {
+    const s = document.getElementById('slider');
+    s.value = String(Number(s.max) / 2);
+    s.dispatchEvent(new Event('input'));
+    return Number(s.max) / 2;
+  });
+  await sleep(300);
+  return half;
 }
 
 async function pageNumbers(page) {
@@ -79,18 +151,22 @@ async function pageNumbers(page) {
     check(/dashboard at http:\/\/127\.0\.0\.1:\d+\//.test(runErr), 'covernet run printed the dashboard address');
     if (code !== 0) console.log(runErr);
     const summary = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
-    const live = await pageNumbers(page);
-    await page.screenshot({ path: path.join(outDir, 'dashboard.png'), fullPage: true });
-    console.log('page: ' + JSON.stringify(live));
-    check(Math.abs(live.mscr - summary.final_mscr) < 1e-12, `MSCR ${live.mscr} = summary ${summary.final_mscr}`);
-    check(live.generated === summary.generated, `generated ${live.generated} = ${summary.generated}`);
-    check(live.delivered === summary.delivered, `delivered ${live.delivered} = ${summary.delivered}`);
-    check(live.duplicates === summary.duplicates_dropped, `duplicates ${live.duplicates} = ${summary.duplicates_dropped}`);
-    check(live.retransmissions === summary.retransmissions,
-          `retransmissions ${live.retransmissions} = ${summary.retransmissions}`);
-    const agents = Object.keys(summary.agents).length;
-    check(agents > 0 && live.agents === agents, `map shows ${live.agents} agents, the mission has ${agents}`);
-    check(live.blocks > 0, `map shades ${live.blocks} sensed blocks`);
+    if (scatter) {
+      await checkScatter(page, summary);
+    } else {
+      const live = await pageNumbers(page);
+      await page.screenshot({ path: path.join(outDir, 'dashboard.png'), fullPage: true });
+      console.log('page: ' + JSON.stringify(live));
+      check(Math.abs(live.mscr - summary.final_mscr) < 1e-12, `MSCR ${live.mscr} = summary ${summary.final_mscr}`);
+      check(live.generated === summary.generated, `generated ${live.generated} = ${summary.generated}`);
+      check(live.delivered === summary.delivered, `delivered ${live.delivered} = ${summary.delivered}`);
+      check(live.duplicates === summary.duplicates_dropped, `duplicates ${live.duplicates} = ${summary.duplicates_dropped}`);
+      check(live.retransmissions === summary.retransmissions,
+            `retransmissions ${live.retransmissions} = ${summary.retransmissions}`);
+      const agents = Object.keys(summary.agents).length;
+      check(agents > 0 && live.agents === agents, `map shows ${live.agents} agents, the mission has ${agents}`);
+      check(live.blocks > 0, `map shades ${live.blocks} sensed blocks`);
+    }
 
     // Replay the recorded run: same final numbers; the slider goes back in time.
     const replay = spawn(path.join(binDir, 'covernet'), ['replay', runDir, '--http', '127.0.0.1:0', '--for', '120'],
@@ -102,20 +178,18 @@ async function pageNumbers(page) {
     await page.goto(replayUrl);
     await page.waitForSelector('body[data-status="replay"]');
     await sleep(300);
-    const end = await pageNumbers(page);
-    check(Math.abs(end.mscr - summary.final_mscr) < 1e-12 && end.delivered === summary.delivered,
-          `replay at the end: MSCR ${end.mscr}, delivered ${end.delivered}`);
-    const half = await page.evaluate(() => {
-      const s = document.getElementById('slider');
-      s.value = String(Number(s.max) / 2);
-      s.dispatchEvent(new Event('input'));
-      return Number(s.max) / 2;
-    });
-    await sleep(300);
-    const mid = await pageNumbers(page);
-    await page.screenshot({ path: path.join(outDir, 'replay-half.png'), fullPage: true });
-    check(mid.mscr < end.mscr && mid.blocks < end.blocks,
-          `replay at t = ${half.toFixed(1)}: MSCR ${mid.mscr} < ${end.mscr}, ${mid.blocks} < ${end.blocks} blocks`);
+    if (scatter) {
+      await checkScatterReplay(page, summary);
+    } else {
+      const end = await pageNumbers(page);
+      check(Math.abs(end.mscr - summary.final_mscr) < 1e-12 && end.delivered === summary.delivered,
+            `replay at the end: MSCR ${end.mscr}, delivered ${end.delivered}`);
+      const half = await slideToHalf(page);
+      const mid = await pageNumbers(page);
+      await page.screenshot({ path: path.join(outDir, 'replay-half.png'), fullPage: true });
+      check(mid.mscr < end.mscr && mid.blocks < end.blocks,
+            `replay at t = ${half.toFixed(1)}: MSCR ${mid.mscr} < ${end.mscr}, ${mid.blocks} < ${end.blocks} blocks`);
+    }
     replay.kill('SIGTERM');
     check((await replayExit) === 0, 'covernet replay stops cleanly on SIGTERM');
   } catch (e) {

@@ -79,8 +79,12 @@ add_test(NAME dashboard_api
 add_test(NAME dashboard_e2e_browser
   COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e)
+add_test(NAME dashboard_e2e_browser_scatter
+  COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-scatter-two-drones.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e_scatter)
 set_tests_properties(dashboard_api PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
-set_tests_properties(dashboard_e2e_browser PROPERTIES LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)
+set_tests_properties(dashboard_e2e_browser dashboard_e2e_browser_scatter PROPERTIES
+  LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # `covernet run --netns`: one namespace per process, 30 % real packet loss on
 # SN-GN and GN-gateway, then a bandwidth cap and a real outage: timeline equal

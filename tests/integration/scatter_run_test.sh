@@ -5,6 +5,8 @@
 # plus the ground station) must record every drop and write the same
 # scatter_run.csv and summary.json as `covernet sim`, byte for byte, except the
 # three lines that describe the execution itself (mode, processes, wall_s).
+# The run has its dashboard on (the default): results unchanged, and its
+# event log holds one drop event per recorded drop and ends with the end.
 set -euo pipefail
 bin=$1; shift
 work=$(mktemp -d)
@@ -33,7 +35,10 @@ for scenario in "$@"; do
   cmp <(grep -Ev "$execution_lines" "$work/$name-sim/summary.json") \
       <(grep -Ev "$execution_lines" "$work/$name-run/summary.json") || fail "$name: run and sim summaries differ"
   cmp "$work/$name-sim/scatter_map.svg" "$work/$name-run/scatter_map.svg" || fail "$name: maps differ"
-  echo "  $sensors drops recorded; scatter_run.csv, summary.json and scatter_map.svg equal sim"
+  events=$work/$name-run/dashboard/events.jsonl
+  [[ $(grep -c '"kind":"drop"' "$events") -eq "$sensors" ]] || fail "$name: $events has not one drop event per drop"
+  tail -1 "$events" | grep -q '"kind":"end"' || fail "$name: $events does not end with the mission's end"
+  echo "  $sensors drops recorded; scatter_run.csv, summary.json and scatter_map.svg equal sim; $sensors drop events"
   for log in "$work/$name-run"/logs/*.log; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done

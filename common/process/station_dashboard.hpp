@@ -1,0 +1,49 @@
+#pragma once
+// What every mission kind's ground-station dashboard shares: the hub that
+// records <run>/dashboard/events.jsonl, the MissionMonitor that watches the
+// bus for the feed, and (given an address) the web server. A mission's feed
+// publishes into hub(); start() begins watching and serving once the feed
+// has published the mission; finish() drains the monitor, lets the feed say
+// "end", and stops serving after the linger time.
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "core/dashboard/dashboard_hub.hpp"
+#include "core/dashboard/http_address.hpp"
+#include "dds/mission_monitor.hpp"
+#include "web/dashboard_server.hpp"
+
+namespace covernet::process {
+
+class StationDashboard {
+ public:
+  // Throws std::runtime_error if the event log cannot be written.
+  explicit StationDashboard(const std::filesystem::path& run_dir);
+  ~StationDashboard();
+  StationDashboard(const StationDashboard&) = delete;
+  StationDashboard& operator=(const StationDashboard&) = delete;
+
+  core::DashboardHub& hub() { return hub_; }
+  // Writes <run_dir>/dashboard/address (the page's URL) once serving.
+  void start(const dds::Participant& participant, dds::MissionMonitorCallbacks callbacks,
+             const std::optional<core::HttpAddress>& http);
+  // The mission is over: what the monitor has is taken, publish_end() is
+  // called, the log flushed; the page stays up `linger_s` more seconds (or
+  // until *stop is set), then serving stops. Only the first call acts.
+  void finish(const std::function<void()>& publish_end, double linger_s = 0.0,
+              const std::atomic<bool>* stop = nullptr);
+  bool finished() const { return finished_; }
+
+ private:
+  std::filesystem::path run_dir_;
+  core::DashboardHub hub_;
+  std::unique_ptr<dds::MissionMonitor> monitor_;
+  std::unique_ptr<web::DashboardServer> server_;
+  bool finished_ = false;
+};
+
+}  // namespace covernet::process
