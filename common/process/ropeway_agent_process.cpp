@@ -20,15 +20,10 @@ namespace fs = std::filesystem;
 
 void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
   const core::RopewayMission mission(core::load_ropeway_scenario_file(o.scenario_path));
-  require_agent(mission.agents(), o);
-  const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
-  const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
-
-  if (o.role != "ground_station") {
-    const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
-    host_field_agent(*participant, *agent, o, stop);
-    return;
-  }
+  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop);
+  if (!station_resources) return;
+  const std::unique_ptr<core::SqliteBundleStore>& store = station_resources->store;
+  const std::unique_ptr<dds::Participant>& participant = station_resources->participant;
   if (o.http) spdlog::warn("{}: the dashboard does not cover ropeway missions yet; --http ignored", o.id);
   core::RopewayStationAgent station(mission.station_config(), *store, mission.contacts());
   const fs::path csv = fs::path(o.run_dir) / "coverage.csv";

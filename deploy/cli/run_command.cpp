@@ -142,6 +142,13 @@ int run_mission(const RunOptions& o) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   ProcessGroup children;
+  // Over shared memory a restart must not reuse its predecessor's participant
+  // id (see ProcessGroup). The first lives take the lowest ids (each agent
+  // one, the launcher a few); restarts take ids above them, up to the 119
+  // that the localhost profile's discovery reaches.
+  if (!netns && plan.agents.size() + 8 < 119) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
+  }
   std::vector<std::string> ids;
   try {
     for (const core::AgentSpec& spec : plan.agents) {
@@ -149,8 +156,7 @@ int run_mission(const RunOptions& o) {
       if (o.no_spawn) continue;
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
-      // The scatter and ropeway stations have no dashboard panel yet.
-      if (spec.role == "ground_station" && !scatter && !ropeway) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
