@@ -38,6 +38,8 @@ add_library(covernet_core STATIC
   dtn/contact_model.cpp
   dtn/dtn_node.cpp
   dtn/memory_bundle_store.cpp
+  dtn/published_steps_log.cpp
+  dtn/transport_delay.cpp
   dtn/report_log.cpp
   dtn/sqlite_bundle_store.cpp
   dtn/sqlite_database.cpp

@@ -1,6 +1,7 @@
 # covernet_dds: the only code in covernet that includes Fast DDS headers.
 add_library(covernet_dds STATIC
   envelope_conversion.cpp
+  impaired_outbox.cpp
   lockstep_agent_host.cpp
   lockstep_clock.cpp
   mission_monitor.cpp

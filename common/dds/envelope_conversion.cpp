@@ -181,6 +181,7 @@ msg::AgentCounters to_idl(const core::AgentCounters& c) {
   out.transmissions(c.transmissions);
   out.retransmissions(c.retransmissions);
   out.lost_transmissions(c.lost_transmissions);
+  out.transport_delayed(c.transport_delayed);
   out.duplicates_dropped(c.duplicates_dropped);
   out.expired(c.expired);
   out.delivered(c.delivered);
@@ -196,6 +197,7 @@ core::AgentCounters from_idl(const msg::AgentCounters& c) {
   out.transmissions = c.transmissions();
   out.retransmissions = c.retransmissions();
   out.lost_transmissions = c.lost_transmissions();
+  out.transport_delayed = c.transport_delayed();
   out.duplicates_dropped = c.duplicates_dropped();
   out.expired = c.expired();
   out.delivered = c.delivered();

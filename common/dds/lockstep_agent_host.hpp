@@ -3,6 +3,10 @@
 // gathers exactly the envelopes announced for it from the previous step, sorts
 // them as `covernet sim` does, steps the agent, publishes what it sent and
 // reports the step done. In real-time mode it takes whatever has arrived.
+// With a published-steps log, a restarted process first publishes again what
+// its predecessor published in its last two steps (and re-reports the last),
+// so peers that restarted at the same time miss nothing; receivers take each
+// envelope once, by (sender, step, sequence).
 
 #include <atomic>
 #include <cstdint>
@@ -10,6 +14,11 @@
 #include <string>
 
 #include "core/agents/agent.hpp"
+#include "core/dtn/transport_delay.hpp"
+
+namespace covernet::core {
+class PublishedStepsLog;
+}
 
 namespace covernet::dds {
 
@@ -24,7 +33,8 @@ inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 struct AgentHostStats {
   std::uint64_t steps = 0;
   std::uint64_t malformed = 0;  // envelopes from the bus that were not valid messages
-  std::uint64_t stale = 0;      // envelopes from an earlier step (replayed after a restart)
+  std::uint64_t stale = 0;      // envelopes consumed before (replayed after a restart), dropped
+  std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
 };
 
 class LockstepAgentHost {
@@ -42,6 +52,15 @@ class LockstepAgentHost {
   void report_mscr(MscrProbe probe) { mscr_ = std::move(probe); }
   // Polled while waiting: a set flag (e.g. from a SIGTERM handler) ends run().
   void stop_when(const std::atomic<bool>* flag) { stop_flag_ = flag; }
+  // Logs each step's publications before they go out (and reads the log at start).
+  void keep_published_steps(core::PublishedStepsLog* log) { log_ = log; }
+  // Models the links' transport loss and bandwidth cap for envelopes to each
+  // peer (processes sharing one network; --netns applies them to real packets).
+  using ImpairmentOf = std::function<core::TransportImpairment(const std::string& to)>;
+  void impair_transport(ImpairmentOf impairment_of, std::uint64_t seed) {
+    impairment_of_ = std::move(impairment_of);
+    transport_seed_ = seed;
+  }
 
   // Returns when the clock says stop.
   AgentHostStats run();
@@ -54,6 +73,9 @@ class LockstepAgentHost {
   StepHook hook_;
   MscrProbe mscr_;
   const std::atomic<bool>* stop_flag_ = nullptr;
+  core::PublishedStepsLog* log_ = nullptr;
+  ImpairmentOf impairment_of_;
+  std::uint64_t transport_seed_ = 0;
 };
 
 }  // namespace covernet::dds

@@ -95,7 +95,9 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
       reports.clear();
       io_->done.take(reports);
       for (const msg::StepDone& d : reports) {
-        if (d.step() == kReadyStep) missing.erase(d.source());
+        if (d.step() != kReadyStep) continue;
+        missing.erase(d.source());
+        if (options_.on_rejoin) options_.on_rejoin(d.source());
       }
     }
     if (!started.empty()) spdlog::info("clock: {} agent(s) rejoined before step {}", started.size(), step);
@@ -109,9 +111,6 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
   std::uint64_t step = 0;
   std::uint64_t previous = kReadyStep;
   const auto wall_start = std::chrono::steady_clock::now();
-  // What each agent announced it sent in the previous step, by recipient.
-  std::map<std::string, std::map<std::string, std::uint64_t>> sent_before;
-  std::map<std::string, std::map<std::string, std::uint64_t>> sent_now;
 
   for (;;) {
     msg::ClockTick tick;
@@ -121,28 +120,20 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     tick.stop(false);
     tick.revision(0);
     std::set<std::string> waiting;
-    std::set<std::string> restarted;
-    // The inbox each active agent must hold, less what restarted senders
-    // announced: a process killed after announcing may never have sent it.
-    auto fill_expected = [&] {
-      tick.expected().clear();
-      for (std::size_t i = 0; i < options_.agents.size(); ++i) {
-        if (!scheduler.active(i, step)) continue;
-        std::uint64_t n = scheduler.inbox(i);
-        for (const std::string& r : restarted) n -= std::min(n, sent_before[r][options_.agents[i]]);
-        if (n == 0) continue;
+    // The inbox each active agent must hold: everything announced. A sender
+    // killed after announcing publishes its last steps again once restarted
+    // (LockstepAgentHost::keep_published_steps), so nothing announced goes missing.
+    for (std::size_t i = 0; i < options_.agents.size(); ++i) {
+      if (!scheduler.active(i, step)) continue;
+      waiting.insert(options_.agents[i]);
+      tick.active().push_back(options_.agents[i]);
+      if (const std::uint64_t n = scheduler.inbox(i); n > 0) {
         msg::SentCount c;
         c.recipient(options_.agents[i]);
         c.count(n);
         tick.expected().push_back(c);
       }
-    };
-    for (std::size_t i = 0; i < options_.agents.size(); ++i) {
-      if (!scheduler.active(i, step)) continue;
-      waiting.insert(options_.agents[i]);
-      tick.active().push_back(options_.agents[i]);
     }
-    fill_expected();
     if (!lockstep) {
       const auto due = wall_start + std::chrono::duration<double>(tick.sim_time() / options_.rate);
       std::this_thread::sleep_until(due);
@@ -154,28 +145,26 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     }
     io_->ticks.write(tick);
 
-    sent_now.clear();
     auto absorb = [&](const msg::StepDone& d) {
       auto agent = index.find(d.source());
       if (agent == index.end()) return;
       if (d.step() == kReadyStep) {
-        // A process announcing itself mid-mission restarted: re-issue the step.
+        // A process announcing itself mid-mission restarted: re-issue the step,
+        // so that it finds the current tick newest in its replayed history.
         spdlog::warn("clock: {} restarted; re-issuing step {}", d.source(), step);
-        restarted.insert(d.source());
-        fill_expected();
+        if (options_.on_rejoin) options_.on_rejoin(d.source());
         tick.revision(tick.revision() + 1);
         io_->ticks.write(tick);
         return;
       }
-      // A restarted agent may re-report a step it finished before (without
-      // counters); in lockstep only the current step's reports count.
+      // A restarted agent re-reports the step it finished last (as logged,
+      // counters included); in lockstep only the current step's reports count.
       if (lockstep && d.step() != step) return;
       status.counters[d.source()] = from_idl(d.counters());
       if (d.mscr() > 0.0) status.mscr = d.mscr();
       if (d.step() != step || !waiting.erase(d.source())) return;
       for (const msg::SentCount& c : d.sent()) {
         if (auto to = index.find(c.recipient()); to != index.end()) scheduler.deliver(to->second, c.count());
-        sent_now[d.source()][c.recipient()] += c.count();
       }
       scheduler.report(agent->second, d.next_event_step(), d.finished());
     };
@@ -208,7 +197,6 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
 
     const std::optional<std::uint64_t> next = scheduler.next_step();
     if (!next) break;
-    sent_before = std::move(sent_now);
     previous = step;
     step = *next;
   }

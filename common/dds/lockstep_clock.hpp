@@ -41,6 +41,9 @@ struct ClockOptions {
   using RetryRejoinFn = std::function<bool(const std::string& agent)>;
   RetryRejoinFn retry_rejoin;
   double rejoin_timeout_s = 15.0;
+  // Called whenever an agent announces itself mid-mission (it restarted), so
+  // a launcher that restarted it on its own (--restart) knows it rejoined.
+  std::function<void(const std::string& agent)> on_rejoin;
 };
 
 struct ClockStatus {

@@ -63,7 +63,7 @@ fdds::DataReaderQos reader(bool keep_all, std::int32_t depth) {
 }  // namespace
 
 const QosProfile& reliable_stream() {
-    static const QosProfile profile{"reliable_stream", writer(true, qos::kStreamWriterDepth),
+    static const QosProfile profile{"reliable_stream", writer(false, qos::kStreamWriterDepth),
                                     reader(true, qos::kStreamReaderDepth)};
     return profile;
 }

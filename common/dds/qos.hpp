@@ -22,20 +22,25 @@ struct QosProfile {
 };
 
 namespace qos {
-/// Samples a reliable_stream writer keeps: the window of unacknowledged samples before
-/// write() blocks, and what a late-joining reader is replayed.
-inline constexpr std::int32_t kStreamWriterDepth = 2000;
+/// Samples a reliable_stream writer keeps: what a late-joining (restarted) reader is
+/// replayed, and how far a matched reader may fall behind before the oldest samples are
+/// gone for it. The writer never waits for acknowledgements: the reader of a killed
+/// process stays matched until its DDS lease ends and acknowledges nothing, and a
+/// KEEP_ALL writer would block (then fail) on it. Lockstep receivers only ever need
+/// the newest step's samples.
+inline constexpr std::int32_t kStreamWriterDepth = 5000;
 /// Untaken samples a reliable_stream reader buffers before it stops acknowledging
 /// (then writers retransmit later: slower, never lost). Memory is used only when needed.
 inline constexpr std::int32_t kStreamReaderDepth = 100000;
-/// How long write() may block on a full writer history before it throws.
+/// How long write() may block (KEEP_ALL writers only; reliable_stream writers do not) before it throws.
 inline constexpr std::int32_t kMaxBlockingSeconds = 5;
 /// Writer heartbeat: acknowledgements (and history space) come back within ~this.
 inline constexpr std::uint32_t kHeartbeatPeriodNs = 10'000'000;
 }  // namespace qos
 
 /// Data that must arrive exactly once and in order (bundles, acks, reports, barrier
-/// messages): RELIABLE, KEEP_ALL, TRANSIENT_LOCAL, bounded history, data sharing off.
+/// messages): RELIABLE, TRANSIENT_LOCAL, writer KEEP_LAST kStreamWriterDepth (never
+/// blocks), reader KEEP_ALL, data sharing off.
 /// A reader that matches late (or restarts) is replayed the writer's newest
 /// kStreamWriterDepth samples, so receivers must tolerate seeing a sample again.
 const QosProfile& reliable_stream();

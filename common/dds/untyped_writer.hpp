@@ -35,7 +35,7 @@ public:
     UntypedWriter(const UntypedWriter&) = delete;
     UntypedWriter& operator=(const UntypedWriter&) = delete;
 
-    /// Queues one sample (blocks while a KEEP_ALL history is full). Throws DdsError on
+    /// Queues one sample (a KEEP_ALL writer blocks while its history is full). Throws DdsError on
     /// failure, because a dropped sample on a reliable stream is a lost message.
     void write(const void* sample);
     /// True once every matched reader acknowledged every sample written so far.

@@ -16,6 +16,9 @@ std::optional<int> parse_agent_process_options(int argc, char** argv, const char
   app.add_option("--id", out.id, "Agent id in the mission (e.g. sn0, gn0, uav0, ground_station)")->required();
   app.add_option("--run-dir", out.run_dir, "Run folder: stores/ and the mission's outputs go there")->required();
   app.add_option("--mode", mode, "Clock mode")->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_flag("--model-transport", out.model_transport,
+               "Delay envelopes as the links' packet_loss and bandwidth would (processes on one network; with "
+               "real links leave it off)");
   if (out.role == "ground_station") {
     app.add_option("--http", http, "Serve the dashboard at ADDR:PORT (port 0: any free one)");
     app.add_option("--linger", out.linger_s, "Keep serving the dashboard this many seconds after the mission")

@@ -20,6 +20,9 @@ struct AgentProcessOptions {
   dds::ClockMode clock_mode = dds::ClockMode::lockstep;
   std::optional<core::HttpAddress> http;  // ground station only
   double linger_s = 0.0;                  // ground station only
+  // Model the links' packet_loss and bandwidth as delivery delays (the
+  // launcher sets it when the processes share one network, i.e. not --netns).
+  bool model_transport = false;
 
   std::filesystem::path stores() const { return std::filesystem::path(run_dir) / "stores"; }
 };

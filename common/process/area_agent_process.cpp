@@ -9,6 +9,7 @@
 
 #include "core/mission/area_mission.hpp"
 #include "core/agents/ground_station_agent.hpp"
+#include "core/dtn/contact_model.hpp"
 #include "core/dtn/report_log.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/mscr_status_publisher.hpp"
@@ -47,9 +48,19 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
   const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
 
+  // The application-level transport model of this agent's links.
+  auto configure = [&](dds::LockstepAgentHost& host) {
+    if (!o.model_transport) return;
+    host.impair_transport(
+        [&mission, id = o.id](const std::string& to) {
+          const core::LinkSpec* link = mission.link_between(id, to);
+          return link ? core::TransportImpairment{link->packet_loss, link->bandwidth} : core::TransportImpairment{};
+        },
+        core::mix64(mission.scenario().seed ^ core::stable_hash(o.id)));
+  };
   if (o.role != "ground_station") {
     const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
-    host_field_agent(*participant, *agent, o, stop);
+    host_field_agent(*participant, *agent, o, stop, configure);
     return;
   }
   core::ReportLog log(o.stores() / (o.id + "-reports.db"));
@@ -57,7 +68,10 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   spdlog::info("{}: {} reports on record, MSCR {:.4f}", o.id, station.delivered(), station.mscr().mscr());
   TimelineFile timeline(fs::path(o.run_dir) / "mscr.csv", station.timeline());
   GroundStationDashboard dashboard(mission, *participant, station, o.run_dir, o.http);
+  const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
   dds::LockstepAgentHost host(*participant, station, o.clock_mode);
+  host.keep_published_steps(published.get());
+  configure(host);
   dds::MscrStatusPublisher status(*participant);
   host.on_step([&](const core::StepInput&, const core::StepOutput& out) {
     const std::vector<core::MscrRow> rows = station.take_new_rows();

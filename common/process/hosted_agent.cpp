@@ -22,6 +22,11 @@ std::unique_ptr<core::SqliteBundleStore> open_agent_store(const AgentProcessOpti
   return store;
 }
 
+std::unique_ptr<core::PublishedStepsLog> open_published_steps_log(const AgentProcessOptions& o) {
+  std::filesystem::create_directories(o.stores());
+  return std::make_unique<core::PublishedStepsLog>(o.stores() / (o.id + "-published.db"));
+}
+
 std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o) {
   dds::ParticipantOptions options;
   options.name = "covernet-" + o.id;
@@ -29,8 +34,12 @@ std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptio
 }
 
 void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
-                      const std::atomic<bool>& stop) {
+                      const std::atomic<bool>& stop,
+                      const std::function<void(dds::LockstepAgentHost&)>& configure) {
+  const std::unique_ptr<core::PublishedStepsLog> log = open_published_steps_log(o);
   dds::LockstepAgentHost host(participant, agent, o.clock_mode);
+  host.keep_published_steps(log.get());
+  if (configure) configure(host);
   host.stop_when(&stop);
   host.run();
 }

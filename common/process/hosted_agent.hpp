@@ -3,12 +3,14 @@
 // id names an agent of this role, open its persistent store and its
 // participant, and host a field agent on the bus until the clock says stop.
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/dtn/published_steps_log.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
 #include "dds/participant.hpp"
@@ -28,11 +30,17 @@ void require_agent(const std::vector<core::AgentSpec>& agents, const AgentProces
 // <run>/stores/<id>.db, created if needed.
 std::unique_ptr<core::SqliteBundleStore> open_agent_store(const AgentProcessOptions& o);
 
+// <run>/stores/<id>-published.db: what the agent publishes each step, for
+// its successor after a kill (LockstepAgentHost::keep_published_steps).
+std::unique_ptr<core::PublishedStepsLog> open_published_steps_log(const AgentProcessOptions& o);
+
 // A participant named after the agent.
 std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o);
 
-// Steps `agent` under the clock until it says stop or `stop` turns true.
+// Steps `agent` under the clock until it says stop or `stop` turns true,
+// logging each step's publications; `configure` may set up the host further.
 void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
-                      const std::atomic<bool>& stop);
+                      const std::atomic<bool>& stop,
+                      const std::function<void(dds::LockstepAgentHost&)>& configure = {});
 
 }  // namespace covernet::process

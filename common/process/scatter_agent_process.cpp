@@ -43,7 +43,9 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   if (!out) throw std::runtime_error("cannot write " + csv.string());
   out << core::scatter_drop_csv_header();
   append(out, planner.take_new_drops());
+  const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
   dds::LockstepAgentHost host(*participant, planner, o.clock_mode);
+  host.keep_published_steps(published.get());
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {
     const std::vector<core::ScatterDrop> drops = planner.take_new_drops();
     for (const core::ScatterDrop& d : drops) {

@@ -18,6 +18,7 @@ LaunchPlan load_launch_plan(const std::string& path) {
     plan.dt = s.dt;
     plan.limit_step = s.limit_step();
     plan.agents = core::ScatterMission(s).agents();
+    plan.faults = s.faults;
     plan.scatter = std::move(s);
   } else {
     core::AreaScenario s = core::load_area_scenario_file(path);
@@ -26,6 +27,7 @@ LaunchPlan load_launch_plan(const std::string& path) {
     plan.dt = s.dt;
     plan.limit_step = s.limit_step();
     plan.agents = core::AreaMission(s).agents();
+    plan.faults = s.faults;
     plan.area = std::move(s);
   }
   return plan;

@@ -21,6 +21,7 @@ struct LaunchPlan {
   double dt = 0.5;
   std::uint64_t limit_step = 0;
   std::vector<core::AgentSpec> agents;
+  std::vector<core::Fault> faults;               // the scenario's `faults:`, either kind
   std::optional<core::AreaScenario> area;        // set for kind area
   std::optional<core::ScatterScenario> scatter;  // set for kind scatter
 };

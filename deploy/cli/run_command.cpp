@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -87,11 +88,9 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (plan.area) {
-    if (const std::string why = FaultInjector::unsupported(plan.area->faults, o.mode == "lockstep"); !why.empty()) {
-      std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
-      return kExitBadInput;
-    }
+  if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
+    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
   }
 
   const fs::path out(o.out);
@@ -128,14 +127,16 @@ int run_mission(const RunOptions& o) {
     }
   }
 
-  // Real-link impairments need real links; the emulated ones apply anyway.
+  // Without real links the agents model the transport's loss and bandwidth
+  // themselves (LockstepAgentHost::impair_transport).
+  bool model_transport = false;
   if (!netns && mission) {
     for (const HostLink& l : mission_host_links(mission->agents(), *plan.area)) {
-      if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) {
-        std::cerr << "covernet run: note: links." << l.link
-                  << ".packet_loss and .bandwidth act on real packets and apply with --netns only\n";
-        break;
-      }
+      if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) model_transport = true;
+    }
+    if (model_transport) {
+      std::cerr << "covernet run: links' packet_loss and bandwidth are modelled by the agents (delays, no "
+                   "real packets; --netns applies them to real packets)\n";
     }
   }
 
@@ -150,6 +151,7 @@ int run_mission(const RunOptions& o) {
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
       // The scatter station has no dashboard panel yet.
       if (spec.role == "ground_station" && !scatter) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      if (model_transport) argv.push_back("--model-transport");
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
@@ -173,13 +175,17 @@ int run_mission(const RunOptions& o) {
   clock_options.skip_idle = !o.every_step;
   clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   clock_options.rate = o.rate;
-  // Scatter scenarios have no faults key (yet).
-  FaultInjector faults(plan.area ? plan.area->faults : std::vector<core::Fault>{}, plan.dt,
-                       clock_options.mode == dds::ClockMode::lockstep, children);
+  FaultInjector faults(plan.faults, plan.dt, clock_options.mode == dds::ClockMode::lockstep, children);
   clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
     return faults.before_step(step, active);
   };
   clock_options.retry_rejoin = [&](const std::string& agent) { return faults.retry_restart(agent); };
+  // Processes restarted after a death, until they announce themselves: now
+  // and then Fast DDS 2.9 never discovers the participant replacing a
+  // SIGKILLed one, and the mission would wait for it forever.
+  std::map<std::string, std::chrono::steady_clock::time_point> rejoining;
+  int rejoin_retries_left = 3;
+  clock_options.on_rejoin = [&](const std::string& agent) { rejoining.erase(agent); };
   auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
   // Our own participant maps the segments of the children it talked to: it
   // must be gone before orphaned files can be told from live ones.
@@ -232,6 +238,17 @@ int run_mission(const RunOptions& o) {
       std::fprintf(stderr, "%scovernet run: %s; restarting it (%d restart%s left)\n", tty ? "\n" : "",
                    failure->description.c_str(), restarts_left, restarts_left == 1 ? "" : "s");
       children.restart(failure->name);
+      rejoining[failure->name] = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+    }
+    for (auto& [agent, deadline] : rejoining) {
+      if (std::chrono::steady_clock::now() < deadline) continue;
+      if (rejoin_retries_left == 0) return agent + " did not rejoin within 15 s after its restart";
+      --rejoin_retries_left;
+      std::fprintf(stderr, "%scovernet run: %s did not rejoin after its restart; starting it again\n", tty ? "\n" : "",
+                   agent.c_str());
+      children.kill_on_purpose(agent);
+      children.restart(agent);
+      deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
     }
     return {};
   };

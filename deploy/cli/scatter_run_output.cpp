@@ -21,6 +21,10 @@ int run_scatter_sim(const ScatterSimOptions& o) {
     return kExitBadInput;
   }
   if (scenario.name.empty()) scenario.name = std::filesystem::path(o.scenario).stem().string();
+  if (!scenario.faults.empty()) {
+    std::cerr << "covernet sim: note: " << scenario.faults.size()
+              << " fault(s) ignored: nothing dies in one process (`covernet run` injects them)\n";
+  }
   core::reset_run_folder(o.out);
   core::SimulationOptions options;
   if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";

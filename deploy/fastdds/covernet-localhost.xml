@@ -59,12 +59,13 @@
     <data_writer profile_name="covernet_writer" is_default_profile="true">
       <topic>
         <historyQos>
-          <kind>KEEP_ALL</kind>
+          <kind>KEEP_LAST</kind>
+          <depth>5000</depth>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>2000</max_samples>
+          <max_samples>5000</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>2000</max_samples_per_instance>
+          <max_samples_per_instance>5000</max_samples_per_instance>
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>

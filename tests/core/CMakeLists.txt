@@ -25,6 +25,8 @@ add_executable(covernet_core_tests
   test_memory_bundle_store.cpp
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
+  test_published_steps_log.cpp
+  test_transport_delay.cpp
   test_report_log.cpp
   ropeway/test_kmeans_planner.cpp
   ropeway/test_monitoring_points_csv.cpp

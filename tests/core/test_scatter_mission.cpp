@@ -74,6 +74,27 @@ TEST(ScatterScenario, BadKeysAndValuesNameTheKeyAndRange) {
   EXPECT_NE(error_of("kind: scatter\ngp: {epsilon: 0.01}\ngrid: {size: 10}\n").find("gp.epsilon"), std::string::npos);
 }
 
+TEST(ScatterScenario, FaultsTargetTheDronesAndTheGroundStation) {
+  const ScatterScenario s = parse(
+      "kind: scatter\ndrones: {count: 2}\nfaults:\n"
+      "  - {action: kill, target: ground_station, at: 5, restart_after: 1}\n"
+      "  - {action: kill, target: uav1, at: 2, restart_after: 3}\n");
+  ASSERT_EQ(s.faults.size(), 2u);
+  EXPECT_EQ(s.faults[0].target, "uav1");  // ordered by time
+  EXPECT_EQ(s.faults[1].target, "ground_station");
+  EXPECT_EQ(s.agent_ids(), (std::vector<std::string>{"uav0", "uav1", "ground_station"}));
+  const ScatterMission mission(s);
+  std::vector<std::string> started;
+  for (const AgentSpec& a : mission.agents()) started.push_back(a.id);
+  EXPECT_EQ(s.agent_ids(), started);
+  const std::string unknown = error_of("kind: scatter\nfaults: [{action: kill, target: gn0, at: 1, restart_after: 1}]\n");
+  EXPECT_NE(unknown.find("faults[0].target"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("uav0"), std::string::npos) << unknown;
+  EXPECT_NE(error_of("kind: scatter\ntime: {limit: 10}\nfaults: [{action: kill, target: uav0, at: 11, restart_after: 1}]\n")
+                .find("faults[0].at"),
+            std::string::npos);
+}
+
 TEST(ScatterMission, AgentsAreTheDronesThenTheGroundStation) {
   const ScatterMission m(parse("kind: scatter\ndrones: {count: 3}\n"));
   ASSERT_EQ(m.agents().size(), 4u);

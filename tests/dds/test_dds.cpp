@@ -226,7 +226,9 @@ TEST(Qos, ReliableStreamIsExplicitOnBothSides) {
     const auto& q = dds::reliable_stream();
     EXPECT_EQ(q.writer.reliability().kind, f::RELIABLE_RELIABILITY_QOS);
     EXPECT_EQ(q.reader.reliability().kind, f::RELIABLE_RELIABILITY_QOS);
-    EXPECT_EQ(q.writer.history().kind, f::KEEP_ALL_HISTORY_QOS);
+    // A writer must not wait on readers that never acknowledge (a killed process's).
+    EXPECT_EQ(q.writer.history().kind, f::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(q.writer.history().depth, dds::qos::kStreamWriterDepth);
     EXPECT_EQ(q.reader.history().kind, f::KEEP_ALL_HISTORY_QOS);
     EXPECT_EQ(q.writer.durability().kind, f::TRANSIENT_LOCAL_DURABILITY_QOS);
     EXPECT_EQ(q.reader.durability().kind, f::TRANSIENT_LOCAL_DURABILITY_QOS);
@@ -326,7 +328,7 @@ TEST(RoundTrip, LateReaderIsReplayedTheHistory) {
 }
 
 TEST(RoundTrip, WritesPastTheWriterDepthWithoutReadersDoNotFail) {
-    // With nobody to acknowledge, KEEP_ALL must still drop the oldest samples rather
+    // With nobody to acknowledge, the writer must drop the oldest samples rather
     // than block; a late joiner then gets the newest kStreamWriterDepth samples.
     constexpr auto depth = static_cast<std::size_t>(dds::qos::kStreamWriterDepth);
     dds::Participant a({.name = "a"});

@@ -9,7 +9,7 @@ foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader)
   covernet_target_options(${probe})
 endforeach()
 
-foreach(case delivery late_reader sigkill_shm_cleanup)
+foreach(case delivery late_reader killed_reader sigkill_shm_cleanup)
   add_test(NAME dds_probe_${case}
     COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/dds_probe_test.sh ${case}
             $<TARGET_FILE:covernet-dds-probe-writer> $<TARGET_FILE:covernet-dds-probe-reader>)
@@ -35,17 +35,24 @@ add_test(NAME area_run_equals_sim
 add_test(NAME area_run_realtime
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh realtime ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
+# Links' packet_loss and bandwidth without --netns: modelled delays, run = sim.
+add_test(NAME area_run_transport_model
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh transport-model ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-outage-bandwidth.yaml)
 add_test(NAME area_run_child_dies
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh child-dies ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-fixed.yaml)
 add_test(NAME area_run_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
-# Scatter missions over DDS: every drop recorded, and run equals sim, with two drones.
+# Scatter missions over DDS: every drop recorded, and run equals sim, with two drones,
+# also when a drone and the ground station are killed and restarted (faults).
 add_test(NAME scatter_run_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/scatter_run_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-scatter-two-drones.yaml
-          ${PROJECT_SOURCE_DIR}/deploy/scenarios/scatter-two-drones.yaml)
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/scatter-two-drones.yaml
+          ${AREA_SCENARIOS}/small-scatter-faults.yaml)
 set_tests_properties(scatter_run_equals_sim PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
   set_tests_properties(scatter_run_equals_sim PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
@@ -61,7 +68,7 @@ add_test(NAME fault_run_realtime_freeze
 add_test(NAME fault_run_outage
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh outage ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-outage.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
-set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_child_dies area_run_restart
+set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
     fault_run_kill_restart fault_run_realtime_freeze fault_run_outage)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.

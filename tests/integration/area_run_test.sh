@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|realtime|child-dies|restart BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
@@ -7,6 +7,10 @@
 #   realtime:   a real-time run must still deliver every report exactly once.
 #   child-dies: SIGKILL of the GN mid-mission must stop the launcher with a
 #               non-zero exit naming the process and its log, and stop every child.
+#   transport-model: SCENARIO has links' packet_loss or bandwidth; without
+#               --netns the agents model them as delivery delays: lockstep
+#               `run` still equals `sim`, and summary.json counts the delayed
+#               envelopes (none in sim).
 #   restart:    with --restart, SIGKILL of the GN, an SN and the ground station
 #               mid-mission: each resumes from its store, nothing is lost or
 #               counted twice, and the mission completes.
@@ -50,21 +54,51 @@ for scenario in "$@"; do
     continue
   fi
   if [[ $kind == restart ]]; then
-    timeout 150 "$bin/covernet" run "$scenario" --out "$work/$name-restart" --restart 3 -q > /dev/null 2> "$work/err" &
+    # Kills follow the mission's progress (rows in the ground station's
+    # mscr.csv, restarts in the logs), not wall time, so a loaded machine
+    # changes when they happen but not what they hit. The SN dies while the
+    # GN's new process is joining: what the SN reported sending just before
+    # its death must still reach the new GN.
+    dir=$work/$name-restart
+    timeout 150 "$bin/covernet" run "$scenario" --out "$dir" --restart 3 -q > /dev/null 2> "$work/err" &
     launcher=$!
-    for _ in $(seq 100); do pgrep -f "bin/covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
-    sleep 1.5; pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
-    sleep 1; pkill -KILL -f "bin/covernet-sn .*--id sn1" || fail "no SN to kill"
-    sleep 0.7; pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
+    rows() { [[ -f $dir/mscr.csv ]] && wc -l < "$dir/mscr.csv" || echo 0; }
+    await() {  # await WHAT CONDITION...: polls up to 60 s
+      local what=$1; shift
+      for _ in $(seq 1200); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
+      fail "gave up waiting for $what"
+    }
+    more_rows() { [[ $(rows) -ge $1 ]]; }
+    count_in() { [[ -f $2 && $(grep -c "$1" "$2") -ge $3 ]]; }
+    await "30 MSCR rows" more_rows 30
+    pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
+    await "the GN's restart" count_in "holds .* bundles" "$dir/logs/gn0.log" 2
+    pkill -KILL -f "bin/covernet-sn .*--id sn1" || fail "no SN to kill"
+    await "the SN's resumption" count_in "resuming after step" "$dir/logs/sn1.log" 1
+    target=$(( $(rows) + 30 ))
+    await "$target MSCR rows" more_rows $target
+    pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
     status=0; wait $launcher || status=$?
     cat "$work/err"
     [[ $status -eq 0 ]] || fail "launcher exited $status"
     [[ $(grep -c "restarting it" "$work/err") -eq 3 ]] || fail "expected three restarts"
-    check_delivery "$work/$name-restart"
-    grep -q "resuming after step" "$work/$name-restart/logs/gn0.log" || fail "GN did not resume"
+    check_delivery "$dir"
+    for p in gn0 sn1 ground_station; do
+      grep -q "resuming after step" "$dir/logs/$p.log" || fail "$p did not resume"
+    done
     continue
   fi
-  if [[ $kind == equals-sim ]]; then
+  if [[ $kind == transport-model ]]; then
+    "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
+    "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > /dev/null 2> "$work/err"
+    grep -q "packet_loss and bandwidth are modelled" "$work/err" || fail "$name: no note that the transport is modelled"
+    check_delivery "$work/$name-run"
+    cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
+    delayed=$(field "$work/$name-run" envelopes_delayed)
+    [[ "$delayed" -gt 0 ]] || fail "$name: no envelope was delayed"
+    [[ "$(field "$work/$name-sim" envelopes_delayed)" == 0 ]] || fail "$name: sim delayed envelopes"
+    echo "  mscr.csv identical to sim; $delayed envelopes delayed, wall $(field "$work/$name-run" wall_s) s"
+  elif [[ $kind == equals-sim ]]; then
     "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
     "$bin/covernet" run "$scenario" --out "$work/$name-run" -q
     check_delivery "$work/$name-run"

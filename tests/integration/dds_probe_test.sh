@@ -7,6 +7,10 @@
 #                        multicast; no shared-memory files left after clean exits.
 #   late_reader          the writer publishes before any reader exists; a reader
 #                        started afterwards still gets everything (TRANSIENT_LOCAL).
+#   killed_reader        one of two readers is SIGKILLed mid-stream: the writer keeps
+#                        writing (a killed reader stays matched until its lease ends
+#                        and never acknowledges; the writer must not wait for it) and
+#                        the other reader gets every sample in order.
 #   sigkill_shm_cleanup  the writer is SIGKILLed mid-stream; the files it leaves in
 #                        /dev/shm are removed (fastdds shm clean, else by hand), nothing
 #                        remains, and a fresh pair works afterwards.
@@ -14,7 +18,7 @@
 set -euo pipefail
 
 if [[ $# -ne 3 ]]; then
-    echo "usage: $0 delivery|late_reader|sigkill_shm_cleanup PROBE_WRITER PROBE_READER" >&2
+    echo "usage: $0 delivery|late_reader|killed_reader|sigkill_shm_cleanup PROBE_WRITER PROBE_READER" >&2
     exit 2
 fi
 CASE=$1
@@ -112,6 +116,25 @@ late_reader)
     expect_exit $r 0 reader
     expect_exit $w 0 writer
     expect_no_shm_files "after clean exits"
+    ;;
+
+killed_reader)
+    # Three times the writer's depth, slowly enough to kill one reader mid-stream.
+    N=15000
+    "$READER" -n 100000000 -t 60 >"$WORK/doomed.log" 2>&1 &
+    doomed=$!
+    "$READER" -n $N -t 60 >"$WORK/reader.log" 2>&1 &
+    r=$!
+    wait_for_line "$WORK/doomed.log" '^ready' 10
+    wait_for_line "$WORK/reader.log" '^ready' 10
+    "$WRITER" -n $N -r 2 --interval-us 100 --match-timeout 20 --no-ack-wait >"$WORK/writer.log" 2>&1 &
+    w=$!
+    wait_for_line "$WORK/doomed.log" '^receiving' 20
+    kill -KILL $doomed
+    expect_exit $doomed 137 "killed reader"
+    expect_exit $w 0 writer
+    expect_exit $r 0 reader
+    grep -q "^received $N in order" "$WORK/reader.log" || fail "the live reader did not confirm $N samples"
     ;;
 
 sigkill_shm_cleanup)

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     double ack_timeout_s = 10.0;
     std::uint64_t interval_us = 0;
     bool write_before_match = false;
+    bool no_ack_wait = false;
     std::string source = "probe-writer";
     app.add_option("-n,--count", count, "samples to write");
     app.add_option("-r,--readers", readers, "readers that must be matched (0: do not wait)");
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     app.add_flag("--write-before-match", write_before_match,
                  "write everything first, then wait for readers (tests late joiners)");
     app.add_option("--source", source, "header.source of every sample");
+    app.add_flag("--no-ack-wait", no_ack_wait,
+                 "do not wait for acknowledgements (a killed reader never sends any)");
     CLI11_PARSE(app, argc, argv);
 
     const auto secs = [](double s) {
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
         std::printf("wrote %llu\n", static_cast<unsigned long long>(count));
         std::fflush(stdout);
         if (write_before_match && !wait_readers()) return 1;
+        if (no_ack_wait) return 0;
         if (!writer.wait_for_acknowledgments(secs(ack_timeout_s))) {
             std::fprintf(stderr, "probe-writer: timeout: samples not acknowledged after %.1f s\n", ack_timeout_s);
             return 1;

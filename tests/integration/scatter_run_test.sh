@@ -5,6 +5,8 @@
 # plus the ground station) must record every drop and write the same
 # scatter_run.csv and summary.json as `covernet sim`, byte for byte, except the
 # three lines that describe the execution itself (mode, processes, wall_s).
+# A scenario with kill faults must also have each target killed, restarted and
+# resumed from its store.
 set -euo pipefail
 bin=$1; shift
 work=$(mktemp -d)
@@ -22,8 +24,14 @@ for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
   "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
-  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out"
-  cat "$work/$name-run.out"
+  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" ||
+    { cat "$work/$name-run.err"; fail "$name: launcher failed"; }
+  cat "$work/$name-run.out" "$work/$name-run.err"
+  for target in $(sed -nE 's/.*action: kill, target: ([a-z_0-9]+),.*/\1/p' "$scenario"); do
+    grep -Eq "fault [0-9]+: kill $target\$" "$work/$name-run.err" || fail "$name: $target was not killed"
+    grep -Eq "fault [0-9]+: restart $target\$" "$work/$name-run.err" || fail "$name: $target was not restarted"
+    grep -q "resuming after step" "$work/$name-run/logs/$target.log" || fail "$name: $target did not resume"
+  done
   sensors=$(field "$work/$name-run" sensors)
   [[ "$(field "$work/$name-run" drops_recorded)" == "$sensors" ]] || fail "$name: not every drop recorded"
   [[ "$(field "$work/$name-run" drops_made)" == "$sensors" ]] || fail "$name: drones made $(field "$work/$name-run" drops_made) drops"
@@ -37,7 +45,13 @@ for scenario in "$@"; do
   for log in "$work/$name-run"/logs/*.log; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done
+  # Killed processes leave shared memory (see area_run_test.sh restart).
+  if grep -q "faults:" "$scenario"; then killed=1; fi
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
-[[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+if [[ -n ${killed:-} ]]; then
+  echo "  shared-memory files left: $leftover"
+else
+  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+fi
 echo "PASS"

@@ -33,6 +33,9 @@ struct AgentCounters {
   std::uint64_t expired = 0;             // bundles dropped at the end of their lifetime
   std::uint64_t delivered = 0;           // ground station: unique reports accepted
   std::uint64_t rejected = 0;            // malformed or unknown-source bundles
+  // Process hosts only: envelopes the application-level transport model held
+  // back (links' packet_loss / bandwidth without --netns); 0 in `covernet sim`.
+  std::uint64_t transport_delayed = 0;
   friend bool operator==(const AgentCounters&, const AgentCounters&) = default;
 };
 

@@ -88,4 +88,20 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
   throw std::invalid_argument("no agent '" + id + "' in this mission");
 }
 
+const LinkSpec* AreaMission::link_between(const std::string& a, const std::string& b) const {
+  auto role_of = [&](const std::string& id) -> std::string {
+    for (const AgentSpec& s : agents_) {
+      if (s.id == id) return s.role;
+    }
+    return {};
+  };
+  const std::string ra = role_of(a);
+  const std::string rb = role_of(b);
+  auto is = [&](const char* x, const char* y) { return (ra == x && rb == y) || (ra == y && rb == x); };
+  if (is("sn", "gn")) return &scenario_.sn_gn;
+  if (is("gn", "gateway")) return &scenario_.gn_gateway;
+  if (is("gateway", "ground_station")) return &scenario_.gateway_ground;
+  return nullptr;
+}
+
 }  // namespace covernet::core

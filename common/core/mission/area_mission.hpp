@@ -29,6 +29,9 @@ class AreaMission {
   // log; callers that persist reports build it from this config.
   std::unique_ptr<Agent> make_agent(const std::string& id, BundleStore& store) const;
   GroundStationConfig ground_station_config() const;
+  // The scenario link between two agents (either order: sn_gn, gn_gateway,
+  // gateway_ground), or null if they are not neighbours.
+  const LinkSpec* link_between(const std::string& a, const std::string& b) const;
 
  private:
   AreaScenario scenario_;

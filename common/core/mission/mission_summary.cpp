@@ -18,6 +18,7 @@ MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
     s.duplicates_dropped += c.duplicates_dropped;
     s.retransmissions += c.retransmissions;
     s.lost_transmissions += c.lost_transmissions;
+    s.envelopes_delayed += c.transport_delayed;
     s.rejected += c.rejected;
     s.expired += c.expired;
   }
@@ -40,6 +41,7 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"transmissions", c.transmissions},
           {"retransmissions", c.retransmissions},
           {"lost_transmissions", c.lost_transmissions},
+          {"transport_delayed", c.transport_delayed},
           {"duplicates_dropped", c.duplicates_dropped},
           {"expired", c.expired},
           {"delivered", c.delivered},
@@ -59,6 +61,7 @@ nlohmann::json to_json(const MissionSummary& s) {
           {"duplicates_dropped", s.duplicates_dropped},
           {"retransmissions", s.retransmissions},
           {"lost_transmissions", s.lost_transmissions},
+          {"envelopes_delayed", s.envelopes_delayed},
           {"rejected", s.rejected},
           {"expired", s.expired},
           {"final_mscr", s.final_mscr},

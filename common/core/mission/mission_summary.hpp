@@ -24,6 +24,7 @@ struct MissionSummary {
   std::uint64_t duplicates_dropped = 0;
   std::uint64_t retransmissions = 0;
   std::uint64_t lost_transmissions = 0;
+  std::uint64_t envelopes_delayed = 0;  // by the application-level transport model
   std::uint64_t rejected = 0;
   std::uint64_t expired = 0;
   double final_mscr = 0.0;

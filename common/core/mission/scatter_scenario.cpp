@@ -2,11 +2,19 @@
 
 #include <cmath>
 
+#include "core/mission/area_scenario.hpp"  // kGroundStationId
 #include "core/scatter/scatter_gp.hpp"
 
 namespace covernet::core {
 
 std::string scatter_drone_id(int i) { return "uav" + std::to_string(i); }
+
+std::vector<std::string> ScatterScenario::agent_ids() const {
+  std::vector<std::string> ids;
+  for (int i = 0; i < drone_count(); ++i) ids.push_back(scatter_drone_id(i));
+  ids.push_back(kGroundStationId);
+  return ids;
+}
 
 std::uint64_t ScatterScenario::limit_step() const {
   return static_cast<std::uint64_t>(std::floor(time_limit / dt + 1e-9));
@@ -77,6 +85,7 @@ ScatterScenario load_scatter_scenario(YamlReader root) {
     }
   }
   if (s.homes.empty()) s.homes.assign(static_cast<std::size_t>(count), y_init);
+  s.faults = read_faults(root, s.agent_ids(), s.time_limit);
   root.finish();
 
   // The floored kernel is not positive definite on every grid (docs/scatter.md).

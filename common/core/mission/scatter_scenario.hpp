@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mission/fault.hpp"
 #include "core/scatter/landing_model.hpp"
 #include "core/scatter/rbf_kernel.hpp"
 #include "core/scatter/scatter_experiment.hpp"
@@ -36,6 +37,10 @@ struct ScatterScenario {
 
   double speed = 1.0;               // m/s, every drone
   std::vector<ScatterPoint> homes;  // one per drone; y_init of its landing model
+  std::vector<Fault> faults;        // injected by `covernet run`, ordered by time
+
+  // uav0, uav1, ..., then the ground station (as ScatterMission starts them).
+  std::vector<std::string> agent_ids() const;
 
   std::uint64_t limit_step() const;
   int drone_count() const { return static_cast<int>(homes.size()); }
