@@ -183,6 +183,8 @@ int run_mission(const RunOptions& o) {
   // Processes restarted after a death, until they announce themselves: now
   // and then Fast DDS 2.9 never discovers the participant replacing a
   // SIGKILLed one, and the mission would wait for it forever.
+  // 30 s: on a loaded machine discovery alone can take over 15 s.
+  const auto rejoin_timeout = std::chrono::seconds(30);
   std::map<std::string, std::chrono::steady_clock::time_point> rejoining;
   int rejoin_retries_left = 3;
   clock_options.on_rejoin = [&](const std::string& agent) { rejoining.erase(agent); };
@@ -238,17 +240,17 @@ int run_mission(const RunOptions& o) {
       std::fprintf(stderr, "%scovernet run: %s; restarting it (%d restart%s left)\n", tty ? "\n" : "",
                    failure->description.c_str(), restarts_left, restarts_left == 1 ? "" : "s");
       children.restart(failure->name);
-      rejoining[failure->name] = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+      rejoining[failure->name] = std::chrono::steady_clock::now() + rejoin_timeout;
     }
     for (auto& [agent, deadline] : rejoining) {
       if (std::chrono::steady_clock::now() < deadline) continue;
-      if (rejoin_retries_left == 0) return agent + " did not rejoin within 15 s after its restart";
+      if (rejoin_retries_left == 0) return agent + " did not rejoin within 30 s after its restart";
       --rejoin_retries_left;
       std::fprintf(stderr, "%scovernet run: %s did not rejoin after its restart; starting it again\n", tty ? "\n" : "",
                    agent.c_str());
       children.kill_on_purpose(agent);
       children.restart(agent);
-      deadline = std::chrono::steady_clock::now() + std::chrono::seconds(15);
+      deadline = std::chrono::steady_clock::now() + rejoin_timeout;
     }
     return {};
   };

@@ -60,12 +60,12 @@ for scenario in "$@"; do
     # GN's new process is joining: what the SN reported sending just before
     # its death must still reach the new GN.
     dir=$work/$name-restart
-    timeout 150 "$bin/covernet" run "$scenario" --out "$dir" --restart 3 -q > /dev/null 2> "$work/err" &
+    timeout 200 "$bin/covernet" run "$scenario" --out "$dir" --restart 3 -q > /dev/null 2> "$work/err" &
     launcher=$!
     rows() { [[ -f $dir/mscr.csv ]] && wc -l < "$dir/mscr.csv" || echo 0; }
-    await() {  # await WHAT CONDITION...: polls up to 60 s
+    await() {  # await WHAT CONDITION...: polls up to 120 s (a restart that is never discovered is retried after 30 s)
       local what=$1; shift
-      for _ in $(seq 1200); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
+      for _ in $(seq 2400); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
       fail "gave up waiting for $what"
     }
     more_rows() { [[ $(rows) -ge $1 ]]; }
