@@ -44,10 +44,6 @@ class TimelineFile {
 
 void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
   const core::AreaMission mission(core::load_area_scenario_file(o.scenario_path));
-  require_agent(mission.agents(), o);
-  const std::unique_ptr<core::SqliteBundleStore> store = open_agent_store(o);
-  const std::unique_ptr<dds::Participant> participant = open_agent_participant(o);
-
   // The application-level transport model of this agent's links.
   auto configure = [&](dds::LockstepAgentHost& host) {
     if (!o.model_transport) return;
@@ -58,21 +54,20 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
         },
         core::mix64(mission.scenario().seed ^ core::stable_hash(o.id)));
   };
-  if (o.role != "ground_station") {
-    const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *store);
-    host_field_agent(*participant, *agent, o, stop, configure);
-    return;
-  }
+  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop, configure);
+  if (!station_resources) return;
+  core::SqliteBundleStore& store = *station_resources->store;
+  const dds::Participant& participant = *station_resources->participant;
   core::ReportLog log(o.stores() / (o.id + "-reports.db"));
-  core::GroundStationAgent station(mission.ground_station_config(), *store, mission.contacts(), &log);
+  core::GroundStationAgent station(mission.ground_station_config(), store, mission.contacts(), &log);
   spdlog::info("{}: {} reports on record, MSCR {:.4f}", o.id, station.delivered(), station.mscr().mscr());
   TimelineFile timeline(fs::path(o.run_dir) / "mscr.csv", station.timeline());
-  GroundStationDashboard dashboard(mission, *participant, station, o.run_dir, o.http);
+  GroundStationDashboard dashboard(mission, participant, station, o.run_dir, o.http);
   const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
-  dds::LockstepAgentHost host(*participant, station, o.clock_mode);
+  dds::LockstepAgentHost host(participant, station, o.clock_mode);
   host.keep_published_steps(published.get());
   configure(host);
-  dds::MscrStatusPublisher status(*participant);
+  dds::MscrStatusPublisher status(participant);
   host.on_step([&](const core::StepInput&, const core::StepOutput& out) {
     const std::vector<core::MscrRow> rows = station.take_new_rows();
     timeline.append(rows);

@@ -3,8 +3,10 @@
 // id names an agent of this role, open its persistent store and its
 // participant, and host a field agent on the bus until the clock says stop.
 
+#include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,5 +44,27 @@ std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptio
 void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
                       const std::atomic<bool>& stop,
                       const std::function<void(dds::LockstepAgentHost&)>& configure = {});
+
+// What the ground station's body of each mission kind builds its station on.
+struct GroundStationResources {
+  std::unique_ptr<core::SqliteBundleStore> store;
+  std::unique_ptr<dds::Participant> participant;
+};
+
+// The start of every mission kind's body: checks the id, opens its store and
+// participant, and hosts a field agent (made by `mission.make_agent`) to the
+// end. Returns the resources when `o` names the ground station instead,
+// whose body differs per kind.
+template <class Mission>
+std::optional<GroundStationResources> host_unless_ground_station(
+    const Mission& mission, const AgentProcessOptions& o, const std::atomic<bool>& stop,
+    const std::function<void(dds::LockstepAgentHost&)>& configure = {}) {
+  require_agent(mission.agents(), o);
+  GroundStationResources r{open_agent_store(o), open_agent_participant(o)};
+  if (o.role == "ground_station") return r;
+  const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *r.store);
+  host_field_agent(*r.participant, *agent, o, stop, configure);
+  return std::nullopt;
+}
 
 }  // namespace covernet::process
