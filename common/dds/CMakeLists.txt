@@ -3,6 +3,7 @@ add_library(covernet_dds STATIC
   agent_liveliness.cpp
   coverage_status_publisher.cpp
   envelope_conversion.cpp
+  impaired_outbox.cpp
   lockstep_agent_host.cpp
   lockstep_clock.cpp
   mission_monitor.cpp

@@ -48,6 +48,9 @@ struct ClockOptions {
   using KilledFn = std::function<std::vector<std::string>()>;
   KilledFn take_killed;
   double liveliness_timeout_s = 15.0;
+  // Called whenever an agent announces itself mid-mission (it restarted), so
+  // a launcher that restarted it on its own (--restart) knows it rejoined.
+  std::function<void(const std::string& agent)> on_rejoin;
 };
 
 struct ClockStatus {

@@ -4,6 +4,7 @@
 // participant, and host a field agent on the bus until the clock says stop.
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/dtn/published_steps_log.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
 #include "dds/participant.hpp"
@@ -30,12 +32,18 @@ void require_agent(const std::vector<core::AgentSpec>& agents, const AgentProces
 // <run>/stores/<id>.db, created if needed.
 std::unique_ptr<core::SqliteBundleStore> open_agent_store(const AgentProcessOptions& o);
 
+// <run>/stores/<id>-published.db: what the agent publishes each step, for
+// its successor after a kill (LockstepAgentHost::keep_published_steps).
+std::unique_ptr<core::PublishedStepsLog> open_published_steps_log(const AgentProcessOptions& o);
+
 // A participant named after the agent.
 std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o);
 
-// Steps `agent` under the clock until it says stop or `stop` turns true.
+// Steps `agent` under the clock until it says stop or `stop` turns true,
+// logging each step's publications; `configure` may set up the host further.
 void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
-                      const std::atomic<bool>& stop);
+                      const std::atomic<bool>& stop,
+                      const std::function<void(dds::LockstepAgentHost&)>& configure = {});
 
 // What the ground station's body of each mission kind builds its station on.
 struct GroundStationResources {
@@ -48,13 +56,14 @@ struct GroundStationResources {
 // end. Returns the resources when `o` names the ground station instead,
 // whose body differs per kind.
 template <class Mission>
-std::optional<GroundStationResources> host_unless_ground_station(const Mission& mission, const AgentProcessOptions& o,
-                                                                 const std::atomic<bool>& stop) {
+std::optional<GroundStationResources> host_unless_ground_station(
+    const Mission& mission, const AgentProcessOptions& o, const std::atomic<bool>& stop,
+    const std::function<void(dds::LockstepAgentHost&)>& configure = {}) {
   require_agent(mission.agents(), o);
   GroundStationResources r{open_agent_store(o), open_agent_participant(o)};
   if (o.role == "ground_station") return r;
   const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *r.store);
-  host_field_agent(*r.participant, *agent, o, stop);
+  host_field_agent(*r.participant, *agent, o, stop, configure);
   return std::nullopt;
 }
 

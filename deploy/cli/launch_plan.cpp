@@ -19,6 +19,7 @@ LaunchPlan load_launch_plan(const std::string& path) {
     plan.dt = s.dt;
     plan.limit_step = s.limit_step();
     plan.agents = core::ScatterMission(s).agents();
+    plan.faults = s.faults;
     plan.scatter = std::move(s);
   } else if (plan.kind == core::MissionKind::ropeway) {
     core::RopewayScenario s = core::load_ropeway_scenario_file(path);

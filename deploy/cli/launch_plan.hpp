@@ -23,10 +23,10 @@ struct LaunchPlan {
   double dt = 0.5;
   std::uint64_t limit_step = 0;
   std::vector<core::AgentSpec> agents;
+  std::vector<core::Fault> faults;               // the scenario's `faults:`, any kind
   std::optional<core::AreaScenario> area;        // set for kind area
   std::optional<core::ScatterScenario> scatter;  // set for kind scatter
   std::optional<core::RopewayScenario> ropeway;  // set for kind ropeway
-  std::vector<core::Fault> faults;               // the scenario's faults: (none for scatter)
 };
 
 // Throws core::ScenarioError for a bad scenario file.

@@ -26,6 +26,8 @@ add_executable(covernet_core_tests
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
   test_quota_coverage.cpp
+  test_published_steps_log.cpp
+  test_transport_delay.cpp
   test_report_log.cpp
   test_rope_camera_agent.cpp
   test_rope_schedule.cpp

@@ -49,6 +49,17 @@ TEST(DashboardState, FoldsEachKind) {
   EXPECT_TRUE(s.snapshot()["finished"].get<bool>());
 }
 
+TEST(DashboardState, ARestartedStationsMissionEventStartsTheDropsOver) {
+  DashboardState s;
+  s.apply(ev(1, "mission", 0, {{"mission", {{"kind", "scatter"}}}}));
+  s.apply(ev(2, "drop", 1, {{"sensor", 0}}));
+  s.apply(ev(3, "mission", 2, {{"mission", {{"kind", "scatter"}}}}));
+  s.apply(ev(4, "drop", 2, {{"sensor", 0}}));
+  s.apply(ev(5, "drop", 3, {{"sensor", 1}}));
+  ASSERT_EQ(s.snapshot()["drops"].size(), 2u);
+  EXPECT_EQ(s.snapshot()["drops"][1]["sensor"], 1);
+}
+
 TEST(DashboardState, TimeNeverGoesBackwards) {
   DashboardState s;
   s.apply(ev(1, "counters", 9, {{"agent", "a"}, {"counters", json::object()}}));

@@ -246,7 +246,9 @@ TEST(Qos, ReliableStreamIsExplicitOnBothSides) {
     const auto& q = dds::reliable_stream();
     EXPECT_EQ(q.writer.reliability().kind, f::RELIABLE_RELIABILITY_QOS);
     EXPECT_EQ(q.reader.reliability().kind, f::RELIABLE_RELIABILITY_QOS);
-    EXPECT_EQ(q.writer.history().kind, f::KEEP_ALL_HISTORY_QOS);
+    // A writer must not wait on readers that never acknowledge (a killed process's).
+    EXPECT_EQ(q.writer.history().kind, f::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(q.writer.history().depth, dds::qos::kStreamWriterDepth);
     EXPECT_EQ(q.reader.history().kind, f::KEEP_ALL_HISTORY_QOS);
     EXPECT_EQ(q.writer.durability().kind, f::TRANSIENT_LOCAL_DURABILITY_QOS);
     EXPECT_EQ(q.reader.durability().kind, f::TRANSIENT_LOCAL_DURABILITY_QOS);
@@ -346,7 +348,7 @@ TEST(RoundTrip, LateReaderIsReplayedTheHistory) {
 }
 
 TEST(RoundTrip, WritesPastTheWriterDepthWithoutReadersDoNotFail) {
-    // With nobody to acknowledge, KEEP_ALL must still drop the oldest samples rather
+    // With nobody to acknowledge, the writer must drop the oldest samples rather
     // than block; a late joiner then gets the newest kStreamWriterDepth samples.
     constexpr auto depth = static_cast<std::size_t>(dds::qos::kStreamWriterDepth);
     dds::Participant a({.name = "a"});
@@ -359,8 +361,11 @@ TEST(RoundTrip, WritesPastTheWriterDepthWithoutReadersDoNotFail) {
     expect_seqs(take_n(reader, depth), 500, depth);
 }
 
-TEST(RoundTrip, BurstsLargerThanTheWriterDepthArriveComplete) {
-    constexpr std::size_t n = 3 * static_cast<std::size_t>(dds::qos::kStreamWriterDepth);
+// A reliable_stream writer keeps its newest kStreamWriterDepth samples and never
+// blocks (see qos.hpp): a burst of that size, far more than a shared-memory port
+// queues, arrives complete, which covers the largest step output of a lockstep mission.
+TEST(RoundTrip, BurstsAsLargeAsTheWriterDepthArriveComplete) {
+    constexpr std::size_t n = static_cast<std::size_t>(dds::qos::kStreamWriterDepth);
     dds::Participant a({.name = "a"});
     dds::Participant b({.name = "b"});
     dds::Writer<msg::Telemetry> writer(a, test_topic(), dds::reliable_stream());

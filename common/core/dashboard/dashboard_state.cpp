@@ -26,6 +26,9 @@ void DashboardState::apply(const DashboardEvent& e) {
   state_["t"] = std::max(state_["t"].get<double>(), e.t);
   if (e.kind == "mission") {
     state_["mission"] = f.value("mission", nlohmann::json(nullptr));
+    // A restarted scatter station announces its mission again and then
+    // replays every drop it restored: start the list over.
+    state_["drops"] = nlohmann::json::array();
   } else if (e.kind == "telemetry") {
     const std::string id = f.value("agent", "");
     nlohmann::json& a = state_["agents"][id];
