@@ -6,6 +6,7 @@ add_library(covernet_process STATIC
   ground_station_dashboard.cpp
   hosted_agent.cpp
   ropeway_agent_process.cpp
+  ropeway_station_dashboard.cpp
   scatter_agent_process.cpp
   scatter_station_dashboard.cpp
   station_dashboard.cpp

@@ -1,7 +1,5 @@
 #include "process/ground_station_dashboard.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include <vector>
 
 namespace covernet::process {
@@ -16,23 +14,10 @@ GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission,
   feed_.on_reports(station.accepted());
   feed_.on_mscr_rows(station.timeline().rows());
   reports_seen_ = station.accepted().size();
-  dds::MissionMonitorCallbacks callbacks;
-  callbacks.telemetry = [this](const std::string& agent, const core::Telemetry& tel, double t) {
-    feed_.on_telemetry(agent, tel, t);
-  };
-  callbacks.step_done = [this](const std::string& agent, std::uint64_t step, const core::AgentCounters& c) {
-    feed_.on_step_done(agent, step, c);
-  };
-  service_.start(participant, std::move(callbacks), http);
+  service_.start(participant, feed_, http);
 }
 
-GroundStationDashboard::~GroundStationDashboard() {
-  try {
-    finish();
-  } catch (const std::exception& e) {
-    spdlog::warn("dashboard: {}", e.what());
-  }
-}
+GroundStationDashboard::~GroundStationDashboard() { service_.finish_in_destructor(); }
 
 void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_rows) {
   const auto& accepted = station_.accepted();
@@ -44,7 +29,7 @@ void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_ro
 }
 
 void GroundStationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
-  service_.finish([this] { feed_.publish_end(); }, linger_s, stop);
+  service_.finish(linger_s, stop);
 }
 
 }  // namespace covernet::process

@@ -13,6 +13,7 @@
 #include "dds/coverage_status_publisher.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/ropeway_station_dashboard.hpp"
 
 namespace covernet::process {
 
@@ -24,12 +25,12 @@ void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   if (!station_resources) return;
   const std::unique_ptr<core::SqliteBundleStore>& store = station_resources->store;
   const std::unique_ptr<dds::Participant>& participant = station_resources->participant;
-  if (o.http) spdlog::warn("{}: the dashboard does not cover ropeway missions yet; --http ignored", o.id);
   core::RopewayStationAgent station(mission.station_config(), *store, mission.contacts());
   const fs::path csv = fs::path(o.run_dir) / "coverage.csv";
   std::ofstream out(csv, std::ios::trunc);
   if (!out) throw std::runtime_error("cannot write " + csv.string());
   out << core::coverage_csv_header();
+  RopewayStationDashboard dashboard(mission, *participant, station, o.run_dir, o.http);
   dds::CoverageStatusPublisher status(*participant);
   std::size_t lost_reported = 0;
   dds::LockstepAgentHost host(*participant, station, o.clock_mode);
@@ -44,11 +45,13 @@ void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
     for (; lost_reported < station.lost().size(); ++lost_reported) {
       spdlog::warn("{}: camera {} lost at t = {} s", o.id, station.lost()[lost_reported].camera, in.time);
     }
+    dashboard.after_step();
   });
   host.stop_when(&stop);
   host.run();
   core::write_text_file(fs::path(o.run_dir) / "coverage.json",
                         core::coverage_json(mission.scenario(), station).dump(2) + "\n");
+  dashboard.finish(o.linger_s, &stop);
   spdlog::info("{}: {} observations, coverage.json written", o.id, station.observations());
 }
 

@@ -1,7 +1,5 @@
 #include "process/scatter_station_dashboard.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include <vector>
 
 namespace covernet::process {
@@ -15,23 +13,10 @@ ScatterStationDashboard::ScatterStationDashboard(const core::ScatterMission& mis
   feed_.publish_mission();
   // A restarted station starts its log over with what it already holds.
   after_step();
-  dds::MissionMonitorCallbacks callbacks;
-  callbacks.telemetry = [this](const std::string& agent, const core::Telemetry& tel, double t) {
-    feed_.on_telemetry(agent, tel, t);
-  };
-  callbacks.step_done = [this](const std::string& agent, std::uint64_t step, const core::AgentCounters& c) {
-    feed_.on_step_done(agent, step, c);
-  };
-  service_.start(participant, std::move(callbacks), http);
+  service_.start(participant, feed_, http);
 }
 
-ScatterStationDashboard::~ScatterStationDashboard() {
-  try {
-    finish();
-  } catch (const std::exception& e) {
-    spdlog::warn("dashboard: {}", e.what());
-  }
-}
+ScatterStationDashboard::~ScatterStationDashboard() { service_.finish_in_destructor(); }
 
 void ScatterStationDashboard::after_step() {
   const auto& drops = planner_.drops();
@@ -41,7 +26,7 @@ void ScatterStationDashboard::after_step() {
 }
 
 void ScatterStationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
-  service_.finish([this] { feed_.publish_end(); }, linger_s, stop);
+  service_.finish(linger_s, stop);
 }
 
 }  // namespace covernet::process

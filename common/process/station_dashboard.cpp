@@ -28,8 +28,16 @@ StationDashboard::~StationDashboard() {
   if (server_) server_->stop();
 }
 
-void StationDashboard::start(const dds::Participant& participant, dds::MissionMonitorCallbacks callbacks,
+void StationDashboard::start(const dds::Participant& participant, core::MissionDashboardFeed& feed,
                              const std::optional<core::HttpAddress>& http) {
+  feed_ = &feed;
+  dds::MissionMonitorCallbacks callbacks;
+  callbacks.telemetry = [&feed](const std::string& agent, const core::Telemetry& tel, double t) {
+    feed.on_telemetry(agent, tel, t);
+  };
+  callbacks.step_done = [&feed](const std::string& agent, std::uint64_t step, const core::AgentCounters& c) {
+    feed.on_step_done(agent, step, c);
+  };
   monitor_ = std::make_unique<dds::MissionMonitor>(participant, std::move(callbacks));
   if (!http) return;
   server_ = std::make_unique<web::DashboardServer>(hub_);
@@ -39,15 +47,14 @@ void StationDashboard::start(const dds::Participant& participant, dds::MissionMo
   spdlog::info("dashboard: {}", bound.url());
 }
 
-void StationDashboard::finish(const std::function<void()>& publish_end, double linger_s,
-                              const std::atomic<bool>* stop) {
+void StationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
   if (finished_) return;
   finished_ = true;
   // The clock had every last step-done report before it said stop; ours may
   // still be on the way.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   monitor_.reset();  // takes what has arrived, then stops
-  publish_end();
+  if (feed_) feed_->publish_end();
   hub_.flush();
   if (server_) {
     // Open pages get the end event before the streams close; a late page can
@@ -57,6 +64,14 @@ void StationDashboard::finish(const std::function<void()>& publish_end, double l
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     server_->stop();
+  }
+}
+
+void StationDashboard::finish_in_destructor() noexcept {
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    spdlog::warn("dashboard: {}", e.what());
   }
 }
 

@@ -31,6 +31,7 @@ add_executable(covernet_core_tests
   test_report_log.cpp
   test_rope_camera_agent.cpp
   test_rope_schedule.cpp
+  test_ropeway_dashboard_feed.cpp
   test_ropeway_mission.cpp
   ropeway/test_kmeans_planner.cpp
   ropeway/test_monitoring_points_csv.cpp

@@ -82,3 +82,23 @@ TEST(DashboardState, UnknownKindsAreKeptForLaterPanels) {
   s.apply(ev(1, "scatter_drop", 2, {{"drone", "d0"}}));
   EXPECT_EQ(s.snapshot()["latest"]["scatter_drop"]["drone"], "d0");
 }
+
+TEST(DashboardState, FoldsARopewaysCoverageRowsPointsAndLosses) {
+  DashboardState s;
+  s.apply(ev(1, "mission", 0, {{"mission", {{"kind", "ropeway"}}}}));
+  s.apply(ev(2, "coverage", 2, {{"h", {0.1, 0.2, 0.3, 0.4, 0.5}}, {"observations", 3}}));
+  s.apply(ev(3, "points", 2, {{"c", {0.25, 0.5}}}));
+  s.apply(ev(4, "camera_lost", 3, {{"camera", "cam1"}}));
+  s.apply(ev(5, "coverage", 4, {{"h", {0.2, 0.3, 0.4, 0.5, 0.6}}, {"observations", 5}}));
+  const json& j = s.snapshot();
+  EXPECT_EQ(j["coverage"], json({{"t", 4.0}, {"h", {0.2, 0.3, 0.4, 0.5, 0.6}}, {"observations", 5}}));
+  EXPECT_EQ(j["coverage_history"], json::array({json::array({2.0, 0.1, 0.2, 0.3, 0.4, 0.5}),
+                                                json::array({4.0, 0.2, 0.3, 0.4, 0.5, 0.6})}));
+  EXPECT_EQ(j["point_coverage"], json({{"t", 2.0}, {"c", {0.25, 0.5}}}));
+  EXPECT_EQ(j["lost"], json::array({json({{"camera", "cam1"}, {"t", 3.0}})}));
+  EXPECT_TRUE(j["latest"].empty());
+  // A mission announced again starts the history and the losses over.
+  s.apply(ev(6, "mission", 5, {{"mission", {{"kind", "ropeway"}}}}));
+  EXPECT_TRUE(s.snapshot()["coverage_history"].empty());
+  EXPECT_TRUE(s.snapshot()["lost"].empty());
+}

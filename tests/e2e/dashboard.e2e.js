@@ -5,8 +5,11 @@
 // final state and its slider goes back in time. Scatter scenario (`kind:
 // scatter`): the page's drops (landings, delta, cumulative delta) equal
 // scatter_run.csv and summary.json, the map shows every drone, every
-// candidate and every landing, and replay's slider goes back in time. Saves
-// screenshots into OUT_DIR.
+// candidate and every landing, and replay's slider goes back in time.
+// Ropeway scenario (`kind: ropeway`): the page's H1..H5, C_u per point,
+// observations and counters equal coverage.json and summary.json, the map
+// shows every rope's camera and marks the dead ones, and replay's slider goes
+// back in time. Saves screenshots into OUT_DIR.
 'use strict';
 const { chromium } = require('playwright-core');
 const { spawn } = require('child_process');
@@ -39,6 +42,7 @@ function exited(child) {
 }
 
 const scatter = /^kind:\s*scatter\b/m.test(fs.readFileSync(scenario, 'utf8'));
+const ropeway = /^kind:\s*ropeway\b/m.test(fs.readFileSync(scenario, 'utf8'));
 
 async function scatterNumbers(page) {
   return page.evaluate(() => ({
@@ -93,6 +97,67 @@ async function checkScatterReplay(page, summary) {
   await page.screenshot({ path: path.join(outDir, 'scatter-replay-half.png'), fullPage: true });
   check(mid.drops < end.drops && mid.landings === mid.drops && mid.delta < end.delta,
         `replay at t = ${half.toFixed(1)}: ${mid.drops} < ${end.drops} drops, delta ${mid.delta} < ${end.delta}`);
+}
+
+async function ropewayNumbers(page) {
+  return page.evaluate(() => {
+    const v = id => Number(document.getElementById(id).dataset.value);
+    return {
+      mission: document.body.dataset.mission,
+      h: [1, 2, 3, 4, 5].map(i => v(`ropeway-h${i}`)),
+      observations: v('ropeway-observations'), achieved: v('ropeway-achieved'), lostCount: v('ropeway-lost'),
+      generated: v('counter-generated'), delivered: v('counter-delivered'),
+      retransmissions: v('counter-retransmissions'),
+      cameras: document.querySelectorAll('#ropeway-map g.camera[transform]').length,
+      dead: [...document.querySelectorAll('#ropeway-map g.camera.dead')].map(g => g.dataset.agent),
+      ropes: document.querySelectorAll('#ropeway-map line.rope').length,
+      points: [...document.querySelectorAll('#ropeway-map circle.point')].map(c => Number(c.dataset.coverage)),
+      areaShown: document.getElementById('map').getClientRects().length > 0,
+    };
+  });
+}
+
+function sumAgents(summary, key) {
+  return Object.values(summary.agents).reduce((n, c) => n + (c[key] || 0), 0);
+}
+
+async function checkRopeway(page, summary) {
+  const cov = JSON.parse(fs.readFileSync(path.join(runDir, 'coverage.json'), 'utf8'));
+  const live = await ropewayNumbers(page);
+  await page.screenshot({ path: path.join(outDir, 'ropeway.png'), fullPage: true });
+  console.log('page: ' + JSON.stringify(Object.assign({}, live, { points: live.points.length })));
+  check(live.mission === 'ropeway' && !live.areaShown, 'the page shows the ropeway panel, not the area map');
+  const h = ['h1', 'h2', 'h3', 'h4', 'h5'].map(k => cov.scores[k]);
+  check(h.every((x, i) => close(live.h[i], x)), `H1..H5 on the page ${live.h} = coverage.json ${h}`);
+  check(h.every((x, i) => close(summary.coverage.scores[`h${i + 1}`], x)), 'summary.json carries the same H1..H5');
+  check(live.points.length === summary.monitoring_points &&
+        live.points.every((c, u) => close(c, cov.points[u].coverage)),
+        `C_u of all ${live.points.length} points on the map = coverage.json`);
+  const achieved = cov.points.filter(p => p.coverage >= p.quota - 1e-9).length;
+  check(live.achieved === achieved, `${live.achieved} points at their quota = coverage.json ${achieved}`);
+  check(summary.observations_delivered > 0 && live.observations === summary.observations_delivered,
+        `observations ${live.observations} = summary ${summary.observations_delivered}`);
+  check(live.generated === sumAgents(summary, 'generated'), `generated ${live.generated} = ${sumAgents(summary, 'generated')}`);
+  check(live.delivered === sumAgents(summary, 'delivered'), `delivered ${live.delivered} = ${sumAgents(summary, 'delivered')}`);
+  check(live.retransmissions === summary.retransmissions,
+        `retransmissions ${live.retransmissions} = ${summary.retransmissions}`);
+  check(live.cameras === summary.cameras && live.ropes === summary.cameras,
+        `map shows ${live.cameras} cameras on ${live.ropes} ropes, the mission has ${summary.cameras}`);
+  const lost = cov.lost.map(l => l.camera);
+  check(JSON.stringify(live.dead) === JSON.stringify(lost) && live.lostCount === lost.length,
+        `dead cameras marked ${JSON.stringify(live.dead)} = coverage.json ${JSON.stringify(lost)}`);
+  return live;
+}
+
+async function checkRopewayReplay(page, summary) {
+  const end = await ropewayNumbers(page);
+  check(close(end.h[0], summary.coverage.scores.h1) && end.observations === summary.observations_delivered,
+        `replay at the end: H1 ${end.h[0]}, ${end.observations} observations`);
+  const half = await slideToHalf(page);
+  const mid = await ropewayNumbers(page);
+  await page.screenshot({ path: path.join(outDir, 'ropeway-replay-half.png'), fullPage: true });
+  check(mid.observations < end.observations && mid.cameras === end.cameras,
+        `replay at t = ${half.toFixed(1)}: ${mid.observations} < ${end.observations} observations, ${mid.cameras} cameras`);
 }
 
 async function slideToHalf(page) {
@@ -153,6 +218,8 @@ async function pageNumbers(page) {
     const summary = JSON.parse(fs.readFileSync(path.join(runDir, 'summary.json'), 'utf8'));
     if (scatter) {
       await checkScatter(page, summary);
+    } else if (ropeway) {
+      await checkRopeway(page, summary);
     } else {
       const live = await pageNumbers(page);
       await page.screenshot({ path: path.join(outDir, 'dashboard.png'), fullPage: true });
@@ -180,6 +247,8 @@ async function pageNumbers(page) {
     await sleep(300);
     if (scatter) {
       await checkScatterReplay(page, summary);
+    } else if (ropeway) {
+      await checkRopewayReplay(page, summary);
     } else {
       const end = await pageNumbers(page);
       check(Math.abs(end.mscr - summary.final_mscr) < 1e-12 && end.delivered === summary.delivered,

@@ -105,8 +105,12 @@ add_test(NAME dashboard_e2e_browser
 add_test(NAME dashboard_e2e_browser_scatter
   COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-scatter-two-drones.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e_scatter)
+# A ropeway run with a camera killed for good: H1-H5, C_u, cameras and the dead one on the page.
+add_test(NAME dashboard_e2e_browser_ropeway
+  COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-ropeway-kill.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e_ropeway)
 set_tests_properties(dashboard_api PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
-set_tests_properties(dashboard_e2e_browser dashboard_e2e_browser_scatter PROPERTIES
+set_tests_properties(dashboard_e2e_browser dashboard_e2e_browser_scatter dashboard_e2e_browser_ropeway PROPERTIES
   LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # `covernet run --netns`: one namespace per process, 30 % real packet loss on

@@ -8,7 +8,9 @@
 # the execution itself (mode, processes, wall_s). A scenario that kills a
 # camera for good must show the loss, report coverage before and after it,
 # and keep every monitoring point of the dead camera's merged points covered
-# (C_u > 0) after it.
+# (C_u > 0) after it. The first scenario runs with the dashboard served (its
+# address printed), the others with --no-dashboard (nothing served, the event
+# log still recorded); either way run equals sim.
 set -euo pipefail
 bin=$1; shift
 work=$(mktemp -d)
@@ -22,14 +24,24 @@ fail() {
 execution_lines='^  "(mode|processes|wall_s)": '
 json() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 
+dashboard=(--http 127.0.0.1:0)
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
   "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > "$work/$name-sim.out"
-  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" \
+  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q "${dashboard[@]}" > "$work/$name-run.out" 2> "$work/$name-run.err" \
     || { cat "$work/$name-run.err" >&2; fail "$name: covernet run failed"; }
   cat "$work/$name-run.out"
   run=$work/$name-run
+  rows=$(( $(wc -l < "$run/coverage.csv") - 1 ))
+  [[ $(grep -c '"kind":"coverage"' "$run/dashboard/events.jsonl") -ge $rows ]] \
+    || fail "$name: the dashboard's event log lacks coverage rows"
+  if [[ ${dashboard[0]} == --http ]]; then
+    grep -q "covernet run: dashboard at http://127.0.0.1:" "$work/$name-run.err" || fail "$name: no dashboard address printed"
+  else
+    [[ ! -e $run/dashboard/address ]] || fail "$name: --no-dashboard still served"
+  fi
+  dashboard=(--no-dashboard)
   [[ "$(json "$run/summary.json" 'd["mode"]')" == lockstep ]] || fail "$name: mode not recorded"
   [[ "$(json "$run/summary.json" 'd["observations_delivered"] > 0')" == True ]] || fail "$name: no observations"
   [[ $(wc -l < "$run/coverage.csv") -gt 2 ]] || fail "$name: coverage.csv has no rows"

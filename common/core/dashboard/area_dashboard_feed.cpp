@@ -8,7 +8,7 @@
 namespace covernet::core {
 
 AreaDashboardFeed::AreaDashboardFeed(const AreaMission& mission, DashboardHub& hub)
-    : mission_(mission), hub_(hub), grid_(mission.scenario().side, mission.scenario().depth) {
+    : MissionDashboardFeed(hub, mission.scenario().dt), mission_(mission), grid_(mission.scenario().side, mission.scenario().depth) {
   const AreaScenario& s = mission.scenario();
   for (int i = 0; i < s.sn_count(); ++i) links_.push_back({sn_id(i), kGnId, s.sn_gn});
   links_.push_back({kGnId, kGatewayId, s.gn_gateway});
@@ -41,37 +41,10 @@ void AreaDashboardFeed::publish_mission() {
                   {"links", links}}}});
 }
 
-void AreaDashboardFeed::on_telemetry(const std::string& agent, const Telemetry& telemetry, double t) {
-  std::lock_guard lock(mutex_);
-  auto it = motion_.find(agent);
-  // The GN sends its segment to every SN: one event per change, not per copy.
-  if (it != motion_.end() && it->second == telemetry) return;
-  motion_[agent] = telemetry;
-  latest_t_ = std::max(latest_t_, t);
-  hub_.publish("telemetry", t,
-               {{"agent", agent},
-                {"role", telemetry.role},
-                {"activity", telemetry.activity},
-                {"segment", segment_json(telemetry.motion)}});
-  update_links(t);
-}
-
-void AreaDashboardFeed::on_step_done(const std::string& agent, std::uint64_t step, const AgentCounters& counters) {
-  std::lock_guard lock(mutex_);
-  const double t = static_cast<double>(step) * mission_.scenario().dt;
-  latest_t_ = std::max(latest_t_, t);
-  auto it = counters_.find(agent);
-  if (it == counters_.end() || !(it->second == counters)) {
-    counters_[agent] = counters;
-    hub_.publish("counters", t, {{"agent", agent}, {"counters", counters_json(counters)}});
-  }
-  update_links(t);
-}
-
 void AreaDashboardFeed::on_reports(const std::vector<LoggedReport>& reports) {
   std::lock_guard lock(mutex_);
   for (const LoggedReport& r : reports) {
-    latest_t_ = std::max(latest_t_, r.arrived);
+    note_time(r.arrived);
     const BlockIndex b = grid_.locate(r.report.position.x, r.report.position.y);
     if (!sensed_blocks_.insert(BlockGrid::linear(b)).second) continue;
     hub_.publish("block", r.arrived,
@@ -82,23 +55,18 @@ void AreaDashboardFeed::on_reports(const std::vector<LoggedReport>& reports) {
 void AreaDashboardFeed::on_mscr_rows(const std::vector<MscrRow>& rows) {
   std::lock_guard lock(mutex_);
   for (const MscrRow& row : rows) {
-    latest_t_ = std::max(latest_t_, row.t);
+    note_time(row.t);
     hub_.publish("mscr", row.t, {{"mscr", row.mscr}, {"r", row.ratios}, {"delivered", row.delivered}});
   }
 }
 
-void AreaDashboardFeed::publish_end() {
-  std::lock_guard lock(mutex_);
-  hub_.publish("end", latest_t_);
-}
-
-void AreaDashboardFeed::update_links(double t) {
+void AreaDashboardFeed::after_agent_report(double t) {
   for (const Link& l : links_) {
     bool up = false;
     if (std::isfinite(l.spec.range)) {
-      auto a = motion_.find(l.a);
-      auto b = motion_.find(l.b);
-      if (a == motion_.end() || b == motion_.end()) continue;  // not placed yet
+      auto a = motion().find(l.a);
+      auto b = motion().find(l.b);
+      if (a == motion().end() || b == motion().end()) continue;  // not placed yet
       up = ContactModel::up(l.spec, t, a->second.motion.position_at(t), b->second.motion.position_at(t));
     } else {
       up = !ContactModel::in_outage(l.spec, t);

@@ -1,7 +1,8 @@
 #pragma once
 // One thing the dashboard shows changing: a JSON object with a sequence
 // number, a `kind` ("mission", "telemetry", "counters", "mscr", "block",
-// "link", "end"; a scatter mission adds "drop", ropeway its own kinds) and the sim time it
+// "link", "end"; a scatter mission adds "drop", a ropeway mission "coverage",
+// "points" and "camera_lost") and the sim time it
 // happened at, plus the kind's own fields. The same line goes to the live
 // stream and to the run's event log, so a replay sees exactly what the page saw.
 

@@ -17,6 +17,10 @@ DashboardState::DashboardState(std::string mode) {
             {"blocks", nlohmann::json::array()},
             {"links", nlohmann::json::object()},
             {"drops", nlohmann::json::array()},
+            {"coverage", nullptr},
+            {"coverage_history", nlohmann::json::array()},
+            {"point_coverage", nullptr},
+            {"lost", nlohmann::json::array()},
             {"latest", nlohmann::json::object()}};
 }
 
@@ -29,6 +33,8 @@ void DashboardState::apply(const DashboardEvent& e) {
     // A restarted scatter station announces its mission again and then
     // replays every drop it restored: start the list over.
     state_["drops"] = nlohmann::json::array();
+    state_["coverage_history"] = nlohmann::json::array();
+    state_["lost"] = nlohmann::json::array();
   } else if (e.kind == "telemetry") {
     const std::string id = f.value("agent", "");
     nlohmann::json& a = state_["agents"][id];
@@ -60,6 +66,16 @@ void DashboardState::apply(const DashboardEvent& e) {
     nlohmann::json d = f;
     d["t"] = e.t;
     state_["drops"].push_back(std::move(d));
+  } else if (e.kind == "coverage") {
+    const nlohmann::json h = f.value("h", nlohmann::json::array());
+    state_["coverage"] = {{"t", e.t}, {"h", h}, {"observations", f.value("observations", 0)}};
+    nlohmann::json row = nlohmann::json::array({e.t});
+    for (const auto& v : h) row.push_back(v);
+    state_["coverage_history"].push_back(std::move(row));
+  } else if (e.kind == "points") {
+    state_["point_coverage"] = {{"t", e.t}, {"c", f.value("c", nlohmann::json::array())}};
+  } else if (e.kind == "camera_lost") {
+    state_["lost"].push_back({{"camera", f.value("camera", "")}, {"t", e.t}});
   } else if (e.kind == "end") {
     state_["finished"] = true;
   } else {

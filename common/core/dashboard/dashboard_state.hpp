@@ -2,7 +2,9 @@
 // What the dashboard page shows, folded from the event stream: the mission
 // description, each agent's current motion segment and recent track, its
 // counters, the MSCR now and its history, the finest blocks sensed (with
-// when), the links' up/down state; for a scatter mission its recorded drops. snapshot() is what a (re)connecting page
+// when), the links' up/down state; for a scatter mission its recorded drops;
+// for a ropeway mission H1..H5 now and their history, the points' C_u and the
+// cameras lost. snapshot() is what a (re)connecting page
 // starts from; the page's script applies later events with the same rules
 // (common/web/assets/dashboard.js, applyEvent).
 
@@ -25,7 +27,8 @@ class DashboardState {
 
   void apply(const DashboardEvent& event);
   // {"mode","seq","t","finished","mission","agents","counters","mscr",
-  //  "mscr_history","blocks","links","drops","latest"}; see docs/dashboard.md.
+  //  "mscr_history","blocks","links","drops","coverage","coverage_history",
+  //  "point_coverage","lost","latest"}; see docs/dashboard.md.
   const nlohmann::json& snapshot() const { return state_; }
   std::uint64_t seq() const { return state_["seq"].get<std::uint64_t>(); }
 

@@ -1,7 +1,5 @@
 #include "core/dashboard/scatter_dashboard_feed.hpp"
 
-#include <algorithm>
-
 #include "core/dashboard/dashboard_json.hpp"
 
 namespace covernet::core {
@@ -12,7 +10,7 @@ nlohmann::json xy_json(const Vec3& p) { return nlohmann::json::array({p.x, p.y})
 }  // namespace
 
 ScatterDashboardFeed::ScatterDashboardFeed(const ScatterMission& mission, DashboardHub& hub)
-    : mission_(mission), hub_(hub) {}
+    : MissionDashboardFeed(hub, mission.scenario().dt), mission_(mission) {}
 
 void ScatterDashboardFeed::publish_mission() {
   const ScatterScenario& s = mission_.scenario();
@@ -38,34 +36,11 @@ void ScatterDashboardFeed::publish_mission() {
                   {"agents", agents}}}});
 }
 
-void ScatterDashboardFeed::on_telemetry(const std::string& agent, const Telemetry& telemetry, double t) {
-  std::lock_guard lock(mutex_);
-  auto it = motion_.find(agent);
-  if (it != motion_.end() && it->second == telemetry) return;
-  motion_[agent] = telemetry;
-  latest_t_ = std::max(latest_t_, t);
-  hub_.publish("telemetry", t,
-               {{"agent", agent},
-                {"role", telemetry.role},
-                {"activity", telemetry.activity},
-                {"segment", segment_json(telemetry.motion)}});
-}
-
-void ScatterDashboardFeed::on_step_done(const std::string& agent, std::uint64_t step, const AgentCounters& counters) {
-  std::lock_guard lock(mutex_);
-  const double t = static_cast<double>(step) * mission_.scenario().dt;
-  latest_t_ = std::max(latest_t_, t);
-  auto it = counters_.find(agent);
-  if (it != counters_.end() && it->second == counters) return;
-  counters_[agent] = counters;
-  hub_.publish("counters", t, {{"agent", agent}, {"counters", counters_json(counters)}});
-}
-
 void ScatterDashboardFeed::on_drops(const std::vector<ScatterDrop>& drops) {
   std::lock_guard lock(mutex_);
   for (const ScatterDrop& d : drops) {
     if (!sensors_published_.insert(d.sensor).second) continue;
-    latest_t_ = std::max(latest_t_, d.t);
+    note_time(d.t);
     hub_.publish("drop", d.t,
                  {{"sensor", d.sensor},
                   {"drone", d.drone},
@@ -75,11 +50,6 @@ void ScatterDashboardFeed::on_drops(const std::vector<ScatterDrop>& drops) {
                   {"delta", d.delta},
                   {"cumulative_delta", d.cumulative_delta}});
   }
-}
-
-void ScatterDashboardFeed::publish_end() {
-  std::lock_guard lock(mutex_);
-  hub_.publish("end", latest_t_);
 }
 
 }  // namespace covernet::core

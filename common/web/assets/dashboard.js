@@ -10,14 +10,18 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 
 function emptyState(mode) {
   return { mode, seq: 0, t: 0, finished: false, mission: null, agents: {}, counters: {},
-           mscr: null, mscr_history: [], blocks: [], links: {}, drops: [], latest: {} };
+           mscr: null, mscr_history: [], blocks: [], links: {}, drops: [],
+           coverage: null, coverage_history: [], point_coverage: null, lost: [], latest: {} };
 }
 
 function applyEvent(state, ev) {
   state.seq = ev.seq;
   state.t = Math.max(state.t, ev.t);
   switch (ev.kind) {
-    case 'mission': state.mission = ev.mission || null; break;
+    case 'mission':
+      state.mission = ev.mission || null;
+      state.coverage_history = []; state.lost = [];
+      break;
     case 'telemetry': {
       const a = state.agents[ev.agent] || (state.agents[ev.agent] = { track: [] });
       a.role = ev.role || ''; a.activity = ev.activity || ''; a.segment = ev.segment || null;
@@ -37,9 +41,15 @@ function applyEvent(state, ev) {
       state.drops.push(d);
       break;
     }
+    case 'coverage':
+      state.coverage = { t: ev.t, h: ev.h || [], observations: ev.observations || 0 };
+      state.coverage_history.push([ev.t, ...(ev.h || [])]);
+      break;
+    case 'points': state.point_coverage = { t: ev.t, c: ev.c || [] }; break;
+    case 'camera_lost': state.lost.push({ camera: ev.camera, t: ev.t }); break;
     case 'end': state.finished = true; break;
     default: {
-      // A later panel's kind (ropeway): kept, drawn by its panel if any.
+      // A kind this page does not fold (a later build's): kept as the latest of its kind.
       const copy = Object.assign({}, ev); delete copy.seq; delete copy.kind;
       state.latest[ev.kind] = copy;
     }
@@ -80,11 +90,17 @@ function totals(counters) {
   return sum;
 }
 
-function drawMap(state, t) {
-  const svg = document.getElementById('map');
+// A panel's SVG, emptied, and the mission if it is of `kind` (else m is null).
+function clearedPanel(id, state, kind) {
+  const svg = document.getElementById(id);
   svg.replaceChildren();
   const m = state.mission;
-  if (!m || m.kind !== 'area') return;
+  return { svg, m: m && m.kind === kind ? m : null };
+}
+
+function drawMap(state, t) {
+  const { svg, m } = clearedPanel('map', state, 'area');
+  if (!m) return;
   const side = m.side, n = 1 << m.depth, cell = side / n;
   const pad = side * 0.04;
   svg.setAttribute('viewBox', `${-pad} ${-pad} ${side * 1.4 + 2 * pad} ${side + 2 * pad}`);
@@ -157,10 +173,8 @@ function drawMap(state, t) {
 // target it flies to, and per recorded drop its target, its true landing
 // (numbered by sensor) and the line between them.
 function drawScatterMap(state, t) {
-  const svg = document.getElementById('scatter-map');
-  svg.replaceChildren();
-  const m = state.mission;
-  if (!m || m.kind !== 'scatter') return;
+  const { svg, m } = clearedPanel('scatter-map', state, 'scatter');
+  if (!m) return;
   const pts = m.candidates.concat(m.agents.filter(a => a.home).map(a => a.home));
   const xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
   const pad = Math.max(m.spacing, 0.5);
@@ -220,10 +234,8 @@ function drawScatterMap(state, t) {
 
 // Cumulative delta against the number of sensors recorded.
 function drawDeltaChart(state, t) {
-  const svg = document.getElementById('delta-chart');
-  svg.replaceChildren();
-  const m = state.mission;
-  if (!m || m.kind !== 'scatter') return;
+  const { svg, m } = clearedPanel('delta-chart', state, 'scatter');
+  if (!m) return;
   const W = 400, H = 180, L = 36, B = 18;
   svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
   const drops = state.drops.filter(d => d.t <= t);
@@ -273,6 +285,133 @@ function drawScatterNumbers(state, t) {
     }
     table.appendChild(tr);
   }
+}
+
+// Ropeway mission, in plan view: the monitoring points coloured by C_u
+// against their quota, the ropes between merged points, each camera where it
+// is now (its rope drawn red and the camera crossed once it is declared dead).
+function quotaShare(c, quota, tolerance) {
+  if (c >= quota - tolerance) return 1;
+  return quota > 0 ? Math.max(0, Math.min(1, c / quota)) : 1;
+}
+function shareColour(f) { return `hsl(${Math.round(120 * f)}, 75%, ${f >= 1 ? 38 : 48}%)`; }
+
+function lostBy(state, t) {
+  const dead = {};
+  for (const l of state.lost) if (l.t <= t) dead[l.camera] = l.t;
+  return dead;
+}
+
+function drawRopewayMap(state, t) {
+  const { svg, m } = clearedPanel('ropeway-map', state, 'ropeway');
+  if (!m) return;
+  const pts = m.points.concat(m.merged);
+  const xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
+  const w0 = Math.max(...xs) - Math.min(...xs), h0 = Math.max(...ys) - Math.min(...ys);
+  const size = Math.max(w0, h0, 1), pad = size * 0.06;
+  const x0 = Math.min(...xs) - pad, x1 = Math.max(...xs) + pad, y0 = Math.min(...ys) - pad, y1 = Math.max(...ys) + pad;
+  svg.setAttribute('viewBox', `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
+  const world = el('g', { transform: 'scale(1 -1)' }, svg);  // field y grows upwards
+  const r = size / 110, stroke = size / 600;
+  const dead = lostBy(state, t);
+  const label = (g, x, y, s) => {
+    const e = el('text', { x, y: -y, transform: 'scale(1 -1)', style: `font-size: ${size / 40}px` }, g);
+    e.textContent = s;
+  };
+  for (const rope of m.ropes) {
+    const a = m.merged[rope.a], b = m.merged[rope.b], gone = rope.camera in dead;
+    el('line', { x1: a[0], y1: a[1], x2: b[0], y2: b[1], stroke: gone ? '#c92a2a' : '#868e96',
+                 'stroke-width': stroke * 2, 'stroke-dasharray': gone ? `${size / 80} ${size / 120}` : 'none',
+                 class: 'rope' + (gone ? ' dead' : ''), 'data-camera': rope.camera }, world);
+  }
+  for (const q of m.merged) {
+    el('rect', { x: q[0] - r * 0.8, y: q[1] - r * 0.8, width: 1.6 * r, height: 1.6 * r, fill: 'none', stroke: '#495057',
+                 'stroke-width': stroke, class: 'merged' }, world);
+  }
+  const c = state.point_coverage ? state.point_coverage.c : null;
+  m.points.forEach((p, u) => {
+    const quota = m.quotas[u], cu = c ? c[u] : 0;
+    const f = c ? quotaShare(cu, quota, m.quota_tolerance || 0) : 0;
+    const e = el('circle', { cx: p[0], cy: p[1], r, fill: c ? shareColour(f) : '#ced4da', stroke: '#fff',
+                             'stroke-width': stroke, class: 'point' + (f >= 1 ? ' achieved' : ''),
+                             'data-point': String(u), 'data-coverage': String(cu), 'data-quota': String(quota) }, world);
+    const tip = el('title', {}, e); tip.textContent = `point ${u}: C_u ${cu.toFixed(3)}, quota ${quota}`;
+  });
+  for (const a of m.agents) {
+    if (a.role !== 'rope_camera') continue;
+    const live = state.agents[a.id];
+    const p = live && live.segment ? positionAt(live.segment, t) : null;
+    const gone = a.id in dead;
+    const g = el('g', { class: 'agent camera' + (gone ? ' dead' : ''), 'data-agent': a.id, 'data-role': a.role }, world);
+    if (!p) continue;
+    g.setAttribute('transform', `translate(${p[0]} ${p[1]})`);
+    if (!gone) {
+      el('circle', { r: m.range, fill: '#1971c2', 'fill-opacity': 0.05, stroke: '#1971c2', 'stroke-opacity': 0.25,
+                     'stroke-width': stroke, class: 'camera-range' }, g);
+    }
+    el('path', { d: `M 0 ${1.6 * r} L ${1.4 * r} ${-r} L ${-1.4 * r} ${-r} Z`, fill: gone ? '#868e96' : '#1971c2',
+                 stroke: '#fff', 'stroke-width': stroke }, g);
+    if (gone) {
+      const k = 2 * r;
+      el('path', { d: `M ${-k} ${-k} L ${k} ${k} M ${-k} ${k} L ${k} ${-k}`, stroke: '#c92a2a', 'stroke-width': stroke * 4,
+                   class: 'dead-mark' }, g);
+    }
+    label(g, 1.8 * r, 1.2 * r, a.id + (gone ? ' (dead)' : ''));
+  }
+}
+
+const H_COLOUR = ['#111', '#2b8a3e', '#1971c2', '#e8590c', '#c92a2a'];
+
+// H1..H5 against sim time; a dotted line where a camera was declared dead.
+function drawHChart(state, t) {
+  const { svg, m } = clearedPanel('h-chart', state, 'ropeway');
+  if (!m) return;
+  const W = 400, H = 180, L = 30, B = 18;
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const rows = state.coverage_history.filter(r => r[0] <= t);
+  const tmax = Math.max(t, 1);
+  const ymax = Math.max(1, ...rows.flatMap(r => r.slice(1)));
+  const x = v => L + (W - L - 5) * v / tmax, y = v => (H - B) - (H - B - 5) * v / ymax;
+  el('line', { x1: L, y1: y(0), x2: W - 5, y2: y(0), stroke: '#999' }, svg);
+  el('line', { x1: L, y1: y(0), x2: L, y2: y(ymax), stroke: '#999' }, svg);
+  const lab = (x0, y0, s, colour) => {
+    const e = el('text', { x: x0, y: y0, 'font-size': 10, fill: colour || '#222' }, svg); e.textContent = s;
+  };
+  lab(2, y(0) + 4, '0'); lab(2, y(ymax) + 4, ymax.toFixed(1));
+  lab(W - 60, H - 4, `${tmax.toFixed(0)} s`);
+  for (let i = 0; i < 5; ++i) lab(L + 8 + i * 34, 12, `H${i + 1}`, H_COLOUR[i]);
+  for (const l of state.lost) {
+    if (l.t > t) continue;
+    el('line', { x1: x(l.t), y1: y(0), x2: x(l.t), y2: y(ymax), stroke: '#c92a2a', 'stroke-dasharray': '2 3',
+                 class: 'loss-line' }, svg);
+  }
+  if (rows.length === 0) return;
+  for (let s = 5; s >= 1; --s) {
+    let d = `M ${x(rows[0][0])} ${y(rows[0][s])}`;
+    for (const r of rows) d += ` H ${x(r[0])} V ${y(r[s])}`;
+    d += ` H ${x(t)}`;
+    el('path', { d, fill: 'none', stroke: H_COLOUR[s - 1], 'stroke-width': s === 1 ? 2 : 1.2, class: `h-line h${s}` }, svg);
+  }
+}
+
+function drawRopewayNumbers(state, t) {
+  const m = state.mission;
+  if (!m || m.kind !== 'ropeway') return;
+  const row = state.coverage_history.filter(r => r[0] <= t).pop();
+  for (let i = 1; i <= 5; ++i) {
+    const v = row ? row[i] : 0;
+    const e = text(`ropeway-h${i}`, v.toFixed(4)); e.dataset.value = String(v);
+  }
+  // Replay folds only the events up to t, so what is folded is what held at t.
+  const c = state.point_coverage ? state.point_coverage.c : [];
+  const achieved = c.filter((cu, u) => cu >= m.quotas[u] - (m.quota_tolerance || 0)).length;
+  const a = text('ropeway-achieved', String(achieved)); a.dataset.value = String(achieved);
+  text('ropeway-points', String(m.points.length));
+  const obs = state.coverage ? state.coverage.observations : 0;
+  const o = text('ropeway-observations', String(obs)); o.dataset.value = String(obs);
+  const dead = Object.entries(lostBy(state, t));
+  const l = text('ropeway-lost', dead.length ? dead.map(([cam, lt]) => `${cam} at ${lt.toFixed(1)} s`).join(', ') : 'none');
+  l.dataset.value = String(dead.length);
 }
 
 function drawChart(state, t) {
@@ -340,6 +479,9 @@ function render() {
   drawScatterMap(state, t);
   drawDeltaChart(state, t);
   drawScatterNumbers(state, t);
+  drawRopewayMap(state, t);
+  drawHChart(state, t);
+  drawRopewayNumbers(state, t);
 }
 function redraw() { if (!dirty) { dirty = true; requestAnimationFrame(render); } }
 
