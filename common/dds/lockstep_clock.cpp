@@ -67,8 +67,7 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
       for (const std::string& a : agents) {
         if (!ready.count(a)) missing += (missing.empty() ? "" : ", ") + a;
       }
-      throw std::runtime_error("agents not ready after " + std::to_string(options_.ready_timeout_s) +
-                               " s: " + missing);
+      throw std::runtime_error(fmt::format("agents not ready after {} s: {}", options_.ready_timeout_s, missing));
     }
     io_->done.wait(100ms);
     reports.clear();
@@ -91,8 +90,8 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
       if (std::chrono::steady_clock::now() > deadline) {
         const std::string& late = *missing.begin();
         if (!options_.retry_rejoin || !options_.retry_rejoin(late)) {
-          throw std::runtime_error(late + " did not rejoin within " + std::to_string(options_.rejoin_timeout_s) +
-                                   " s after its restart");
+          throw std::runtime_error(
+              fmt::format("{} did not rejoin within {} s after its restart", late, options_.rejoin_timeout_s));
         }
         spdlog::warn("clock: {} did not rejoin within {} s; started it again", late, options_.rejoin_timeout_s);
         deadline = std::chrono::steady_clock::now() + timeout;

@@ -16,6 +16,7 @@
 #include "core/mission/area_mission.hpp"
 #include "core/mission/mission_summary.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "dds/error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "dashboard_options.hpp"
@@ -96,14 +97,27 @@ int run_mission(const RunOptions& o) {
     return kExitBadInput;
   }
 
+  // A domain of its own keeps two missions on one machine apart, unless the
+  // user chose one: --domain, or $COVERNET_DOMAIN, which agents started
+  // elsewhere (systemd units, docs/deploy.md) read too.
+  int domain = o.domain;
+  if (domain < 0) {
+    const char* env = std::getenv(dds::kDomainEnv);
+    try {
+      domain = env != nullptr && *env != '\0' ? static_cast<int>(dds::resolve_domain_id())
+                                              : 1 + static_cast<int>(getpid() % 200);
+    } catch (const dds::ConfigError& e) {
+      std::cerr << "covernet run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+
   const fs::path out(o.out);
   // Agents started elsewhere may already have their stores in the folder.
   if (!o.no_spawn) core::reset_run_folder(o.out);
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
 
-  // A domain of its own keeps two missions on one machine apart.
-  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 200);
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
 
   std::signal(SIGINT, on_interrupt);
@@ -348,7 +362,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   run->add_option("--rate", o->rate, "Real-time mode: sim seconds per wall second")
       ->check(CLI::Range(1e-3, 1e6));
-  run->add_option("--domain", o->domain, "DDS domain id (default: derived from the launcher's pid)")
+  run->add_option("--domain", o->domain, "DDS domain id (default: $COVERNET_DOMAIN, else derived from the launcher's pid)")
       ->check(CLI::Range(0, 232));
   run->add_option("--restart", o->restarts,
                   "Restart a process that dies, up to N times in all; it resumes from its store "

@@ -6,6 +6,7 @@ add_executable(covernet_cli_tests
   test_plan_ropes_command.cpp
   test_plan_scatter_command.cpp
   test_replay_command.cpp
+  test_run_command.cpp
   test_scatter_sim_command.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock

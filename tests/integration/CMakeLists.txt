@@ -124,3 +124,10 @@ set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integrati
 if(COVERNET_SANITIZE)
   set_tests_properties(area_run_netns_packet_loss PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+
+# docs/deploy.md "Several machines", drilled with one namespace per machine: the
+# shipped profiles, env file and systemd units' ExecStart lines give sim's timeline.
+add_test(NAME deploy_several_hosts
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
+set_tests_properties(deploy_several_hosts PROPERTIES LABELS "dds;integration;netns" TIMEOUT 180 RUN_SERIAL TRUE)
