@@ -21,8 +21,9 @@ int outage_at(const core::LinkSpec& spec, double t) {
 
 }  // namespace
 
-NetnsSession::NetnsSession(const core::AreaMission& mission, const fs::path& run_dir, NetnsSessionOptions options)
-    : options_(options), run_dir_(run_dir) {
+NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, std::vector<HostLink> links,
+                           const fs::path& run_dir, NetnsSessionOptions options)
+    : options_(options), run_dir_(run_dir), links_(std::move(links)) {
   if (const std::string why = netns_unavailable_reason(); !why.empty()) throw NetnsError(why);
   if (options_.discovery == NetnsDiscovery::server && find_tool("fast-discovery-server").empty()) {
     throw NetnsError("--discovery server needs /usr/bin/fast-discovery-server (Debian package fastdds-tools)");
@@ -30,13 +31,12 @@ NetnsSession::NetnsSession(const core::AreaMission& mission, const fs::path& run
   remove_netns_leftovers();
   std::vector<std::string> agents;
   std::string ground_station;
-  for (const core::AgentSpec& a : mission.agents()) {
+  for (const core::AgentSpec& a : mission_agents) {
     agents.push_back(a.id);
     if (a.role == "ground_station") ground_station = a.id;
   }
   NetnsPlan plan = plan_netns(static_cast<int>(getpid()), agents);
   for (const NetnsHost& h : plan.hosts) address_of_[h.name] = h.address;
-  links_ = mission_host_links(mission.agents(), mission.scenario());
 
   // Profiles first: writing files can fail without anything to undo.
   fs::create_directories(run_dir_ / "netns");

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mission/area_mission.hpp"
+#include "core/mission/agent_spec.hpp"
 #include "netns_fastdds_profile.hpp"
 #include "netns_topology.hpp"
 #include "packet_loss_rules.hpp"
@@ -30,9 +30,11 @@ struct NetnsSessionOptions {
 
 class NetnsSession {
  public:
+  // One host per agent (any mission kind); `links` are the scenario's links
+  // whose real impairments apply (none for kinds without `links:`).
   // Throws NetnsError (not root, tool missing, subnet in use, a command failed).
-  NetnsSession(const core::AreaMission& mission, const std::filesystem::path& run_dir,
-               NetnsSessionOptions options);
+  NetnsSession(const std::vector<core::AgentSpec>& agents, std::vector<HostLink> links,
+               const std::filesystem::path& run_dir, NetnsSessionOptions options);
   ~NetnsSession();
 
   // `argv` (an agent's command line) run inside that agent's namespace with its profile.

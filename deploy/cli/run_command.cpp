@@ -128,16 +128,16 @@ int run_mission(const RunOptions& o) {
   std::optional<core::AreaMission> mission;
   if (plan.area) mission.emplace(*plan.area);
   std::unique_ptr<NetnsSession> netns;
-  if (o.netns && (scatter || ropeway)) {
-    std::cerr << "covernet run: --netns supports area missions only so far\n";
-    return kExitBadInput;
-  }
   if (o.netns) {
     try {
       NetnsSessionOptions netns_options;
       netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
       netns_options.lockstep = o.mode != "realtime";
-      netns = std::make_unique<NetnsSession>(*mission, out, netns_options);
+      // Only area scenarios have links with real impairments; the other
+      // kinds still get one host per process.
+      std::vector<HostLink> links;
+      if (mission) links = mission_host_links(mission->agents(), *plan.area);
+      netns = std::make_unique<NetnsSession>(plan.agents, std::move(links), out, netns_options);
     } catch (const std::exception& e) {
       std::cerr << "covernet run: " << e.what() << "\n";
       return kExitFailure;

@@ -67,10 +67,17 @@ add_test(NAME ropeway_run_equals_sim
 add_test(NAME ropeway_run_camera_killed
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-ropeway-kill.yaml)
-set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+# Both kinds with one network namespace per process (`covernet run --netns`).
+add_test(NAME ropeway_run_netns
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh --netns ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-ropeway.yaml)
+add_test(NAME scatter_run_netns
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/scatter_run_test.sh --netns ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-scatter-two-drones.yaml)
+set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed ropeway_run_netns scatter_run_netns PROPERTIES
   LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
-  set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+  set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed ropeway_run_netns scatter_run_netns PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
 # Faults from the scenario (kill -9 and restart of GN, gateway, ground station; a

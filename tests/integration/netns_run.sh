@@ -6,7 +6,9 @@
 #   - network: only a loopback interface (default Fast DDS discovery multicasts to
 #     every interface, including the one that leaves the machine);
 #   - mount: a fresh tmpfs on /dev/shm (Fast DDS shared-memory segments of killed
-#     processes stay behind and pile up in the shared /dev/shm);
+#     processes stay behind and pile up in the shared /dev/shm) and on /run/netns
+#     (a namespace a test names there must not outlive it on the machine, or
+#     clash with another run's);
 #   - pid: when CMD ends (or this script is killed) every process it started dies too.
 # Not root: a user namespace maps us to root inside, which is enough for all of this.
 # Exits with CMD's status.
@@ -51,5 +53,7 @@ trap 'exit 130' INT
 
 ip link set lo up
 mount -t tmpfs -o mode=1777,size=256m covernet-test-shm /dev/shm
+mkdir -p /run/netns
+mount -t tmpfs -o mode=755,size=1m covernet-test-netns /run/netns
 
 "$@"

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Usage: ropeway_run_test.sh BIN_DIR SCENARIO...
-# Must run inside netns_run.sh (it starts DDS processes).
+# Usage: ropeway_run_test.sh [--netns] BIN_DIR SCENARIO...
+# Must run inside netns_run.sh (it starts DDS processes). With --netns every
+# process is its own host (`covernet run --netns`, UDP between namespaces), with
+# the same results, and no namespace is left behind.
 # For each ropeway scenario, `covernet run` (lockstep, one covernet-rope-camera
 # per rope plus gateway and ground station) must deliver every observation of
 # the live cameras and write the same coverage.csv, coverage.json and
@@ -10,6 +12,8 @@
 # and keep every monitoring point of the dead camera's merged points covered
 # (C_u > 0) after it.
 set -euo pipefail
+run_flags=()
+if [[ ${1:-} == --netns ]]; then run_flags=(--netns); shift; fi
 bin=$1; shift
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -26,7 +30,7 @@ for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
   "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > "$work/$name-sim.out"
-  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" \
+  "$bin/covernet" run "$scenario" "${run_flags[@]}" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" \
     || { cat "$work/$name-run.err" >&2; fail "$name: covernet run failed"; }
   cat "$work/$name-run.out"
   run=$work/$name-run
@@ -58,4 +62,9 @@ for scenario in "$@"; do
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
 [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+if [[ ${#run_flags[@]} -gt 0 ]]; then
+  PATH="$PATH:/usr/sbin:/sbin"
+  [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
+  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "interfaces left behind"
+fi
 echo "PASS"

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Usage: scatter_run_test.sh BIN_DIR SCENARIO...
-# Must run inside netns_run.sh (it starts DDS processes).
+# Usage: scatter_run_test.sh [--netns] BIN_DIR SCENARIO...
+# Must run inside netns_run.sh (it starts DDS processes). With --netns every
+# process is its own host (`covernet run --netns`, UDP between namespaces), with
+# the same results, and no namespace is left behind.
 # For each scatter scenario, `covernet run` (lockstep, one process per drone
 # plus the ground station) must record every drop and write the same
 # scatter_run.csv and summary.json as `covernet sim`, byte for byte, except the
@@ -11,6 +13,8 @@
 # event log holds one drop event per recorded drop (since the station's last
 # start) and ends with the end.
 set -euo pipefail
+run_flags=()
+if [[ ${1:-} == --netns ]]; then run_flags=(--netns); shift; fi
 bin=$1; shift
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 execution_lines='^  "(mode|processes|wall_s)": '
@@ -19,7 +23,7 @@ for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
   "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
-  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" ||
+  "$bin/covernet" run "$scenario" "${run_flags[@]}" --out "$work/$name-run" -q > "$work/$name-run.out" 2> "$work/$name-run.err" ||
     { cat "$work/$name-run.err"; fail "$name: launcher failed"; }
   cat "$work/$name-run.out" "$work/$name-run.err"
   for target in $(sed -nE 's/.*action: kill, target: ([a-z_0-9]+),.*/\1/p' "$scenario"); do
@@ -55,5 +59,10 @@ if [[ -n ${killed:-} ]]; then
   echo "  shared-memory files left: $leftover"
 else
   [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+fi
+if [[ ${#run_flags[@]} -gt 0 ]]; then
+  PATH="$PATH:/usr/sbin:/sbin"
+  [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
+  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "interfaces left behind"
 fi
 echo "PASS"
