@@ -45,6 +45,7 @@ TEST(ExperimentTable, MeansOverRepeatsAndDelayAgainstTheBaseline) {
                              "delay_1.0,wall_s\n"));
   EXPECT_THAT(csv, HasSubstr("\"loss=0.5\",emulated,2,10,10,2,4,7,8,1,160,320,60,120,1.5\n"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| `loss=0.5` | emulated | 2 |"));
+  EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| 60 | 120 | 1.50 |\n"));  // wall to 1/100 s
 }
 
 TEST(ExperimentTable, ANeverReachedThresholdHasNoTimeNorDelay) {

@@ -43,6 +43,12 @@ std::string format(double v) {
   return buffer;
 }
 std::string format(const std::optional<double>& v) { return v ? format(*v) : ""; }
+// Wall time for people: centiseconds are all a noisy machine can vouch for.
+std::string format_wall(double seconds) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.2f", seconds);
+  return buffer;
+}
 
 }  // namespace
 
@@ -129,7 +135,7 @@ std::string experiment_markdown(const std::vector<SettingResult>& rows, const st
            " | " + format(r.delivered) + " | " + format(r.duplicates_dropped) + " | " + format(r.retransmissions);
     for (const std::string& hop : experiment_hops()) out += " | " + format(r.peak_held.at(hop));
     out += " | " + cell(r.t_mscr_05) + " | " + cell(r.t_mscr_10) + " | " + cell(r.delay_05) + " | " +
-           cell(r.delay_10) + " | " + format(r.wall_s) + " |\n";
+           cell(r.delay_10) + " | " + format_wall(r.wall_s) + " |\n";
   }
   out += "\nLoss kinds: `emulated` = the scenario's link loss, drawn per bundle transmission in sim time "
          "(identical in `sim` and `run`); `netns` = real packet loss on the DDS transport.\n";
