@@ -16,6 +16,7 @@
 #include "core/mission/area_mission.hpp"
 #include "core/mission/mission_summary.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "dds/error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "dashboard_options.hpp"
@@ -96,14 +97,27 @@ int run_mission(const RunOptions& o) {
     return kExitBadInput;
   }
 
+  // A domain of its own keeps two missions on one machine apart, unless the
+  // user chose one: --domain, or $COVERNET_DOMAIN, which agents started
+  // elsewhere (systemd units, docs/deploy.md) read too.
+  int domain = o.domain;
+  if (domain < 0) {
+    const char* env = std::getenv(dds::kDomainEnv);
+    try {
+      domain = env != nullptr && *env != '\0' ? static_cast<int>(dds::resolve_domain_id())
+                                              : 1 + static_cast<int>(getpid() % 200);
+    } catch (const dds::ConfigError& e) {
+      std::cerr << "covernet run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+
   const fs::path out(o.out);
   // Agents started elsewhere may already have their stores in the folder.
   if (!o.no_spawn) core::reset_run_folder(o.out);
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
 
-  // A domain of its own keeps two missions on one machine apart.
-  const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(getpid() % 200);
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
 
   std::signal(SIGINT, on_interrupt);
@@ -114,16 +128,16 @@ int run_mission(const RunOptions& o) {
   std::optional<core::AreaMission> mission;
   if (plan.area) mission.emplace(*plan.area);
   std::unique_ptr<NetnsSession> netns;
-  if (o.netns && (scatter || ropeway)) {
-    std::cerr << "covernet run: --netns supports area missions only so far\n";
-    return kExitBadInput;
-  }
   if (o.netns) {
     try {
       NetnsSessionOptions netns_options;
       netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
       netns_options.lockstep = o.mode != "realtime";
-      netns = std::make_unique<NetnsSession>(*mission, out, netns_options);
+      // Only area scenarios have links with real impairments; the other
+      // kinds still get one host per process.
+      std::vector<HostLink> links;
+      if (mission) links = mission_host_links(mission->agents(), *plan.area);
+      netns = std::make_unique<NetnsSession>(plan.agents, std::move(links), out, netns_options);
     } catch (const std::exception& e) {
       std::cerr << "covernet run: " << e.what() << "\n";
       return kExitFailure;
@@ -348,7 +362,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   run->add_option("--rate", o->rate, "Real-time mode: sim seconds per wall second")
       ->check(CLI::Range(1e-3, 1e6));
-  run->add_option("--domain", o->domain, "DDS domain id (default: derived from the launcher's pid)")
+  run->add_option("--domain", o->domain, "DDS domain id (default: $COVERNET_DOMAIN, else derived from the launcher's pid)")
       ->check(CLI::Range(0, 232));
   run->add_option("--restart", o->restarts,
                   "Restart a process that dies, up to N times in all; it resumes from its store "

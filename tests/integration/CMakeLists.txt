@@ -67,10 +67,17 @@ add_test(NAME ropeway_run_equals_sim
 add_test(NAME ropeway_run_camera_killed
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-ropeway-kill.yaml)
-set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+# Both kinds with one network namespace per process (`covernet run --netns`).
+add_test(NAME ropeway_run_netns
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/ropeway_run_test.sh --netns ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-ropeway.yaml)
+add_test(NAME scatter_run_netns
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/scatter_run_test.sh --netns ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-scatter-two-drones.yaml)
+set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed ropeway_run_netns scatter_run_netns PROPERTIES
   LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
-  set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed PROPERTIES
+  set_tests_properties(ropeway_run_equals_sim ropeway_run_camera_killed ropeway_run_netns scatter_run_netns PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
 # Faults from the scenario (kill -9 and restart of GN, gateway, ground station; a
@@ -128,3 +135,10 @@ set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integrati
 if(COVERNET_SANITIZE)
   set_tests_properties(area_run_netns_packet_loss PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+
+# docs/deploy.md "Several machines", drilled with one namespace per machine: the
+# shipped profiles, env file and systemd units' ExecStart lines give sim's timeline.
+add_test(NAME deploy_several_hosts
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
+set_tests_properties(deploy_several_hosts PROPERTIES LABELS "dds;integration;netns" TIMEOUT 180 RUN_SERIAL TRUE)

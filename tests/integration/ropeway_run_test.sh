@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Usage: ropeway_run_test.sh BIN_DIR SCENARIO...
-# Must run inside netns_run.sh (it starts DDS processes).
+# Usage: ropeway_run_test.sh [--netns] BIN_DIR SCENARIO...
+# Must run inside netns_run.sh (it starts DDS processes). With --netns every
+# process is its own host (`covernet run --netns`, UDP between namespaces), with
+# the same results, and no namespace is left behind.
 # For each ropeway scenario, `covernet run` (lockstep, one covernet-rope-camera
 # per rope plus gateway and ground station) must deliver every observation of
 # the live cameras and write the same coverage.csv, coverage.json and
@@ -8,10 +10,12 @@
 # the execution itself (mode, processes, wall_s). A scenario that kills a
 # camera for good must show the loss, report coverage before and after it,
 # and keep every monitoring point of the dead camera's merged points covered
-# (C_u > 0) after it. The first scenario runs with the dashboard served (its
-# address printed), the others with --no-dashboard (nothing served, the event
-# log still recorded); either way run equals sim.
+# (C_u > 0) after it; it runs with --no-dashboard (nothing served, the event
+# log still recorded), the others with the dashboard served (its address
+# printed); either way run equals sim.
 set -euo pipefail
+run_flags=()
+if [[ ${1:-} == --netns ]]; then run_flags=(--netns); shift; fi
 bin=$1; shift
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -24,12 +28,13 @@ fail() {
 execution_lines='^  "(mode|processes|wall_s)": '
 json() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 
-dashboard=(--http 127.0.0.1:0)
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
+  dashboard=(--http 127.0.0.1:0)
+  if grep -q "target: cam" "$scenario"; then dashboard=(--no-dashboard); fi
   "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > "$work/$name-sim.out"
-  "$bin/covernet" run "$scenario" --out "$work/$name-run" -q "${dashboard[@]}" > "$work/$name-run.out" 2> "$work/$name-run.err" \
+  "$bin/covernet" run "$scenario" "${run_flags[@]}" --out "$work/$name-run" -q "${dashboard[@]}" > "$work/$name-run.out" 2> "$work/$name-run.err" \
     || { cat "$work/$name-run.err" >&2; fail "$name: covernet run failed"; }
   cat "$work/$name-run.out"
   run=$work/$name-run
@@ -41,7 +46,6 @@ for scenario in "$@"; do
   else
     [[ ! -e $run/dashboard/address ]] || fail "$name: --no-dashboard still served"
   fi
-  dashboard=(--no-dashboard)
   [[ "$(json "$run/summary.json" 'd["mode"]')" == lockstep ]] || fail "$name: mode not recorded"
   [[ "$(json "$run/summary.json" 'd["observations_delivered"] > 0')" == True ]] || fail "$name: no observations"
   [[ $(wc -l < "$run/coverage.csv") -gt 2 ]] || fail "$name: coverage.csv has no rows"
@@ -70,4 +74,9 @@ for scenario in "$@"; do
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
 [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+if [[ ${#run_flags[@]} -gt 0 ]]; then
+  PATH="$PATH:/usr/sbin:/sbin"
+  [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
+  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "interfaces left behind"
+fi
 echo "PASS"
