@@ -40,13 +40,17 @@ RopewayState station_state(const RopewayScenario& s, const std::vector<CoverageR
   st.observations = rows.empty() ? 0 : rows.back().observations;
   return st;
 }
+
+class RopewayDashboardFeedTest : public ::testing::Test {
+ protected:
+  const RopewayScenario s = scenario();
+  const RopewayMission mission{s};
+  DashboardHub hub;
+  RopewayDashboardFeed feed{mission, hub};
+};
 }  // namespace
 
-TEST(RopewayDashboardFeed, MissionEventHasPointsQuotasMergedPointsAndRopes) {
-  const RopewayMission mission(scenario());
-  const RopewayScenario& s = mission.scenario();
-  DashboardHub hub;
-  RopewayDashboardFeed feed(mission, hub);
+TEST_F(RopewayDashboardFeedTest, MissionEventHasPointsQuotasMergedPointsAndRopes) {
   feed.publish_mission();
   const json m = state(hub)["mission"];
   EXPECT_EQ(m["kind"], "ropeway");
@@ -66,11 +70,7 @@ TEST(RopewayDashboardFeed, MissionEventHasPointsQuotasMergedPointsAndRopes) {
   EXPECT_FALSE(m["agents"].back().contains("rope"));
 }
 
-TEST(RopewayDashboardFeed, EachRowIsOneCoverageEventAndCuGoesWithNewRows) {
-  const RopewayScenario s = scenario();
-  const RopewayMission mission(s);
-  DashboardHub hub;
-  RopewayDashboardFeed feed(mission, hub);
+TEST_F(RopewayDashboardFeedTest, EachRowIsOneCoverageEventAndCuGoesWithNewRows) {
   std::vector<CoverageRow> rows{row(2.0, 0.25, 3)};
   feed.on_station(station_state(s, rows, 2.0, 0.25));
   rows.push_back(row(3.5, 0.5, 7));
@@ -88,11 +88,7 @@ TEST(RopewayDashboardFeed, EachRowIsOneCoverageEventAndCuGoesWithNewRows) {
   EXPECT_EQ(j["seq"], 5);  // three rows, C_u twice
 }
 
-TEST(RopewayDashboardFeed, NothingNewMakesNoEventsAndALossIsPublishedOnce) {
-  const RopewayScenario s = scenario();
-  const RopewayMission mission(s);
-  DashboardHub hub;
-  RopewayDashboardFeed feed(mission, hub);
+TEST_F(RopewayDashboardFeedTest, NothingNewMakesNoEventsAndALossIsPublishedOnce) {
   const std::vector<CoverageRow> rows{row(2.0, 0.25, 3)};
   RopewayState st = station_state(s, rows, 2.0, 0.25);
   feed.on_station(st);
@@ -109,11 +105,7 @@ TEST(RopewayDashboardFeed, NothingNewMakesNoEventsAndALossIsPublishedOnce) {
   EXPECT_DOUBLE_EQ(j["lost"][0]["t"].get<double>(), 5.5);
 }
 
-TEST(RopewayDashboardFeed, ACamerasMotionIsOneEventFromTheStationOrTheMonitor) {
-  const RopewayScenario s = scenario();
-  const RopewayMission mission(s);
-  DashboardHub hub;
-  RopewayDashboardFeed feed(mission, hub);
+TEST_F(RopewayDashboardFeedTest, ACamerasMotionIsOneEventFromTheStationOrTheMonitor) {
   const Telemetry leg{kRopeCameraRole, MotionSegment{0.0, 5.0, Vec3{0, 0, 0}, Vec3{5, 0, 0}}, "patrol"};
   const std::vector<CoverageRow> rows;
   RopewayState st = station_state(s, rows, 0.5, 0.0);
@@ -126,11 +118,7 @@ TEST(RopewayDashboardFeed, ACamerasMotionIsOneEventFromTheStationOrTheMonitor) {
   EXPECT_EQ(j["agents"]["cam0"]["segment"]["to"], json::array({5.0, 0.0, 0.0}));
 }
 
-TEST(RopewayDashboardFeed, AFinalStateBeyondTheLastRowIsOneMoreCoverageEvent) {
-  const RopewayScenario s = scenario();
-  const RopewayMission mission(s);
-  DashboardHub hub;
-  RopewayDashboardFeed feed(mission, hub);
+TEST_F(RopewayDashboardFeedTest, AFinalStateBeyondTheLastRowIsOneMoreCoverageEvent) {
   const std::vector<CoverageRow> rows{row(2.0, 0.25, 3)};
   feed.on_station(station_state(s, rows, 2.0, 0.25));
   feed.on_final_state(station_state(s, rows, 60.0, 0.5));
@@ -147,7 +135,8 @@ TEST(RopewayDashboardFeed, AFinalStateBeyondTheLastRowIsOneMoreCoverageEvent) {
   EXPECT_DOUBLE_EQ(j["t"].get<double>(), 60.0);
 }
 
-TEST(RopewayDashboardFeed, AWholeMissionWithAKilledCameraEndsAtCoverageJson) {
+// Not the fixture: a mission of its own, simulated in-process.
+TEST(RopewayDashboardFeedRun, AWholeMissionWithAKilledCameraEndsAtCoverageJson) {
   const RopewayScenario s = scenario("small-ropeway-kill.yaml");
   const RopewaySimulationResult sim = simulate_ropeway(s, SimulationOptions{});
   const json& cov = sim.coverage;

@@ -308,7 +308,8 @@ function drawRopewayMap(state, t) {
   const pts = m.points.concat(m.merged);
   const xs = pts.map(p => p[0]), ys = pts.map(p => p[1]);
   const w0 = Math.max(...xs) - Math.min(...xs), h0 = Math.max(...ys) - Math.min(...ys);
-  const size = Math.max(w0, h0, 1), pad = size * 0.06;
+  // Room for the cameras' sensing circles around the outermost merged points.
+  const size = Math.max(w0, h0, 1), pad = Math.max(size * 0.06, m.range || 0);
   const x0 = Math.min(...xs) - pad, x1 = Math.max(...xs) + pad, y0 = Math.min(...ys) - pad, y1 = Math.max(...ys) + pad;
   svg.setAttribute('viewBox', `${x0} ${-y1} ${x1 - x0} ${y1 - y0}`);
   const world = el('g', { transform: 'scale(1 -1)' }, svg);  // field y grows upwards
