@@ -380,7 +380,7 @@ function drawHChart(state, t) {
   };
   lab(2, y(0) + 4, '0'); lab(2, y(ymax) + 4, ymax.toFixed(1));
   lab(W - 60, H - 4, `${tmax.toFixed(0)} s`);
-  for (let i = 0; i < 5; ++i) lab(L + 8 + i * 34, 12, `H${i + 1}`, H_COLOUR[i]);
+  for (let i = 0; i < 5; ++i) lab(L + 8 + i * 34, H - 4, `H${i + 1}`, H_COLOUR[i]);  // below the axis
   for (const l of state.lost) {
     if (l.t > t) continue;
     el('line', { x1: x(l.t), y1: y(0), x2: x(l.t), y2: y(ymax), stroke: '#c92a2a', 'stroke-dasharray': '2 3',
