@@ -9,6 +9,7 @@ add_library(covernet_dds STATIC
   mission_monitor.cpp
   mscr_status_publisher.cpp
   participant.cpp
+  heartbeat.cpp
   qos.cpp
   untyped_writer.cpp
   untyped_reader.cpp

@@ -4,6 +4,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
 #include "dds/detail/participant_core.hpp"
+#include "dds/heartbeat.hpp"
 #include "dds/participant.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -44,9 +45,10 @@ fdds::DataWriterQos writer(bool keep_all, std::int32_t depth) {
     history(q.history(), q.resource_limits(), keep_all, depth);
     q.reliability().max_blocking_time = Duration_t(qos::kMaxBlockingSeconds, 0);
     q.publish_mode().kind = fdds::SYNCHRONOUS_PUBLISH_MODE;
-    // The default 3 s heartbeat stalls a KEEP_ALL writer whose window is full and makes
-    // wait_for_acknowledgments slow; 10 ms costs nothing while everything is acked.
-    q.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, qos::kHeartbeatPeriodNs);
+    // The default 3 s heartbeat makes repairs and wait_for_acknowledgments slow.
+    const auto hb = heartbeat_period();
+    q.reliable_writer_qos().times.heartbeatPeriod = Duration_t(
+        static_cast<std::int32_t>(hb.count() / 1000), static_cast<std::uint32_t>(hb.count() % 1000) * 1'000'000u);
     return q;
 }
 

@@ -34,8 +34,7 @@ inline constexpr std::int32_t kStreamWriterDepth = 5000;
 inline constexpr std::int32_t kStreamReaderDepth = 100000;
 /// How long write() may block (KEEP_ALL writers only; reliable_stream writers do not) before it throws.
 inline constexpr std::int32_t kMaxBlockingSeconds = 5;
-/// Writer heartbeat: acknowledgements (and history space) come back within ~this.
-inline constexpr std::uint32_t kHeartbeatPeriodNs = 10'000'000;
+/// Writer heartbeat: see heartbeat.hpp (heartbeat_period()).
 }  // namespace qos
 
 /// Data that must arrive exactly once and in order (bundles, acks, reports, barrier

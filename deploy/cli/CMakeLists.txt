@@ -2,6 +2,7 @@
 # The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
 # profiles; the process group), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
+  link_heartbeat.cpp
   netns_fastdds_profile.cpp
   netns_plan.cpp
   packet_loss_rules.cpp

@@ -18,10 +18,12 @@
 #include "core/scenario/scenario_error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "dds/heartbeat.hpp"
 #include "dashboard_options.hpp"
 #include "exit_codes.hpp"
 #include "fault_injector.hpp"
 #include "launch_plan.hpp"
+#include "link_heartbeat.hpp"
 #include "netns_session.hpp"
 #include "process_group.hpp"
 #include "ropeway_run_output.hpp"
@@ -127,6 +129,20 @@ int run_mission(const RunOptions& o) {
     } catch (const std::exception& e) {
       std::cerr << "covernet run: " << e.what() << "\n";
       return kExitFailure;
+    }
+  }
+
+  // Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
+  // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
+  // (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
+  if (netns && mission) {
+    const std::uint32_t ms =
+        heartbeat_ms_for_links(mission_host_links(mission->agents(), *plan.area), dds::kDefaultHeartbeatMs);
+    if (ms != dds::kDefaultHeartbeatMs) {
+      setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
+      if (!o.quiet) {
+        std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
+      }
     }
   }
 

@@ -114,11 +114,8 @@ set_tests_properties(dashboard_e2e_browser dashboard_e2e_browser_scatter PROPERT
 # to sim, nothing left behind.
 add_test(NAME area_run_netns_packet_loss
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/netns_mode_test.sh ${CMAKE_BINARY_DIR}/bin
-          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml)
-# Known defect: the third case (small-xy-mobile-outage-bandwidth.yaml, a 20 kB/s
-# policer plus a real outage) stalls for minutes since the restart and liveliness
-# work of 2026-12-14 (it passed in ~30 s before); it is left out of CI until fixed.
-# Run it by hand: netns_run.sh netns_mode_test.sh BIN LOSS30.yaml OUTAGE_BANDWIDTH.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml
+          ${AREA_SCENARIOS}/small-xy-mobile-outage-bandwidth.yaml)
 set_tests_properties(area_run_netns_packet_loss PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240
   RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)

@@ -8,7 +8,8 @@
 #     Discovery Server, while the nft rules really drop packets;
 #   - removes a crashed run's leftover namespace, and leaves no namespaces,
 #     veths, nft tables or shared-memory files behind, also after SIGINT;
-#   - with a bandwidth cap and a real outage (third scenario), still sim's timeline;
+#   - with a bandwidth cap and a real outage (third scenario), still sim's timeline,
+#     with the DDS heartbeat slowed to what the cap affords;
 #   - `covernet run --no-spawn` with the agents started separately gives sim's timeline;
 #   - prints the wall-time cost of the loss against the same mission at 0 %.
 set -euo pipefail
@@ -80,6 +81,9 @@ if [[ -n $outage_scenario ]]; then
   mv "$work/sim" "$work/sim-loss"; mv "$work/sim-outage" "$work/sim"
   run_netns outage-bandwidth
   [[ "$dropped" -gt 0 ]] || fail "the bandwidth and outage rules dropped nothing"
+  # At a 10 ms heartbeat the heartbeats and acknowledgements alone overran the
+  # 20 kB/s cap and the run took minutes (link_heartbeat.hpp).
+  grep -q "DDS heartbeat 40 ms" "$work/outage-bandwidth.err" || fail "no 40 ms heartbeat for the 20 kB/s links"
   mv "$work/sim" "$work/sim-outage"; mv "$work/sim-loss" "$work/sim"
   scenario=$saved
 fi
