@@ -60,6 +60,7 @@ add_library(covernet_core STATIC
   mission/experiment_table.cpp
   mission/fault.cpp
   mission/fault_schedule.cpp
+  mission/field_gateway.cpp
   mission/in_process_runner.cpp
   mission/link_spec_reader.cpp
   mission/lockstep_scheduler.cpp
@@ -70,6 +71,7 @@ add_library(covernet_core STATIC
   mission/ropeway_output.cpp
   mission/ropeway_scenario.cpp
   mission/ropeway_simulation.cpp
+  mission/run_end.cpp
   mission/scatter_map.cpp
   mission/scatter_mission.cpp
   mission/scatter_scenario.cpp

@@ -12,6 +12,7 @@ target_link_libraries(covernet_cli_netns PUBLIC covernet_core)
 covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet
+  area_run_output.cpp
   coverage_command.cpp
   dashboard_options.cpp
   experiment_command.cpp
@@ -28,6 +29,7 @@ add_executable(covernet
   ropeway_run_output.cpp
   run_command.cpp
   scatter_run_output.cpp
+  sim_options.cpp
   shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp

@@ -7,9 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -37,14 +35,6 @@ struct ExperimentOptions {
   std::string out;
   bool quiet = false;
 };
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs `argv` with stdout and stderr into `log`; returns its exit status.
 int run_child(const std::vector<std::string>& argv, const fs::path& log) {
@@ -181,9 +171,9 @@ int run_experiment(const ExperimentOptions& o) {
     }
     nlohmann::json summary;
     try {
-      summary = nlohmann::json::parse(read_file(run.dir / "summary.json"));
+      summary = nlohmann::json::parse(core::read_text_file(run.dir / "summary.json"));
       if (run.repeat == 0) {
-        curves.push_back(core::MscrTimeline::from_csv(read_file(run.dir / "mscr.csv")));
+        curves.push_back(core::MscrTimeline::from_csv(core::read_text_file(run.dir / "mscr.csv")));
       }
     } catch (const std::exception& e) {
       std::cerr << me << ": " << run.dir.string() << ": " << e.what() << "\n";

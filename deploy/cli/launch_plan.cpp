@@ -1,6 +1,7 @@
 #include "launch_plan.hpp"
 
 #include <filesystem>
+#include <utility>
 
 #include "core/mission/area_mission.hpp"
 #include "core/mission/ropeway_mission.hpp"
@@ -8,37 +9,34 @@
 
 namespace covernet::cli {
 
+namespace {
+// What every kind shares, taken from its scenario, which the plan then keeps
+// in `slot`. A scenario without a name is named after its file.
+template <class Mission, class Scenario>
+void plan_mission(LaunchPlan& plan, Scenario scenario, const std::string& path, std::optional<Scenario>& slot) {
+  if (scenario.name.empty()) scenario.name = std::filesystem::path(path).stem().string();
+  plan.name = scenario.name;
+  plan.dt = scenario.dt;
+  plan.limit_step = scenario.limit_step();
+  plan.agents = Mission(scenario).agents();
+  plan.faults = scenario.faults;
+  slot = std::move(scenario);
+}
+}  // namespace
+
 LaunchPlan load_launch_plan(const std::string& path) {
   LaunchPlan plan;
-  const std::string stem = std::filesystem::path(path).stem().string();
   plan.kind = core::read_mission_kind_file(path);
-  if (plan.kind == core::MissionKind::scatter) {
-    core::ScatterScenario s = core::load_scatter_scenario_file(path);
-    if (s.name.empty()) s.name = stem;
-    plan.name = s.name;
-    plan.dt = s.dt;
-    plan.limit_step = s.limit_step();
-    plan.agents = core::ScatterMission(s).agents();
-    plan.faults = s.faults;
-    plan.scatter = std::move(s);
-  } else if (plan.kind == core::MissionKind::ropeway) {
-    core::RopewayScenario s = core::load_ropeway_scenario_file(path);
-    if (s.name.empty()) s.name = stem;
-    plan.name = s.name;
-    plan.dt = s.dt;
-    plan.limit_step = s.limit_step();
-    plan.agents = core::RopewayMission(s).agents();
-    plan.faults = s.faults;
-    plan.ropeway = std::move(s);
-  } else {
-    core::AreaScenario s = core::load_area_scenario_file(path);
-    if (s.name.empty()) s.name = stem;
-    plan.name = s.name;
-    plan.dt = s.dt;
-    plan.limit_step = s.limit_step();
-    plan.agents = core::AreaMission(s).agents();
-    plan.faults = s.faults;
-    plan.area = std::move(s);
+  switch (plan.kind) {
+    case core::MissionKind::scatter:
+      plan_mission<core::ScatterMission>(plan, core::load_scatter_scenario_file(path), path, plan.scatter);
+      break;
+    case core::MissionKind::ropeway:
+      plan_mission<core::RopewayMission>(plan, core::load_ropeway_scenario_file(path), path, plan.ropeway);
+      break;
+    case core::MissionKind::area:
+      plan_mission<core::AreaMission>(plan, core::load_area_scenario_file(path), path, plan.area);
+      break;
   }
   return plan;
 }

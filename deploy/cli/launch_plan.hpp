@@ -1,7 +1,9 @@
 #pragma once
 // What the launcher needs from a scenario file of any mission kind: the
 // agents to start (one process each), the clock's step and limit, and the
-// loaded scenario itself for writing the run folder afterwards.
+// loaded scenario itself (named after the file when it has no name) for
+// writing the run folder afterwards. `covernet sim` takes its scenario from
+// here too, so both commands name and load it alike.
 
 #include <cstdint>
 #include <optional>

@@ -2,12 +2,11 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 
 #include "core/mission/mission_summary.hpp"
 #include "core/mission/ropeway_simulation.hpp"
-#include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
 
 namespace covernet::cli {
@@ -26,20 +25,11 @@ std::string scores_line(const nlohmann::json& s) {
 }
 }  // namespace
 
-int run_ropeway_sim(const RopewaySimOptions& o) {
+int run_ropeway_sim(const core::RopewayScenario& scenario, const SimOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
-  core::RopewayScenario scenario;
-  try {
-    scenario = core::load_ropeway_scenario_file(o.scenario);
-  } catch (const core::ScenarioError& e) {
-    std::cerr << "covernet sim: " << e.located(o.scenario) << "\n";
-    return kExitBadInput;
-  }
-  if (scenario.name.empty()) scenario.name = std::filesystem::path(o.scenario).stem().string();
-  core::reset_run_folder(o.out);
-  core::SimulationOptions options;
-  if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";
-  options.skip_idle = !o.every_step;
+  // No fault note: kills for good are simulated (the camera is lost), and a
+  // restart or a freeze changes no result.
+  const core::SimulationOptions options = prepare_simulation(o);
   const core::RopewaySimulationResult result = core::simulate_ropeway(scenario, options);
 
   std::string csv = core::coverage_csv_header();
@@ -47,26 +37,17 @@ int run_ropeway_sim(const RopewaySimOptions& o) {
   const std::filesystem::path dir(o.out);
   core::write_text_file(dir / "coverage.csv", csv);
   core::write_text_file(dir / "coverage.json", result.coverage.dump(2) + "\n");
-  core::RopewayRunInfo run;
-  run.mode = "sim";
-  run.processes = 1;
-  run.sim_end = static_cast<double>(result.run.last_step) * scenario.dt;
-  run.steps_executed = result.run.steps_executed;
-  run.reached_time_limit = result.run.reached_limit;
-  run.agents = result.run.counters;
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const core::RunEnd run = core::simulated_run_end(result.run, scenario.dt, wall_start);
   const nlohmann::json summary = core::ropeway_summary_json(scenario, result.coverage, run);
   write_outputs(o.out, summary);
   print_ropeway_summary(std::cout, summary, o.out);
   return kExitOk;
 }
 
-int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RopewayRunInfo& run) {
+int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RunEnd& run) {
   nlohmann::json coverage;
   try {
-    std::ifstream in(std::filesystem::path(out) / "coverage.json", std::ios::binary);
-    if (!in) throw std::runtime_error("coverage.json is missing");
-    coverage = nlohmann::json::parse(in);
+    coverage = nlohmann::json::parse(core::read_text_file(std::filesystem::path(out) / "coverage.json"));
   } catch (const std::exception& e) {
     std::cerr << "covernet run: cannot read the ground station's coverage: " << e.what() << "\n";
     return kExitFailure;

@@ -11,22 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mission/ropeway_output.hpp"
+#include "sim_options.hpp"
 
 namespace covernet::cli {
 
-struct RopewaySimOptions {
-  std::string scenario;
-  std::string out;
-  bool every_step = false;
-  bool memory_stores = false;
-  bool quiet = false;
-};
-
 // `covernet sim` of a ropeway scenario; returns the exit code.
-int run_ropeway_sim(const RopewaySimOptions& options);
+int run_ropeway_sim(const core::RopewayScenario& scenario, const SimOptions& options);
 
 // After `covernet run`: reads <out>/coverage.json, writes summary.json, prints; returns the exit code.
-int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RopewayRunInfo& run);
+int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RunEnd& end);
 
 void print_ropeway_summary(std::ostream& out, const nlohmann::json& summary, const std::string& dir);
 

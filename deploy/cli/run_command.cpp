@@ -7,17 +7,17 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "core/mission/area_mission.hpp"
 #include "core/mission/mission_summary.hpp"
+#include "core/mission/run_end.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "area_run_output.hpp"
 #include "dashboard_options.hpp"
 #include "exit_codes.hpp"
 #include "fault_injector.hpp"
@@ -27,7 +27,6 @@
 #include "ropeway_run_output.hpp"
 #include "scatter_run_output.hpp"
 #include "shm_janitor.hpp"
-#include "summary_printer.hpp"
 
 namespace covernet::cli {
 
@@ -65,13 +64,6 @@ std::string executable_for(const std::string& role) {
   if (role == "ground_station") return "covernet-ground-station";
   if (role == "rope_camera") return "covernet-rope-camera";
   return "covernet-" + role;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 int run_mission(const RunOptions& o) {
@@ -300,42 +292,20 @@ int run_mission(const RunOptions& o) {
                  static_cast<unsigned long long>(netns->dropped_packets()));
   }
 
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (ropeway) {
-    core::RopewayRunInfo info;
-    info.mode = o.mode;
-    info.processes = children.size();
-    info.sim_end = result.status.time;
-    info.steps_executed = result.status.steps_executed;
-    info.reached_time_limit = result.reached_limit;
-    info.wall_s = wall_s;
-    info.agents = result.status.counters;
-    return finish_ropeway_run(*plan.ropeway, out.string(), info);
+  core::RunEnd end;
+  end.mode = o.mode;
+  end.processes = children.size();
+  end.sim_end = result.status.time;
+  end.steps_executed = result.status.steps_executed;
+  end.reached_time_limit = result.reached_limit;
+  end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  end.agents = result.status.counters;
+  switch (plan.kind) {
+    case core::MissionKind::scatter: return finish_scatter_run(*plan.scatter, out.string(), end);
+    case core::MissionKind::ropeway: return finish_ropeway_run(*plan.ropeway, out.string(), end);
+    case core::MissionKind::area: break;
   }
-  if (scatter) {
-    return finish_scatter_run(*plan.scatter, out.string(),
-                              {o.mode, children.size(), result.status.time, result.status.steps_executed,
-                               result.reached_limit, wall_s, result.status.counters});
-  }
-  const core::AreaScenario& scenario = *plan.area;
-  core::MscrTimeline timeline(scenario.depth);
-  try {
-    timeline = core::MscrTimeline::from_csv(read_file(out / "mscr.csv"));
-  } catch (const std::exception& e) {
-    std::cerr << "covernet run: cannot read the ground station's timeline: " << e.what() << "\n";
-    return kExitFailure;
-  }
-  core::MissionSummary summary = core::summarize(result.status.counters, timeline);
-  summary.scenario = scenario.name;
-  summary.mode = o.mode;
-  summary.processes = children.size();
-  summary.sim_end = result.status.time;
-  summary.steps_executed = result.status.steps_executed;
-  summary.reached_time_limit = result.reached_limit;
-  summary.wall_s = wall_s;
-  core::write_run_folder(out.string(), summary, timeline, /*write_csv=*/false);
-  print_summary(std::cout, summary, out.string());
-  return kExitOk;
+  return finish_area_run(*plan.area, out.string(), end);
 }
 }  // namespace
 

@@ -1,59 +1,34 @@
 #include "scatter_run_output.hpp"
 
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "core/mission/mission_summary.hpp"
 #include "core/mission/scatter_simulation.hpp"
-#include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
 
 namespace covernet::cli {
 
-int run_scatter_sim(const ScatterSimOptions& o) {
-  core::ScatterScenario scenario;
-  try {
-    scenario = core::load_scatter_scenario_file(o.scenario);
-  } catch (const core::ScenarioError& e) {
-    std::cerr << "covernet sim: " << e.located(o.scenario) << "\n";
-    return kExitBadInput;
-  }
-  if (scenario.name.empty()) scenario.name = std::filesystem::path(o.scenario).stem().string();
-  if (!scenario.faults.empty()) {
-    std::cerr << "covernet sim: note: " << scenario.faults.size()
-              << " fault(s) ignored: nothing dies in one process (`covernet run` injects them)\n";
-  }
-  core::reset_run_folder(o.out);
-  core::SimulationOptions options;
-  if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";
-  options.skip_idle = !o.every_step;
+int run_scatter_sim(const core::ScatterScenario& scenario, const SimOptions& o) {
+  note_ignored_faults(scenario.faults.size());
+  const core::SimulationOptions options = prepare_simulation(o);
   const core::ScatterSimulationResult result = core::simulate_scatter(scenario, options);
   core::write_scatter_run_folder(o.out, scenario, result.summary, result.drops);
   print_scatter_summary(std::cout, result.summary, result.drops, o.out);
   return kExitOk;
 }
 
-int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const ScatterRunEnd& end) {
+int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const core::RunEnd& end) {
   std::vector<core::ScatterDrop> drops;
   try {
-    std::ifstream in(std::filesystem::path(out) / "scatter_run.csv", std::ios::binary);
-    if (!in) throw std::runtime_error("scatter_run.csv is missing");
-    std::ostringstream text;
-    text << in.rdbuf();
-    drops = core::scatter_drops_from_csv(text.str());
+    drops = core::scatter_drops_from_csv(core::read_text_file(std::filesystem::path(out) / "scatter_run.csv"));
   } catch (const std::exception& e) {
     std::cerr << "covernet run: cannot read the ground station's drops: " << e.what() << "\n";
     return kExitFailure;
   }
-  core::ScatterSummary summary = core::summarize_scatter(scenario, end.counters, drops);
-  summary.mode = end.mode;
-  summary.processes = end.processes;
-  summary.sim_end = end.sim_end;
-  summary.steps_executed = end.steps_executed;
-  summary.reached_time_limit = end.reached_limit;
-  summary.wall_s = end.wall_s;
+  core::ScatterSummary summary = core::summarize_scatter(scenario, end.agents, drops);
+  core::stamp_run_end(summary, end);
   core::write_scatter_run_folder(out, scenario, summary, drops, /*write_csv=*/false);
   print_scatter_summary(std::cout, summary, drops, out);
   return kExitOk;

@@ -4,40 +4,22 @@
 // station's scatter_run.csv plus the clock's counters) into the run folder,
 // and print the drop table.
 
-#include <cstdint>
-#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "core/mission/run_end.hpp"
 #include "core/mission/scatter_summary.hpp"
+#include "sim_options.hpp"
 
 namespace covernet::cli {
 
-struct ScatterSimOptions {
-  std::string scenario;
-  std::string out;
-  bool every_step = false;
-  bool memory_stores = false;
-  bool quiet = false;
-};
-
 // `covernet sim` of a scatter scenario; returns the exit code.
-int run_scatter_sim(const ScatterSimOptions& options);
-
-struct ScatterRunEnd {
-  std::string mode;
-  std::uint64_t processes = 0;
-  double sim_end = 0.0;
-  std::uint64_t steps_executed = 0;
-  bool reached_limit = false;
-  double wall_s = 0.0;
-  std::map<std::string, core::AgentCounters> counters;
-};
+int run_scatter_sim(const core::ScatterScenario& scenario, const SimOptions& options);
 
 // After `covernet run` of a scatter scenario: reads <out>/scatter_run.csv,
 // writes summary.json and scatter_map.svg, prints the table; returns the exit code.
-int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const ScatterRunEnd& end);
+int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const core::RunEnd& end);
 
 // One line per drop (sensor, drone, target, landed, delta, cumulative) and the totals.
 void print_scatter_summary(std::ostream& out, const core::ScatterSummary& summary,

@@ -8,6 +8,7 @@
 #include "core/agents/ground_station_agent.hpp"
 #include "core/agents/sensing_plan.hpp"
 #include "core/agents/sensing_uav_agent.hpp"
+#include "core/mission/field_gateway.hpp"
 
 namespace covernet::core {
 
@@ -73,14 +74,8 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     return std::make_unique<GatewayUavAgent>(std::move(c), store, contacts_);
   }
   if (id == kGatewayId) {
-    GatewayConfig c;
-    c.id = id;
-    c.gn_link = s.gn_gateway;
-    c.ground_station = kGroundStationId;
-    c.ground_link = s.gateway_ground;
-    c.dt = s.dt;
-    c.ack_timeout_steps = s.ack_timeout_steps;
-    return std::make_unique<GatewayAgent>(std::move(c), store, contacts_);
+    return std::make_unique<GatewayAgent>(
+        field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout_steps), store, contacts_);
   }
   if (id == kGroundStationId) {
     return std::make_unique<GroundStationAgent>(ground_station_config(), store, contacts_);

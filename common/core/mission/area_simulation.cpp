@@ -6,6 +6,7 @@
 #include "core/agents/ground_station_agent.hpp"
 #include "core/dtn/report_log.hpp"
 #include "core/mission/area_mission.hpp"
+#include "core/mission/run_end.hpp"
 #include "core/mission/simulated_agents.hpp"
 
 namespace covernet::core {
@@ -29,7 +30,7 @@ SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOpt
   result.timeline = ground->timeline();
   result.summary = summarize(result.run.counters, result.timeline);
   result.summary.scenario = scenario.name;
-  stamp_simulation_run(result.summary, result.run, scenario.dt, wall_start);
+  stamp_run_end(result.summary, simulated_run_end(result.run, scenario.dt, wall_start));
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
@@ -105,6 +106,14 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   out << text;
   out.close();
   if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 void reset_run_folder(const std::string& dir) {

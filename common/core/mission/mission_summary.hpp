@@ -49,6 +49,8 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
 
 // Writes `text` to `path` as is; throws std::runtime_error naming the path.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
+// The whole file as is; throws std::runtime_error naming the path.
+std::string read_text_file(const std::filesystem::path& path);
 
 // Empties what an earlier run left in dir (stores, logs, outputs): a run
 // folder describes one run, and old stores would otherwise be resumed.

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/mission/area_scenario.hpp"
+#include "core/mission/field_gateway.hpp"
 
 namespace covernet::core {
 
@@ -47,14 +48,8 @@ RopeCameraConfig RopewayMission::camera_config(std::size_t rope) const {
 }
 
 GatewayConfig RopewayMission::gateway_config() const {
-  GatewayConfig c;
-  c.id = kGatewayId;
-  c.gn_link = scenario_.camera_gateway;
-  c.ground_station = kGroundStationId;
-  c.ground_link = scenario_.gateway_ground;
-  c.dt = scenario_.dt;
-  c.ack_timeout_steps = scenario_.ack_timeout_steps;
-  return c;
+  return field_gateway_config(scenario_.camera_gateway, scenario_.gateway_ground, scenario_.dt,
+                              scenario_.ack_timeout_steps);
 }
 
 RopewayStationConfig RopewayMission::station_config() const {

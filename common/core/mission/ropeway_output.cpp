@@ -83,7 +83,7 @@ nlohmann::json coverage_json(const RopewayScenario& scenario, const RopewayStati
 }
 
 nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohmann::json& coverage,
-                                    const RopewayRunInfo& run) {
+                                    const RunEnd& run) {
   nlohmann::json agents = nlohmann::json::object();
   std::uint64_t generated = 0;
   std::uint64_t retransmissions = 0;

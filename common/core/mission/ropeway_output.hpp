@@ -18,6 +18,7 @@
 #include "core/agents/agent.hpp"
 #include "core/agents/ropeway_station_agent.hpp"
 #include "core/mission/ropeway_scenario.hpp"
+#include "core/mission/run_end.hpp"
 
 namespace covernet::core {
 
@@ -29,17 +30,7 @@ std::vector<std::size_t> points_watched_by(const RopewayScenario& scenario, cons
 
 nlohmann::json coverage_json(const RopewayScenario& scenario, const RopewayStationAgent& station);
 
-struct RopewayRunInfo {
-  std::string mode;  // "lockstep", "realtime" or "sim"
-  std::uint64_t processes = 0;
-  double sim_end = 0.0;
-  std::uint64_t steps_executed = 0;
-  bool reached_time_limit = false;
-  double wall_s = 0.0;
-  std::map<std::string, AgentCounters> agents;
-};
-
 nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohmann::json& coverage,
-                                    const RopewayRunInfo& run);
+                                    const RunEnd& run);
 
 }  // namespace covernet::core

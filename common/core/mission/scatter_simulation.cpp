@@ -4,6 +4,7 @@
 
 #include "core/mission/area_scenario.hpp"  // kGroundStationId
 #include "core/mission/scatter_mission.hpp"
+#include "core/mission/run_end.hpp"
 #include "core/mission/simulated_agents.hpp"
 
 namespace covernet::core {
@@ -19,7 +20,7 @@ ScatterSimulationResult simulate_scatter(const ScatterScenario& scenario, const 
   result.run = agents.run(scenario.dt, scenario.limit_step());
   result.drops = dynamic_cast<const ScatterPlannerAgent&>(agents.agent(kGroundStationId)).drops();
   result.summary = summarize_scatter(scenario, result.run.counters, result.drops);
-  stamp_simulation_run(result.summary, result.run, scenario.dt, wall_start);
+  stamp_run_end(result.summary, simulated_run_end(result.run, scenario.dt, wall_start));
   return result;
 }
 

@@ -4,7 +4,6 @@
 // (so a simulation leaves the same stores a distributed run does), else
 // memory. Shared by every mission kind's simulation.
 
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -37,17 +36,5 @@ class SimulatedAgents {
   std::vector<std::unique_ptr<BundleStore>> stores_;
   std::vector<std::unique_ptr<Agent>> agents_;
 };
-
-// Fills the fields every kind's summary shares from how the run went.
-template <class Summary>
-void stamp_simulation_run(Summary& summary, const RunResult& run, double dt,
-                          std::chrono::steady_clock::time_point wall_start) {
-  summary.mode = "sim";
-  summary.processes = 1;
-  summary.sim_end = static_cast<double>(run.last_step) * dt;
-  summary.steps_executed = run.steps_executed;
-  summary.reached_time_limit = run.reached_limit;
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-}
 
 }  // namespace covernet::core
