@@ -10,6 +10,7 @@ add_library(covernet_dds STATIC
   mscr_status_publisher.cpp
   participant.cpp
   qos.cpp
+  state_writer.cpp
   untyped_writer.cpp
   untyped_reader.cpp
 )

@@ -1,21 +1,12 @@
 #include "dds/coverage_status_publisher.hpp"
 
 #include "covernet.h"
-#include "dds/qos.hpp"
 #include "dds/topic_names.hpp"
-#include "dds/typed_writer.hpp"
 
 namespace covernet::dds {
 
-struct CoverageStatusPublisher::Writer {
-  explicit Writer(const Participant& p) : w(p, topic::coverage_status, state()) {}
-  dds::Writer<msg::CoverageStatus> w;
-};
-
 CoverageStatusPublisher::CoverageStatusPublisher(const Participant& participant)
-    : writer_(std::make_unique<Writer>(participant)) {}
-
-CoverageStatusPublisher::~CoverageStatusPublisher() = default;
+    : writer_(participant, topic::coverage_status) {}
 
 void CoverageStatusPublisher::publish(double t, const std::vector<double>& coverage,
                                       const core::CoverageScores& scores) {
@@ -27,7 +18,7 @@ void CoverageStatusPublisher::publish(double t, const std::vector<double>& cover
   s.h3(scores.h3_deviation);
   s.h4(scores.h4_uncovered_reduction);
   s.h5(scores.h5_quota_shortfall);
-  writer_->w.write(s);
+  writer_.write(s);
 }
 
 }  // namespace covernet::dds

@@ -1,21 +1,11 @@
 #include "dds/mscr_status_publisher.hpp"
 
 #include "covernet.h"
-#include "dds/qos.hpp"
 #include "dds/topic_names.hpp"
-#include "dds/typed_writer.hpp"
 
 namespace covernet::dds {
 
-struct MscrStatusPublisher::Writer {
-  explicit Writer(const Participant& p) : w(p, topic::mscr_status, state()) {}
-  dds::Writer<msg::MscrStatus> w;
-};
-
-MscrStatusPublisher::MscrStatusPublisher(const Participant& participant)
-    : writer_(std::make_unique<Writer>(participant)) {}
-
-MscrStatusPublisher::~MscrStatusPublisher() = default;
+MscrStatusPublisher::MscrStatusPublisher(const Participant& participant) : writer_(participant, topic::mscr_status) {}
 
 void MscrStatusPublisher::publish(const core::MscrRow& row, const core::AgentCounters& counters) {
   msg::MscrStatus s;
@@ -24,7 +14,7 @@ void MscrStatusPublisher::publish(const core::MscrRow& row, const core::AgentCou
   s.level_ratios(row.ratios);
   s.delivered(row.delivered);
   s.duplicates_dropped(counters.duplicates_dropped);
-  writer_->w.write(s);
+  writer_.write(s);
 }
 
 }  // namespace covernet::dds

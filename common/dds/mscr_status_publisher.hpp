@@ -2,24 +2,23 @@
 // The ground station's MSCR on `covernet/mscr_status` (latest value, so a
 // monitor that joins late sees the current coverage at once).
 
-#include <memory>
-
 #include "core/agents/agent.hpp"
 #include "core/mscr/mscr_timeline.hpp"
+#include "dds/state_writer.hpp"
+
+namespace covernet::msg {
+class MscrStatus;
+}
 
 namespace covernet::dds {
-
-class Participant;
 
 class MscrStatusPublisher {
  public:
   explicit MscrStatusPublisher(const Participant& participant);
-  ~MscrStatusPublisher();
   void publish(const core::MscrRow& row, const core::AgentCounters& counters);
 
  private:
-  struct Writer;
-  std::unique_ptr<Writer> writer_;
+  StateWriter<msg::MscrStatus> writer_;
 };
 
 }  // namespace covernet::dds
