@@ -1,6 +1,7 @@
 #include "core/agents/gateway_agent.hpp"
 
 #include "core/agents/agent_state_json.hpp"
+#include "core/agents/dtn_step_end.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -26,14 +27,10 @@ StepOutput GatewayAgent::step(const StepInput& input) {
     dtn_.forward(outbox_, config_.ground_station, config_.ground_link, input.step, t);
   }
   dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
-  dtn_.end_step();
-
-  StepOutput out;
-  out.outbox = outbox_.take();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   out.next_event_step = dtn_.next_forwarding_step(config_.ground_link, config_.dt, input.step,
                                                    config_.contact_scan_steps);
   out.finished = dtn_.held() == 0;
-  dtn_.add_counters(out.counters);
   return out;
 }
 

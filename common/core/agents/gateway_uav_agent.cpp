@@ -1,6 +1,7 @@
 #include "core/agents/gateway_uav_agent.hpp"
 
 #include "core/agents/agent_state_json.hpp"
+#include "core/agents/dtn_step_end.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -89,16 +90,12 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
                                        {"telemetry_dirty", telemetry_dirty_},
                                        {"peers", peers_.to_json()}}
                             .dump());
-  dtn_.end_step();
-
-  StepOutput out;
-  out.outbox = outbox_.take();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   const std::uint64_t next_leg = std::max(input.step + 1, clock_.step_reaching(leg_.t_end));
   out.next_event_step = std::min(next_leg, dtn_.next_forwarding_step(config_.gateway_link, config_.dt,
                                                                      input.step,
                                                                      config_.contact_scan_steps));
   out.finished = dtn_.held() == 0;
-  dtn_.add_counters(out.counters);
   return out;
 }
 

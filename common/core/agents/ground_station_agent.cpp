@@ -1,6 +1,7 @@
 #include "core/agents/ground_station_agent.hpp"
 
 #include "core/agents/agent_state_json.hpp"
+#include "core/agents/dtn_step_end.hpp"
 
 #include <cmath>
 #include <utility>
@@ -86,13 +87,9 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
   });
   dtn_.save_agent_state(nlohmann::json{{"step", input.step}, {"rejected", rejected_}}.dump());
   if (log_batch) log_batch->commit();
-  dtn_.end_step();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   if (changed) timeline_.append(MscrRow{t, mscr_.mscr(), mscr_.level_ratios(), delivered()});
-
-  StepOutput out;
-  out.outbox = outbox_.take();
   out.finished = true;
-  dtn_.add_counters(out.counters);
   out.counters.delivered = delivered();
   out.counters.rejected = rejected_;
   return out;

@@ -1,5 +1,7 @@
 #include "core/agents/rope_camera_agent.hpp"
 
+#include "core/agents/dtn_step_end.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -107,13 +109,9 @@ StepOutput RopeCameraAgent::step(const StepInput& input) {
     dtn_.forward(outbox_, config_.gateway, config_.link, input.step, t);
   }
   dtn_.save_agent_state(saved_state(input.step));
-  dtn_.end_step();
-
-  StepOutput out;
-  out.outbox = outbox_.take();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   out.next_event_step = next_event(input.step);
   out.finished = closed_ && dtn_.held() == 0;
-  dtn_.add_counters(out.counters);
   out.counters.generated = next_seq_;
   out.counters.rejected = rejected_;
   return out;

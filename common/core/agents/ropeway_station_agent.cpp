@@ -1,5 +1,7 @@
 #include "core/agents/ropeway_station_agent.hpp"
 
+#include "core/agents/dtn_step_end.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -67,15 +69,11 @@ StepOutput RopewayStationAgent::step(const StepInput& input) {
     return config_.gateway_link;
   });
   dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
-  dtn_.end_step();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   if (changed && t > 0.0) {
     rows_.push_back(CoverageRow{t, coverage_.scores(0.0, std::min(t, config_.horizon)), observations_});
   }
-
-  StepOutput out;
-  out.outbox = outbox_.take();
   out.finished = true;
-  dtn_.add_counters(out.counters);
   out.counters.delivered = observations_;
   out.counters.rejected = rejected_;
   return out;

@@ -1,6 +1,7 @@
 #include "core/agents/sensing_uav_agent.hpp"
 
 #include "core/agents/agent_state_json.hpp"
+#include "core/agents/dtn_step_end.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -220,13 +221,9 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
     telemetry_dirty_ = false;
   }
   dtn_.save_agent_state(saved_state(input.step));
-  dtn_.end_step();
-
-  StepOutput out;
-  out.outbox = outbox_.take();
+  StepOutput out = end_dtn_step(dtn_, outbox_);
   out.next_event_step = next_event(input.step);
   out.finished = plan_done_ && dtn_.held() == 0;
-  dtn_.add_counters(out.counters);
   out.counters.generated = generated_;
   return out;
 }
