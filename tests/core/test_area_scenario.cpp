@@ -14,6 +14,7 @@
 
 #include "core/dtn/memory_bundle_store.hpp"
 #include "core/mission/area_mission.hpp"
+#include "scenario_error_from.hpp"
 
 using namespace covernet::core;
 using ::testing::HasSubstr;
@@ -25,13 +26,7 @@ const char* kMinimal = "area: {side: 1024}\nsn: {policy: bfs}\ngn: {mode: full_f
 AreaScenario parse(const std::string& text) { return load_area_scenario(YamlReader::parse(text)); }
 
 ScenarioError error_from(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ScenarioError for:\n" << text;
-  return ScenarioError("", "");
+  return scenario_error_from([&] { parse(text); }, text);
 }
 
 std::string with(const std::string& area, const std::string& sn, const std::string& gn,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/scenario/scenario_error.hpp"
+#include "scenario_error_from.hpp"
 
 using covernet::core::CameraScenario;
 using covernet::core::evaluate_camera_scenario;
@@ -49,13 +50,7 @@ std::string fig1_with(const std::string& from, const std::string& to) {
 }
 
 ScenarioError error_from(const std::string& yaml) {
-  try {
-    parse_camera_scenario(yaml);
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ScenarioError";
-  return ScenarioError("", "");
+  return scenario_error_from([&] { parse_camera_scenario(yaml); }, yaml);
 }
 }  // namespace
 

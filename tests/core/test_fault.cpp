@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/mission/area_scenario.hpp"
+#include "scenario_error_from.hpp"
 
 using namespace covernet::core;
 using ::testing::HasSubstr;
@@ -20,13 +21,7 @@ AreaScenario parse(const std::string& faults) {
 }
 
 ScenarioError error_from(const std::string& faults) {
-  try {
-    parse(faults);
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ScenarioError for:\n" << faults;
-  return ScenarioError("", "");
+  return scenario_error_from([&] { parse(faults); }, faults);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "core/mission/ropeway_output.hpp"
 #include "core/mission/ropeway_simulation.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "scenario_error_from.hpp"
 
 using namespace covernet::core;
 
@@ -26,12 +27,7 @@ RopewayScenario parse(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
+  return scenario_error_from([&] { parse(text); }, text).what();
 }
 
 std::string scenario(const std::string& extra = "", double horizon = 120.0) {
@@ -78,7 +74,7 @@ TEST(RopewayScenario, BadInputNamesTheKey) {
   // Only a camera may stay dead; the gateway must come back.
   EXPECT_NE(error_of(scenario("faults:\n  - {action: kill, target: gateway, at: 5}\n")).find("restart_after"),
             std::string::npos);
-  EXPECT_EQ(error_of(scenario("faults:\n  - {action: kill, target: cam1, at: 5}\n")), "no error");
+  EXPECT_NO_THROW(parse(scenario("faults:\n  - {action: kill, target: cam1, at: 5}\n")));
   EXPECT_TRUE(parse(scenario("faults:\n  - {action: kill, target: cam1, at: 5}\n")).faults.at(0).permanent());
 }
 

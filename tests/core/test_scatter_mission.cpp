@@ -11,6 +11,7 @@
 #include "core/mission/mission_kind.hpp"
 #include "core/mission/scatter_simulation.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "scenario_error_from.hpp"
 
 using namespace covernet::core;
 
@@ -19,12 +20,7 @@ namespace {
 ScatterScenario parse(const std::string& text) { return load_scatter_scenario(YamlReader::parse(text)); }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
+  return scenario_error_from([&] { parse(text); }, text).what();
 }
 
 const char* const kMinimal = "kind: scatter\n";

@@ -8,22 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "scenario_error_from.hpp"
+
 using covernet::core::ScenarioError;
 using covernet::core::ValueRange;
 using covernet::core::YamlReader;
 using ::testing::HasSubstr;
 
 namespace {
-// Runs `f` and returns the ScenarioError it throws (a failure if it throws none).
-ScenarioError error_from(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a ScenarioError";
-  return ScenarioError("", "");
-}
 
 const char* kDoc = R"(
 name: demo
@@ -72,7 +64,7 @@ TEST(YamlReader, OutOfRangeNamesKeyAndAllowedRange) {
   YamlReader root = YamlReader::parse(kDoc);
   auto cameras = root.require_list("cameras");
   EXPECT_DOUBLE_EQ(cameras[0].require<double>("range", ValueRange::positive()), 8.0);
-  const auto e = error_from([&] { cameras[1].require<double>("range", ValueRange::positive()); });
+  const auto e = scenario_error_from([&] { cameras[1].require<double>("range", ValueRange::positive()); });
   EXPECT_STREQ(e.what(), "cameras[1].range: must be in (0, inf), got -3");
   EXPECT_EQ(e.key_path(), "cameras[1].range");
   EXPECT_EQ(e.line(), 10);
@@ -80,14 +72,14 @@ TEST(YamlReader, OutOfRangeNamesKeyAndAllowedRange) {
 
 TEST(YamlReader, RangeAppliesToEveryListElement) {
   YamlReader root = YamlReader::parse("q: [0.2, 1.5]\n");
-  const auto e = error_from([&] { root.require<std::vector<double>>("q", ValueRange::unit()); });
+  const auto e = scenario_error_from([&] { root.require<std::vector<double>>("q", ValueRange::unit()); });
   EXPECT_STREQ(e.what(), "q[1]: must be in [0, 1], got 1.5");
 }
 
 TEST(YamlReader, IntegerRangeOfTheTargetType) {
   YamlReader root = YamlReader::parse("n: -1\nbig: 300\n");
-  EXPECT_THAT(error_from([&] { root.require<unsigned>("n"); }).what(), HasSubstr("n: must be in [0, "));
-  EXPECT_STREQ(error_from([&] { root.require<std::uint8_t>("big"); }).what(),
+  EXPECT_THAT(scenario_error_from([&] { root.require<unsigned>("n"); }).what(), HasSubstr("n: must be in [0, "));
+  EXPECT_STREQ(scenario_error_from([&] { root.require<std::uint8_t>("big"); }).what(),
                "big: must be in [0, 255], got 300");
 }
 
@@ -101,7 +93,7 @@ TEST(YamlReader, UnknownKeyListsAllowedKeysAndGuesses) {
     camera.optional<double>("speed", 1.0);
     camera.optional<std::vector<std::string>>("tags", {});
   }
-  const auto e = error_from([&] { root.finish(); });
+  const auto e = scenario_error_from([&] { root.finish(); });
   EXPECT_STREQ(e.what(),
                "unknown key 'spede' in cameras[1] (allowed: id, range, speed, tags); did you mean "
                "'speed'?");
@@ -112,7 +104,7 @@ TEST(YamlReader, UnknownKeyListsAllowedKeysAndGuesses) {
 TEST(YamlReader, UnknownTopLevelKey) {
   YamlReader root = YamlReader::parse("horizon: 5\nzzz: 1\n");
   root.require<double>("horizon");
-  const auto e = error_from([&] { root.finish(); });
+  const auto e = scenario_error_from([&] { root.finish(); });
   EXPECT_STREQ(e.what(), "unknown key 'zzz' at top level (allowed: horizon)");
   EXPECT_EQ(e.key_path(), "zzz");
 }
@@ -126,7 +118,7 @@ TEST(YamlReader, MapsNeverReadAreCheckedToo) {
   EXPECT_NO_THROW(root.finish());
   YamlReader other = YamlReader::parse("items:\n  - {a: 1}\n");
   other.require_list("items");
-  EXPECT_THAT(error_from([&] { other.finish(); }).what(), HasSubstr("unknown key 'a' in items[0]"));
+  EXPECT_THAT(scenario_error_from([&] { other.finish(); }).what(), HasSubstr("unknown key 'a' in items[0]"));
 }
 
 TEST(YamlReader, CopiesAndRepeatedLookupsShareDeclaredKeys) {
@@ -157,41 +149,41 @@ TEST(YamlReader, FinishOnASubtreeChecksOnlyThatSubtree) {
 TEST(YamlReader, MissingKeyIsNamed) {
   YamlReader root = YamlReader::parse("cameras:\n  - id: a\n");
   auto cameras = root.require_list("cameras");
-  const auto e = error_from([&] { cameras[0].require<double>("range"); });
+  const auto e = scenario_error_from([&] { cameras[0].require<double>("range"); });
   EXPECT_STREQ(e.what(), "missing required key 'range' in cameras[0]");
   EXPECT_EQ(e.key_path(), "cameras[0].range");
-  const auto top = error_from([&] { root.require<double>("horizon"); });
+  const auto top = scenario_error_from([&] { root.require<double>("horizon"); });
   EXPECT_STREQ(top.what(), "missing required key 'horizon' at top level");
 }
 
 TEST(YamlReader, TypeMismatchesAreNamed) {
   YamlReader root = YamlReader::parse("r: abc\nm: {a: 1}\nl: [1]\nb: maybe\nn: 1.5\ne:\ns: [1]\n");
-  EXPECT_STREQ(error_from([&] { root.require<double>("r"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("r"); }).what(),
                "r: expected a number, got 'abc'");
-  EXPECT_STREQ(error_from([&] { root.require<double>("m"); }).what(), "m: expected a number, got a map");
-  EXPECT_STREQ(error_from([&] { root.require<std::string>("l"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("m"); }).what(), "m: expected a number, got a map");
+  EXPECT_STREQ(scenario_error_from([&] { root.require<std::string>("l"); }).what(),
                "l: expected a string, got a list");
-  EXPECT_STREQ(error_from([&] { root.require<bool>("b"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<bool>("b"); }).what(),
                "b: expected true or false, got 'maybe'");
-  EXPECT_STREQ(error_from([&] { root.require<int>("n"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<int>("n"); }).what(),
                "n: expected an integer, got '1.5'");
-  EXPECT_STREQ(error_from([&] { root.require<double>("e"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("e"); }).what(),
                "e: expected a number, got no value");
-  EXPECT_STREQ(error_from([&] { root.child("r").items(); }).what(), "r: expected a list, got 'abc'");
-  EXPECT_STREQ(error_from([&] { root.child("s").require<int>("x"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.child("r").items(); }).what(), "r: expected a list, got 'abc'");
+  EXPECT_STREQ(scenario_error_from([&] { root.child("s").require<int>("x"); }).what(),
                "s: expected a map, got a list");
 }
 
 TEST(YamlReader, NonFiniteNumbersAreRejected) {
   YamlReader root = YamlReader::parse("a: .inf\nb: .nan\n");
-  EXPECT_STREQ(error_from([&] { root.require<double>("a"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("a"); }).what(),
                "a: must be a finite number, got .inf");
   EXPECT_THROW(root.require<double>("b"), ScenarioError);
 }
 
 TEST(YamlReader, ChoicesListTheAllowedValues) {
   YamlReader root = YamlReader::parse("repeat: pingpong\n");
-  const auto e = error_from([&] { root.require_choice("repeat", {"none", "loop"}); });
+  const auto e = scenario_error_from([&] { root.require_choice("repeat", {"none", "loop"}); });
   EXPECT_STREQ(e.what(), "repeat: must be one of none, loop, got 'pingpong'");
   EXPECT_EQ(root.optional_choice("mode", {"a", "b"}, "b"), "b");
 }
@@ -199,33 +191,33 @@ TEST(YamlReader, ChoicesListTheAllowedValues) {
 TEST(YamlReader, FailIsLocatedAtTheNode) {
   YamlReader root = YamlReader::parse("position: [1, 2, 3, 4]\n");
   YamlReader position = root.child("position");
-  const auto e = error_from([&] { position.fail("expected 2 or 3 numbers"); });
+  const auto e = scenario_error_from([&] { position.fail("expected 2 or 3 numbers"); });
   EXPECT_STREQ(e.what(), "position: expected 2 or 3 numbers");
   EXPECT_EQ(e.key_path(), "position");
   EXPECT_EQ(e.line(), 1);
 }
 
 TEST(YamlReader, MalformedYamlReportsLine) {
-  const auto e = error_from([] { YamlReader::parse("a: 1\nb: [1, 2\n"); });
+  const auto e = scenario_error_from([] { YamlReader::parse("a: 1\nb: [1, 2\n"); });
   EXPECT_THAT(e.what(), HasSubstr("invalid YAML"));
   EXPECT_GT(e.line(), 0);
 }
 
 TEST(YamlReader, UnreadableFileIsAScenarioError) {
-  const auto e = error_from([] { YamlReader::load_file("/nonexistent/covernet/scenario.yaml"); });
+  const auto e = scenario_error_from([] { YamlReader::load_file("/nonexistent/covernet/scenario.yaml"); });
   EXPECT_THAT(e.what(), HasSubstr("cannot read scenario file"));
   EXPECT_THAT(e.what(), HasSubstr("No such file"));
 }
 
 TEST(YamlReader, EmptyDocumentIsNotAMap) {
   YamlReader root = YamlReader::parse("");
-  EXPECT_STREQ(error_from([&] { root.require<double>("horizon"); }).what(),
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("horizon"); }).what(),
                "top level: expected a map, got no value");
 }
 
 TEST(YamlReader, MissingKeyHintsAtAMisspelling) {
   YamlReader root = YamlReader::parse("cam: {rnage: 8}\n");
   YamlReader cam = root.child("cam");
-  const auto e = error_from([&] { cam.require<double>("range"); });
+  const auto e = scenario_error_from([&] { cam.require<double>("range"); });
   EXPECT_STREQ(e.what(), "missing required key 'range' in cam (is 'rnage' a typo?)");
 }
