@@ -15,6 +15,7 @@ add_executable(covernet_core_tests
   test_dashboard_state.cpp
   test_dtn_node.cpp
   test_experiment_table.cpp
+  test_mission_summary.cpp
   test_fault.cpp
   test_fault_schedule.cpp
   test_gateway_uav_agent.cpp

@@ -118,7 +118,8 @@ std::string read_text_file(const std::filesystem::path& path) {
 
 void reset_run_folder(const std::string& dir) {
   const std::filesystem::path root(dir);
-  for (const char* stale : {"stores", "logs", "dashboard", "mscr.csv", "summary.json", "mscr.svg", "scatter_run.csv", "scatter_map.svg"}) {
+  for (const char* stale : {"stores", "logs", "dashboard", "netns", "mscr.csv", "summary.json", "mscr.svg",
+                            "scatter_run.csv", "scatter_map.svg", "coverage.csv", "coverage.json"}) {
     std::filesystem::remove_all(root / stale);
   }
   std::filesystem::create_directories(root);
