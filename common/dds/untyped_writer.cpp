@@ -42,6 +42,18 @@ UntypedWriter::~UntypedWriter() {
         spdlog::warn("dds: writer on {} closed with unacknowledged samples after {} ms", topic_name_,
                      close_ack_timeout_.count());
     }
+    // Fast DDS 2.9 releases a writer's samples one by one while deleting it, and the
+    // periodic heartbeat (it keeps firing while any reader has not acknowledged, e.g. a
+    // killed process's, matched until its lease ends) then walks the half-released
+    // history: it spun for minutes holding the writer's lock (gdb: RTPSGapBuilder::add
+    // in add_gaps_for_holes_in_history_ while ~StatefulWriter waited in release_change),
+    // so the process never exited. Emptying the history first, under the writer's own
+    // lock, leaves the heartbeat nothing to announce (it stops) and deletion nothing to
+    // release; what a reader has not acknowledged by now is lost either way.
+    std::size_t removed = 0;
+    if (writer_->clear_history(&removed) != ReturnCode::RETCODE_OK) {
+        spdlog::warn("dds: could not clear the history of the writer on {} before deleting it", topic_name_);
+    }
     if (core_->publisher().delete_datawriter(writer_) != ReturnCode::RETCODE_OK) {
         spdlog::warn("dds: could not delete writer on {}", topic_name_);
     }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dds/error.hpp"
+#include "dds/heartbeat.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
 #include "dds/topic_names.hpp"
@@ -210,6 +211,24 @@ TEST(DomainId, InvalidValuesAreRejectedWithTheVariableName) {
         }
     }
     EXPECT_THROW(dds::resolve_domain_id(dds::kMaxDomainId + 1), dds::ConfigError);
+}
+
+TEST(Heartbeat, DefaultsTo10MsAndTheEnvironmentOverridesWithinRange) {
+    EXPECT_EQ(dds::heartbeat_period(), std::chrono::milliseconds(dds::kDefaultHeartbeatMs));
+    {
+        ScopedEnv env(dds::kHeartbeatEnv, "40");
+        EXPECT_EQ(dds::heartbeat_period(), std::chrono::milliseconds(40));
+    }
+    for (const char* bad : {"0", "-5", "10001", "40ms", "x"}) {
+        ScopedEnv env(dds::kHeartbeatEnv, bad);
+        try {
+            dds::heartbeat_period();
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const dds::ConfigError& e) {
+            EXPECT_TRUE(contains(e.what(), dds::kHeartbeatEnv)) << e.what();
+            EXPECT_TRUE(contains(e.what(), bad)) << e.what();
+        }
+    }
 }
 
 TEST(ParticipantId, ComesFromTheEnvironmentAndIsChecked) {

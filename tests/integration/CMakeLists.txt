@@ -9,9 +9,7 @@ foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader)
   covernet_target_options(${probe})
 endforeach()
 
-# killed_reader (dds_probe_test.sh) is left out: about one run in three the live
-# reader misses samples and waits out its 60 s (known defect, see the session note).
-foreach(case delivery late_reader sigkill_shm_cleanup)
+foreach(case delivery late_reader killed_reader sigkill_shm_cleanup)
   add_test(NAME dds_probe_${case}
     COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/dds_probe_test.sh ${case}
             $<TARGET_FILE:covernet-dds-probe-writer> $<TARGET_FILE:covernet-dds-probe-reader>)

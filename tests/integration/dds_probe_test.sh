@@ -9,8 +9,11 @@
 #                        started afterwards still gets everything (TRANSIENT_LOCAL).
 #   killed_reader        one of two readers is SIGKILLed mid-stream: the writer keeps
 #                        writing (a killed reader stays matched until its lease ends
-#                        and never acknowledges; the writer must not wait for it) and
-#                        the other reader gets every sample in order.
+#                        and never acknowledges; the writer must not wait for it),
+#                        the other reader gets every sample in order, and the writer
+#                        exits (deleting a writer whose reader never acknowledges hung
+#                        in Fast DDS 2.9 about one run in two; UntypedWriter clears
+#                        the history first).
 #   sigkill_shm_cleanup  the writer is SIGKILLed mid-stream; the files it leaves in
 #                        /dev/shm are removed (fastdds shm clean, else by hand), nothing
 #                        remains, and a fresh pair works afterwards.
