@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -50,6 +52,14 @@ LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent
 
 LockstepAgentHost::~LockstepAgentHost() = default;
 
+void require_within_writer_depth(const std::string& agent, const std::string& what, std::size_t envelopes) {
+  if (envelopes <= static_cast<std::size_t>(qos::kStreamWriterDepth)) return;
+  throw std::runtime_error(agent + ": " + what + " " + std::to_string(envelopes) + " envelopes, more than the " +
+                           std::to_string(qos::kStreamWriterDepth) +
+                           " a DDS writer keeps (qos::kStreamWriterDepth): a receiver could miss the oldest "
+                           "and wait for ever, so nothing is sent");
+}
+
 namespace {
 std::uint64_t expected_for(const msg::ClockTick& tick, const std::string& me) {
   for (const msg::SentCount& c : tick.expected()) {
@@ -76,6 +86,9 @@ AgentHostStats LockstepAgentHost::run() {
   std::optional<msg::StepDone> logged_report;
   if (log_ && last_step != kReadyStep) {
     const std::vector<core::LoggedStep> logged = log_->load();
+    std::size_t again = 0;
+    for (const core::LoggedStep& step : logged) again += step.envelopes.size();
+    require_within_writer_depth(me, "its last steps to publish again hold", again);
     for (const core::LoggedStep& step : logged) {
       for (const std::string& bytes : step.envelopes) io.outbox.write(from_cdr_bytes<msg::Envelope>(bytes));
       stats.republished += step.envelopes.size();
@@ -250,6 +263,7 @@ AgentHostStats LockstepAgentHost::run() {
     std::sort(input.inbox.begin(), input.inbox.end(), core::inbox_order);
 
     const core::StepOutput out = agent_.step(input);
+    require_within_writer_depth(me, "step " + std::to_string(input.step) + " sends", out.outbox.size());
     std::vector<msg::Envelope> wire;
     wire.reserve(out.outbox.size());
     std::map<std::string, std::uint64_t> sent;

@@ -9,6 +9,7 @@
 // envelope once, by (sender, step, sequence).
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -36,6 +37,11 @@ struct AgentHostStats {
   std::uint64_t stale = 0;      // envelopes consumed before (replayed after a restart), dropped
   std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
 };
+
+// The envelope writer keeps its newest qos::kStreamWriterDepth samples and never
+// blocks, so one step (or one republish after a restart) may publish at most that
+// many: throws std::runtime_error naming the agent, `what` and the count otherwise.
+void require_within_writer_depth(const std::string& agent, const std::string& what, std::size_t envelopes);
 
 class LockstepAgentHost {
  public:

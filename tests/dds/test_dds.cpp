@@ -19,6 +19,7 @@
 
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
+#include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
 #include "dds/topic_names.hpp"
@@ -228,6 +229,17 @@ TEST(Heartbeat, DefaultsTo10MsAndTheEnvironmentOverridesWithinRange) {
             EXPECT_TRUE(contains(e.what(), dds::kHeartbeatEnv)) << e.what();
             EXPECT_TRUE(contains(e.what(), bad)) << e.what();
         }
+    }
+}
+
+TEST(WriterDepth, AStepBeyondTheWriterDepthIsRefusedByName) {
+    EXPECT_NO_THROW(dds::require_within_writer_depth("gn0", "step 7 sends", dds::qos::kStreamWriterDepth));
+    try {
+        dds::require_within_writer_depth("gn0", "step 7 sends", dds::qos::kStreamWriterDepth + 1);
+        ADD_FAILURE() << "accepted one envelope more than the writer keeps";
+    } catch (const std::runtime_error& e) {
+        EXPECT_TRUE(contains(e.what(), "gn0: step 7 sends 5001 envelopes")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "kStreamWriterDepth")) << e.what();
     }
 }
 
