@@ -11,6 +11,7 @@ add_library(covernet_dds STATIC
   participant.cpp
   heartbeat.cpp
   qos.cpp
+  state_writer.cpp
   untyped_writer.cpp
   untyped_reader.cpp
 )

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
@@ -107,9 +108,18 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 void reset_run_folder(const std::string& dir) {
   const std::filesystem::path root(dir);
-  for (const char* stale : {"stores", "logs", "dashboard", "mscr.csv", "summary.json", "mscr.svg", "scatter_run.csv", "scatter_map.svg"}) {
+  for (const char* stale : {"stores", "logs", "dashboard", "netns", "mscr.csv", "summary.json", "mscr.svg",
+                            "scatter_run.csv", "scatter_map.svg", "coverage.csv", "coverage.json"}) {
     std::filesystem::remove_all(root / stale);
   }
   std::filesystem::create_directories(root);
