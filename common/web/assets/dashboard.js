@@ -315,9 +315,22 @@ function drawRopewayMap(state, t) {
   const world = el('g', { transform: 'scale(1 -1)' }, svg);  // field y grows upwards
   const r = size / 110, stroke = size / 600;
   const dead = lostBy(state, t);
+  const fs = size / 40;
   const label = (g, x, y, s) => {
-    const e = el('text', { x, y: -y, transform: 'scale(1 -1)', style: `font-size: ${size / 40}px` }, g);
+    const e = el('text', { x, y: -y, transform: 'scale(1 -1)', style: `font-size: ${fs}px` }, g);
     e.textContent = s;
+  };
+  // Cameras on neighbouring ropes often pass close by: each label goes on the
+  // first side of its camera where it covers no label placed before it.
+  const placed = [];
+  const labelSide = (p, s) => {
+    const w = s.length * 0.6 * fs;
+    const sides = [[1.8 * r, 1.2 * r], [1.8 * r, -1.2 * r - fs], [-1.8 * r - w, 1.2 * r], [-1.8 * r - w, -1.2 * r - fs]];
+    const free = ([x, y]) => placed.every(b => p[0] + x + w <= b[0] || b[2] <= p[0] + x ||
+                                               p[1] + y + fs <= b[1] || b[3] <= p[1] + y);
+    const [x, y] = sides.find(free) || sides[0];
+    placed.push([p[0] + x, p[1] + y, p[0] + x + w, p[1] + y + fs]);
+    return [x, y];
   };
   for (const rope of m.ropes) {
     const a = m.merged[rope.a], b = m.merged[rope.b], gone = rope.camera in dead;
@@ -357,7 +370,9 @@ function drawRopewayMap(state, t) {
       el('path', { d: `M ${-k} ${-k} L ${k} ${k} M ${-k} ${k} L ${k} ${-k}`, stroke: '#c92a2a', 'stroke-width': stroke * 4,
                    class: 'dead-mark' }, g);
     }
-    label(g, 1.8 * r, 1.2 * r, a.id + (gone ? ' (dead)' : ''));
+    const name = a.id + (gone ? ' (dead)' : '');
+    const [lx, ly] = labelSide(p, name);
+    label(g, lx, ly, name);
   }
 }
 
