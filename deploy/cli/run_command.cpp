@@ -121,17 +121,17 @@ int run_mission(const RunOptions& o) {
   // Declared before the children and the bus, so it is torn down after them.
   std::optional<core::AreaMission> mission;
   if (plan.area) mission.emplace(*plan.area);
+  // The scenario's links between hosts; only area scenarios have links with
+  // impairments, the other kinds' hosts talk over clean links.
+  const std::vector<HostLink> links =
+      mission ? mission_host_links(mission->agents(), *plan.area) : std::vector<HostLink>{};
   std::unique_ptr<NetnsSession> netns;
   if (o.netns) {
     try {
       NetnsSessionOptions netns_options;
       netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
       netns_options.lockstep = o.mode != "realtime";
-      // Only area scenarios have links with real impairments; the other
-      // kinds still get one host per process.
-      std::vector<HostLink> links;
-      if (mission) links = mission_host_links(mission->agents(), *plan.area);
-      netns = std::make_unique<NetnsSession>(plan.agents, std::move(links), out, netns_options);
+      netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
     } catch (const std::exception& e) {
       std::cerr << "covernet run: " << e.what() << "\n";
       return kExitFailure;
@@ -141,9 +141,8 @@ int run_mission(const RunOptions& o) {
   // Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
   // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
   // (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
-  if (netns && mission) {
-    const std::uint32_t ms =
-        heartbeat_ms_for_links(mission_host_links(mission->agents(), *plan.area), dds::kDefaultHeartbeatMs);
+  if (netns) {
+    const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
     if (ms != dds::kDefaultHeartbeatMs) {
       setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
       if (!o.quiet) {
@@ -155,8 +154,8 @@ int run_mission(const RunOptions& o) {
   // Without real links the agents model the transport's loss and bandwidth
   // themselves (LockstepAgentHost::impair_transport).
   bool model_transport = false;
-  if (!netns && mission) {
-    for (const HostLink& l : mission_host_links(mission->agents(), *plan.area)) {
+  if (!netns) {
+    for (const HostLink& l : links) {
       if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) model_transport = true;
     }
     if (model_transport) {

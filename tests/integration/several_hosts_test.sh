@@ -10,8 +10,8 @@
 #   - the Discovery Server, the agents and the ground station run the exact
 #     ExecStart command lines of the units; the clock runs `covernet run
 #     --no-spawn` on the ground station's machine;
-#   - the GN is killed mid-mission and started again as Restart=on-failure
-#     would, and resumes from its store;
+#   - the GN is killed mid-mission and started again with its unit's
+#     ExecStart (what Restart=on-failure does), and resumes from its store;
 #   - the mission gives sim's timeline, delivers every report once, uses the
 #     UDP ports the doc lists and no shared memory.
 set -euo pipefail
@@ -119,14 +119,13 @@ for _ in $(seq 100); do  # while it runs: the ports of docs/deploy.md step 1
   sleep 0.1
 done
 # What Restart=on-failure does when the GN's machine loses the process: the
-# same ExecStart after RestartSec. Triggered by mission progress (rows of the
+# same ExecStart again. Triggered by mission progress (rows of the
 # ground station's mscr.csv), not wall time, so a loaded machine still kills mid-mission.
 rows() { [[ -f $var/run/mscr.csv ]] && wc -l < "$var/run/mscr.csv" || echo 0; }
 for _ in $(seq 1200); do [[ $(rows) -ge 8 ]] && break; kill -0 $clock 2>/dev/null || break; sleep 0.05; done
 killed_at=$(rows)
 pkill -KILL -f -- "--id gn0 --run-dir" || fail "gn0 was not running when the mission reached row $killed_at"
-restart_sec=$(sed -n 's/^RestartSec=//p' "$units/covernet-agent@.service")
-sleep "$restart_sec"
+# Started again at once: systemd's RestartSec only adds wall time, the clock waits for it.
 on gn0 sh -c "$(exec_start "$units/covernet-agent@.service" gn0)" > "$work/logs/gn0-restarted.log" 2>&1 &
 pids+=($!)
 wait $clock || status=$?
@@ -145,7 +144,7 @@ grep -q . "$work/logs/discovery-server.log" || fail "the Discovery Server wrote 
 [[ $killed_at -lt $(wc -l < "$work/sim/mscr.csv") ]] || fail "the mission ended before gn0 was killed"
 grep -q "holds [1-9][0-9]* bundles\|resum" "$work/logs/gn0-restarted.log" ||
   { tail -n 5 "$work/logs/gn0-restarted.log"; fail "the restarted gn0 did not reload its store"; }
-echo "  gn0 killed at mscr.csv row $killed_at, restarted after RestartSec=$restart_sec s: $(grep -m1 "holds" "$work/logs/gn0-restarted.log" | sed 's/.*gn0: //')"
+echo "  gn0 killed at mscr.csv row $killed_at and restarted: $(grep -m1 "holds" "$work/logs/gn0-restarted.log" | sed 's/.*gn0: //')"
 check_delivery "$var/run"
 cmp "$work/sim/mscr.csv" "$var/run/mscr.csv" || fail "timeline differs from sim"
 echo "  mscr.csv identical to sim, across 7 machines over UDP"
