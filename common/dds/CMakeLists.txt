@@ -3,6 +3,7 @@ add_library(covernet_dds STATIC
   agent_liveliness.cpp
   coverage_status_publisher.cpp
   envelope_conversion.cpp
+  envelope_inbox.cpp
   impaired_outbox.cpp
   lockstep_agent_host.cpp
   lockstep_clock.cpp
@@ -12,6 +13,7 @@ add_library(covernet_dds STATIC
   heartbeat.cpp
   qos.cpp
   state_writer.cpp
+  step_barrier.cpp
   untyped_writer.cpp
   untyped_reader.cpp
 )

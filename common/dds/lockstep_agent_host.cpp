@@ -6,7 +6,6 @@
 #include <chrono>
 #include <map>
 #include <optional>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,6 +16,7 @@
 #include "dds/agent_liveliness.hpp"
 #include "dds/cdr_bytes.hpp"
 #include "dds/envelope_conversion.hpp"
+#include "dds/envelope_inbox.hpp"
 #include "dds/impaired_outbox.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
@@ -67,49 +67,98 @@ std::uint64_t expected_for(const msg::ClockTick& tick, const std::string& me) {
   }
   return 0;
 }
+
+std::vector<msg::SentCount> sent_counts(const std::vector<core::Envelope>& outbox) {
+  std::map<std::string, std::uint64_t> sent;
+  for (const core::Envelope& e : outbox) ++sent[e.to];
+  std::vector<msg::SentCount> counts;
+  for (const auto& [recipient, count] : sent) {
+    msg::SentCount c;
+    c.recipient(recipient);
+    c.count(count);
+    counts.push_back(c);
+  }
+  return counts;
+}
 }  // namespace
 
-AgentHostStats LockstepAgentHost::run() {
-  const std::string& me = agent_.id();
-  Endpoints io(participant_, me);
-  AgentHostStats stats;
-  ImpairedOutbox outbox(io.outbox);
-  if (impairment_of_) outbox.impair(impairment_of_, transport_seed_);
+// What one run() works with: the endpoints, the inbox, and where the agent
+// stands in the mission (after a restart: where its predecessor stopped).
+struct LockstepAgentHost::Session {
+  explicit Session(LockstepAgentHost& host);
 
-  // A restarted agent resumes after the last step it committed.
-  std::uint64_t last_step = agent_.resumed_after().value_or(kReadyStep);
-  const std::uint64_t resumed_after = last_step;
-  // The predecessor may have published its last steps and died before every
-  // peer had them (a peer restarting just then, say): publish them again
-  // before announcing ourselves (receivers drop what they consumed already),
-  // and re-report the resumed step as it was.
-  std::optional<msg::StepDone> logged_report;
-  if (log_ && last_step != kReadyStep) {
-    const std::vector<core::LoggedStep> logged = log_->load();
-    std::size_t again = 0;
-    for (const core::LoggedStep& step : logged) again += step.envelopes.size();
-    require_within_writer_depth(me, "its last steps to publish again hold", again);
-    for (const core::LoggedStep& step : logged) {
-      for (const std::string& bytes : step.envelopes) io.outbox.write(from_cdr_bytes<msg::Envelope>(bytes));
-      stats.republished += step.envelopes.size();
-    }
-    if (!logged.empty()) {
-      logged_report = from_cdr_bytes<msg::StepDone>(logged.back().report);
-      if (logged.back().step != last_step) {
-        // Killed between committing the step and logging it, so nothing of
-        // it went out: report it as sending nothing, with the counters of
-        // the step before rather than none.
-        logged_report->step(last_step);
-        logged_report->sent().clear();
-        logged_report->next_event_step(last_step + 1);
-        logged_report->finished(false);
-      }
-    }
+  bool stopping() const { return host.stop_flag_ && host.stop_flag_->load(); }
+  void republish_logged_steps();
+  void announce_ready();
+  std::optional<msg::ClockTick> await_tick();
+  bool answer_replayed_tick(const msg::ClockTick& tick);
+  bool sits_out(const msg::ClockTick& tick);
+  void collect_inbox();
+  std::optional<std::vector<msg::Envelope>> await_expected_envelopes(const msg::ClockTick& tick);
+  std::vector<msg::Envelope> take_arrived_envelopes(const msg::ClockTick& tick);
+  core::StepInput step_input(const msg::ClockTick& tick, const std::vector<msg::Envelope>& raw);
+  msg::StepDone step_report(const core::StepInput& input, const core::StepOutput& out) const;
+  void publish_step(const core::StepInput& input, const core::StepOutput& out);
+  AgentHostStats counted() const {
+    AgentHostStats counts = stats;
+    counts.stale = inbox.stale();
+    return counts;
   }
 
-  // The transport model's count goes on from the predecessor's.
-  const std::uint64_t delayed_before = logged_report ? logged_report->counters().transport_delayed() : 0;
+  LockstepAgentHost& host;
+  const std::string& me;
+  Endpoints io;
+  ImpairedOutbox outbox;
+  AgentHostStats stats;
+  // A restarted agent resumes after the last step it committed.
+  std::uint64_t last_step;
+  const std::uint64_t resumed_after;
+  std::optional<msg::StepDone> logged_report;
+  bool resume_reported = false;
+  std::uint64_t delayed_before = 0;  // the transport model's count goes on from the predecessor's
+  EnvelopeInbox inbox;
+};
 
+LockstepAgentHost::Session::Session(LockstepAgentHost& h)
+    : host(h),
+      me(h.agent_.id()),
+      io(h.participant_, me),
+      outbox(io.outbox),
+      last_step(h.agent_.resumed_after().value_or(kReadyStep)),
+      resumed_after(last_step),
+      inbox(me, resumed_after) {
+  if (host.impairment_of_) outbox.impair(host.impairment_of_, host.transport_seed_);
+}
+
+// The predecessor may have published its last steps and died before every
+// peer had them (a peer restarting just then, say): publish them again
+// before announcing ourselves (receivers drop what they consumed already),
+// and re-report the resumed step as it was.
+void LockstepAgentHost::Session::republish_logged_steps() {
+  if (!host.log_ || last_step == kReadyStep) return;
+  const std::vector<core::LoggedStep> logged = host.log_->load();
+  std::size_t again = 0;
+  for (const core::LoggedStep& step : logged) again += step.envelopes.size();
+  require_within_writer_depth(me, "its last steps to publish again hold", again);
+  for (const core::LoggedStep& step : logged) {
+    for (const std::string& bytes : step.envelopes) io.outbox.write(from_cdr_bytes<msg::Envelope>(bytes));
+    stats.republished += step.envelopes.size();
+  }
+  if (logged.empty()) return;
+  logged_report = from_cdr_bytes<msg::StepDone>(logged.back().report);
+  if (logged.back().step != last_step) {
+    // Killed between committing the step and logging it, so nothing of
+    // it went out: report it as sending nothing, with the counters of
+    // the step before rather than none.
+    logged_report->step(last_step);
+    logged_report->sent().clear();
+    logged_report->next_event_step(last_step + 1);
+    logged_report->finished(false);
+  }
+  delayed_before = logged_report->counters().transport_delayed();
+}
+
+void LockstepAgentHost::Session::announce_ready() {
   msg::StepDone ready;
   ready.source(me);
   ready.step(kReadyStep);
@@ -119,189 +168,171 @@ AgentHostStats LockstepAgentHost::run() {
     spdlog::info("{}: resuming after step {} ({} envelopes of its last steps published again)", me, last_step,
                  stats.republished);
   }
+}
 
-  // Envelopes addressed to us, by the step they were sent in, each once by
-  // (sender, seq); those of later steps arrive early when a peer runs ahead.
-  using EnvelopeKey = std::pair<std::string, std::uint64_t>;
-  std::map<std::uint64_t, std::map<EnvelopeKey, msg::Envelope>> pending;
-  // Per sender, the newest step we consumed envelopes of, and their seqs: an
-  // older one, or one of those again, is a replay (a restarted writer's
-  // history, a restarted sender's last step).
-  struct Consumed {
-    std::uint64_t step = 0;
-    std::set<std::uint64_t> seqs;
-  };
-  std::map<std::string, Consumed> consumed;
-  auto consume = [&](const msg::Envelope& e) {
-    Consumed& c = consumed[e.from()];
-    if (e.step() != c.step) c = Consumed{e.step(), {}};
-    c.seqs.insert(e.seq());
-  };
-  std::vector<msg::Envelope> arrived;
-  auto collect = [&] {
-    arrived.clear();
-    io.inbox.take(arrived);
-    for (msg::Envelope& e : arrived) {
-      if (e.to() != me) continue;
-      // Our predecessor consumed everything sent before its last step.
-      const bool before_restart = resumed_after != kReadyStep && e.step() < resumed_after;
-      const auto c = consumed.find(e.from());
-      const bool seen = c != consumed.end() &&
-                        (e.step() < c->second.step || (e.step() == c->second.step && c->second.seqs.count(e.seq())));
-      if (before_restart || seen) {
-        ++stats.stale;
-        continue;
-      }
-      const std::uint64_t step = e.step();
-      EnvelopeKey key{e.from(), e.seq()};
-      if (!pending[step].emplace(std::move(key), std::move(e)).second) ++stats.stale;
-    }
-  };
-
-  // If the clock still waits for the resumed step's report, it gets one: the
-  // logged original, or (killed before logging it) one that announces nothing
-  // sent, since nothing was.
+// Only the newest tick matters: a restarted process is replayed the history.
+std::optional<msg::ClockTick> LockstepAgentHost::Session::await_tick() {
+  outbox.flush();
   std::vector<msg::ClockTick> ticks;
-  bool resume_reported = false;
-  auto stopping = [&] { return stop_flag_ && stop_flag_->load(); };
-  for (;;) {
-    if (stopping()) break;
-    outbox.flush();
-    ticks.clear();
-    if (io.ticks.take(ticks) == 0) {
-      io.ticks.wait(outbox.wait_bound(200ms));
-      continue;
-    }
-    // Only the newest tick matters: a restarted process is replayed the history.
-    const msg::ClockTick tick = ticks.back();
-    if (tick.stop()) break;
-    if (last_step != kReadyStep && tick.step() <= last_step) {
-      if (tick.step() == last_step && !resume_reported) {
-        msg::StepDone done;
-        if (logged_report) {
-          done = *logged_report;
-        } else {
-          done.source(me);
-          done.step(last_step);
-          done.next_event_step(last_step + 1);
-          done.finished(false);
-        }
-        io.done.write(done);
-        resume_reported = true;
-      }
-      continue;
-    }
-    const auto& active = tick.active();
-    if (mode_ == ClockMode::lockstep && std::find(active.begin(), active.end(), me) == active.end()) {
-      last_step = tick.step();
-      continue;
-    }
+  if (io.ticks.take(ticks) == 0) {
+    io.ticks.wait(outbox.wait_bound(200ms));
+    return std::nullopt;
+  }
+  return ticks.back();
+}
 
-    core::StepInput input;
-    input.step = tick.step();
-    input.time = tick.sim_time();
-    std::vector<msg::Envelope> raw;
-    auto take_step = [&](std::map<EnvelopeKey, msg::Envelope>& envelopes) {
-      for (auto& [key, e] : envelopes) {
-        consume(e);
-        raw.push_back(std::move(e));
-      }
-    };
-    if (mode_ == ClockMode::lockstep) {
-      std::uint64_t expected = expected_for(tick, me);
-      std::uint32_t revision = tick.revision();
-      const auto wait_start = std::chrono::steady_clock::now();
-      auto warn_at = wait_start + 5s;
-      collect();
-      while (pending[tick.previous_step()].size() < expected) {
-        if (stopping()) return stats;
-        io.inbox.wait(outbox.wait_bound(20ms));
-        outbox.flush();
-        collect();
-        // A re-issued step may change what we wait for.
-        ticks.clear();
-        io.ticks.take(ticks);
-        for (const msg::ClockTick& t : ticks) {
-          if (t.step() == tick.step() && t.revision() > revision) {
-            revision = t.revision();
-            expected = expected_for(t, me);
-          }
-        }
-        if (std::chrono::steady_clock::now() > warn_at) {
-          spdlog::warn("{}: step {}: still waiting for {} of {} envelopes from step {}", me,
-                       tick.step(), expected - pending[tick.previous_step()].size(), expected,
-                       tick.previous_step());
-          warn_at += 5s;
-        }
-      }
-      take_step(pending[tick.previous_step()]);
-      pending.erase(tick.previous_step());
+// A tick for a step we (or our predecessor) did already. If the clock still
+// waits for the resumed step's report, it gets one: the logged original, or
+// (killed before logging it) one that announces nothing sent, since nothing was.
+bool LockstepAgentHost::Session::answer_replayed_tick(const msg::ClockTick& tick) {
+  if (last_step == kReadyStep || tick.step() > last_step) return false;
+  if (tick.step() == last_step && !resume_reported) {
+    msg::StepDone done;
+    if (logged_report) {
+      done = *logged_report;
     } else {
-      collect();
-      for (auto it = pending.begin(); it != pending.end() && it->first < tick.step();) {
-        take_step(it->second);
-        it = pending.erase(it);
+      done.source(me);
+      done.step(last_step);
+      done.next_event_step(last_step + 1);
+      done.finished(false);
+    }
+    io.done.write(done);
+    resume_reported = true;
+  }
+  return true;
+}
+
+bool LockstepAgentHost::Session::sits_out(const msg::ClockTick& tick) {
+  const auto& active = tick.active();
+  if (host.mode_ != ClockMode::lockstep || std::find(active.begin(), active.end(), me) != active.end()) {
+    return false;
+  }
+  last_step = tick.step();
+  return true;
+}
+
+void LockstepAgentHost::Session::collect_inbox() {
+  std::vector<msg::Envelope> arrived;
+  io.inbox.take(arrived);
+  for (msg::Envelope& e : arrived) inbox.accept(std::move(e));
+}
+
+// Lockstep: exactly the envelopes the tick announces from the previous step.
+// Empty when stopped while waiting.
+std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expected_envelopes(
+    const msg::ClockTick& tick) {
+  std::uint64_t expected = expected_for(tick, me);
+  std::uint32_t revision = tick.revision();
+  auto warn_at = std::chrono::steady_clock::now() + 5s;
+  collect_inbox();
+  std::vector<msg::ClockTick> ticks;
+  while (inbox.held(tick.previous_step()) < expected) {
+    if (stopping()) return std::nullopt;
+    io.inbox.wait(outbox.wait_bound(20ms));
+    outbox.flush();
+    collect_inbox();
+    // A re-issued step may change what we wait for.
+    ticks.clear();
+    io.ticks.take(ticks);
+    for (const msg::ClockTick& t : ticks) {
+      if (t.step() == tick.step() && t.revision() > revision) {
+        revision = t.revision();
+        expected = expected_for(t, me);
       }
+    }
+    if (std::chrono::steady_clock::now() > warn_at) {
+      spdlog::warn("{}: step {}: still waiting for {} of {} envelopes from step {}", me, tick.step(),
+                   expected - inbox.held(tick.previous_step()), expected, tick.previous_step());
+      warn_at += 5s;
+    }
+  }
+  return inbox.take_step(tick.previous_step());
+}
+
+// Real time takes whatever has arrived.
+std::vector<msg::Envelope> LockstepAgentHost::Session::take_arrived_envelopes(const msg::ClockTick& tick) {
+  collect_inbox();
+  return inbox.take_before(tick.step());
+}
+
+core::StepInput LockstepAgentHost::Session::step_input(const msg::ClockTick& tick,
+                                                       const std::vector<msg::Envelope>& raw) {
+  core::StepInput input;
+  input.step = tick.step();
+  input.time = tick.sim_time();
+  for (const msg::Envelope& e : raw) {
+    std::string error;
+    if (std::optional<core::Envelope> env = from_idl(e, error)) {
+      input.inbox.push_back(std::move(*env));
+    } else {
+      ++stats.malformed;
+      spdlog::warn("{}: step {}: rejected envelope {}#{} from '{}': {}", me, tick.step(), e.from(), e.seq(),
+                   e.from(), error);
+    }
+  }
+  std::sort(input.inbox.begin(), input.inbox.end(), core::inbox_order);
+  return input;
+}
+
+msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& input,
+                                                      const core::StepOutput& out) const {
+  msg::StepDone done;
+  done.source(me);
+  done.step(input.step);
+  done.next_event_step(out.next_event_step);
+  done.finished(out.finished);
+  done.sent() = sent_counts(out.outbox);
+  core::AgentCounters counters = out.counters;
+  counters.transport_delayed = delayed_before + outbox.delayed();
+  done.counters(to_idl(counters));
+  done.mscr(host.mscr_ ? host.mscr_() : 0.0);
+  return done;
+}
+
+void LockstepAgentHost::Session::publish_step(const core::StepInput& input, const core::StepOutput& out) {
+  require_within_writer_depth(me, "step " + std::to_string(input.step) + " sends", out.outbox.size());
+  std::vector<std::string> encoded;
+  encoded.reserve(out.outbox.size());
+  for (const core::Envelope& e : out.outbox) {
+    const msg::Envelope w = to_idl(e, input.step);
+    encoded.push_back(to_cdr_bytes(w));
+    outbox.plan(w, encoded.back().size());
+  }
+  const msg::StepDone done = step_report(input, out);
+  // Logged before anything leaves: whatever a peer may have seen of this
+  // step, our successor can publish again.
+  if (host.log_) host.log_->save(core::LoggedStep{input.step, std::move(encoded), to_cdr_bytes(done)});
+  outbox.send_planned();
+  if (host.hook_) host.hook_(input, out);
+  io.done.write(done);
+  last_step = input.step;
+  ++stats.steps;
+}
+
+AgentHostStats LockstepAgentHost::run() {
+  Session s(*this);
+  s.republish_logged_steps();
+  s.announce_ready();
+  while (!s.stopping()) {
+    const std::optional<msg::ClockTick> tick = s.await_tick();
+    if (!tick) continue;
+    if (tick->stop()) break;
+    if (s.answer_replayed_tick(*tick) || s.sits_out(*tick)) continue;
+    std::vector<msg::Envelope> raw;
+    if (mode_ == ClockMode::lockstep) {
+      std::optional<std::vector<msg::Envelope>> expected = s.await_expected_envelopes(*tick);
+      if (!expected) return s.counted();
+      raw = std::move(*expected);
+    } else {
+      raw = s.take_arrived_envelopes(*tick);
     }
     // Anything older than what this step consumes is a replay from before a restart.
-    if (tick.previous_step() != kReadyStep) {
-      for (auto it = pending.begin(); it != pending.end() && it->first <= tick.previous_step();) {
-        stats.stale += it->second.size();
-        it = pending.erase(it);
-      }
-    }
-    for (const msg::Envelope& e : raw) {
-      std::string error;
-      if (std::optional<core::Envelope> env = from_idl(e, error)) {
-        input.inbox.push_back(std::move(*env));
-      } else {
-        ++stats.malformed;
-        spdlog::warn("{}: step {}: rejected envelope {}#{} from '{}': {}", me, tick.step(),
-                     e.from(), e.seq(), e.from(), error);
-      }
-    }
-    std::sort(input.inbox.begin(), input.inbox.end(), core::inbox_order);
-
-    const core::StepOutput out = agent_.step(input);
-    require_within_writer_depth(me, "step " + std::to_string(input.step) + " sends", out.outbox.size());
-    std::vector<msg::Envelope> wire;
-    wire.reserve(out.outbox.size());
-    std::map<std::string, std::uint64_t> sent;
-    for (const core::Envelope& e : out.outbox) {
-      wire.push_back(to_idl(e, input.step));
-      ++sent[e.to];
-    }
-    msg::StepDone done;
-    done.source(me);
-    done.step(input.step);
-    done.next_event_step(out.next_event_step);
-    done.finished(out.finished);
-    for (const auto& [recipient, count] : sent) {
-      msg::SentCount c;
-      c.recipient(recipient);
-      c.count(count);
-      done.sent().push_back(c);
-    }
-    std::vector<std::string> encoded;
-    encoded.reserve(wire.size());
-    for (const msg::Envelope& w : wire) {
-      encoded.push_back(to_cdr_bytes(w));
-      outbox.plan(w, encoded.back().size());
-    }
-    core::AgentCounters counters = out.counters;
-    counters.transport_delayed = delayed_before + outbox.delayed();
-    done.counters(to_idl(counters));
-    done.mscr(mscr_ ? mscr_() : 0.0);
-    // Logged before anything leaves: whatever a peer may have seen of this
-    // step, our successor can publish again.
-    if (log_) log_->save(core::LoggedStep{input.step, std::move(encoded), to_cdr_bytes(done)});
-    outbox.send_planned();
-    if (hook_) hook_(input, out);
-    io.done.write(done);
-    last_step = input.step;
-    ++stats.steps;
+    if (tick->previous_step() != kReadyStep) s.inbox.drop_up_to(tick->previous_step());
+    const core::StepInput input = s.step_input(*tick, raw);
+    s.publish_step(input, agent_.step(input));
   }
-  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes)", me, stats.steps,
+  const AgentHostStats stats = s.counted();
+  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes)", s.me, stats.steps,
                stats.malformed, stats.stale);
   return stats;
 }

@@ -73,6 +73,7 @@ class LockstepAgentHost {
 
  private:
   struct Endpoints;
+  struct Session;
   const Participant& participant_;
   core::Agent& agent_;
   ClockMode mode_;

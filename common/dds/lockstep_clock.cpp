@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <map>
+#include <optional>
 #include <set>
+#include <string>
 #include <stdexcept>
 #include <thread>
 
@@ -14,6 +17,7 @@
 #include "dds/envelope_conversion.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
+#include "dds/step_barrier.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
 #include "dds/typed_writer.hpp"
@@ -46,212 +50,261 @@ void LockstepClock::stop_agents() {
   io_->ticks.wait_for_acknowledgments(2s);
 }
 
-ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort) {
-  const std::set<std::string> agents(options_.agents.begin(), options_.agents.end());
-  auto check_abort = [&] {
-    if (!abort) return;
-    if (std::string reason = abort(); !reason.empty()) throw std::runtime_error(reason);
-  };
+// What one run() works with: the scheduler that decides the steps, the
+// barrier of the current one, and the tick being issued.
+struct LockstepClock::Session {
+  Session(LockstepClock& clock, const AbortFn& abort);
 
-  // Agents announce themselves once their endpoints exist; the first tick
-  // waits for all of them, so a slow starter simply joins at step 0.
-  std::set<std::string> ready;
+  void check_abort() const;
+  const std::vector<msg::StepDone>& take_reports(std::chrono::milliseconds wait);
+  void await_ready();
+  void await_rejoin(const std::vector<std::string>& started);
+  std::map<std::string, std::uint64_t> announce_losses();
+  void compose_tick(const std::map<std::string, std::uint64_t>& notices);
+  void keep_real_time_pace() const;
+  void apply_faults();
+  void absorb(const msg::StepDone& report);
+  void await_reports();
+  void take_reports_so_far();
+  void record_step(const ProgressFn& progress);
+  bool advance();
+
+  const ClockOptions& options;
+  Endpoints& io;
+  const AbortFn& abort;
+  const bool lockstep;
+  core::LockstepScheduler scheduler;
+  StepBarrier barrier;
+  core::LossAnnouncer announcer;
+  ClockResult result;
+  std::uint64_t step = 0;
+  std::uint64_t previous = kReadyStep;
+  msg::ClockTick tick;
   std::vector<msg::StepDone> reports;
-  const auto ready_deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.ready_timeout_s);
-  std::vector<msg::StepDone> early;  // step-0 reports cannot come before tick 0, kept anyway
+  std::chrono::steady_clock::time_point wall_start;
+};
+
+LockstepClock::Session::Session(LockstepClock& clock, const AbortFn& abort_fn)
+    : options(clock.options_),
+      io(*clock.io_),
+      abort(abort_fn),
+      lockstep(options.mode == ClockMode::lockstep),
+      scheduler(options.agents.size(), options.limit_step, options.skip_idle && lockstep),
+      barrier(options.agents, lockstep) {}
+
+void LockstepClock::Session::check_abort() const {
+  if (!abort) return;
+  if (std::string reason = abort(); !reason.empty()) throw std::runtime_error(reason);
+}
+
+const std::vector<msg::StepDone>& LockstepClock::Session::take_reports(std::chrono::milliseconds wait) {
+  if (wait.count() > 0) io.done.wait(wait);
+  reports.clear();
+  io.done.take(reports);
+  return reports;
+}
+
+// Agents announce themselves once their endpoints exist; the first tick
+// waits for all of them, so a slow starter simply joins at step 0. Step-0
+// reports cannot come before tick 0; anything else is dropped.
+void LockstepClock::Session::await_ready() {
+  const std::set<std::string> agents(options.agents.begin(), options.agents.end());
+  std::set<std::string> ready;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.ready_timeout_s);
   while (ready.size() < agents.size()) {
     check_abort();
-    if (std::chrono::steady_clock::now() > ready_deadline) {
+    if (std::chrono::steady_clock::now() > deadline) {
       std::string missing;
       for (const std::string& a : agents) {
         if (!ready.count(a)) missing += (missing.empty() ? "" : ", ") + a;
       }
-      throw std::runtime_error(fmt::format("agents not ready after {} s: {}", options_.ready_timeout_s, missing));
+      throw std::runtime_error(fmt::format("agents not ready after {} s: {}", options.ready_timeout_s, missing));
     }
-    io_->done.wait(100ms);
-    reports.clear();
-    io_->done.take(reports);
-    for (const msg::StepDone& d : reports) {
+    for (const msg::StepDone& d : take_reports(100ms)) {
       if (d.step() == kReadyStep && agents.count(d.source())) ready.insert(d.source());
     }
   }
   spdlog::info("clock: all {} agents ready", agents.size());
+}
 
-  const bool lockstep = options_.mode == ClockMode::lockstep;
-  // Between steps: wait until every process started just now has announced
-  // itself. Nothing else can arrive then but stale re-reports, dropped.
-  auto await_rejoin = [&](const std::vector<std::string>& started, std::uint64_t step) {
-    std::set<std::string> missing(started.begin(), started.end());
-    const auto timeout = std::chrono::duration<double>(options_.rejoin_timeout_s);
-    auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (!missing.empty()) {
+// Between steps: wait until every process started just now has announced
+// itself. Nothing else can arrive then but stale re-reports, dropped.
+void LockstepClock::Session::await_rejoin(const std::vector<std::string>& started) {
+  std::set<std::string> missing(started.begin(), started.end());
+  const auto timeout = std::chrono::duration<double>(options.rejoin_timeout_s);
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!missing.empty()) {
+    check_abort();
+    if (std::chrono::steady_clock::now() > deadline) {
+      const std::string& late = *missing.begin();
+      if (!options.retry_rejoin || !options.retry_rejoin(late)) {
+        throw std::runtime_error(
+            fmt::format("{} did not rejoin within {} s after its restart", late, options.rejoin_timeout_s));
+      }
+      spdlog::warn("clock: {} did not rejoin within {} s; started it again", late, options.rejoin_timeout_s);
+      deadline = std::chrono::steady_clock::now() + timeout;
+    }
+    for (const msg::StepDone& d : take_reports(50ms)) {
+      if (d.step() != kReadyStep) continue;
+      missing.erase(d.source());
+      if (options.on_rejoin) options.on_rejoin(d.source());
+    }
+  }
+  if (!started.empty()) spdlog::info("clock: {} agent(s) rejoined before step {}", started.size(), step);
+}
+
+// Declares the agents killed for good before this step lost, once DDS
+// liveliness confirms it; returns the notices sent, per recipient.
+std::map<std::string, std::uint64_t> LockstepClock::Session::announce_losses() {
+  std::map<std::string, std::uint64_t> notices;
+  if (!options.take_killed) return notices;
+  for (const std::string& dead : options.take_killed()) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(options.liveliness_timeout_s);
+    while (!io.liveliness.wait_lost(dead, 50ms)) {
       check_abort();
       if (std::chrono::steady_clock::now() > deadline) {
-        const std::string& late = *missing.begin();
-        if (!options_.retry_rejoin || !options_.retry_rejoin(late)) {
-          throw std::runtime_error(
-              fmt::format("{} did not rejoin within {} s after its restart", late, options_.rejoin_timeout_s));
-        }
-        spdlog::warn("clock: {} did not rejoin within {} s; started it again", late, options_.rejoin_timeout_s);
-        deadline = std::chrono::steady_clock::now() + timeout;
-      }
-      io_->done.wait(50ms);
-      reports.clear();
-      io_->done.take(reports);
-      for (const msg::StepDone& d : reports) {
-        if (d.step() != kReadyStep) continue;
-        missing.erase(d.source());
-        if (options_.on_rejoin) options_.on_rejoin(d.source());
+        throw std::runtime_error(dead + " was killed but its DDS liveliness was not lost within " +
+                                 std::to_string(options.liveliness_timeout_s) + " s");
       }
     }
-    if (!started.empty()) spdlog::info("clock: {} agent(s) rejoined before step {}", started.size(), step);
-  };
-  core::LockstepScheduler scheduler(options_.agents.size(), options_.limit_step,
-                                    options_.skip_idle && lockstep);
-  std::map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < options_.agents.size(); ++i) index[options_.agents[i]] = i;
-  ClockResult result;
-  ClockStatus& status = result.status;
-  std::uint64_t step = 0;
-  std::uint64_t previous = kReadyStep;
-  const auto wall_start = std::chrono::steady_clock::now();
-  core::LossAnnouncer announcer;
-  // Declares the agents killed for good before this step lost, once DDS
-  // liveliness confirms it; returns the notices sent, per recipient.
-  auto announce_losses = [&](std::uint64_t previous_step, double t) {
-    std::map<std::string, std::uint64_t> notices;
-    if (!options_.take_killed) return notices;
-    for (const std::string& dead : options_.take_killed()) {
-      const auto deadline =
-          std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.liveliness_timeout_s);
-      while (!io_->liveliness.wait_lost(dead, 50ms)) {
-        check_abort();
-        if (std::chrono::steady_clock::now() > deadline) {
-          throw std::runtime_error(dead + " was killed but its DDS liveliness was not lost within " +
-                                   std::to_string(options_.liveliness_timeout_s) + " s");
-        }
-      }
-      for (const core::Envelope& e : announcer.announce(scheduler, options_.agents, dead, t)) {
-        io_->notices.write(to_idl(e, previous_step));
-        ++notices[e.to];
-      }
-      status.lost.push_back(dead);
-      spdlog::info("clock: {} lost before step {}; told the other agents", dead, step);
+    for (const core::Envelope& e : announcer.announce(scheduler, options.agents, dead, tick.sim_time())) {
+      io.notices.write(to_idl(e, previous));
+      ++notices[e.to];
     }
-    return notices;
-  };
-
-  for (;;) {
-    msg::ClockTick tick;
-    tick.step(step);
-    tick.sim_time(static_cast<double>(step) * options_.dt);
-    tick.previous_step(previous);
-    tick.stop(false);
-    tick.revision(0);
-    std::set<std::string> waiting;
-    std::map<std::string, std::uint64_t> notices;  // loss notices sent for this step
-    // The inbox each active agent must hold: everything announced, and the
-    // loss notices. A sender killed after announcing publishes its last steps
-    // again once restarted (LockstepAgentHost::keep_published_steps), so
-    // nothing announced goes missing.
-    auto fill_expected = [&] {
-      tick.expected().clear();
-      for (std::size_t i = 0; i < options_.agents.size(); ++i) {
-        if (!scheduler.active(i, step)) continue;
-        std::uint64_t n = scheduler.inbox(i);
-        n += notices[options_.agents[i]];
-        if (n == 0) continue;
-        msg::SentCount c;
-        c.recipient(options_.agents[i]);
-        c.count(n);
-        tick.expected().push_back(c);
-      }
-    };
-    auto fill_active = [&] {
-      waiting.clear();
-      tick.active().clear();
-      for (std::size_t i = 0; i < options_.agents.size(); ++i) {
-        if (!scheduler.active(i, step)) continue;
-        waiting.insert(options_.agents[i]);
-        tick.active().push_back(options_.agents[i]);
-      }
-    };
-    fill_active();
-    fill_expected();
-    if (!lockstep) {
-      const auto due = wall_start + std::chrono::duration<double>(tick.sim_time() / options_.rate);
-      std::this_thread::sleep_until(due);
-    }
-    if (options_.before_tick) {
-      const std::vector<std::string> active(tick.active().begin(), tick.active().end());
-      const std::vector<std::string> rejoining = options_.before_tick(step, active);
-      if (lockstep) await_rejoin(rejoining, step);
-      notices = announce_losses(previous, tick.sim_time());
-      if (!notices.empty()) {
-        fill_active();
-        fill_expected();
-      }
-    }
-    io_->ticks.write(tick);
-
-    auto absorb = [&](const msg::StepDone& d) {
-      auto agent = index.find(d.source());
-      if (agent == index.end()) return;
-      if (d.step() == kReadyStep) {
-        // A process announcing itself mid-mission restarted: re-issue the step,
-        // so that it finds the current tick newest in its replayed history.
-        spdlog::warn("clock: {} restarted; re-issuing step {}", d.source(), step);
-        if (options_.on_rejoin) options_.on_rejoin(d.source());
-        tick.revision(tick.revision() + 1);
-        io_->ticks.write(tick);
-        return;
-      }
-      // A restarted agent re-reports the step it finished last (as logged,
-      // counters included); in lockstep only the current step's reports count.
-      if (lockstep && d.step() != step) return;
-      status.counters[d.source()] = from_idl(d.counters());
-      if (d.mscr() > 0.0) status.mscr = d.mscr();
-      if (d.step() != step || !waiting.erase(d.source())) return;
-      for (const msg::SentCount& c : d.sent()) {
-        if (auto to = index.find(c.recipient()); to != index.end()) scheduler.deliver(to->second, c.count());
-      }
-      scheduler.report(agent->second, d.next_event_step(), d.finished());
-    };
-    if (lockstep) {
-      auto warn_at = std::chrono::steady_clock::now() + 5s;
-      while (!waiting.empty()) {
-        check_abort();
-        io_->done.wait(50ms);
-        reports.clear();
-        io_->done.take(reports);
-        for (const msg::StepDone& d : reports) absorb(d);
-        if (std::chrono::steady_clock::now() > warn_at) {
-          spdlog::warn("clock: step {}: waiting for {} agent(s), e.g. {}", step, waiting.size(),
-                       *waiting.begin());
-          warn_at += 5s;
-        }
-      }
-    } else {
-      // Real time never waits: whoever has not reported yet counts as busy.
-      check_abort();
-      reports.clear();
-      io_->done.take(reports);
-      for (const msg::StepDone& d : reports) absorb(d);
-      for (const std::string& a : waiting) scheduler.report(index[a], step + 1, false);
-    }
-    ++status.steps_executed;
-    status.step = step;
-    status.time = tick.sim_time();
-    if (progress) progress(status);
-
-    const std::optional<std::uint64_t> next = scheduler.next_step();
-    if (!next) break;
-    previous = step;
-    step = *next;
+    result.status.lost.push_back(dead);
+    spdlog::info("clock: {} lost before step {}; told the other agents", dead, step);
   }
-  result.reached_limit = scheduler.reached_limit();
-  return result;
+  return notices;
+}
+
+// The inbox each active agent must hold: everything announced, and the
+// loss notices. A sender killed after announcing publishes its last steps
+// again once restarted (LockstepAgentHost::keep_published_steps), so
+// nothing announced goes missing.
+void LockstepClock::Session::compose_tick(const std::map<std::string, std::uint64_t>& notices) {
+  tick.active().clear();
+  tick.expected().clear();
+  for (std::size_t i = 0; i < options.agents.size(); ++i) {
+    if (!scheduler.active(i, step)) continue;
+    const std::string& agent = options.agents[i];
+    tick.active().push_back(agent);
+    std::uint64_t n = scheduler.inbox(i);
+    if (const auto it = notices.find(agent); it != notices.end()) n += it->second;
+    if (n == 0) continue;
+    msg::SentCount c;
+    c.recipient(agent);
+    c.count(n);
+    tick.expected().push_back(c);
+  }
+  barrier.open(step, tick.active());
+}
+
+void LockstepClock::Session::keep_real_time_pace() const {
+  if (lockstep) return;
+  std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(tick.sim_time() / options.rate));
+}
+
+// In lockstep a process (re)started here is waited for before the tick, so a
+// kill and restart between steps changes no result.
+void LockstepClock::Session::apply_faults() {
+  if (!options.before_tick) return;
+  const std::vector<std::string> active(tick.active().begin(), tick.active().end());
+  const std::vector<std::string> rejoining = options.before_tick(step, active);
+  if (lockstep) await_rejoin(rejoining);
+  if (const auto notices = announce_losses(); !notices.empty()) compose_tick(notices);
+}
+
+void LockstepClock::Session::absorb(const msg::StepDone& d) {
+  const StepBarrier::Report verdict = barrier.admit(d);
+  switch (verdict) {
+    case StepBarrier::Report::unknown:
+    case StepBarrier::Report::other_step:
+      return;
+    case StepBarrier::Report::restarted:
+      // Re-issued, so that the restarted process finds the current tick
+      // newest in its replayed history.
+      spdlog::warn("clock: {} restarted; re-issuing step {}", d.source(), step);
+      if (options.on_rejoin) options.on_rejoin(d.source());
+      tick.revision(tick.revision() + 1);
+      io.ticks.write(tick);
+      return;
+    case StepBarrier::Report::counters:
+    case StepBarrier::Report::awaited:
+      break;
+  }
+  result.status.counters[d.source()] = from_idl(d.counters());
+  if (d.mscr() > 0.0) result.status.mscr = d.mscr();
+  if (verdict != StepBarrier::Report::awaited) return;
+  for (const msg::SentCount& c : d.sent()) {
+    if (const auto to = barrier.index_of(c.recipient())) scheduler.deliver(*to, c.count());
+  }
+  scheduler.report(*barrier.index_of(d.source()), d.next_event_step(), d.finished());
+}
+
+void LockstepClock::Session::await_reports() {
+  auto warn_at = std::chrono::steady_clock::now() + 5s;
+  while (!barrier.complete()) {
+    check_abort();
+    for (const msg::StepDone& d : take_reports(50ms)) absorb(d);
+    if (std::chrono::steady_clock::now() > warn_at) {
+      spdlog::warn("clock: step {}: waiting for {} agent(s), e.g. {}", step, barrier.waiting().size(),
+                   *barrier.waiting().begin());
+      warn_at += 5s;
+    }
+  }
+}
+
+// Real time never waits: whoever has not reported yet counts as busy.
+void LockstepClock::Session::take_reports_so_far() {
+  check_abort();
+  for (const msg::StepDone& d : take_reports(0ms)) absorb(d);
+  for (const std::string& a : barrier.waiting()) scheduler.report(*barrier.index_of(a), step + 1, false);
+}
+
+void LockstepClock::Session::record_step(const ProgressFn& progress) {
+  ClockStatus& status = result.status;
+  ++status.steps_executed;
+  status.step = step;
+  status.time = tick.sim_time();
+  if (progress) progress(status);
+}
+
+// Whether the mission goes on: the scheduler decides when it is done.
+bool LockstepClock::Session::advance() {
+  const std::optional<std::uint64_t> next = scheduler.next_step();
+  if (!next) {
+    result.reached_limit = scheduler.reached_limit();
+    return false;
+  }
+  previous = step;
+  step = *next;
+  return true;
+}
+
+ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort) {
+  Session s(*this, abort);
+  s.await_ready();
+  s.wall_start = std::chrono::steady_clock::now();
+  do {
+    s.tick = msg::ClockTick{};
+    s.tick.step(s.step);
+    s.tick.sim_time(static_cast<double>(s.step) * options_.dt);
+    s.tick.previous_step(s.previous);
+    s.tick.stop(false);
+    s.tick.revision(0);
+    s.compose_tick({});
+    s.keep_real_time_pace();
+    s.apply_faults();
+    io_->ticks.write(s.tick);
+    if (s.lockstep) {
+      s.await_reports();
+    } else {
+      s.take_reports_so_far();
+    }
+    s.record_step(progress);
+  } while (s.advance());
+  return s.result;
 }
 
 }  // namespace covernet::dds

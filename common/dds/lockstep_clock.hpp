@@ -82,6 +82,7 @@ class LockstepClock {
 
  private:
   struct Endpoints;
+  struct Session;
   ClockOptions options_;
   std::unique_ptr<Endpoints> io_;
 };
