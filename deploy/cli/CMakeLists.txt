@@ -1,12 +1,13 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 # The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
-# profiles; the process group), shared with the unit tests in tests/cli.
+# profiles; the process group and its supervision), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
   link_heartbeat.cpp
   netns_fastdds_profile.cpp
   netns_plan.cpp
   packet_loss_rules.cpp
   process_group.cpp
+  run_supervisor.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(covernet_cli_netns PUBLIC covernet_core)

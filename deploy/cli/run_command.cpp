@@ -27,6 +27,7 @@
 #include "link_heartbeat.hpp"
 #include "netns_session.hpp"
 #include "process_group.hpp"
+#include "run_supervisor.hpp"
 #include "ropeway_run_output.hpp"
 #include "scatter_run_output.hpp"
 #include "shm_janitor.hpp"
@@ -69,17 +70,15 @@ std::string executable_for(const std::string& role) {
   return "covernet-" + role;
 }
 
-int run_mission(const RunOptions& o) {
-  LaunchPlan plan;
+// Returns 0, or the exit code after saying what in the scenario or the
+// options cannot be run.
+int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::string>& dashboard_args) {
   try {
     plan = load_launch_plan(o.scenario);
   } catch (const core::ScenarioError& e) {
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
-  const bool scatter = plan.kind == core::MissionKind::scatter;
-  const bool ropeway = plan.kind == core::MissionKind::ropeway;
-  std::vector<std::string> dashboard_args;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
   } catch (const std::invalid_argument& e) {
@@ -90,82 +89,163 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
     return kExitBadInput;
   }
+  return 0;
+}
 
-  // A domain of its own keeps two missions on one machine apart, unless the
-  // user chose one: --domain, or $COVERNET_DOMAIN, which agents started
-  // elsewhere (systemd units, docs/deploy.md) read too.
-  int domain = o.domain;
-  if (domain < 0) {
-    const char* env = std::getenv(dds::kDomainEnv);
-    try {
-      domain = env != nullptr && *env != '\0' ? static_cast<int>(dds::resolve_domain_id())
-                                              : 1 + static_cast<int>(getpid() % 200);
-    } catch (const dds::ConfigError& e) {
-      std::cerr << "covernet run: " << e.what() << "\n";
-      return kExitBadInput;
+// A domain of its own keeps two missions on one machine apart, unless the
+// user chose one: --domain, or $COVERNET_DOMAIN, which agents started
+// elsewhere (systemd units, docs/deploy.md) read too. Empty after a bad $COVERNET_DOMAIN.
+std::optional<int> choose_domain(const RunOptions& o) {
+  if (o.domain >= 0) return o.domain;
+  const char* env = std::getenv(dds::kDomainEnv);
+  try {
+    return env != nullptr && *env != '\0' ? static_cast<int>(dds::resolve_domain_id())
+                                          : 1 + static_cast<int>(getpid() % 200);
+  } catch (const dds::ConfigError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+void catch_interrupts() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGHUP, on_interrupt);
+}
+
+// Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
+// the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
+// (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
+void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& links) {
+  const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
+  if (ms == dds::kDefaultHeartbeatMs) return;
+  setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
+  if (!o.quiet) std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
+}
+
+// Without real links the agents model the transport's loss and bandwidth
+// themselves (LockstepAgentHost::impair_transport).
+bool agents_model_transport(const std::vector<HostLink>& links) {
+  for (const HostLink& l : links) {
+    if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) {
+      std::cerr << "covernet run: links' packet_loss and bandwidth are modelled by the agents (delays, no "
+                   "real packets; --netns applies them to real packets)\n";
+      return true;
     }
   }
+  return false;
+}
 
-  const fs::path out(o.out);
+// One line of progress: on a terminal it updates in place; in a log, a line
+// every few seconds.
+class ProgressLine {
+ public:
+  ProgressLine(core::MissionKind kind, std::chrono::steady_clock::time_point wall_start)
+      : kind_(kind), wall_start_(wall_start) {}
+  void print(const dds::ClockStatus& s);
+
+ private:
+  const core::MissionKind kind_;
+  const std::chrono::steady_clock::time_point wall_start_;
+  const bool tty_ = isatty(STDERR_FILENO) != 0;
+  const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
+  std::chrono::steady_clock::time_point last_print_ = std::chrono::steady_clock::now();
+};
+
+void ProgressLine::print(const dds::ClockStatus& s) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_print_ < interval_) return;
+  last_print_ = now;
+  unsigned long long generated = 0;
+  unsigned long long delivered = 0;
+  for (const auto& [id, c] : s.counters) {
+    generated += c.generated;
+    delivered += c.delivered;
+  }
+  const double wall = std::chrono::duration<double>(now - wall_start_).count();
+  const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
+  const char* start = tty_ ? "\r" : "";
+  const char* end = tty_ ? "" : "\n";
+  switch (kind_) {
+    case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s %s", start,
+                   s.time, delivered, generated, rate, end);
+      return;
+    case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s", start, s.time,
+                   delivered, generated, rate, end);
+      return;
+    case core::MissionKind::area:
+      break;
+  }
+  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s", start, s.time,
+               s.mscr, delivered, generated, rate, end);
+}
+
+// The launcher's side of the bus. Our own participant maps the segments of
+// the children it talked to: it must be gone before orphaned files can be
+// told from live ones.
+struct ClockBus {
+  void close(bool clean) {
+    clock.reset();
+    participant.reset();
+    if (clean) clean_shared_memory();
+  }
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<dds::LockstepClock> clock;
+};
+
+// What one `covernet run` holds while its mission runs. Declaration order is
+// teardown order in reverse: the mission outlives the children and the bus.
+struct Launch {
+  explicit Launch(const RunOptions& options) : o(options), out(options.out) {}
+  int run();
+  void prepare_run_folder() const;
+  int open_namespaces();
+  int spawn_agents();
+  dds::ClockOptions clock_options(FaultInjector& faults, RunSupervisor& supervisor) const;
+  std::string stop_reason(RunSupervisor& supervisor) const;
+  int run_clock();
+  void end_processes(ClockBus& bus, bool any_killed);
+  int write_results(const dds::ClockResult& result) const;
+
+  const RunOptions& o;
+  const fs::path out;
+  LaunchPlan plan;
+  std::vector<std::string> dashboard_args;
+  int domain = 0;
+  std::optional<core::AreaMission> mission;
+  std::vector<HostLink> links;
+  std::unique_ptr<NetnsSession> netns;
+  bool model_transport = false;
+  std::chrono::steady_clock::time_point wall_start;
+  ProcessGroup children;
+};
+
+void Launch::prepare_run_folder() const {
   // Agents started elsewhere may already have their stores in the folder.
   if (!o.no_spawn) core::reset_run_folder(o.out);
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
-
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
+}
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  std::signal(SIGHUP, on_interrupt);
-
-  // Declared before the children and the bus, so it is torn down after them.
-  std::optional<core::AreaMission> mission;
-  if (plan.area) mission.emplace(*plan.area);
-  // The scenario's links between hosts; only area scenarios have links with
-  // impairments, the other kinds' hosts talk over clean links.
-  const std::vector<HostLink> links =
-      mission ? mission_host_links(mission->agents(), *plan.area) : std::vector<HostLink>{};
-  std::unique_ptr<NetnsSession> netns;
-  if (o.netns) {
-    try {
-      NetnsSessionOptions netns_options;
-      netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
-      netns_options.lockstep = o.mode != "realtime";
-      netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
-    } catch (const std::exception& e) {
-      std::cerr << "covernet run: " << e.what() << "\n";
-      return kExitFailure;
-    }
+int Launch::open_namespaces() {
+  if (!o.netns) return 0;
+  try {
+    NetnsSessionOptions netns_options;
+    netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
+    netns_options.lockstep = o.mode != "realtime";
+    netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
   }
+  slow_heartbeat_for_links(o, links);
+  return 0;
+}
 
-  // Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
-  // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
-  // (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
-  if (netns) {
-    const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
-    if (ms != dds::kDefaultHeartbeatMs) {
-      setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
-      if (!o.quiet) {
-        std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
-      }
-    }
-  }
-
-  // Without real links the agents model the transport's loss and bandwidth
-  // themselves (LockstepAgentHost::impair_transport).
-  bool model_transport = false;
-  if (!netns) {
-    for (const HostLink& l : links) {
-      if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) model_transport = true;
-    }
-    if (model_transport) {
-      std::cerr << "covernet run: links' packet_loss and bandwidth are modelled by the agents (delays, no "
-                   "real packets; --netns applies them to real packets)\n";
-    }
-  }
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  ProcessGroup children;
+int Launch::spawn_agents() {
   // Over shared memory a restart must not reuse its predecessor's participant
   // id (see ProcessGroup). The first lives take the lowest ids (each agent
   // one, the launcher a few); restarts take ids above them, up to the 119
@@ -173,11 +253,9 @@ int run_mission(const RunOptions& o) {
   if (!netns && plan.agents.size() + 8 < 119) {
     children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
   }
-  std::vector<std::string> ids;
+  if (o.no_spawn) return 0;
   try {
     for (const core::AgentSpec& spec : plan.agents) {
-      ids.push_back(spec.id);
-      if (o.no_spawn) continue;
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
       if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
@@ -189,138 +267,88 @@ int run_mission(const RunOptions& o) {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
   }
-  if (!o.quiet) {
-    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n",
-                 children.size(), domain, (out / "logs").c_str());
-  }
+  return 0;
+}
 
+dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
+  dds::ClockOptions c;
+  for (const core::AgentSpec& spec : plan.agents) c.agents.push_back(spec.id);
+  c.dt = plan.dt;
+  c.limit_step = plan.limit_step;
+  c.skip_idle = !o.every_step;
+  c.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
+  c.rate = o.rate;
+  c.before_tick = [&faults](std::uint64_t step, const std::vector<std::string>& active) {
+    return faults.before_step(step, active);
+  };
+  c.retry_rejoin = [&faults](const std::string& agent) { return faults.retry_restart(agent); };
+  c.take_killed = [&faults] { return faults.take_killed_for_good(); };
+  c.on_rejoin = [&supervisor](const std::string& agent) { supervisor.rejoined(agent); };
+  return c;
+}
+
+std::string Launch::stop_reason(RunSupervisor& supervisor) const {
+  if (g_interrupted) return "interrupted";
+  if (netns) {
+    if (std::string f = netns->failure(); !f.empty()) return f;
+    netns->poll();
+  }
+  return supervisor.check();
+}
+
+int Launch::run_clock() {
   dds::ParticipantOptions participant_options;
   participant_options.name = "covernet-clock";
   if (netns) participant_options.profile_file = netns->enter_clock_host();
-  auto participant = std::make_unique<dds::Participant>(participant_options);
-  dds::ClockOptions clock_options;
-  clock_options.agents = ids;
-  clock_options.dt = plan.dt;
-  clock_options.limit_step = plan.limit_step;
-  clock_options.skip_idle = !o.every_step;
-  clock_options.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
-  clock_options.rate = o.rate;
-  FaultInjector faults(plan.faults, plan.dt, clock_options.mode == dds::ClockMode::lockstep, children);
-  clock_options.before_tick = [&](std::uint64_t step, const std::vector<std::string>& active) {
-    return faults.before_step(step, active);
-  };
-  clock_options.retry_rejoin = [&](const std::string& agent) { return faults.retry_restart(agent); };
-  clock_options.take_killed = [&] { return faults.take_killed_for_good(); };
-  // Processes restarted after a death, until they announce themselves: now
-  // and then Fast DDS 2.9 never discovers the participant replacing a
-  // SIGKILLed one, and the mission would wait for it forever.
+  ClockBus bus;
+  bus.participant = std::make_unique<dds::Participant>(participant_options);
+  FaultInjector faults(plan.faults, plan.dt, o.mode != "realtime", children);
   // 30 s: on a loaded machine discovery alone can take over 15 s.
-  const auto rejoin_timeout = std::chrono::seconds(30);
-  std::map<std::string, std::chrono::steady_clock::time_point> rejoining;
-  int rejoin_retries_left = 3;
-  clock_options.on_rejoin = [&](const std::string& agent) { rejoining.erase(agent); };
-  auto clock = std::make_unique<dds::LockstepClock>(*participant, clock_options);
-  // Our own participant maps the segments of the children it talked to: it
-  // must be gone before orphaned files can be told from live ones.
-  auto close_bus = [&](bool clean) {
-    clock.reset();
-    participant.reset();
-    if (clean) clean_shared_memory();
-  };
-
-  // On a terminal one line updates in place; in a log, a line every few seconds.
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  const auto interval = std::chrono::milliseconds(tty ? 250 : 3000);
-  auto last_print = std::chrono::steady_clock::now();
+  RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
+  bus.clock = std::make_unique<dds::LockstepClock>(*bus.participant, clock_options(faults, supervisor));
+  ProgressLine line(plan.kind, wall_start);
   DashboardAnnouncer dashboard(out, !o.dashboard.off);
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
     if (netns) netns->at_sim_time(s.time);
-    if (o.quiet) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_print < interval) return;
-    last_print = now;
-    std::uint64_t generated = 0;
-    std::uint64_t delivered = 0;
-    for (const auto& [id, c] : s.counters) {
-      generated += c.generated;
-      delivered += c.delivered;
-    }
-    const double wall = std::chrono::duration<double>(now - wall_start).count();
-    const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
-    if (ropeway) {  // cameras "generate" observations, the station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s %s",
-                   tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
-                   static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
-      return;
-    }
-    if (scatter) {  // its drones "generate" drops and its station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s",
-                   tty ? "\r" : "", s.time, static_cast<unsigned long long>(delivered),
-                   static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
-      return;
-    }
-    std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s",
-                 tty ? "\r" : "", s.time, s.mscr, static_cast<unsigned long long>(delivered),
-                 static_cast<unsigned long long>(generated), rate, tty ? "" : "\n");
+    if (!o.quiet) line.print(s);
   };
-  int restarts_left = o.restarts;
-  auto abort = [&]() -> std::string {
-    if (g_interrupted) return "interrupted";
-    if (netns) {
-      if (std::string f = netns->failure(); !f.empty()) return f;
-      netns->poll();
-    }
-    if (auto failure = children.first_failure()) {
-      if (restarts_left == 0) return failure->description;
-      --restarts_left;
-      std::fprintf(stderr, "%scovernet run: %s; restarting it (%d restart%s left)\n", tty ? "\n" : "",
-                   failure->description.c_str(), restarts_left, restarts_left == 1 ? "" : "s");
-      children.restart(failure->name);
-      rejoining[failure->name] = std::chrono::steady_clock::now() + rejoin_timeout;
-    }
-    for (auto& [agent, deadline] : rejoining) {
-      if (std::chrono::steady_clock::now() < deadline) continue;
-      if (rejoin_retries_left == 0) return agent + " did not rejoin within 30 s after its restart";
-      --rejoin_retries_left;
-      std::fprintf(stderr, "%scovernet run: %s did not rejoin after its restart; starting it again\n", tty ? "\n" : "",
-                   agent.c_str());
-      children.kill_on_purpose(agent);
-      children.restart(agent);
-      deadline = std::chrono::steady_clock::now() + rejoin_timeout;
-    }
-    return {};
-  };
-
   dds::ClockResult result;
   try {
-    result = clock->run(progress, abort);
+    result = bus.clock->run(progress, [&] { return stop_reason(supervisor); });
   } catch (const std::exception& e) {
     if (!o.quiet) std::fprintf(stderr, "\n");
     std::cerr << "covernet run: mission stopped: " << e.what() << "\n";
-    clock->stop_agents();
+    bus.clock->stop_agents();
     children.finish(std::chrono::milliseconds(2000));
-    close_bus(true);
+    bus.close(true);
     return kExitFailure;
   }
-  if (!o.quiet && tty) std::fprintf(stderr, "\n");
+  if (!o.quiet && isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
   dashboard.poll(std::cerr);
   faults.finish();
-  clock->stop_agents();
-  // The mission is over and its results are on disk; a process that fails
-  // while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
-  // crash deleting a participant whose peer was killed earlier.)
+  end_processes(bus, faults.killed_any() || supervisor.restarted_any());
+  return write_results(result);
+}
+
+// The mission is over and its results are on disk; a process that fails
+// while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
+// crash deleting a participant whose peer was killed earlier.)
+void Launch::end_processes(ClockBus& bus, bool any_killed) {
+  bus.clock->stop_agents();
   const auto linger = std::chrono::milliseconds(static_cast<long>(o.dashboard.linger_s * 1000));
   const std::vector<std::string> failed = children.finish(std::chrono::seconds(15) + linger);
   for (const std::string& f : failed) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
-  close_bus(!failed.empty() || restarts_left != o.restarts || faults.killed_any());
+  bus.close(!failed.empty() || any_killed);
   if (netns && !o.quiet) {
     std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",
                  static_cast<unsigned long long>(netns->dropped_packets()));
   }
+}
 
+int Launch::write_results(const dds::ClockResult& result) const {
   core::RunEnd end;
   end.mode = o.mode;
   end.processes = children.size();
@@ -336,6 +364,29 @@ int run_mission(const RunOptions& o) {
   }
   return finish_area_run(*plan.area, out.string(), end);
 }
+
+int Launch::run() {
+  if (const int bad = read_launch_plan(o, plan, dashboard_args); bad != 0) return bad;
+  const std::optional<int> chosen = choose_domain(o);
+  if (!chosen) return kExitBadInput;
+  domain = *chosen;
+  prepare_run_folder();
+  catch_interrupts();
+  if (plan.area) mission.emplace(*plan.area);
+  // Only area scenarios have links with impairments; the other kinds' hosts talk over clean links.
+  if (mission) links = mission_host_links(mission->agents(), *plan.area);
+  if (const int failed = open_namespaces(); failed != 0) return failed;
+  model_transport = !netns && agents_model_transport(links);
+  wall_start = std::chrono::steady_clock::now();
+  if (const int failed = spawn_agents(); failed != 0) return failed;
+  if (!o.quiet) {
+    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n", children.size(), domain,
+                 (out / "logs").c_str());
+  }
+  return run_clock();
+}
+
+int run_mission(const RunOptions& o) { return Launch(o).run(); }
 }  // namespace
 
 void register_run_command(CLI::App& app, int& exit_code) {

@@ -27,6 +27,7 @@ add_executable(covernet_cli_netns_tests
   test_netns_plan.cpp
   test_packet_loss_rules.cpp
   test_process_group.cpp
+  test_run_supervisor.cpp
 )
 target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest::gtest_main)
 covernet_target_options(covernet_cli_netns_tests)

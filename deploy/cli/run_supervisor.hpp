@@ -1,0 +1,43 @@
+#pragma once
+// Decides, each time the clock polls while a mission runs, whether it goes on:
+// a child that died is started again while --restart allows, and a restarted
+// one that does not rejoin in time is started once more, a few times at most.
+
+#include <chrono>
+#include <map>
+#include <string>
+
+#include "process_group.hpp"
+
+namespace covernet::cli {
+
+class RunSupervisor {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // restarts: how many deaths may be repaired in all (--restart N).
+  // rejoin_timeout: how long a restarted child may take to announce itself.
+  // rejoin_retries: how many times in all one that did not is started again.
+  RunSupervisor(ProcessGroup& children, int restarts, std::chrono::seconds rejoin_timeout, int rejoin_retries,
+                bool tty);
+
+  // The reason to stop the mission now, or empty.
+  std::string check();
+  // The agent announced itself to the clock after its restart.
+  void rejoined(const std::string& agent) { rejoining_.erase(agent); }
+  bool restarted_any() const { return restarts_left_ != restarts_; }
+
+ private:
+  std::string restart_failed_child();
+  std::string restart_late_rejoiners();
+
+  ProcessGroup& children_;
+  const int restarts_;
+  int restarts_left_;
+  const std::chrono::seconds rejoin_timeout_;
+  int rejoin_retries_left_;
+  const bool tty_;
+  // Processes restarted after a death, until they announce themselves.
+  std::map<std::string, Clock::time_point> rejoining_;
+};
+
+}  // namespace covernet::cli
