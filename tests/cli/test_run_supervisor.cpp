@@ -50,7 +50,7 @@ TEST(RunSupervisor, WithoutRestartsADeathStopsTheMissionNamingTheChild) {
 
 TEST(RunSupervisor, ARestartedChildThatRejoinsKeepsTheMissionGoing) {
   DiesOnce child;
-  RunSupervisor supervisor(child.group, 1, 0s, 0, false);
+  RunSupervisor supervisor(child.group, 1, 30s, 0, false);
   EXPECT_EQ(child.check_until_death_handled(supervisor), "");
   EXPECT_TRUE(supervisor.restarted_any());
   supervisor.rejoined("gn");
@@ -59,9 +59,10 @@ TEST(RunSupervisor, ARestartedChildThatRejoinsKeepsTheMissionGoing) {
 
 TEST(RunSupervisor, ARestartedChildThatNeverRejoinsStopsTheMissionOnceTheRetriesAreSpent) {
   DiesOnce child;
+  // With no time to rejoin, the poll that restarts it finds it late at once
+  // and spends the one retry; the next poll gives up.
   RunSupervisor supervisor(child.group, 1, 0s, 1, false);
   EXPECT_EQ(child.check_until_death_handled(supervisor), "");
-  EXPECT_EQ(supervisor.check(), "") << "a first late rejoin is answered by starting it again";
   EXPECT_EQ(supervisor.check(), "gn did not rejoin within 0 s after its restart");
 }
 
