@@ -10,7 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(COVERNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(COVERNET_WERROR "Treat warnings in covernet's own code as errors" ON)
+# Off by default so that a user's build with another build type or compiler
+# never fails on a new warning; `make test` (what CI runs) turns it on.
+option(COVERNET_WERROR "Treat warnings in covernet's own code as errors" OFF)
 option(COVERNET_BENCHMARKS "Build the benchmark binary" ON)
 
 # Every executable (front door, agent processes, test helpers, bench) lands in build/bin.

@@ -2,6 +2,10 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# `make test` (what CI runs) treats warnings in covernet's own code as errors;
+# WERROR=OFF for a compiler that warns where GCC 12 does not. Plain `make build`
+# and a bare cmake leave COVERNET_WERROR at its default, OFF.
+WERROR ?= ON
 
 .PHONY: deps build demo test bench clean
 
@@ -9,12 +13,13 @@ deps:
 	./deploy/install-deps.sh
 
 build: deps
-	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) $(WERROR_FLAG) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build
 	./deploy/demo.sh $(BUILD_DIR)
 
+test: WERROR_FLAG = -DCOVERNET_WERROR=$(WERROR)
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 

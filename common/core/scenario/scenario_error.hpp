@@ -24,8 +24,13 @@ class ScenarioError : public std::runtime_error {
   // "FILE:LINE: message" (or "FILE: message"), the compiler-style form that
   // editors and grep understand.
   std::string located(std::string_view file) const {
+    // Appended piece by piece: `":" + std::to_string(line_)` makes GCC 12 at
+    // -O3 report a false -Wrestrict (an insert at position 0 of a temporary).
     std::string out(file);
-    if (line_ > 0) out += ":" + std::to_string(line_);
+    if (line_ > 0) {
+      out += ':';
+      out += std::to_string(line_);
+    }
     out += ": ";
     out += what();
     return out;
