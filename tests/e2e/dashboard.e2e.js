@@ -160,6 +160,12 @@ async function checkRopewayReplay(page, summary) {
         `replay at t = ${half.toFixed(1)}: ${mid.observations} < ${end.observations} observations, ${mid.cameras} cameras`);
 }
 
+// The page redraws in requestAnimationFrame (render after redraw()); a frame
+// callback queued after the change runs once that render is done.
+function afterRender(page) {
+  return page.evaluate(() => new Promise(resolve => requestAnimationFrame(() => resolve())));
+}
+
 async function slideToHalf(page) {
   const half = await page.evaluate(() => {
     const s = document.getElementById('slider');
@@ -167,7 +173,7 @@ async function slideToHalf(page) {
     s.dispatchEvent(new Event('input'));
     return Number(s.max) / 2;
   });
-  await sleep(300);
+  await afterRender(page);
   return half;
 }
 
@@ -244,7 +250,7 @@ async function pageNumbers(page) {
     const replayUrl = await waitFor('the replay address', () => (replayOut.match(/dashboard at (\S+)/) || [])[1]);
     await page.goto(replayUrl);
     await page.waitForSelector('body[data-status="replay"]');
-    await sleep(300);
+    await afterRender(page);
     if (scatter) {
       await checkScatterReplay(page, summary);
     } else if (ropeway) {

@@ -24,16 +24,16 @@ for scenario in "$@"; do
   if [[ $kind == child-dies ]]; then
     "$bin/covernet" run "$scenario" --out "$work/$name-die" -q > /dev/null 2> "$work/err" &
     launcher=$!
-    for _ in $(seq 100); do pgrep -f "covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
-    sleep 1
+    # Mid-mission is when the ground station has written MSCR rows (the header
+    # and one step), not a wall-clock second after the GN appeared.
+    wait_for 120 "the mission's first MSCR row" at_least_rows "$work/$name-die" 2
     pkill -KILL -f "covernet-gn .*--id gn0" || fail "no GN process to kill"
     status=0; wait $launcher || status=$?
     cat "$work/err"
     [[ $status -ne 0 ]] || fail "launcher exited 0 after a child died"
     grep -q "gn0 was killed by signal" "$work/err" || fail "launcher did not name the dead process"
     grep -q "log: .*logs/gn0.log" "$work/err" || fail "launcher did not name the log"
-    sleep 0.2
-    ! pgrep -f "covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"
+    wait_for 10 "every child to stop" no_agent_processes
     continue
   fi
   if [[ $kind == restart ]]; then

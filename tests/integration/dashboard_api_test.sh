@@ -7,9 +7,8 @@
 # --no-dashboard serves nothing; a bad --http is rejected with exit 2.
 set -euo pipefail
 bin=$1; scenario=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() {
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+fail() {  # this test's own: the ground station's log says most
   echo "FAIL: $*" >&2
   for log in "$work"/*/logs/ground_station.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 12 "$log"; }; done >&2
   exit 1
@@ -24,8 +23,8 @@ grep -q "port must be a number" "$work/bad.err" || fail "bad --http: no reason g
 "$bin/covernet" run "$scenario" --out "$work/run" --http 127.0.0.1:8470 --dashboard-linger 15 -q \
   > "$work/run.out" 2> "$work/run.err" &
 launcher=$!
-for _ in $(seq 300); do [[ -s $work/run/dashboard/address ]] && break; sleep 0.05; done
-url=$(cat "$work/run/dashboard/address") || fail "the ground station wrote no dashboard address"
+wait_for 60 "the ground station's dashboard address" test -s "$work/run/dashboard/address"
+url=$(cat "$work/run/dashboard/address")
 [[ $url == http://127.0.0.1:8470/ ]] || fail "dashboard at $url, expected http://127.0.0.1:8470/"
 curl -sfN --max-time 1 "${url}events" > "$work/events.txt" || true
 grep -q "^event: snapshot" "$work/events.txt" || fail "/events did not start with a snapshot: $(head -c 300 "$work/events.txt")"
@@ -45,7 +44,8 @@ log=$work/run/dashboard/events.jsonl
   || fail "the event log does not end with the mission's end"
 "$bin/covernet" replay "$work/run" --http 127.0.0.1:8471 --for 20 > "$work/replay.out" 2>&1 &
 replay=$!
-for _ in $(seq 100); do curl -sf http://127.0.0.1:8471/api/state > "$work/replay.json" 2>/dev/null && break; sleep 0.05; done
+replay_state() { curl -sf http://127.0.0.1:8471/api/state > "$work/replay.json" 2> /dev/null; }
+wait_for 30 "covernet replay to serve /api/state" replay_state
 kill -TERM $replay; wait $replay || fail "covernet replay did not stop cleanly"
 [[ $(json "$work/replay.json" 'd["mode"]') == replay ]] || fail "replay state mode"
 final=$(json "$work/run/summary.json" 'd["final_mscr"]')

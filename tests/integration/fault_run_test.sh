@@ -15,10 +15,7 @@
 set -euo pipefail
 kind=$1; bin=$2; scenario=$3; baseline=${4:-}
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-no_children_left() {
-  sleep 0.2
-  ! pgrep -f "bin/covernet-(sn|gn|gateway|ground-station) " > /dev/null || fail "children left running"
-}
+no_children_left() { wait_for 10 "every child to stop" no_agent_processes; }
 
 if [[ $kind == faults ]]; then
   "$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null 2> "$work/sim.err"

@@ -3,8 +3,29 @@
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# field RUN_DIR KEY: a top-level value of RUN_DIR/summary.json.
-field() { grep -E "^  \"$2\": " "$1/summary.json" | head -1 | sed -E 's/.*: ([^,]*),?$/\1/'; }
+# field RUN_DIR KEY: a top-level value of RUN_DIR/summary.json. (One sed, no
+# `grep | head`: under pipefail a reader that stops early can fail the writer.)
+field() { sed -nE "/^  \"$2\": /{s/.*: ([^,]*),?\$/\\1/p;q}" "$1/summary.json"; }
+
+# wait_for SECONDS WHAT COMMAND...: polls COMMAND until it succeeds, so that a
+# loaded machine only makes the wait longer; fails naming WHAT after SECONDS.
+wait_for() {
+  local seconds=$1 what=$2 deadline
+  shift 2
+  deadline=$((SECONDS + seconds))
+  until "$@"; do
+    ((SECONDS < deadline)) || fail "gave up after $seconds s waiting for $what"
+    sleep 0.05
+  done
+}
+
+# mscr_rows RUN_DIR: lines of RUN_DIR/mscr.csv so far (the ground station
+# appends while the mission runs); at_least_rows RUN_DIR N: at least N of them.
+mscr_rows() { [[ -f $1/mscr.csv ]] && wc -l < "$1/mscr.csv" || echo 0; }
+at_least_rows() { [[ $(mscr_rows "$1") -ge $2 ]]; }
+
+# no_agent_processes: no SN, GN, gateway or ground-station process is left.
+no_agent_processes() { ! pgrep -f "covernet-(sn|gn|gateway|ground-station) " > /dev/null; }
 
 # fail MESSAGE: says why, shows the end of every agent log, exits 1.
 fail() {

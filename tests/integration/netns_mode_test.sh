@@ -30,10 +30,16 @@ check_clean() {
 wall() { field "$1" wall_s; }
 
 echo "== without privileges"
+# uid 65534 gets its own world-readable copies of covernet and the scenario:
+# the checkout may live in a folder only its owner can enter (a 0700 home or
+# mktemp -d), and this case is about the privileges, not about that folder.
 mkdir -m 777 "$work/nobody"
+install -m 755 "$bin/covernet" "$work/nobody/covernet"
+install -m 644 "$scenario" "$work/nobody/scenario.yaml"
 status=0
 setpriv --reuid=65534 --regid=65534 --clear-groups \
-  "$bin/covernet" run "$scenario" --netns --out "$work/nobody/run" -q 2> "$work/err" || status=$?
+  "$work/nobody/covernet" run "$work/nobody/scenario.yaml" --netns --out "$work/nobody/run" -q 2> "$work/err" ||
+  status=$?
 cat "$work/err"
 [[ $status -ne 0 ]] || fail "--netns without privileges exited 0"
 grep -q "needs root" "$work/err" || fail "no clear message without privileges"
@@ -107,8 +113,7 @@ echo "  no-spawn: mscr.csv identical to sim"
 echo "== SIGINT mid-run"
 "$bin/covernet" run "$scenario" --netns --out "$work/interrupted" -q > /dev/null 2> "$work/err" &
 launcher=$!
-for _ in $(seq 100); do pgrep -f "covernet-gn .*--id gn0" > /dev/null && break; sleep 0.05; done
-sleep 1
+wait_for 120 "the mission's first MSCR row" at_least_rows "$work/interrupted" 2
 [[ -n "$(ip netns list)" ]] || fail "no namespaces while running"
 kill -INT $launcher
 status=0; wait $launcher || status=$?

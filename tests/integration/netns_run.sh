@@ -40,7 +40,8 @@ cleanup() {
     pids="$(pgrep -P $$ || true)"
     if [[ -n "$pids" ]]; then
         kill -TERM $pids 2>/dev/null || true
-        sleep 0.2
+        # Up to 5 s to exit (kill -0 succeeds while any of them is alive), not a fixed nap.
+        for _ in $(seq 100); do kill -0 $pids 2>/dev/null || break; sleep 0.05; done
         kill -KILL $pids 2>/dev/null || true
     fi
     rm -f /dev/shm/fastrtps_* /dev/shm/sem.fastrtps_* 2>/dev/null || true

@@ -61,7 +61,7 @@ for scenario in "$@"; do
     [[ $points -gt 0 ]] || fail "$name: $dead watched no points"
     [[ "$(json "$run/coverage.json" 'all(p["coverage"] > 0 for p in d["failure"]["after"]["dead_camera_points"])')" == True ]] \
       || fail "$name: a point of $dead's merged points went uncovered after the failure"
-    cat "$work/$name-run.out" "$work/$name-run.err" | grep -q "DDS liveliness of $dead lost" || fail "$name: the clock did not see $dead's liveliness lost"
+    grep -q "DDS liveliness of $dead lost" "$work/$name-run.out" "$work/$name-run.err" || fail "$name: the clock did not see $dead's liveliness lost"
     grep -q "^lost     $dead" "$work/$name-run.out" || fail "$name: the printed summary does not show the loss"
     grep -q "^before " "$work/$name-run.out" && grep -q "^after " "$work/$name-run.out" \
       || fail "$name: the printed summary lacks coverage before and after the failure"

@@ -46,7 +46,7 @@ for scenario in "$@"; do
   # last mission event on.
   last_life=$(tac "$events" | sed '/"kind":"mission"/q')
   [[ $(grep -c '"kind":"drop"' <<< "$last_life") -eq "$sensors" ]] || fail "$name: $events has not one drop event per drop"
-  tail -1 "$events" | grep -q '"kind":"end"' || fail "$name: $events does not end with the mission's end"
+  [[ $(tail -n 1 "$events") == *'"kind":"end"'* ]] || fail "$name: $events does not end with the mission's end"
   echo "  $sensors drops recorded; scatter_run.csv, summary.json and scatter_map.svg equal sim; $sensors drop events"
   for log in "$work/$name-run"/logs/*.log; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"

@@ -111,7 +111,7 @@ on ground_station "$bin/covernet" run "$etc/mission.yaml" --no-spawn --out "$var
   > /dev/null 2> "$work/clock.err" &
 clock=$!
 ports_ok=""
-for _ in $(seq 100); do  # while it runs: the ports of docs/deploy.md step 1
+for _ in $(seq 300); do  # while it runs (up to 30 s): the ports of docs/deploy.md step 1
   ports=$(ip netns exec m-sn0 ss -Hlun 2>/dev/null | awk '{print $4}' | sed 's/.*://' | sort -u | tr '\n' ' ')
   if grep -qw $((7400 + 250 * domain + 10)) <<< "$ports" && grep -qw $((7400 + 250 * domain + 11)) <<< "$ports"; then
     ports_ok=$ports; break
