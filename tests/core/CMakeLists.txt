@@ -51,6 +51,7 @@ add_executable(covernet_core_tests
   test_scatter_mission.cpp
   test_scatter_planner.cpp
   test_scatter_planner_agent.cpp
+  test_scatter_repeated_landing.cpp
   test_scenario_error.cpp
   test_scenario_sweep.cpp
   test_sensing_plan.cpp

@@ -16,6 +16,31 @@ IncrementalCholesky::IncrementalCholesky(const Eigen::MatrixXd& k) {
 }
 
 void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) {
+  const double pivot2 = new_pivot2(cross, variance);
+  if (!(pivot2 > 0.0)) {
+    storage_.row(n_).head(n_).setZero();
+    throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
+  }
+  commit_pivot(pivot2);
+}
+
+double IncrementalCholesky::append_with_nugget(const Eigen::VectorXd& cross, double variance,
+                                               double min_pivot2) {
+  if (!(min_pivot2 > 0.0)) throw std::domain_error("IncrementalCholesky: min_pivot2 must be positive");
+  const double pivot2 = new_pivot2(cross, variance);
+  if (std::isnan(pivot2)) {
+    storage_.row(n_).head(n_).setZero();
+    throw std::domain_error("IncrementalCholesky: covariance is not a number");
+  }
+  if (pivot2 >= min_pivot2) {
+    commit_pivot(pivot2);
+    return 0.0;
+  }
+  commit_pivot(min_pivot2);
+  return min_pivot2 - pivot2;
+}
+
+double IncrementalCholesky::new_pivot2(const Eigen::VectorXd& cross, double variance) {
   if (cross.size() != n_) throw std::invalid_argument("IncrementalCholesky: cross has wrong size");
   if (n_ == storage_.rows()) {
     // Doubling keeps appends amortised O(n^2) rather than copying every time.
@@ -24,15 +49,16 @@ void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) 
     grown.topLeftCorner(n_, n_) = storage_.topLeftCorner(n_, n_);
     storage_.swap(grown);
   }
+  // The new row is staged in row n_ (beyond the factor, so not yet part of it).
   Eigen::VectorXd row = cross;
   if (n_ > 0) {
     storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(row);
   }
-  const double pivot2 = variance - row.squaredNorm();
-  if (!(pivot2 > 0.0)) {
-    throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
-  }
   storage_.row(n_).head(n_) = row.transpose();
+  return variance - row.squaredNorm();
+}
+
+void IncrementalCholesky::commit_pivot(double pivot2) {
   storage_(n_, n_) = std::sqrt(pivot2);
   ++n_;
 }

@@ -21,6 +21,14 @@ class IncrementalCholesky {
   // and variance `variance`. Throws std::domain_error if the matrix would not
   // be positive definite (the new pivot is not positive).
   void append(const Eigen::VectorXd& cross, double variance);
+  // Like append, but a new pivot^2 (the new variable's variance given the
+  // current ones) below min_pivot2, including zero or a negative rounding
+  // result, is raised to min_pivot2: a nugget of min_pivot2 - pivot^2 on the
+  // new diagonal entry, as for a repeated observation with that much noise.
+  // Returns the nugget (0 when none was needed, the factor is then exactly
+  // append's). Throws std::domain_error if min_pivot2 is not positive or the
+  // pivot is not a number.
+  double append_with_nugget(const Eigen::VectorXd& cross, double variance, double min_pivot2);
   // Removes variable i; later variables move down one place.
   void remove(Eigen::Index i);
 
@@ -38,6 +46,11 @@ class IncrementalCholesky {
   Eigen::MatrixXd factor() const { return storage_.topLeftCorner(n_, n_); }
 
  private:
+  // Stages the new row of L beyond the factor and returns its pivot^2.
+  double new_pivot2(const Eigen::VectorXd& cross, double variance);
+  // Makes the staged row part of the factor with that pivot^2 (> 0).
+  void commit_pivot(double pivot2);
+
   Eigen::MatrixXd storage_;  // capacity-sized; the top-left n_ x n_ block is L
   Eigen::Index n_ = 0;
 };

@@ -101,7 +101,15 @@ std::size_t ScatterGp::place(const ScatterPoint& p) {
   const auto m = static_cast<Eigen::Index>(placed_.size());
   Eigen::VectorXd cross(m);
   for (Eigen::Index i = 0; i < m; ++i) cross(i) = kernel_(placed_[i], p);
-  placed_chol_.append(cross, kernel_(p, p));
+  // A sensor whose variance given A is below the floor every conditional
+  // variance here is clamped to (a landing on, or within rounding of, the
+  // span of earlier ones: two drops on nearly the same spot, or the floored
+  // kernel's small loss of definiteness among many sensors) is a repeated
+  // observation: it gets a nugget up to that floor, so its pivot is what
+  // variance_given_placed(p) reported for it. Above the floor nothing changes.
+  if (placed_chol_.append_with_nugget(cross, kernel_(p, p), kMinConditionalVariance) > 0.0) {
+    ++repeated_observations_;
+  }
   placed_.push_back(p);
   return c;
 }

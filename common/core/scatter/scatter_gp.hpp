@@ -57,8 +57,12 @@ class ScatterGp {
   double realised_delta(const ScatterPoint& p) const { return delta(p, nearest_unselected(p)); }
 
   // Records a sensor landed at p: the nearest unselected candidate becomes
-  // selected and p joins A. Returns that candidate.
+  // selected and p joins A. Returns that candidate. A p that A already
+  // determines (variance given A below kMinConditionalVariance) joins as a
+  // repeated observation with a nugget that keeps K_AA positive definite.
   std::size_t place(const ScatterPoint& p);
+  // How many place() calls needed that nugget.
+  std::size_t repeated_observations() const { return repeated_observations_; }
 
  private:
   Eigen::VectorXd kernel_to_others(const ScatterPoint& p) const;
@@ -70,10 +74,12 @@ class ScatterGp {
   std::vector<Eigen::Index> slot_;
   IncrementalCholesky placed_chol_;
   IncrementalCholesky others_chol_;
+  std::size_t repeated_observations_ = 0;
 };
 
 // Conditional variances are clamped up to this so that rounding on a nearly
-// determined point cannot take a log of zero or of a negative number.
+// determined point cannot take a log of zero or of a negative number; it is
+// also the smallest pivot^2 a placed sensor gets (see place()).
 inline constexpr double kMinConditionalVariance = 1e-12;
 
 }  // namespace covernet::core
