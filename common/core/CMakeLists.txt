@@ -112,6 +112,7 @@ add_library(covernet_core STATIC
   scatter/scatter_random.cpp
   scatter/scatter_target_chooser.cpp
   scatter/smi_planner.cpp
+  scenario/file_readability.cpp
   scenario/scenario_sweep.cpp
   scenario/value_range.cpp
   scenario/yaml_reader.cpp

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "core/scenario/file_readability.hpp"
+
 namespace covernet::process {
 
 std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role, AgentProcessOptions& out) {
@@ -12,7 +14,9 @@ std::optional<int> parse_agent_process_options(int argc, char** argv, const char
   std::string mode = "lockstep";
   std::string http;
   CLI::App app{std::string("covernet-") + role + ": one agent of a mission on the DDS bus"};
-  app.add_option("--scenario", out.scenario_path, "Scenario file (any mission kind)")->required();
+  app.add_option("--scenario", out.scenario_path, "Scenario file (any mission kind)")
+      ->required()
+      ->check(CLI::Validator([](std::string& path) { return core::unreadable_file_reason(path); }, "FILE"));
   app.add_option("--id", out.id, "Agent id in the mission (e.g. sn0, gn0, uav0, ground_station)")->required();
   app.add_option("--run-dir", out.run_dir, "Run folder: stores/ and the mission's outputs go there")->required();
   app.add_option("--mode", mode, "Clock mode")->check(CLI::IsMember({"lockstep", "realtime"}));

@@ -15,6 +15,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/value_range.hpp"
 #include "exit_codes.hpp"
+#include "readable_file_check.hpp"
 
 namespace covernet::cli {
 
@@ -150,7 +151,7 @@ void register_coverage_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CoverageOptions>();
   CLI::App* sub = app.add_subcommand(
       "coverage", "Exact coverage ratios C_u and evaluation functions H1-H5 of a camera scenario");
-  sub->add_option("file", options->file, "camera scenario (YAML)")->required();
+  sub->add_option("file", options->file, "camera scenario (YAML)")->required()->check(readable_file());
   sub->add_flag("--json", options->json, "print machine-readable JSON instead of a table");
   sub->callback([options, &exit_code] { exit_code = run_coverage(*options, std::cout, std::cerr); });
 }

@@ -19,6 +19,7 @@
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_sweep.hpp"
 #include "exit_codes.hpp"
+#include "readable_file_check.hpp"
 
 namespace covernet::cli {
 
@@ -218,7 +219,7 @@ int run_experiment(const ExperimentOptions& o) {
 void register_experiment_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ExperimentOptions>();
   CLI::App* cmd = app.add_subcommand("experiment", "Run a scenario over a grid of settings and compare them");
-  cmd->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(readable_file());
   cmd->add_option("--sweep", o->sweeps,
                   "KEY=V1,V2,...: any scenario key path (e.g. links.sn_gn.loss=0,0.1,0.3); repeat the flag "
                   "for a grid. The first value of each is the baseline");

@@ -14,6 +14,7 @@
 #include "core/ropeway/plan_json.hpp"
 #include "core/ropeway/plan_svg.hpp"
 #include "exit_codes.hpp"
+#include "readable_file_check.hpp"
 
 namespace covernet::cli {
 
@@ -99,7 +100,7 @@ void register_plan_ropes_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanRopesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "plan-ropes", "Seed 001: where to hang ropes for rope cameras over monitoring points");
-  cmd->add_option("points", options->points, "Monitoring points CSV: x,y[,z] per row")->required();
+  cmd->add_option("points", options->points, "Monitoring points CSV: x,y[,z] per row")->required()->check(readable_file());
   cmd->add_option("--rd", options->rd, "Camera range r_d [m] (> 0)")->capture_default_str();
   cmd->add_option("--lmax", options->lmax, "Longest rope l_max [m] (> 0)")->capture_default_str();
   cmd->add_option("--theta-deg", options->theta_deg, "Wanted angle between ropes [deg] (0, 180]")

@@ -5,11 +5,14 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/event_log.hpp"
 #include "core/dashboard/http_address.hpp"
+#include "core/scenario/file_readability.hpp"
 #include "exit_codes.hpp"
 #include "web/dashboard_server.hpp"
 
@@ -36,9 +39,14 @@ int replay(const ReplayOptions& o) {
     return kExitBadInput;
   }
   const fs::path log = fs::path(o.run_dir) / core::kDashboardEventLog;
-  if (!fs::exists(log)) {
-    std::cerr << "covernet replay: " << log.string()
-              << " not found: is this a run folder written by `covernet run`?\n";
+  if (const std::string reason = core::unreadable_file_reason(log); !reason.empty()) {
+    std::error_code ec;
+    if (!fs::exists(log, ec) && !ec) {
+      std::cerr << "covernet replay: " << log.string()
+                << " not found: is this a run folder written by `covernet run`?\n";
+    } else {
+      std::cerr << "covernet replay: " << reason << "\n";
+    }
     return kExitBadInput;
   }
   std::vector<core::DashboardEvent> events;

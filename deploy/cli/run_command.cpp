@@ -22,6 +22,7 @@
 #include "area_run_output.hpp"
 #include "dashboard_options.hpp"
 #include "exit_codes.hpp"
+#include "readable_file_check.hpp"
 #include "fault_injector.hpp"
 #include "launch_plan.hpp"
 #include "link_heartbeat.hpp"
@@ -341,7 +342,7 @@ int run_mission(const RunOptions& o) {
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(CLI::ExistingFile);
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(readable_file());
   run->add_option("--out", o->out, "Run folder to write")->required();
   run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));

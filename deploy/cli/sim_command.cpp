@@ -6,6 +6,7 @@
 #include "area_run_output.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
+#include "readable_file_check.hpp"
 #include "launch_plan.hpp"
 #include "ropeway_run_output.hpp"
 #include "scatter_run_output.hpp"
@@ -34,7 +35,7 @@ int run_sim(const SimOptions& o) {
 void register_sim_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SimOptions>();
   CLI::App* sim = app.add_subcommand("sim", "Run a mission (area, scatter or ropeway) in one process (the reference)");
-  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required();
+  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(readable_file());
   sim->add_option("--out", options->out, "Run folder to write")->required();
   sim->add_flag("--every-step", options->every_step,
                 "Execute every step instead of skipping idle stretches (same result, slower)");

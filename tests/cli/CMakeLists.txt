@@ -8,6 +8,7 @@ add_executable(covernet_cli_tests
   test_replay_command.cpp
   test_run_command.cpp
   test_scatter_sim_command.cpp
+  test_unreadable_files.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
   nlohmann_json::nlohmann_json)
@@ -15,7 +16,7 @@ target_compile_definitions(covernet_cli_tests PRIVATE
   COVERNET_BIN="$<TARGET_FILE:covernet>"
   COVERNET_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios"
   COVERNET_TEST_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/tests/integration/scenarios")
-add_dependencies(covernet_cli_tests covernet)
+add_dependencies(covernet_cli_tests covernet covernet-sn)
 covernet_target_options(covernet_cli_tests)
 set_target_properties(covernet_cli_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_cli_tests)

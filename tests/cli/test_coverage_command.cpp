@@ -136,8 +136,7 @@ TEST(CoverageCommand, WrongTypeExitsTwo) {
 TEST(CoverageCommand, MissingFileExitsTwo) {
   const CommandResult run = run_cli("coverage /nonexistent/covernet/missing.yaml");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.err, HasSubstr("/nonexistent/covernet/missing.yaml"));
-  EXPECT_THAT(run.err, HasSubstr("cannot read scenario file: No such file or directory"));
+  EXPECT_THAT(run.err, HasSubstr("cannot read /nonexistent/covernet/missing.yaml: no such file or directory"));
 }
 
 TEST(CoverageCommand, MalformedYamlExitsTwo) {

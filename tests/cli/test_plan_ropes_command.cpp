@@ -79,7 +79,7 @@ TEST(PlanRopesCommand, ABadRowIsNamedByItsLine) {
   EXPECT_THAT(r.err, HasSubstr("'zero'"));
   const auto missing = run_cli("plan-ropes '" + (scratch() / "none.csv").string() + "' --out x.json");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_THAT(missing.err, HasSubstr("cannot be read"));
+  EXPECT_THAT(missing.err, HasSubstr("cannot read " + (scratch() / "none.csv").string() + ": no such file or directory"));
 }
 
 TEST(PlanRopesCommand, BadFlagsNameTheFlagAndItsRange) {

@@ -4,9 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/scenario/file_readability.hpp"
+
 namespace covernet::core {
 
 std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path) {
+  require_readable_file(path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read the dashboard event log " + path.string());
   std::vector<DashboardEvent> events;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
+#include "core/scenario/file_readability.hpp"
 
 namespace covernet::core {
 
@@ -109,6 +110,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 }
 
 std::string read_text_file(const std::filesystem::path& path) {
+  require_readable_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path.string());
   std::ostringstream text;

@@ -12,6 +12,7 @@
 #include "core/ropeway/monitoring_points_csv.hpp"
 #include "core/ropeway/plan_checker.hpp"
 #include "core/ropeway/plan_json.hpp"
+#include "core/scenario/file_readability.hpp"
 
 namespace covernet::core {
 
@@ -58,8 +59,10 @@ void read_plan(RopewayScenario& s, YamlReader plan, const std::filesystem::path&
       if (plan.has(key)) plan.child(key).fail("comes from the plan file; remove it (or plan.file)");
     }
     try {
-      std::ifstream in(resolve(base, s.plan_file));
-      if (!in) throw std::invalid_argument("cannot open it");
+      const auto plan_path = resolve(base, s.plan_file);
+      require_readable_file(plan_path);
+      std::ifstream in(plan_path);
+      if (!in) throw std::invalid_argument("cannot read " + plan_path.string());
       const LoadedPlan loaded = plan_from_json(nlohmann::json::parse(in));
       s.method = loaded.method;
       s.params = loaded.params;

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/scenario/file_readability.hpp"
+
 namespace covernet::core {
 
 namespace {
@@ -83,8 +85,9 @@ std::vector<Vec3> parse_monitoring_points(const std::string& text, const std::st
 }
 
 std::vector<Vec3> read_monitoring_points(const std::filesystem::path& path) {
+  if (const std::string reason = unreadable_file_reason(path); !reason.empty()) throw PointsCsvError(reason);
   std::ifstream in(path);
-  if (!in) throw PointsCsvError(path.string() + ": cannot be read");
+  if (!in) throw PointsCsvError("cannot read " + path.string());
   std::ostringstream text;
   text << in.rdbuf();
   return parse_monitoring_points(text.str(), path.string());
