@@ -23,6 +23,10 @@ hosts=(sn0 sn1 sn2 sn3 gn0 gateway ground_station)
 gs_address=192.0.2.10   # the doc's ground station machine
 etc=$work/etc; var=$work/var
 mkdir -p "$etc" "$var"
+# The units' ExecStart lines are shell words and sed replacements: they get
+# this build through a link whose path has no spaces (the checkout's may).
+ln -s "$bin" "$work/bin"
+unit_bin=$work/bin
 cp "$scenario" "$etc/mission.yaml"
 
 address_of() {  # the agents get .21, .22, ... like the doc's example machine
@@ -34,15 +38,15 @@ address_of() {  # the agents get .21, .22, ... like the doc's example machine
 # A unit's ExecStart, continuation lines joined, pointed at this build and this drill's folders.
 exec_start() {  # UNIT_FILE INSTANCE
   sed -e ':a' -e '/\\$/N; s/\\\n//; ta' "$1" | sed -n 's/^ExecStart=//p' |
-    sed -e "s|/usr/local/bin|$bin|g; s|/etc/covernet|$etc|g; s|/var/lib/covernet|$var|g; s|%i|$2|g"
+    sed -e "s|/usr/local/bin|$unit_bin|g; s|/etc/covernet|$etc|g; s|/var/lib/covernet|$var|g; s|%i|$2|g"
 }
 
 echo "== systemd units (systemd-analyze verify, pointed at this build)"
 mkdir -p "$work/units"
 for unit in covernet-ground-station.service covernet-discovery-server.service; do
-  sed -e "s|/usr/local/bin|$bin|g" "$units/$unit" > "$work/units/$unit"
+  sed -e "s|/usr/local/bin|$unit_bin|g" "$units/$unit" > "$work/units/$unit"
 done
-sed -e "s|/usr/local/bin|$bin|g" "$units/covernet-agent@.service" > "$work/units/covernet-agent@.service"
+sed -e "s|/usr/local/bin|$unit_bin|g" "$units/covernet-agent@.service" > "$work/units/covernet-agent@.service"
 cp "$work/units/covernet-agent@.service" "$work/units/covernet-agent@sn0.service"
 (cd "$work/units" && systemd-analyze verify --man=no ./covernet-ground-station.service \
    ./covernet-discovery-server.service ./covernet-agent@sn0.service) > "$work/verify.log" 2>&1 ||
