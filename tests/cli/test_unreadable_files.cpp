@@ -66,7 +66,7 @@ TEST(UnreadableFiles, EveryScenarioCommandSaysPermissionDenied) {
   for (const std::string& command :
        {"coverage " + quoted(camera.string()), "sim " + quoted(area.string()) + out,
         "run " + quoted(area.string()) + out,
-        "experiment " + quoted(area.string()) + " --sweep sn_count=1,2" + out}) {
+        "experiment " + quoted(area.string()) + " --engine sim --sweep links.sn_gn.loss=0,0.4" + out}) {
     const CommandResult r = run_cli(command);
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
     const fs::path file = command.starts_with("coverage") ? camera : area;

@@ -67,3 +67,12 @@ covernet_target_options(covernet_core_tests)
 target_compile_definitions(covernet_core_tests PRIVATE COVERNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(covernet_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_core_tests)
+
+# plan-scatter over 200 seeds x 1,000 trials, both paper settings and 25
+# sensors: every run completes. 80 shards of 10 seeds; labelled `long` (see
+# docs/testing.md for its cost and whether CI runs it).
+add_executable(covernet_scatter_seed_tests test_scatter_every_seed.cpp)
+target_link_libraries(covernet_scatter_seed_tests PRIVATE covernet_core GTest::gtest_main)
+covernet_target_options(covernet_scatter_seed_tests)
+set_target_properties(covernet_scatter_seed_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(covernet_scatter_seed_tests PROPERTIES LABELS "long" TIMEOUT 1800)
