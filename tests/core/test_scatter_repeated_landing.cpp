@@ -1,7 +1,8 @@
-// Seed 002's GP when landings make K_AA (nearly) singular: two drops on the
-// same spot, or within rounding of it. The new sensor is a repeated
-// observation and joins with a nugget; a landing the GP can still tell apart
-// is factorised exactly as before.
+// Seed 002's GP when landings make K_AA singular or indefinite: two drops on
+// the same spot (or within rounding of it), or many sensors under the floored
+// kernel. Such a sensor is a repeated observation and stays out of the
+// conditioning set A; a landing the GP can still tell apart is factorised
+// exactly as before.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -28,53 +29,50 @@ TEST(ScatterRepeatedLanding, AboveTheFloorTheFactorIsAppendsBitForBit) {
   const RbfKernel k;
   const std::vector<ScatterPoint> pts{{0, 0}, {1, 0.5}, {2.5, 1}, {0.2, 3}, {1.1, 0.4}};
   IncrementalCholesky plain;
-  IncrementalCholesky nugget;
+  IncrementalCholesky robust;
   std::vector<ScatterPoint> so_far;
   for (const ScatterPoint& p : pts) {
     const Eigen::VectorXd cross = cross_to(k, so_far, p);
     plain.append(cross, 1.0);
-    EXPECT_EQ(nugget.append_with_nugget(cross, 1.0, kMinConditionalVariance), 0.0);
+    EXPECT_TRUE(robust.append_unless_dependent(cross, 1.0, kMinConditionalVariance));
     so_far.push_back(p);
   }
-  EXPECT_TRUE(plain.factor() == nugget.factor());  // exact, not approximate
+  EXPECT_TRUE(plain.factor() == robust.factor());  // exact, not approximate
 }
 
-TEST(ScatterRepeatedLanding, TheSameVariableTwiceGetsANuggetInsteadOfFailing) {
+TEST(ScatterRepeatedLanding, ADependentVariableIsLeftOutInsteadOfFailing) {
   const RbfKernel k;
   const std::vector<ScatterPoint> pts{{0, 0}, {1, 0}};
   IncrementalCholesky chol;
   chol.append(cross_to(k, {}, pts[0]), 1.0);
   chol.append(cross_to(k, {pts[0]}, pts[1]), 1.0);
   const Eigen::VectorXd again = cross_to(k, pts, pts[1]);
-  // The strict append refuses, and leaves the factor as it was.
   const Eigen::MatrixXd before = chol.factor();
+  // The strict append refuses; the robust one leaves it out. Neither changes the factor.
   EXPECT_THROW(chol.append(again, 1.0), std::domain_error);
   EXPECT_TRUE(chol.factor() == before);
-  const double nugget = chol.append_with_nugget(again, 1.0, kMinConditionalVariance);
-  EXPECT_GT(nugget, 0.0);
-  EXPECT_LE(nugget, kMinConditionalVariance + 1e-15);
-  ASSERT_EQ(chol.size(), 3);
-  // L L^T is K with the nugget on the repeated variable's diagonal.
-  Eigen::MatrixXd expected(3, 3);
-  const std::vector<ScatterPoint> all{pts[0], pts[1], pts[1]};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) expected(i, j) = k(all[i], all[j]);
-  expected(2, 2) += nugget;
-  const Eigen::MatrixXd l = chol.factor();
-  EXPECT_LT((l * l.transpose() - expected).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_NEAR(l(2, 2) * l(2, 2), kMinConditionalVariance, 1e-27);
-  // The factor stays usable: solves are finite.
-  const Eigen::MatrixXd x = chol.solve_upper(chol.solve_lower(Eigen::MatrixXd::Ones(3, 1)));
-  EXPECT_TRUE(x.allFinite());
+  EXPECT_FALSE(chol.append_unless_dependent(again, 1.0, kMinConditionalVariance));
+  EXPECT_TRUE(chol.factor() == before);
+  // An indefinite extension (a variance below what the others explain) too.
+  EXPECT_FALSE(chol.append_unless_dependent(again, 0.5, kMinConditionalVariance));
+  EXPECT_TRUE(chol.factor() == before);
+  // And the factor goes on as if nothing had been offered.
+  const ScatterPoint far(3, 3);
+  IncrementalCholesky fresh;
+  fresh.append(cross_to(k, {}, pts[0]), 1.0);
+  fresh.append(cross_to(k, {pts[0]}, pts[1]), 1.0);
+  fresh.append(cross_to(k, pts, far), 1.0);
+  EXPECT_TRUE(chol.append_unless_dependent(cross_to(k, pts, far), 1.0, kMinConditionalVariance));
+  EXPECT_TRUE(chol.factor() == fresh.factor());
 }
 
 TEST(ScatterRepeatedLanding, BadInputIsStillRefused) {
   IncrementalCholesky chol;
   chol.append(Eigen::VectorXd(0), 1.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(chol.append_with_nugget(Eigen::VectorXd::Constant(1, nan), 1.0, 1e-12), std::domain_error);
-  EXPECT_THROW(chol.append_with_nugget(Eigen::VectorXd::Zero(1), 1.0, 0.0), std::domain_error);
-  EXPECT_THROW(chol.append_with_nugget(Eigen::VectorXd::Zero(2), 1.0, 1e-12), std::invalid_argument);
+  EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Constant(1, nan), 1.0, 1e-12), std::domain_error);
+  EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Zero(1), 1.0, 0.0), std::domain_error);
+  EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Zero(2), 1.0, 1e-12), std::invalid_argument);
   EXPECT_EQ(chol.size(), 1);
 }
 
@@ -88,14 +86,18 @@ TEST(ScatterRepeatedLanding, TwoDropsOnTheSameSpotKeepTheGpUsable) {
     EXPECT_EQ(gp.repeated_observations(), 0u);
     const ScatterPoint q = p + ScatterPoint(apart, 0.0);
     EXPECT_NEAR(gp.variance_given_placed(q), kMinConditionalVariance, 1e-15);
+    const std::size_t before = gp.unselected().size();
     EXPECT_NO_THROW(gp.place(q));
+    EXPECT_EQ(gp.unselected().size(), before - 1) << "the landing still takes a candidate's place";
     EXPECT_EQ(gp.repeated_observations(), 1u) << "apart " << apart;
+    EXPECT_EQ(gp.placed().size(), 1u);
+    EXPECT_EQ(gp.placed_factor().size(), 1);
     for (const ScatterPoint& probe : {ScatterPoint(0, 0), ScatterPoint(3.7, 0.4), p}) {
       EXPECT_TRUE(std::isfinite(gp.realised_delta(probe))) << probe.transpose();
-      EXPECT_GE(gp.variance_given_placed(probe), kMinConditionalVariance);
+      EXPECT_NEAR(gp.variance_given_placed(probe), naive_conditional_variance(gp.kernel(), probe, {p}), 1e-12);
     }
     gp.place(ScatterPoint(4, 4));
-    EXPECT_EQ(gp.placed().size(), 3u);
+    EXPECT_EQ(gp.placed().size(), 2u);
     EXPECT_EQ(gp.repeated_observations(), 1u);
   }
 }
@@ -112,6 +114,7 @@ TEST(ScatterRepeatedLanding, TwentyFiveSensorsOnFiveSpotsComplete) {
     gp.place(p);
   }
   EXPECT_EQ(gp.unselected().size(), 0u);
+  EXPECT_EQ(gp.placed().size(), 5u);
   EXPECT_EQ(gp.repeated_observations(), 20u);
 }
 

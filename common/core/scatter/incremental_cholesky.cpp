@@ -24,20 +24,20 @@ void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) 
   commit_pivot(pivot2);
 }
 
-double IncrementalCholesky::append_with_nugget(const Eigen::VectorXd& cross, double variance,
-                                               double min_pivot2) {
+bool IncrementalCholesky::append_unless_dependent(const Eigen::VectorXd& cross, double variance,
+                                                  double min_pivot2) {
   if (!(min_pivot2 > 0.0)) throw std::domain_error("IncrementalCholesky: min_pivot2 must be positive");
   const double pivot2 = new_pivot2(cross, variance);
   if (std::isnan(pivot2)) {
     storage_.row(n_).head(n_).setZero();
     throw std::domain_error("IncrementalCholesky: covariance is not a number");
   }
-  if (pivot2 >= min_pivot2) {
-    commit_pivot(pivot2);
-    return 0.0;
+  if (pivot2 < min_pivot2) {
+    storage_.row(n_).head(n_).setZero();
+    return false;
   }
-  commit_pivot(min_pivot2);
-  return min_pivot2 - pivot2;
+  commit_pivot(pivot2);
+  return true;
 }
 
 double IncrementalCholesky::new_pivot2(const Eigen::VectorXd& cross, double variance) {

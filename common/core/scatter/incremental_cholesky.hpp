@@ -21,14 +21,14 @@ class IncrementalCholesky {
   // and variance `variance`. Throws std::domain_error if the matrix would not
   // be positive definite (the new pivot is not positive).
   void append(const Eigen::VectorXd& cross, double variance);
-  // Like append, but a new pivot^2 (the new variable's variance given the
-  // current ones) below min_pivot2, including zero or a negative rounding
-  // result, is raised to min_pivot2: a nugget of min_pivot2 - pivot^2 on the
-  // new diagonal entry, as for a repeated observation with that much noise.
-  // Returns the nugget (0 when none was needed, the factor is then exactly
-  // append's). Throws std::domain_error if min_pivot2 is not positive or the
-  // pivot is not a number.
-  double append_with_nugget(const Eigen::VectorXd& cross, double variance, double min_pivot2);
+  // Like append, but a new variable whose pivot^2 (its variance given the
+  // current ones) is below min_pivot2, zero or negative included, is left
+  // out: the rule of a pivoted Cholesky for a column that depends on the
+  // others (within rounding, or because the matrix is only nearly PD). Returns
+  // whether it was appended; when it was, the factor is exactly append's.
+  // Throws std::domain_error if min_pivot2 is not positive or the pivot is
+  // not a number.
+  bool append_unless_dependent(const Eigen::VectorXd& cross, double variance, double min_pivot2);
   // Removes variable i; later variables move down one place.
   void remove(Eigen::Index i);
 

@@ -102,15 +102,16 @@ std::size_t ScatterGp::place(const ScatterPoint& p) {
   Eigen::VectorXd cross(m);
   for (Eigen::Index i = 0; i < m; ++i) cross(i) = kernel_(placed_[i], p);
   // A sensor whose variance given A is below the floor every conditional
-  // variance here is clamped to (a landing on, or within rounding of, the
-  // span of earlier ones: two drops on nearly the same spot, or the floored
-  // kernel's small loss of definiteness among many sensors) is a repeated
-  // observation: it gets a nugget up to that floor, so its pivot is what
-  // variance_given_placed(p) reported for it. Above the floor nothing changes.
-  if (placed_chol_.append_with_nugget(cross, kernel_(p, p), kMinConditionalVariance) > 0.0) {
+  // variance here is clamped to is one A already determines: a repeated
+  // observation (two drops on nearly the same spot), or, with many sensors,
+  // one the floored kernel (not positive definite in general) says A more than
+  // determines. Conditioning on it adds nothing but a singular or indefinite
+  // K_AA, so it stays out of A; every other sensor is factorised as always.
+  if (placed_chol_.append_unless_dependent(cross, kernel_(p, p), kMinConditionalVariance)) {
+    placed_.push_back(p);
+  } else {
     ++repeated_observations_;
   }
-  placed_.push_back(p);
   return c;
 }
 

@@ -27,6 +27,8 @@ class ScatterGp {
 
   const RbfKernel& kernel() const { return kernel_; }
   const std::vector<ScatterPoint>& candidates() const { return candidates_; }
+  // A: the landed sensors conditioned on, in landing order (all of them but
+  // the repeated observations); placed_factor() factorises K_AA.
   const std::vector<ScatterPoint>& placed() const { return placed_; }
   bool selected(std::size_t candidate) const { return slot_.at(candidate) < 0; }
   // Not-yet-selected candidates, ascending; slot i of others_factor() is unselected()[i].
@@ -58,10 +60,10 @@ class ScatterGp {
 
   // Records a sensor landed at p: the nearest unselected candidate becomes
   // selected and p joins A. Returns that candidate. A p that A already
-  // determines (variance given A below kMinConditionalVariance) joins as a
-  // repeated observation with a nugget that keeps K_AA positive definite.
+  // determines (variance given A below kMinConditionalVariance) is a repeated
+  // observation and stays out of A, which keeps K_AA positive definite.
   std::size_t place(const ScatterPoint& p);
-  // How many place() calls needed that nugget.
+  // How many landed sensors were repeated observations (not in placed()).
   std::size_t repeated_observations() const { return repeated_observations_; }
 
  private:
@@ -79,7 +81,7 @@ class ScatterGp {
 
 // Conditional variances are clamped up to this so that rounding on a nearly
 // determined point cannot take a log of zero or of a negative number; it is
-// also the smallest pivot^2 a placed sensor gets (see place()).
+// below it, a landed sensor counts as a repeated observation (see place()).
 inline constexpr double kMinConditionalVariance = 1e-12;
 
 }  // namespace covernet::core
