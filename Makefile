@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 # and a bare cmake leave COVERNET_WERROR at its default, OFF.
 WERROR ?= ON
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test test-long bench clean
 
 deps:
 	./deploy/install-deps.sh
@@ -21,7 +21,12 @@ demo: build
 
 test: WERROR_FLAG = -DCOVERNET_WERROR=$(WERROR)
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE long
+
+# Tests too slow for CI's budget (label `long`: plan-scatter over 200 seeds); docs/testing.md.
+test-long: WERROR_FLAG = -DCOVERNET_WERROR=$(WERROR)
+test-long: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L long
 
 bench: build
 	$(BUILD_DIR)/bin/covernet-bench
