@@ -34,7 +34,7 @@ echo "== without privileges"
 # the checkout may live in a folder only its owner can enter (a 0700 home or
 # mktemp -d), and this case is about the privileges, not about that folder.
 mkdir -m 777 "$work/nobody"
-install -m 755 "$bin/covernet" "$work/nobody/covernet"
+ln "$bin/covernet" "$work/nobody/covernet" 2> /dev/null || install -m 755 "$bin/covernet" "$work/nobody/covernet"
 install -m 644 "$scenario" "$work/nobody/scenario.yaml"
 status=0
 setpriv --reuid=65534 --regid=65534 --clear-groups \
