@@ -21,6 +21,14 @@ class IncrementalCholesky {
   // and variance `variance`. Throws std::domain_error if the matrix would not
   // be positive definite (the new pivot is not positive).
   void append(const Eigen::VectorXd& cross, double variance);
+  // Like append, but a new variable whose pivot^2 (its variance given the
+  // current ones) is below min_pivot2, zero or negative included, is left
+  // out: the rule of a pivoted Cholesky for a column that depends on the
+  // others (within rounding, or because the matrix is only nearly PD). Returns
+  // whether it was appended; when it was, the factor is exactly append's.
+  // Throws std::domain_error if min_pivot2 is not positive or the pivot is
+  // not a number.
+  bool append_unless_dependent(const Eigen::VectorXd& cross, double variance, double min_pivot2);
   // Removes variable i; later variables move down one place.
   void remove(Eigen::Index i);
 
@@ -38,6 +46,11 @@ class IncrementalCholesky {
   Eigen::MatrixXd factor() const { return storage_.topLeftCorner(n_, n_); }
 
  private:
+  // Stages the new row of L beyond the factor and returns its pivot^2.
+  double new_pivot2(const Eigen::VectorXd& cross, double variance);
+  // Makes the staged row part of the factor with that pivot^2 (> 0).
+  void commit_pivot(double pivot2);
+
   Eigen::MatrixXd storage_;  // capacity-sized; the top-left n_ x n_ block is L
   Eigen::Index n_ = 0;
 };

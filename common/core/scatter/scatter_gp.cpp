@@ -101,8 +101,17 @@ std::size_t ScatterGp::place(const ScatterPoint& p) {
   const auto m = static_cast<Eigen::Index>(placed_.size());
   Eigen::VectorXd cross(m);
   for (Eigen::Index i = 0; i < m; ++i) cross(i) = kernel_(placed_[i], p);
-  placed_chol_.append(cross, kernel_(p, p));
-  placed_.push_back(p);
+  // A sensor whose variance given A is below the floor every conditional
+  // variance here is clamped to is one A already determines: a repeated
+  // observation (two drops on nearly the same spot), or, with many sensors,
+  // one the floored kernel (not positive definite in general) says A more than
+  // determines. Conditioning on it adds nothing but a singular or indefinite
+  // K_AA, so it stays out of A; every other sensor is factorised as always.
+  if (placed_chol_.append_unless_dependent(cross, kernel_(p, p), kMinConditionalVariance)) {
+    placed_.push_back(p);
+  } else {
+    ++repeated_observations_;
+  }
   return c;
 }
 

@@ -27,6 +27,8 @@ class ScatterGp {
 
   const RbfKernel& kernel() const { return kernel_; }
   const std::vector<ScatterPoint>& candidates() const { return candidates_; }
+  // A: the landed sensors conditioned on, in landing order (all of them but
+  // the repeated observations); placed_factor() factorises K_AA.
   const std::vector<ScatterPoint>& placed() const { return placed_; }
   bool selected(std::size_t candidate) const { return slot_.at(candidate) < 0; }
   // Not-yet-selected candidates, ascending; slot i of others_factor() is unselected()[i].
@@ -57,8 +59,12 @@ class ScatterGp {
   double realised_delta(const ScatterPoint& p) const { return delta(p, nearest_unselected(p)); }
 
   // Records a sensor landed at p: the nearest unselected candidate becomes
-  // selected and p joins A. Returns that candidate.
+  // selected and p joins A. Returns that candidate. A p that A already
+  // determines (variance given A below kMinConditionalVariance) is a repeated
+  // observation and stays out of A, which keeps K_AA positive definite.
   std::size_t place(const ScatterPoint& p);
+  // How many landed sensors were repeated observations (not in placed()).
+  std::size_t repeated_observations() const { return repeated_observations_; }
 
  private:
   Eigen::VectorXd kernel_to_others(const ScatterPoint& p) const;
@@ -70,10 +76,12 @@ class ScatterGp {
   std::vector<Eigen::Index> slot_;
   IncrementalCholesky placed_chol_;
   IncrementalCholesky others_chol_;
+  std::size_t repeated_observations_ = 0;
 };
 
 // Conditional variances are clamped up to this so that rounding on a nearly
-// determined point cannot take a log of zero or of a negative number.
+// determined point cannot take a log of zero or of a negative number; it is
+// below it, a landed sensor counts as a repeated observation (see place()).
 inline constexpr double kMinConditionalVariance = 1e-12;
 
 }  // namespace covernet::core
