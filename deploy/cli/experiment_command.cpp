@@ -60,20 +60,6 @@ int run_child(const std::vector<std::string>& argv, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-// Whether this build's `covernet run` knows --netns (the netns engineer's
-// flag); until it does, --netns is refused instead of silently ignored.
-bool run_supports_netns(const std::string& self) {
-  const std::string command = "'" + self + "' run --help 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return false;
-  std::string text;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-  pclose(pipe);
-  return text.find("--netns") != std::string::npos;
-}
-
 struct PreparedRun {
   std::size_t setting = 0;
   int repeat = 0;
@@ -93,11 +79,6 @@ int run_experiment(const ExperimentOptions& o) {
     return kExitBadInput;
   }
   const std::string self = fs::read_symlink("/proc/self/exe").string();
-  if (o.netns && o.engine == "run" && !run_supports_netns(self)) {
-    std::cerr << me << ": --netns needs `covernet run --netns` (real packet loss in network namespaces), "
-                       "which this build does not have yet\n";
-    return kExitBadInput;
-  }
   if (o.netns && o.engine == "sim") {
     std::cerr << me << ": --netns applies to --engine run only (sim has no network)\n";
     return kExitBadInput;
