@@ -1,7 +1,5 @@
 #include "process/stop_signal.hpp"
 
-#include <csignal>
-
 namespace covernet::process {
 
 namespace {
@@ -9,9 +7,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop = true; }
 }  // namespace
 
-const std::atomic<bool>& install_stop_signal() {
-  std::signal(SIGTERM, on_stop_signal);
-  std::signal(SIGINT, on_stop_signal);
+const std::atomic<bool>& install_stop_signal(std::initializer_list<int> signals) {
+  for (int s : signals) std::signal(s, on_stop_signal);
   return g_stop;
 }
 

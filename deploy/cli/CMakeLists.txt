@@ -1,12 +1,18 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 # The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
-# profiles; the process group), shared with the unit tests in tests/cli.
+# profiles, namespaces; the process group and fault injection), shared with
+# the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
+  child_process.cpp
+  fault_injector.cpp
   link_heartbeat.cpp
   netns_fastdds_profile.cpp
   netns_plan.cpp
+  netns_session.cpp
+  netns_topology.cpp
   packet_loss_rules.cpp
   process_group.cpp
+  system_tool.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(covernet_cli_netns PUBLIC covernet_core)
@@ -17,13 +23,10 @@ add_executable(covernet
   coverage_command.cpp
   dashboard_options.cpp
   experiment_command.cpp
-  fault_injector.cpp
   figure_command.cpp
   figure_ropes_command.cpp
   launch_plan.cpp
   main.cpp
-  netns_session.cpp
-  netns_topology.cpp
   plan_ropes_command.cpp
   plan_scatter_command.cpp
   replay_command.cpp
@@ -34,8 +37,7 @@ add_executable(covernet
   shm_janitor.cpp
   sim_command.cpp
   summary_printer.cpp
-  system_tool.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_core covernet_dds covernet_web CLI11::CLI11 spdlog::spdlog
+target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_process covernet_core covernet_dds covernet_web CLI11::CLI11 spdlog::spdlog
   nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

@@ -1,7 +1,6 @@
 #include "experiment_command.hpp"
 
 #include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +17,7 @@
 #include "core/mission/mission_summary.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_sweep.hpp"
+#include "child_process.hpp"
 #include "exit_codes.hpp"
 
 namespace covernet::cli {
@@ -40,24 +40,10 @@ struct ExperimentOptions {
 int run_child(const std::vector<std::string>& argv, const fs::path& log) {
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + log.string());
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd);
-    throw std::runtime_error("fork failed");
-  }
-  if (pid == 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
+  const pid_t pid = start_child(argv, ChildSetup{.output_fd = fd});
   close(fd);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  if (pid < 0) throw std::runtime_error("fork failed");
+  return exit_code_of(wait_for_child(pid));
 }
 
 struct PreparedRun {

@@ -10,14 +10,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "child_process.hpp"
+
 namespace covernet::cli {
 
 ProcessGroup::~ProcessGroup() { kill_all(); }
 
 pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path,
                           std::optional<unsigned> participant_id) {
-  // Built before fork: between fork and exec the child may only make
-  // async-signal-safe calls (the launcher has DDS threads), so no setenv.
+  // Built before fork: the child may not call setenv (see child_process.hpp).
   const std::string id_var = "COVERNET_PARTICIPANT_ID=";
   std::vector<std::string> env_text;
   for (char** e = environ; *e != nullptr; ++e) {
@@ -29,23 +30,13 @@ pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::strin
   env.push_back(nullptr);
   const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
+  // Its own process group: a Ctrl-C at the terminal reaches the launcher,
+  // which then stops the children in order instead of all dying at once.
+  const pid_t pid = start_child(argv, ChildSetup{.output_fd = log, .own_process_group = true, .envp = env.data()});
   if (pid < 0) {
+    const int error = errno;
     close(log);
-    throw std::runtime_error("fork failed for " + argv[0] + ": " + std::strerror(errno));
-  }
-  if (pid == 0) {
-    dup2(log, STDOUT_FILENO);
-    dup2(log, STDERR_FILENO);
-    // Its own process group: a Ctrl-C at the terminal reaches the launcher,
-    // which then stops the children in order instead of all dying at once.
-    setpgid(0, 0);
-    execve(args[0], args.data(), env.data());
-    std::fprintf(stderr, "exec %s failed: %s\n", args[0], std::strerror(errno));
-    _exit(127);
+    throw std::runtime_error("fork failed for " + argv[0] + ": " + std::strerror(error));
   }
   close(log);
   return pid;
@@ -83,11 +74,9 @@ void ProcessGroup::kill_on_purpose(const std::string& name) {
   for (Child& c : children_) {
     if (c.name != name || !c.running) continue;
     kill(c.pid, SIGKILL);
-    int status = 0;
-    waitpid(c.pid, &status, 0);
+    c.status = wait_for_child(c.pid);
     c.running = false;
     c.down_on_purpose = true;
-    c.status = status;
   }
 }
 

@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -11,15 +10,13 @@
 #include "core/dashboard/event_log.hpp"
 #include "core/dashboard/http_address.hpp"
 #include "exit_codes.hpp"
+#include "process/stop_signal.hpp"
 #include "web/dashboard_server.hpp"
 
 namespace covernet::cli {
 
 namespace {
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_replay_signal(int) { g_stop = true; }
 
 struct ReplayOptions {
   std::string run_dir;
@@ -67,10 +64,9 @@ int replay(const ReplayOptions& o) {
   }
   std::cerr << "covernet replay: " << events.size() << " events from " << log.string() << "\n";
   std::cout << "covernet replay: dashboard at " << bound.url() << std::endl;
-  std::signal(SIGINT, on_replay_signal);
-  std::signal(SIGTERM, on_replay_signal);
+  const std::atomic<bool>& stop = process::install_stop_signal();
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.for_s);
-  while (!g_stop && (o.for_s <= 0.0 || std::chrono::steady_clock::now() < until)) {
+  while (!stop && (o.for_s <= 0.0 || std::chrono::steady_clock::now() < until)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   server.stop();

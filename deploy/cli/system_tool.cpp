@@ -8,6 +8,8 @@
 #include <csignal>
 #include <cstring>
 
+#include "child_process.hpp"
+
 namespace covernet::cli {
 
 std::string find_tool(const std::string& name) {
@@ -34,18 +36,9 @@ ToolResult run_tool(const std::vector<std::string>& argv, const std::string& inp
     close(in[1]);
     return result;
   }
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args[0] = const_cast<char*>(path.c_str());
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(in[0], STDIN_FILENO);
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
+  std::vector<std::string> resolved = argv;
+  resolved[0] = path;
+  const pid_t pid = start_child(resolved, ChildSetup{.stdin_fd = in[0], .output_fd = out[1]});
   close(in[0]);
   close(out[1]);
   if (pid < 0) {
@@ -72,9 +65,7 @@ ToolResult run_tool(const std::vector<std::string>& argv, const std::string& inp
     }
   }
   close(out[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = wait_for_child(pid);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }

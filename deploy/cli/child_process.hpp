@@ -1,0 +1,31 @@
+#pragma once
+// The one place covernet forks and execs a program (agent processes, system
+// tools, experiment runs). Between fork and exec the child makes only
+// async-signal-safe calls, since the launcher may already run DDS threads.
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace covernet::cli {
+
+struct ChildSetup {
+  int stdin_fd = -1;              // becomes the child's stdin if >= 0
+  int output_fd = -1;             // becomes its stdout and stderr if >= 0
+  bool own_process_group = false; // a terminal's Ctrl-C then reaches only the launcher
+  char* const* envp = nullptr;    // nullptr: the launcher's environment
+};
+
+// Starts `argv[0]` (a path, no PATH lookup, no shell). Returns the child's
+// pid, or -1 if fork failed (errno says why). If exec fails the child writes
+// "exec PATH failed" to its output and exits with 127.
+pid_t start_child(const std::vector<std::string>& argv, const ChildSetup& setup);
+
+// Waits for `pid` to end (retrying on EINTR) and returns its wait status.
+int wait_for_child(pid_t pid);
+
+// A wait status as a shell would report it: the exit code, or 128 + signal.
+int exit_code_of(int status);
+
+}  // namespace covernet::cli
