@@ -41,7 +41,7 @@ add_library(covernet_core STATIC
   dashboard/scatter_dashboard_feed.cpp
   dashboard/sse_frame.cpp
   dtn/bundle.cpp
-  dtn/bundle_store.cpp
+  dtn/store_batch.cpp
   dtn/contact_model.cpp
   dtn/dtn_node.cpp
   dtn/memory_bundle_store.cpp

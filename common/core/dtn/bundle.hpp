@@ -1,5 +1,5 @@
 #pragma once
-// Delay-tolerant store-and-forward unit (SPEC §4): a sensing report (or a
+// Delay-tolerant store-and-forward unit (docs/model.md#delay-tolerant-transport): a sensing report (or a
 // camera's observation segment) wrapped
 // with a system-wide unique id, its creation time and lifetime.
 
@@ -34,7 +34,7 @@ struct SensingReport {
 };
 
 // What a rope camera saw: it moved along `motion` and saw every point
-// strictly closer than `range` (SPEC §5, §6).
+// strictly closer than `range` (docs/model.md#camera-coverage, docs/model.md#rope-placement).
 struct CameraObservation {
   MotionSegment motion;
   double range = 0.0;

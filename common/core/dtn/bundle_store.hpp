@@ -1,5 +1,5 @@
 #pragma once
-// Custody store of one DTN hop (SPEC §4): the bundles this hop must keep until
+// Custody store of one DTN hop (docs/model.md#delay-tolerant-transport): the bundles this hop must keep until
 // the next hop acknowledges custody, plus the id of every bundle it ever took
 // custody of, so that a retransmitted duplicate is refused even after release.
 //
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/dtn/bundle.hpp"
+#include "core/dtn/store_batch.hpp"
 
 namespace covernet::core {
 
@@ -30,9 +31,10 @@ struct BundleStoreStats {
   friend bool operator==(const BundleStoreStats&, const BundleStoreStats&) = default;
 };
 
-class BundleStore {
+class BundleStore : public Batchable {
  public:
-  class Batch;
+  // One step's operations as one atomic, durable unit (see below).
+  using Batch = StoreBatch;
 
   virtual ~BundleStore() = default;
   BundleStore(const BundleStore&) = delete;
@@ -60,19 +62,8 @@ class BundleStore {
   virtual std::size_t size() const = 0;                 // held count
   virtual BundleStoreStats stats() const = 0;
 
-  bool in_batch() const { return batch_open_; }
-
  protected:
-  BundleStore() = default;
-
- private:
-  // Called by Batch only, never nested. If commit_batch() throws, the batch
-  // stays open and is rolled back when the Batch is destroyed.
-  virtual void begin_batch() = 0;
-  virtual void commit_batch() = 0;
-  virtual void rollback_batch() noexcept = 0;
-
-  bool batch_open_ = false;
+  BundleStore() : Batchable("bundle store") {}
 };
 
 // Makes a step's operations one atomic, durable unit (one SQLite transaction):
@@ -84,24 +75,6 @@ class BundleStore {
 // Calls inside the batch see its changes at once. commit() makes them durable
 // together; if the Batch is destroyed without commit() (an exception, or a
 // deliberate abort) they are all undone, exactly as if the process had been
-// killed before commit(). One batch at a time per store; a Batch must not
-// outlive its store.
-class BundleStore::Batch {
- public:
-  // Throws std::logic_error if `store` already has an open batch.
-  explicit Batch(BundleStore& store);
-  ~Batch();
-  Batch(const Batch&) = delete;
-  Batch& operator=(const Batch&) = delete;
-
-  // Throws std::logic_error if already committed. If the store cannot commit
-  // it throws that error and the batch stays open (to be rolled back).
-  void commit();
-  bool committed() const { return !open_; }
-
- private:
-  BundleStore& store_;
-  bool open_ = true;
-};
+// killed before commit() (core/dtn/store_batch.hpp).
 
 }  // namespace covernet::core

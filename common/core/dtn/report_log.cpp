@@ -49,7 +49,6 @@ struct ReportLog::Impl {
   SqliteStatement select_all;
   std::size_t count;
   std::size_t count_at_begin = 0;
-  bool batch_open = false;
   bool broken = false;  // a ROLLBACK failed: the connection's state is unknown
 
   void check_usable() const {
@@ -60,7 +59,8 @@ struct ReportLog::Impl {
   }
 };
 
-ReportLog::ReportLog(const std::filesystem::path& path) : impl_(std::make_unique<Impl>(path)) {}
+ReportLog::ReportLog(const std::filesystem::path& path)
+    : Batchable("report log"), impl_(std::make_unique<Impl>(path)) {}
 
 ReportLog::~ReportLog() = default;
 
@@ -102,29 +102,17 @@ std::size_t ReportLog::size() const { return impl_->count; }
 
 const std::filesystem::path& ReportLog::path() const { return impl_->db.path(); }
 
-ReportLog::Batch::Batch(ReportLog& log) : log_(log) {
-  Impl& impl = *log_.impl_;
-  if (impl.batch_open) throw std::logic_error("report log: a batch is already open");
-  impl.check_usable();
-  impl.db.begin();
-  impl.count_at_begin = impl.count;
-  impl.batch_open = true;
+void ReportLog::begin_batch() {
+  impl_->check_usable();
+  impl_->db.begin();
+  impl_->count_at_begin = impl_->count;
 }
 
-ReportLog::Batch::~Batch() {
-  if (!open_) return;
-  Impl& impl = *log_.impl_;
-  if (!impl.db.rollback()) impl.broken = true;
-  impl.count = impl.count_at_begin;
-  impl.batch_open = false;
-}
+void ReportLog::commit_batch() { impl_->db.commit(); }
 
-void ReportLog::Batch::commit() {
-  if (!open_) throw std::logic_error("report log: batch already committed");
-  Impl& impl = *log_.impl_;
-  impl.db.commit();
-  open_ = false;
-  impl.batch_open = false;
+void ReportLog::rollback_batch() noexcept {
+  if (!impl_->db.rollback()) impl_->broken = true;
+  impl_->count = impl_->count_at_begin;
 }
 
 }  // namespace covernet::core

@@ -1,5 +1,5 @@
 #pragma once
-// The ground station's persistent record of accepted sensing reports (SPEC §4:
+// The ground station's persistent record of accepted sensing reports (docs/model.md#delay-tolerant-transport:
 // every report counts exactly once), one SQLite file, same conventions and
 // durability as SqliteBundleStore (see sqlite_database.hpp). A bundle id is
 // logged at most once, so append() doubles as the ground station's duplicate
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/dtn/bundle.hpp"
+#include "core/dtn/store_batch.hpp"
 
 namespace covernet::core {
 
@@ -23,9 +24,10 @@ struct LoggedReport {
   friend bool operator==(const LoggedReport&, const LoggedReport&) = default;
 };
 
-class ReportLog {
+class ReportLog : public Batchable {
  public:
-  class Batch;
+  // The appends made while it is open become durable together (core/dtn/store_batch.hpp).
+  using Batch = StoreBatch;
 
   static constexpr std::int32_t kApplicationId = 0x434e524c;  // "CNRL"
   static constexpr std::int32_t kSchemaVersion = 1;
@@ -51,29 +53,12 @@ class ReportLog {
   const std::filesystem::path& path() const;
 
  private:
+  void begin_batch() override;
+  void commit_batch() override;
+  void rollback_batch() noexcept override;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
-};
-
-// Same contract as BundleStore::Batch: the appends made while it is open
-// become durable together at commit(), or are all undone if it is destroyed
-// first. One at a time; it must not outlive the log.
-class ReportLog::Batch {
- public:
-  // Throws std::logic_error if `log` already has an open batch.
-  explicit Batch(ReportLog& log);
-  ~Batch();
-  Batch(const Batch&) = delete;
-  Batch& operator=(const Batch&) = delete;
-
-  // Throws std::logic_error if already committed; a SQLite failure throws and
-  // leaves the batch open (to be rolled back).
-  void commit();
-  bool committed() const { return !open_; }
-
- private:
-  ReportLog& log_;
-  bool open_ = true;
 };
 
 }  // namespace covernet::core

@@ -1,0 +1,52 @@
+#pragma once
+// One guard for every transactional store (the bundle store, the report log):
+// the changes made while a StoreBatch is open become durable together at
+// commit(), and are all undone if it is destroyed first, exactly as if the
+// process had been killed before commit(). One batch at a time per store; a
+// batch must not outlive its store.
+
+namespace covernet::core {
+
+class StoreBatch;
+
+// What a StoreBatch needs of a store: one transaction to begin, commit or roll back.
+class Batchable {
+ public:
+  bool in_batch() const { return batch_open_; }
+
+ protected:
+  // `what` names the store in errors ("bundle store").
+  explicit Batchable(const char* what) : what_(what) {}
+  ~Batchable() = default;
+
+ private:
+  friend class StoreBatch;
+  // Called by StoreBatch only, never nested. If commit_batch() throws, the
+  // batch stays open and is rolled back when the StoreBatch is destroyed.
+  virtual void begin_batch() = 0;
+  virtual void commit_batch() = 0;
+  virtual void rollback_batch() noexcept = 0;
+
+  const char* what_;
+  bool batch_open_ = false;
+};
+
+class StoreBatch {
+ public:
+  // Throws std::logic_error if `store` already has an open batch.
+  explicit StoreBatch(Batchable& store);
+  ~StoreBatch();
+  StoreBatch(const StoreBatch&) = delete;
+  StoreBatch& operator=(const StoreBatch&) = delete;
+
+  // Throws std::logic_error if already committed. If the store cannot commit
+  // it throws that error and the batch stays open (to be rolled back).
+  void commit();
+  bool committed() const { return !open_; }
+
+ private:
+  Batchable& store_;
+  bool open_ = true;
+};
+
+}  // namespace covernet::core
