@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -65,19 +66,16 @@ void print_json(const std::string& file, const CameraScenario& s, const Coverage
                        {"repeat", std::string(core::to_string(c.trajectory.repeat()))},
                        {"cycle_duration", c.trajectory.cycle_duration()}});
   }
-  const nlohmann::ordered_json doc = {
+  nlohmann::ordered_json doc = {
       {"file", file},
       {"name", s.name},
       {"horizon", s.horizon},
       {"points", points},
       {"cameras", cameras},
       {"coverage", r.coverage},
-      {"H1", r.scores.h1_mean},
-      {"H2", r.scores.h2_quota_achieved},
-      {"H3", r.scores.h3_deviation},
-      {"H4", r.scores.h4_uncovered_reduction},
-      {"H5", r.scores.h5_quota_shortfall},
   };
+  const std::array<double, 5> scores = core::score_values(r.scores);
+  for (std::size_t i = 0; i < scores.size(); ++i) doc[core::kCoverageScoreNames[i]] = scores[i];
   out << doc.dump(2) << "\n";
 }
 

@@ -18,9 +18,9 @@ void write_outputs(const std::string& dir, const nlohmann::json& summary) {
 
 std::string scores_line(const nlohmann::json& s) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "H1 %.4f  H2 %.4f  H3 %.4f  H4 %.4f  H5 %.4f", s.at("h1").get<double>(),
-                s.at("h2").get<double>(), s.at("h3").get<double>(), s.at("h4").get<double>(),
-                s.at("h5").get<double>());
+  std::snprintf(buf, sizeof buf, "H1 %.4f  H2 %.4f  H3 %.4f  H4 %.4f  H5 %.4f", s.at("H1").get<double>(),
+                s.at("H2").get<double>(), s.at("H3").get<double>(), s.at("H4").get<double>(),
+                s.at("H5").get<double>());
   return buf;
 }
 }  // namespace

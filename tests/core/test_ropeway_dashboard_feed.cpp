@@ -156,7 +156,7 @@ TEST(RopewayDashboardFeedRun, AWholeMissionWithAKilledCameraEndsAtCoverageJson) 
   feed.publish_end();
   const json j = state(hub);
   ASSERT_GE(j["coverage_history"].size(), sim.rows.size());
-  const char* keys[] = {"h1", "h2", "h3", "h4", "h5"};
+  const char* keys[] = {"H1", "H2", "H3", "H4", "H5"};
   for (int i = 0; i < 5; ++i) {
     EXPECT_EQ(j["coverage"]["h"][i].get<double>(), cov["scores"][keys[i]].get<double>()) << keys[i];
   }

@@ -111,7 +111,12 @@ TEST(RopewayMission, StationCoverageEqualsTheSchedulesEvaluatedOffline) {
     positive += expected[u] > 0.0;
   }
   EXPECT_EQ(positive, 98);
-  EXPECT_NEAR(r.coverage.at("scores").at("h1").get<double>(), offline.scores(expected).h1_mean, 1e-12);
+  EXPECT_NEAR(r.coverage.at("scores").at("H1").get<double>(), offline.scores(expected).h1_mean, 1e-12);
+  // The lower-case names of earlier releases are still written, deprecated, with the same values.
+  for (int i = 1; i <= 5; ++i) {
+    const std::string n = std::to_string(i);
+    EXPECT_EQ(r.coverage.at("scores").at("h" + n), r.coverage.at("scores").at("H" + n)) << "h" << n;
+  }
   // Rows rise to the final H1 (coverage over [0, t] known at t).
   ASSERT_FALSE(r.rows.empty());
   EXPECT_GT(r.rows.back().t, s.horizon - 1e-9);

@@ -127,9 +127,9 @@ async function checkRopeway(page, summary) {
   await page.screenshot({ path: path.join(outDir, 'ropeway.png'), fullPage: true });
   console.log('page: ' + JSON.stringify(Object.assign({}, live, { points: live.points.length })));
   check(live.mission === 'ropeway' && !live.areaShown, 'the page shows the ropeway panel, not the area map');
-  const h = ['h1', 'h2', 'h3', 'h4', 'h5'].map(k => cov.scores[k]);
+  const h = ['H1', 'H2', 'H3', 'H4', 'H5'].map(k => cov.scores[k]);
   check(h.every((x, i) => close(live.h[i], x)), `H1..H5 on the page ${live.h} = coverage.json ${h}`);
-  check(h.every((x, i) => close(summary.coverage.scores[`h${i + 1}`], x)), 'summary.json carries the same H1..H5');
+  check(h.every((x, i) => close(summary.coverage.scores[`H${i + 1}`], x)), 'summary.json carries the same H1..H5');
   check(live.points.length === summary.monitoring_points &&
         live.points.every((c, u) => close(c, cov.points[u].coverage)),
         `C_u of all ${live.points.length} points on the map = coverage.json`);
@@ -151,7 +151,7 @@ async function checkRopeway(page, summary) {
 
 async function checkRopewayReplay(page, summary) {
   const end = await ropewayNumbers(page);
-  check(close(end.h[0], summary.coverage.scores.h1) && end.observations === summary.observations_delivered,
+  check(close(end.h[0], summary.coverage.scores.H1) && end.observations === summary.observations_delivered,
         `replay at the end: H1 ${end.h[0]}, ${end.observations} observations`);
   const half = await slideToHalf(page);
   const mid = await ropewayNumbers(page);

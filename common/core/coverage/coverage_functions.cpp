@@ -91,4 +91,8 @@ CoverageScores evaluate_coverage_functions(const std::vector<double>& coverage,
           quota_shortfall(coverage, quota)};
 }
 
+std::array<double, 5> score_values(const CoverageScores& s) {
+  return {s.h1_mean, s.h2_quota_achieved, s.h3_deviation, s.h4_uncovered_reduction, s.h5_quota_shortfall};
+}
+
 }  // namespace covernet::core

@@ -1,5 +1,5 @@
 #pragma once
-// The five purpose-specific coverage evaluation functions H1–H5 of SPEC §5,
+// The five purpose-specific coverage evaluation functions H1–H5 (docs/model.md#camera-coverage),
 // over per-point coverage ratios C_u and quotas α_u (both in [0, 1]). H3 and
 // H5 are "lower is better"; the others "higher is better".
 //
@@ -7,6 +7,7 @@
 // geometry carries rounding of ~1e-15, and a quota set to exactly the coverage
 // a schedule gives must count as achieved.
 
+#include <array>
 #include <vector>
 
 namespace covernet::core {
@@ -36,6 +37,15 @@ struct CoverageScores {
   double h4_uncovered_reduction = 0.0;
   double h5_quota_shortfall = 0.0;
 };
+
+// The scores' names in every output (ropeway coverage.json and summary.json,
+// `covernet coverage --json`), the papers' and the dashboard's: H1..H5.
+inline constexpr std::array<const char*, 5> kCoverageScoreNames = {"H1", "H2", "H3", "H4", "H5"};
+// ropeway coverage.json's names before them, still written beside them for
+// one release (deprecated, docs/ropeway.md#outputs).
+inline constexpr std::array<const char*, 5> kDeprecatedCoverageScoreNames = {"h1", "h2", "h3", "h4", "h5"};
+// H1..H5, in the order of kCoverageScoreNames.
+std::array<double, 5> score_values(const CoverageScores& s);
 
 CoverageScores evaluate_coverage_functions(const std::vector<double>& coverage,
                                            const std::vector<double>& quota);

@@ -1,6 +1,7 @@
 #include "core/mission/ropeway_output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <set>
 
@@ -8,11 +9,13 @@ namespace covernet::core {
 
 namespace {
 nlohmann::json scores_json(const CoverageScores& s) {
-  return {{"h1", s.h1_mean},
-          {"h2", s.h2_quota_achieved},
-          {"h3", s.h3_deviation},
-          {"h4", s.h4_uncovered_reduction},
-          {"h5", s.h5_quota_shortfall}};
+  const std::array<double, 5> values = score_values(s);
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    j[kCoverageScoreNames[i]] = values[i];
+    j[kDeprecatedCoverageScoreNames[i]] = values[i];
+  }
+  return j;
 }
 
 nlohmann::json window_json(const QuotaCoverage& coverage, double from, double to,
