@@ -1,4 +1,5 @@
 // covernet-sn: one sensing UAV of an area mission (see process/agent_process.hpp).
+#include "core/agents/agent_roles.hpp"
 #include "process/agent_process.hpp"
 
-int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "sn"); }
+int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, covernet::core::kSnRole); }

@@ -6,7 +6,7 @@
 
 namespace covernet::process {
 
-// role: "sn", "gn", "gateway", "uav", "rope_camera" or "ground_station". Returns the exit code.
+// role: one of core/agents/agent_roles.hpp. Returns the exit code.
 int run_agent_process(int argc, char** argv, const char* role);
 
 }  // namespace covernet::process

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "core/agents/agent_roles.hpp"
+
 namespace covernet::process {
 
 std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role, AgentProcessOptions& out) {
@@ -19,7 +21,7 @@ std::optional<int> parse_agent_process_options(int argc, char** argv, const char
   app.add_flag("--model-transport", out.model_transport,
                "Delay envelopes as the links' packet_loss and bandwidth would (processes on one network; with "
                "real links leave it off)");
-  if (out.role == "ground_station") {
+  if (out.role == core::kGroundStationRole) {
     app.add_option("--http", http, "Serve the dashboard at ADDR:PORT (port 0: any free one)");
     app.add_option("--linger", out.linger_s, "Keep serving the dashboard this many seconds after the mission")
         ->check(CLI::Range(0.0, 86400.0));

@@ -13,7 +13,7 @@
 namespace covernet::process {
 
 struct AgentProcessOptions {
-  std::string role;  // from the main: "sn", "gn", "gateway", "uav", "ground_station"
+  std::string role;  // from the main: one of core/agents/agent_roles.hpp
   std::string scenario_path;
   std::string id;
   std::string run_dir;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/dtn/published_steps_log.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
@@ -61,7 +62,7 @@ std::optional<GroundStationResources> host_unless_ground_station(
     const std::function<void(dds::LockstepAgentHost&)>& configure = {}) {
   require_agent(mission.agents(), o);
   GroundStationResources r{open_agent_store(o), open_agent_participant(o)};
-  if (o.role == "ground_station") return r;
+  if (o.role == core::kGroundStationRole) return r;
   const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *r.store);
   host_field_agent(*r.participant, *agent, o, stop, configure);
   return std::nullopt;

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "core/agents/agent_roles.hpp"
 #include "system_tool.hpp"
 
 namespace covernet::cli {
@@ -33,7 +34,7 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
   std::string ground_station;
   for (const core::AgentSpec& a : mission_agents) {
     agents.push_back(a.id);
-    if (a.role == "ground_station") ground_station = a.id;
+    if (a.role == core::kGroundStationRole) ground_station = a.id;
   }
   NetnsPlan plan = plan_netns(static_cast<int>(getpid()), agents);
   for (const NetnsHost& h : plan.hosts) address_of_[h.name] = h.address;

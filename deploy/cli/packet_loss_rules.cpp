@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/agents/agent_roles.hpp"
+
 namespace covernet::cli {
 
 std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
@@ -12,13 +14,13 @@ std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& age
   std::string gateway;
   std::string ground;
   for (const core::AgentSpec& a : agents) {
-    if (a.role == "gn") gn = a.id;
-    if (a.role == "gateway") gateway = a.id;
-    if (a.role == "ground_station") ground = a.id;
+    if (a.role == core::kGnRole) gn = a.id;
+    if (a.role == core::kGatewayRole) gateway = a.id;
+    if (a.role == core::kGroundStationRole) ground = a.id;
   }
   std::vector<HostLink> links;
   for (const core::AgentSpec& a : agents) {
-    if (a.role == "sn" && !gn.empty()) links.push_back({"sn_gn", a.id, gn, scenario.sn_gn});
+    if (a.role == core::kSnRole && !gn.empty()) links.push_back({"sn_gn", a.id, gn, scenario.sn_gn});
   }
   if (!gn.empty() && !gateway.empty()) links.push_back({"gn_gateway", gn, gateway, scenario.gn_gateway});
   if (!gateway.empty() && !ground.empty()) {

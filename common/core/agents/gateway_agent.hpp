@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
 #include "core/agents/outbox.hpp"
@@ -14,9 +15,9 @@
 namespace covernet::core {
 
 struct GatewayConfig {
-  std::string id = "gateway";
+  std::string id = kGatewayId;
   LinkSpec gn_link;            // GN -> gateway (range-less: outages and loss)
-  std::string ground_station = "ground_station";
+  std::string ground_station = kGroundStationId;
   LinkSpec ground_link;        // gateway -> ground station
   double dt = 0.5;
   std::uint64_t ack_timeout_steps = 2;

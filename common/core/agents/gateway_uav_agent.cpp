@@ -1,5 +1,6 @@
 #include "core/agents/gateway_uav_agent.hpp"
 
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/agent_state_json.hpp"
 #include "core/agents/dtn_step_end.hpp"
 
@@ -80,7 +81,7 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
   advance_to(clock_.time(input.step + 1));
   if (telemetry_dirty_) {
     for (const std::string& sn : config_.sns) {
-      outbox_.send(sn, t, Telemetry{"gn", leg_, config_.route.size() > 1 ? "patrol" : "hover"});
+      outbox_.send(sn, t, Telemetry{kGnRole, leg_, config_.route.size() > 1 ? "patrol" : "hover"});
     }
     telemetry_dirty_ = false;
   }

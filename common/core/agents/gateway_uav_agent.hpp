@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/connection_mode.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
@@ -25,7 +26,7 @@ struct GatewayUavConfig {
   double speed = 5.0;
   std::vector<std::string> sns;
   LinkSpec sn_link;
-  std::string gateway = "gateway";
+  std::string gateway = kGatewayId;
   LinkSpec gateway_link;
   double dt = 0.5;
   std::uint64_t ack_timeout_steps = 2;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/mscr/block_grid.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
@@ -23,7 +24,7 @@
 namespace covernet::core {
 
 struct GroundStationConfig {
-  std::string id = "ground_station";
+  std::string id = kGroundStationId;
   double side = 1024.0;
   int depth = 5;
   std::vector<double> level_weights;  // empty: uniform

@@ -1,5 +1,5 @@
 #pragma once
-// A rope camera (SPEC §6): moves along its rope under its RopeSchedule and
+// A rope camera (docs/model.md#rope-placement): moves along its rope under its RopeSchedule and
 // turns every finished leg (a travel or a hover, cut at the horizon) into an
 // observation bundle for the ground station, handed to the gateway under
 // custody (retransmitted until acknowledged). Its motion also goes to the
@@ -18,14 +18,13 @@
 #include <string>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/outbox.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
 #include "core/ropeway/rope_schedule.hpp"
 
 namespace covernet::core {
-
-inline const std::string kRopeCameraRole = "rope_camera";
 
 struct RopeCameraConfig {
   std::string id;
@@ -37,8 +36,8 @@ struct RopeCameraConfig {
   double recovery_dwell = 0.0;              // at a merged point a dead camera left, s
   // Every camera's rope ends (merged-point ids), to know what a loss orphans.
   std::map<std::string, std::array<std::size_t, 2>> ropes;
-  std::string gateway = "gateway";
-  std::string ground_station = "ground_station";
+  std::string gateway = kGatewayId;
+  std::string ground_station = kGroundStationId;
   LinkSpec link;  // camera -> gateway (range-less: outages and loss)
   double dt = 0.5;
   double horizon = 600.0;

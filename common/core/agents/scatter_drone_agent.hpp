@@ -1,5 +1,5 @@
 #pragma once
-// A scatter drone (SPEC §7): waits at its home, and on a ScatterCommand from
+// A scatter drone (docs/model.md#sensor-scattering): waits at its home, and on a ScatterCommand from
 // the ground station flies to the target at its speed, drops the sensor there
 // (its landing position drawn from the landing model with the draw of (seed,
 // sensor number), so it does not matter which drone drops which sensor),
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/outbox.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/geometry/motion_segment.hpp"
@@ -19,16 +20,15 @@
 
 namespace covernet::core {
 
-// Telemetry role and activities of a scatter drone; the planner commands a
+// Telemetry activities of a scatter drone (its role is kScatterDroneRole); the planner commands a
 // drone whose latest telemetry says kScatterDroneWaiting.
-inline const std::string kScatterDroneRole = "uav";
 inline const std::string kScatterDroneWaiting = "waiting";
 inline const std::string kScatterDroneOutbound = "to target";
 inline const std::string kScatterDroneReturning = "returning";
 
 struct ScatterDroneConfig {
   std::string id;
-  std::string ground_station = "ground_station";
+  std::string ground_station = kGroundStationId;
   LandingModel landing;  // landing.start is the drone's home
   double speed = 1.0;    // m/s
   double dt = 0.5;

@@ -1,5 +1,5 @@
 #pragma once
-// The ground station of a scatter mission (SPEC §7): runs the planner online.
+// The ground station of a scatter mission (docs/model.md#sensor-scattering): runs the planner online.
 // It commands a target to every waiting drone (in drone order, one sensor
 // number after another, never a target another drone is flying to), and for
 // every reported drop places the sensor at its true position in the GP and
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/outbox.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/scatter/scatter_drop.hpp"
@@ -24,7 +25,7 @@
 namespace covernet::core {
 
 struct ScatterPlannerConfig {
-  std::string id = "ground_station";
+  std::string id = kGroundStationId;
   std::vector<std::string> drones;      // in assignment order
   std::vector<LandingModel> landing;    // one per drone
   std::vector<ScatterPoint> candidates;

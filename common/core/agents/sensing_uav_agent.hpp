@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/connection_mode.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
@@ -29,7 +30,7 @@ struct SensingUavConfig {
   std::vector<std::string> gns;     // GN ids, tried in this order
   LinkSpec link;                    // the SN-GN link (range from the mode)
   double dt = 0.5;
-  std::string destination = "ground_station";
+  std::string destination = kGroundStationId;
   double bundle_lifetime = 1e300;
   std::uint64_t ack_timeout_steps = 2;
   std::uint64_t contact_scan_steps = 4096;  // how far ahead to look for a contact

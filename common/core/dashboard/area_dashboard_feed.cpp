@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/dashboard/dashboard_json.hpp"
 
 namespace covernet::core {
@@ -22,8 +23,8 @@ void AreaDashboardFeed::publish_mission() {
     nlohmann::json j = {{"id", a.id}, {"role", a.role}};
     // The gateway and the ground station have no place in the scenario (their
     // links have no range); the page draws them beside the area.
-    if (a.role == "gateway") j["display"] = xyz_json({s.side * 1.08, s.side * 0.30, 0.0});
-    if (a.role == "ground_station") j["display"] = xyz_json({s.side * 1.08, s.side * 0.08, 0.0});
+    if (a.role == kGatewayRole) j["display"] = xyz_json({s.side * 1.08, s.side * 0.30, 0.0});
+    if (a.role == kGroundStationRole) j["display"] = xyz_json({s.side * 1.08, s.side * 0.08, 0.0});
     agents.push_back(std::move(j));
   }
   nlohmann::json links = nlohmann::json::array();

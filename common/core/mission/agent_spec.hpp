@@ -8,7 +8,7 @@ namespace covernet::core {
 
 struct AgentSpec {
   std::string id;
-  std::string role;  // "sn", "gn", "gateway", "uav", "ground_station"
+  std::string role;  // one of core/agents/agent_roles.hpp
 };
 
 }  // namespace covernet::core

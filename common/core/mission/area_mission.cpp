@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/gateway_agent.hpp"
 #include "core/agents/gateway_uav_agent.hpp"
 #include "core/agents/ground_station_agent.hpp"
@@ -14,10 +15,10 @@ namespace covernet::core {
 
 AreaMission::AreaMission(AreaScenario scenario)
     : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
-  for (int i = 0; i < scenario_.sn_count(); ++i) agents_.push_back({sn_id(i), "sn"});
-  agents_.push_back({kGnId, "gn"});
-  agents_.push_back({kGatewayId, "gateway"});
-  agents_.push_back({kGroundStationId, "ground_station"});
+  for (int i = 0; i < scenario_.sn_count(); ++i) agents_.push_back({sn_id(i), kSnRole});
+  agents_.push_back({kGnId, kGnRole});
+  agents_.push_back({kGatewayId, kGatewayRole});
+  agents_.push_back({kGroundStationId, kGroundStationRole});
 }
 
 GroundStationConfig AreaMission::ground_station_config() const {
@@ -93,9 +94,9 @@ const LinkSpec* AreaMission::link_between(const std::string& a, const std::strin
   const std::string ra = role_of(a);
   const std::string rb = role_of(b);
   auto is = [&](const char* x, const char* y) { return (ra == x && rb == y) || (ra == y && rb == x); };
-  if (is("sn", "gn")) return &scenario_.sn_gn;
-  if (is("gn", "gateway")) return &scenario_.gn_gateway;
-  if (is("gateway", "ground_station")) return &scenario_.gateway_ground;
+  if (is(kSnRole, kGnRole)) return &scenario_.sn_gn;
+  if (is(kGnRole, kGatewayRole)) return &scenario_.gn_gateway;
+  if (is(kGatewayRole, kGroundStationRole)) return &scenario_.gateway_ground;
   return nullptr;
 }
 

@@ -1,4 +1,6 @@
 #include "core/mission/area_scenario.hpp"
+
+#include "core/agents/agent_roles.hpp"
 #include "core/mission/link_spec_reader.hpp"
 
 #include <cmath>
@@ -6,7 +8,7 @@
 
 namespace covernet::core {
 
-std::string sn_id(int i) { return "sn" + std::to_string(i); }
+std::string sn_id(int i) { return kSnRole + std::to_string(i); }
 
 std::uint64_t AreaScenario::limit_step() const {
   return static_cast<std::uint64_t>(std::floor(time_limit / dt + 1e-9));

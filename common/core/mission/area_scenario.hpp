@@ -1,5 +1,5 @@
 #pragma once
-// An area-sensing mission (SPEC §4): the square area and its MSCR grid, the
+// An area-sensing mission (docs/model.md#area-sensing): the square area and its MSCR grid, the
 // SNs' policy, the GN's connection mode, the links and the DTN settings, as
 // read from a scenario file. Loading validates every key.
 
@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/connection_mode.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/agents/sensing_plan.hpp"
@@ -63,7 +64,5 @@ AreaScenario load_area_scenario_file(const std::string& path);
 // The agent ids of a mission, in a fixed order.
 std::string sn_id(int i);
 inline const std::string kGnId = "gn0";
-inline const std::string kGatewayId = "gateway";
-inline const std::string kGroundStationId = "ground_station";
 
 }  // namespace covernet::core

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/ground_station_agent.hpp"
 #include "core/dtn/report_log.hpp"
 #include "core/mission/area_mission.hpp"
@@ -17,7 +18,7 @@ SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOpt
   std::unique_ptr<ReportLog> report_log;  // outlives the station that writes it
   const GroundStationAgent* ground = nullptr;
   const SimulatedAgents agents(mission.agents(), options, [&](const AgentSpec& spec, BundleStore& store) {
-    if (spec.role != "ground_station") return mission.make_agent(spec.id, store);
+    if (spec.role != kGroundStationRole) return mission.make_agent(spec.id, store);
     if (options.store_dir) report_log = std::make_unique<ReportLog>(*options.store_dir / (spec.id + "-reports.db"));
     auto station =
         std::make_unique<GroundStationAgent>(mission.ground_station_config(), store, mission.contacts(), report_log.get());

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/agents/agent_roles.hpp"
+
 namespace covernet::core {
 
 const std::vector<std::string>& experiment_hops() {
-  static const std::vector<std::string> hops{"sn", "gn", "gateway"};
+  static const std::vector<std::string> hops{kSnRole, kGnRole, kGatewayRole};
   return hops;
 }
 
@@ -26,9 +28,9 @@ std::optional<double> optional_number(const nlohmann::json& j, const std::string
 
 // The hop an agent id belongs to for the peak columns; empty if none.
 std::string hop_of(const std::string& id) {
-  if (id.rfind("sn", 0) == 0) return "sn";
-  if (id.rfind("gn", 0) == 0) return "gn";
-  if (id == "gateway") return "gateway";
+  if (id.rfind(kSnRole, 0) == 0) return kSnRole;
+  if (id.rfind(kGnRole, 0) == 0) return kGnRole;
+  if (id == kGatewayId) return kGatewayRole;
   return {};
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/mission/area_scenario.hpp"
 #include "core/mission/field_gateway.hpp"
 
@@ -12,8 +13,8 @@ namespace covernet::core {
 RopewayMission::RopewayMission(RopewayScenario scenario)
     : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
   for (std::size_t e = 0; e < scenario_.camera_count(); ++e) agents_.push_back({rope_camera_id(e), kRopeCameraRole});
-  agents_.push_back({kGatewayId, "gateway"});
-  agents_.push_back({kGroundStationId, "ground_station"});
+  agents_.push_back({kGatewayId, kGatewayRole});
+  agents_.push_back({kGroundStationId, kGroundStationRole});
 }
 
 RopeCameraConfig RopewayMission::camera_config(std::size_t rope) const {

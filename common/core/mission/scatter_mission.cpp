@@ -3,13 +3,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/mission/area_scenario.hpp"
 
 namespace covernet::core {
 
 ScatterMission::ScatterMission(ScatterScenario scenario) : scenario_(std::move(scenario)) {
-  for (int i = 0; i < scenario_.drone_count(); ++i) agents_.push_back({scatter_drone_id(i), "uav"});
-  agents_.push_back({kGroundStationId, "ground_station"});
+  for (int i = 0; i < scenario_.drone_count(); ++i) agents_.push_back({scatter_drone_id(i), kScatterDroneRole});
+  agents_.push_back({kGroundStationId, kGroundStationRole});
 }
 
 ScatterDroneConfig ScatterMission::drone_config(int drone) const {

@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "core/agents/agent_roles.hpp"
 #include "core/mission/area_scenario.hpp"  // kGroundStationId
 #include "core/scatter/scatter_gp.hpp"
 
 namespace covernet::core {
 
-std::string scatter_drone_id(int i) { return "uav" + std::to_string(i); }
+std::string scatter_drone_id(int i) { return kScatterDroneRole + std::to_string(i); }
 
 std::vector<std::string> ScatterScenario::agent_ids() const {
   std::vector<std::string> ids;
