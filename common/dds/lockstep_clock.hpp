@@ -1,5 +1,5 @@
 #pragma once
-// The mission clock on the bus (SPEC §3). Lockstep: publishes step k with the
+// The mission clock on the bus (docs/model.md#time). Lockstep: publishes step k with the
 // number of envelopes each agent must hold from the previous step, waits for
 // every agent's step-done report, and lets the core scheduler pick the next
 // step (skipping idle stretches). Real time: ticks at rate x wall time and

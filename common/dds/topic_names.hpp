@@ -1,5 +1,5 @@
 #pragma once
-// Every covernet topic name, in one place. All names start with "covernet/" (SPEC §8)
+// Every covernet topic name, in one place. All names start with "covernet/" (docs/model.md#stable-interfaces)
 // so that covernet traffic is recognisable in a shared DDS domain; Writer and Reader
 // refuse names without the prefix.
 

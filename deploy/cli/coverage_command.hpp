@@ -1,6 +1,6 @@
 #pragma once
 // `covernet coverage FILE.yaml [--json]`: exact coverage ratios C_u of a
-// camera scenario and the evaluation functions H1–H5 (SPEC §5).
+// camera scenario and the evaluation functions H1–H5 (docs/model.md#camera-coverage).
 
 #include <CLI/CLI.hpp>
 

@@ -69,7 +69,7 @@ int run_figure_area(const FigureOptions& o) {
   std::size_t holding = 0;
   for (const auto& f : findings) holding += f.holds ? 1 : 0;
   std::cout << "shape    " << holding << " of " << findings.size()
-            << " claims of the paper's Figs. 9-11 hold (SPEC §4)\n";
+            << " claims of the paper's Figs. 9-11 hold (docs/reproduction.md)\n";
   for (const auto& f : findings) {
     std::cout << (f.holds ? "  ok    " : "  FAIL  ") << f.claim << ": " << f.detail << "\n";
   }

@@ -26,7 +26,8 @@ int run_figure_ropes(const FigureRopesOptions& o) {
   std::size_t broken = 0;
   for (const auto& r : rows) broken += r.report.violations.empty() ? 0 : 1;
   if (broken > 0) {
-    std::cerr << "covernet figure ropes: " << broken << " plan(s) break a constraint of SPEC §6\n";
+    std::cerr << "covernet figure ropes: " << broken
+              << " plan(s) break a rope-placement constraint (docs/model.md#rope-placement)\n";
     return kExitFailure;
   }
   return kExitOk;

@@ -86,7 +86,7 @@ int run_plan_ropes(const PlanRopesOptions& o) {
               m.movable_mean, m.movable_min);
   if (!report.violations.empty()) {
     std::cerr << "covernet plan-ropes: the plan breaks " << report.violations.size()
-              << " constraint(s) of SPEC §6:\n";
+              << " rope-placement constraint(s) (docs/model.md#rope-placement):\n";
     for (const auto& v : report.violations) std::cerr << "  " << v << "\n";
     return kExitFailure;
   }

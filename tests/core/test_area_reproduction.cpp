@@ -1,4 +1,5 @@
-// Reproduction of the paper's Figs. 9–11 (SPEC §4, expected shape): the nine
+// Reproduction of the paper's Figs. 9–11 (expected shape:
+// docs/reproduction.md#comparison-with-the-papers-expected-shape): the nine
 // shipped area scenarios run with in-memory stores, and every claim about the
 // curves is computed from the runs, once directly here from the threshold
 // times and once through check_area_shape, which `covernet figure area` prints.

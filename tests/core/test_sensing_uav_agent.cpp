@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The motion the SPEC prescribes, built with the same arithmetic the agent
+// The motion docs/model.md#sensing-plans prescribes, built with the same arithmetic the agent
 // uses (t + distance / speed), for comparing positions at step boundaries.
 struct Path {
   std::vector<MotionSegment> segments;
@@ -143,7 +143,7 @@ SensingUavConfig base_config(ConnectionMode mode, double range, double dt) {
   return c;
 }
 
-// Report creation times the SPEC prescribes: arrival + sensing time.
+// Report creation times the model prescribes (docs/model.md#time): arrival + sensing time.
 std::vector<double> expected_report_times(const SensingUavConfig& c) {
   Path p(c.plan.front());
   std::vector<double> times{p.hover(c.sensing_time)};

@@ -1,5 +1,5 @@
 #pragma once
-// How SNs reach a GN (SPEC §4): always in range of a hovering GN, meeting a
+// How SNs reach a GN (docs/model.md#connection-modes): always in range of a hovering GN, meeting a
 // patrolling GN, or flying to a hovering GN whenever a batch is ready.
 
 #include <string_view>

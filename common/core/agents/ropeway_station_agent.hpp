@@ -1,5 +1,6 @@
 #pragma once
-// The ground station of a ropeway mission (SPEC §5, §6): the destination of
+// The ground station of a ropeway mission (docs/model.md#camera-coverage,
+// docs/model.md#rope-placement): the destination of
 // every camera's observation bundles. Takes each observation exactly once
 // (custody, duplicates dropped by id), adds its segment to the exact per-point
 // coverage, and records a row (t, H1..H5 over [0, t]) whenever one arrives. It
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/outbox.hpp"
 #include "core/coverage/quota_coverage.hpp"
 #include "core/dtn/contact_model.hpp"
@@ -23,7 +25,7 @@
 namespace covernet::core {
 
 struct RopewayStationConfig {
-  std::string id = "ground_station";
+  std::string id = kGroundStationId;
   std::vector<Vec3> points;
   std::vector<double> quotas;
   std::set<std::string> cameras;  // whose observations are accepted

@@ -1,5 +1,5 @@
 #pragma once
-// The ordered sensing points an SN visits in its square sub-area (SPEC §4):
+// The ordered sensing points an SN visits in its square sub-area (docs/model.md#sensing-plans):
 // boustrophedon sweep, inward spiral, or the paper's breadth-first recursion
 // (Table 1) that visits coarse-level centres before finer ones.
 

@@ -1,5 +1,6 @@
 #include "core/agents/sensing_uav_agent.hpp"
 
+#include "core/agents/agent_roles.hpp"
 #include "core/agents/agent_state_json.hpp"
 #include "core/agents/dtn_step_end.hpp"
 
@@ -125,8 +126,8 @@ void SensingUavAgent::finish_activity() {
       const bool batch_ready = config_.mode == ConnectionMode::fixed_intermittent &&
                                dtn_.held() >= config_.batch && !last_point;
       if (batch_ready) {
-        // Out of range means no GN within range now; the SPEC's decision point
-        // is the end of the sensing hover that completed the batch.
+        // Out of range means no GN within range now; the model's decision point
+        // (docs/model.md#connection-modes) is the end of the sensing hover that completed the batch.
         if (auto wait_at = approach_point(e, here); wait_at && !gn_in_contact(e)) {
           return_point_ = here;
           start_flight(Purpose::to_gn, e, here, *wait_at);
@@ -216,7 +217,7 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
   advance_to(clock_.time(input.step + 1));
   if (telemetry_dirty_) {
     for (const std::string& gn : config_.gns) {
-      outbox_.send(gn, t, Telemetry{"sn", current_.segment, activity_name()});
+      outbox_.send(gn, t, Telemetry{kSnRole, current_.segment, activity_name()});
     }
     telemetry_dirty_ = false;
   }

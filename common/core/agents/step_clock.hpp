@@ -1,5 +1,5 @@
 #pragma once
-// Sim time on the step grid t_k = k * dt (SPEC §3). Every conversion between
+// Sim time on the step grid t_k = k * dt (docs/model.md#time). Every conversion between
 // steps and seconds goes through here so that all agents round alike.
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The camera coverage scenario (SPEC §5): monitoring points with quotas,
+// The camera coverage scenario (docs/model.md#camera-coverage): monitoring points with quotas,
 // mobile cameras with a range and a waypoint trajectory, and the horizon T.
 // Read from YAML; every bad input is a ScenarioError naming its key. The
 // schema is documented in docs/scenarios.md, "Camera scenarios".

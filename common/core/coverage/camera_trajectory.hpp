@@ -2,7 +2,7 @@
 // Piecewise-linear motion of one mobile camera through a list of waypoints at
 // constant speed (per camera, optionally per leg), with optional hover times
 // and a repetition mode. Turned into timed MotionSegments over [0, T] for the
-// coverage evaluation (SPEC §5).
+// coverage evaluation (docs/model.md#camera-coverage).
 
 #include <cstddef>
 #include <optional>

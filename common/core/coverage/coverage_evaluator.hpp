@@ -1,5 +1,5 @@
 #pragma once
-// Exact coverage ratio C_u = (1/T) ∫_0^T cover(u, t) dt (SPEC §5) from
+// Exact coverage ratio C_u = (1/T) ∫_0^T cover(u, t) dt (docs/model.md#camera-coverage) from
 // piecewise-linear camera motion: on each segment |p(t) − u|² < r² is a
 // quadratic inequality in t, so the covered time is one open interval per
 // segment; the intervals of all cameras are united per point. No sampling.

@@ -1,7 +1,7 @@
 #pragma once
 // Per-point coverage ratios with quotas, fed online one camera segment at a
 // time (the ground station of a ropeway mission): C_u over any window
-// [from, to] exactly from the segments received so far (SPEC §5), and H1-H5
+// [from, to] exactly from the segments received so far (docs/model.md#camera-coverage), and H1-H5
 // with the points' quotas over that window.
 
 #include <cstddef>

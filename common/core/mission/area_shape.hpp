@@ -1,5 +1,6 @@
 #pragma once
-// The expected shape of the paper's Figs. 9–11 (SPEC §4), checked on the nine
+// The expected shape of the paper's Figs. 9–11
+// (docs/reproduction.md#comparison-with-the-papers-expected-shape), checked on the nine
 // area runs with every claim made precise and computed from the timelines.
 // A threshold never reached counts as reached at +infinity.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Decides, from every agent's report of a step, which step runs next and who
-// takes part in it (SPEC §3). Anything sent must be consumed at the very next
+// takes part in it (docs/model.md#time). Anything sent must be consumed at the very next
 // step; otherwise time jumps to the earliest step at which some agent said it
 // may act. Only agents with mail or a due event run a step: every other agent
 // has promised (by its next-event step) that stepping it would change nothing.

@@ -1,5 +1,5 @@
 #pragma once
-// A ropeway mission (SPEC §5, §6, issue 4): monitoring points from a map,
+// A ropeway mission (docs/model.md#rope-placement, issue 4): monitoring points from a map,
 // the rope plan (planned here with the proposed or k-means method, or read
 // from a plan.json), one camera per rope moving under a schedule (patrol, or
 // dwell: longer at the end whose merged point has the higher quota), the

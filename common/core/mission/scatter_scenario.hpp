@@ -1,5 +1,5 @@
 #pragma once
-// A scatter-drone mission (SPEC §7, issue 5): the candidate grid, the GP and
+// A scatter-drone mission (docs/model.md#sensor-scattering, issue 5): the candidate grid, the GP and
 // landing model, the drones (count, speed, homes), the planner's method and
 // how many sensors to drop, as read from a scenario file with `kind: scatter`.
 // Loading validates every key.

@@ -1,6 +1,6 @@
 #pragma once
 // The square sensing area split into 2^i x 2^i blocks at every level i = 1..N
-// (SPEC §4). Maps field positions to finest-level blocks and blocks to parents.
+// (docs/model.md#mscr). Maps field positions to finest-level blocks and blocks to parents.
 
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Incremental multi-scale sensing coverage ratio (SPEC §4): Q = Σ w_i r_i with
+// Incremental multi-scale sensing coverage ratio (docs/model.md#mscr): Q = Σ w_i r_i with
 // r_i = sensed level-i blocks / 4^i. Adding a new finest block walks up its
 // ancestors only until one is already sensed, so an update is O(N) for a new
 // block and O(1) for a duplicate; the grid is never rescanned. Uniform weights

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's baseline (§5, SPEC §6): k-means with k raised from 1 until every
+// The paper's baseline (§5, docs/model.md#rope-placement): k-means with k raised from 1 until every
 // cluster has all its members within q·r_d of its centroid; the centroids are
 // joined by a minimum spanning tree (which also minimises the longest rope),
 // ropes over l_max are cut by empty merged points, and the shared completion

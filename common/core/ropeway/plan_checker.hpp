@@ -1,5 +1,6 @@
 #pragma once
-// The independent checker of SPEC §6's constraints. It shares no code with
+// The independent checker of the rope-placement constraints
+// (docs/model.md#rope-placement). It shares no code with
 // the planners (its own pairing search included), so a planner bug cannot
 // hide behind a checker that reasons the same way. Every plan written by the
 // CLI and every plan in the tests goes through it.

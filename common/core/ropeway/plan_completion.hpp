@@ -1,5 +1,5 @@
 #pragma once
-// Makes a plan meet the rope-count constraints of SPEC §6 the way the paper
+// Makes a plan meet the rope-count constraints (docs/model.md#rope-placement) the way the paper
 // does ("add empty merged points and ropes, meeting theta, where ropes are
 // fewer"): a non-empty merged point with fewer than two ropes, or one left
 // without a rope of its own in a maximum pairing, gets a rope of length

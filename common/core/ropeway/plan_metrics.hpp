@@ -1,5 +1,5 @@
 #pragma once
-// The paper's evaluation figures of a plan (§5, SPEC §6): counts, angle
+// The paper's evaluation figures of a plan (§5, docs/model.md#rope-placement): counts, angle
 // achievement rate and movable distance c_v. Definitions as documented in
 // docs/ropeway.md.
 

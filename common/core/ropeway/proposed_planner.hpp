@@ -1,5 +1,5 @@
 #pragma once
-// The paper's proposed method (§4, SPEC §6), read as documented in
+// The paper's proposed method (§4, docs/model.md#rope-placement), read as documented in
 // docs/ropeway.md: a chain of merged points grown from an initial monitoring
 // point (merge phase, then the next merged point towards the nearest
 // unmerged point reachable by one rope plus the merge radius, preferring an

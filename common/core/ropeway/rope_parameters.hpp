@@ -1,5 +1,5 @@
 #pragma once
-// The inputs of rope placement besides the points (SPEC §6, paper Table 1):
+// The inputs of rope placement besides the points (docs/model.md#rope-placement, paper Table 1):
 // camera range r_d, rope length limit l_max, angle theta, merging coefficient q.
 
 #include <numbers>

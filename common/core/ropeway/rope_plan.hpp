@@ -1,5 +1,5 @@
 #pragma once
-// A rope placement (SPEC §6): merged points (a position and the monitoring
+// A rope placement (docs/model.md#rope-placement): merged points (a position and the monitoring
 // points that belong to it; empty ones only anchor ropes) and ropes, each
 // joining two merged points and carrying one camera.
 

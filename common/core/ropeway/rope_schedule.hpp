@@ -1,5 +1,5 @@
 #pragma once
-// How a rope camera moves along its rope (SPEC §6): end to end and back at a
+// How a rope camera moves along its rope (docs/model.md#rope-placement): end to end and back at a
 // constant speed, hovering at each end on arrival for that end's dwell time
 // (patrol: no dwell; dwell: longer at the end whose merged point has the
 // higher quota). The motion is a chain of legs, each a travel or a hover, so

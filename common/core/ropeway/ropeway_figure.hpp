@@ -1,5 +1,5 @@
 #pragma once
-// The paper's Tables 2-3 (SPEC §6): both methods at q = 1, 0.75, 0.5, 0.25
+// The paper's Tables 2-3 (docs/model.md#rope-placement): both methods at q = 1, 0.75, 0.5, 0.25
 // on both maps, with the paper's figures alongside; written as
 // ropes-tables.csv, ropes-tables.md, one plan view SVG and plan JSON per
 // plan, and the two maps' CSVs.

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's two maps (§5.1, SPEC §6), generated deterministically; the
+// The paper's two maps (§5.1, docs/model.md#rope-placement), generated deterministically; the
 // committed deploy/maps/*.csv are this output (a test keeps them equal).
 // Field 40 x 32 x 10.5 m: the ground rises along y from z = 0 to 10.5 m
 // (a slope facing the farm land), so z = 10.5 · y / 32 for every point.

@@ -46,7 +46,7 @@ TEST(MergePhase, AnAnchorKeepsThePointWithinOneRope) {
 }
 
 TEST(ProposedPlanner, TheChainGrowsWhenTheMergeRadiusReachesARope) {
-  // q·r_d = l_max = 10 (the trap of SPEC §6): a literal main phase would stop
+  // q·r_d = l_max = 10 (the trap: docs/ropeway.md#the-trap-and-the-reading-chosen): a literal main phase would stop
   // after one merged point. Points every 4 m on a 60 m line need several.
   std::vector<Vec3> line;
   for (int i = 0; i <= 15; ++i) line.push_back({4.0 * i, 0, 0});

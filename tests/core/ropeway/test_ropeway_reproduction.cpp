@@ -1,4 +1,4 @@
-// What the method guarantees on the paper's maps (SPEC §6): every plan of
+// What the method guarantees on the paper's maps (docs/model.md#rope-placement): every plan of
 // either method passes the independent checker, every camera can move
 // (1 - q)·r_d along its ropes, and q = 0.25 on the 4 m grid leaves every
 // monitoring point its own merged point (proposed method). The ranking
