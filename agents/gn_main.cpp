@@ -2,4 +2,6 @@
 #include "core/agents/agent_roles.hpp"
 #include "process/agent_process.hpp"
 
-int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, covernet::core::kGnRole); }
+int main(int argc, char** argv) {
+  return covernet::process::run_agent_process(argc, argv, covernet::core::kGnRole.c_str());
+}

@@ -23,6 +23,7 @@ gtest_discover_tests(covernet_cli_tests)
 # The parts of `covernet run` that need no DDS (--netns addresses, nft rules,
 # Fast DDS profile; the process group), in-process.
 add_executable(covernet_cli_netns_tests
+  test_fault_injector.cpp
   test_link_heartbeat.cpp
   test_netns_plan.cpp
   test_packet_loss_rules.cpp
@@ -32,3 +33,13 @@ target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest:
 covernet_target_options(covernet_cli_netns_tests)
 set_target_properties(covernet_cli_netns_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_cli_netns_tests)
+
+# NetnsSession creates namespaces, veths and nftables tables: the binary runs
+# inside netns_run.sh (private network, mount and /run/netns), never in the root ones.
+add_executable(covernet_cli_netns_session_tests test_netns_session.cpp)
+target_link_libraries(covernet_cli_netns_session_tests PRIVATE covernet_cli_netns GTest::gtest_main)
+covernet_target_options(covernet_cli_netns_session_tests)
+set_target_properties(covernet_cli_netns_session_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME netns_session_tests
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/netns_run.sh $<TARGET_FILE:covernet_cli_netns_session_tests>)
+set_tests_properties(netns_session_tests PROPERTIES LABELS netns TIMEOUT 120)

@@ -18,14 +18,17 @@ add_executable(covernet_core_tests
   test_mission_summary.cpp
   test_fault.cpp
   test_fault_schedule.cpp
+  test_gateway_agent.cpp
   test_gateway_uav_agent.cpp
   test_ground_station_agent.cpp
   test_http_address.cpp
   test_interval_union.cpp
   test_lockstep_scheduler.cpp
+  test_loss_announcer.cpp
   test_memory_bundle_store.cpp
   test_mscr_accumulator.cpp
   test_mscr_timeline.cpp
+  test_peer_tracker.cpp
   test_quota_coverage.cpp
   test_published_steps_log.cpp
   test_transport_delay.cpp
@@ -51,6 +54,7 @@ add_executable(covernet_core_tests
   test_scatter_mission.cpp
   test_scatter_planner.cpp
   test_scatter_planner_agent.cpp
+  test_scatter_target_chooser.cpp
   test_scenario_error.cpp
   test_scenario_sweep.cpp
   test_sensing_plan.cpp

@@ -25,6 +25,7 @@
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
 #include "dds/typed_writer.hpp"
+#include "liveliness_beacon_child.hpp"
 
 namespace dds = covernet::dds;
 namespace msg = covernet::msg;
@@ -499,6 +500,10 @@ TEST(Lifetime, ManyParticipantsComeAndGo) {
 // off the machine if a profile were wrong. netns_run.sh leaves only "lo". (/proc/self/net
 // follows our network namespace; /sys/class/net would show the host's.)
 int main(int argc, char** argv) {
+    // The liveliness test's agent process (test_agent_liveliness.cpp).
+    if (argc == 3 && std::string(argv[1]) == covernet::dds::test::kBeaconFlag) {
+        covernet::dds::test::run_beacon_child(argv[2]);
+    }
     testing::InitGoogleTest(&argc, argv);
     std::ifstream devices("/proc/self/net/dev");
     std::string line;

@@ -93,7 +93,7 @@ const LinkSpec* AreaMission::link_between(const std::string& a, const std::strin
   };
   const std::string ra = role_of(a);
   const std::string rb = role_of(b);
-  auto is = [&](const char* x, const char* y) { return (ra == x && rb == y) || (ra == y && rb == x); };
+  auto is = [&](const std::string& x, const std::string& y) { return (ra == x && rb == y) || (ra == y && rb == x); };
   if (is(kSnRole, kGnRole)) return &scenario_.sn_gn;
   if (is(kGnRole, kGatewayRole)) return &scenario_.gn_gateway;
   if (is(kGatewayRole, kGroundStationRole)) return &scenario_.gateway_ground;
