@@ -3,5 +3,5 @@
 #include "process/agent_process.hpp"
 
 int main(int argc, char** argv) {
-  return covernet::process::run_agent_process(argc, argv, covernet::core::kGatewayRole);
+  return covernet::process::run_agent_process(argc, argv, covernet::core::kGatewayRole.c_str());
 }

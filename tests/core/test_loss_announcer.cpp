@@ -17,11 +17,13 @@ namespace {
 
 const std::vector<std::string> kAgents = {"cam0", "cam1", "gateway", "ground_station"};
 
-// A scheduler past its first step (where everyone runs anyway) in which
-// nobody has mail or a due event, so only a wake makes an agent take part.
+// A scheduler at step 1, past the first step (where everyone runs anyway), in
+// which only the ground station has mail and nobody has a due event, so only
+// a wake makes the others take part.
 LockstepScheduler idle_scheduler() {
-  LockstepScheduler s(kAgents.size(), 1000, true);
-  for (std::size_t i = 0; i < kAgents.size(); ++i) s.report(i, kNoEvent, false);
+  LockstepScheduler s(kAgents.size(), 2000, true);
+  for (std::size_t i = 0; i < kAgents.size(); ++i) s.report(i, 1000, false);
+  s.deliver(3, 1);
   EXPECT_EQ(s.next_step(), std::optional<std::uint64_t>(1));
   return s;
 }
@@ -46,14 +48,14 @@ TEST(LossAnnouncer, TellsEveryLiveAgentFromTheClock) {
 
 TEST(LossAnnouncer, MarksTheAgentLostAndWakesTheOthersForThisStep) {
   LockstepScheduler s = idle_scheduler();
-  for (std::size_t i = 0; i < kAgents.size(); ++i) EXPECT_FALSE(s.active(i, 1)) << kAgents[i];
+  for (std::size_t i : {0u, 1u, 2u}) EXPECT_FALSE(s.active(i, 1)) << kAgents[i];
   LossAnnouncer announcer;
   announcer.announce(s, kAgents, "cam1", 0.5);
   EXPECT_TRUE(s.lost(1));
   EXPECT_FALSE(s.active(1, 1));
   for (std::size_t i : {0u, 2u, 3u}) EXPECT_TRUE(s.active(i, 1)) << kAgents[i];
   // The wake is for the current step only.
-  for (std::size_t i : {0u, 2u, 3u}) s.report(i, kNoEvent, false);
+  for (std::size_t i : {0u, 2u, 3u}) s.report(i, 1000, false);
   s.deliver(0, 1);  // keeps the mission going
   ASSERT_TRUE(s.next_step().has_value());
   EXPECT_FALSE(s.active(2, 2));
@@ -63,10 +65,8 @@ TEST(LossAnnouncer, UnknownOrAlreadyLostAgentsGiveNoNotice) {
   LockstepScheduler s = idle_scheduler();
   LossAnnouncer announcer;
   EXPECT_TRUE(announcer.announce(s, kAgents, "cam9", 1.0).empty());
-  for (std::size_t i = 0; i < kAgents.size(); ++i) {
-    EXPECT_FALSE(s.lost(i));
-    EXPECT_FALSE(s.active(i, 1));
-  }
+  for (std::size_t i = 0; i < kAgents.size(); ++i) EXPECT_FALSE(s.lost(i));
+  for (std::size_t i : {0u, 1u, 2u}) EXPECT_FALSE(s.active(i, 1)) << "woken by an unknown agent's loss";
   EXPECT_EQ(announcer.announce(s, kAgents, "cam0", 1.0).size(), 3u);
   EXPECT_TRUE(announcer.announce(s, kAgents, "cam0", 1.5).empty());
 }
