@@ -41,9 +41,11 @@ SmiPlanner::SmiPlanner(std::shared_ptr<const SmiNodes> nodes, SmiObjective objec
 void SmiPlanner::sync_placed(const ScatterGp& gp) {
   const auto have = k_an_.rows();
   const auto want = static_cast<Eigen::Index>(gp.placed().size());
-  if (want == have) return;
-  if (want < have) throw std::logic_error("SmiPlanner: used with a different run");
   const auto n = static_cast<Eigen::Index>(nodes_->points().size());
+  // Also with nothing placed yet (a second drone's first target): K_AN must
+  // have its n node columns, which expected_gains() slices.
+  if (want == have && k_an_.cols() == n) return;
+  if (want < have) throw std::logic_error("SmiPlanner: used with a different run");
   k_an_.conservativeResize(want, n);
   for (Eigen::Index i = have; i < want; ++i) {
     const ScatterPoint& a = gp.placed()[static_cast<std::size_t>(i)];
