@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/agents/agent.hpp"
-#include "core/agents/messages.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/messages.hpp"
 
 namespace covernet::msg {
 class Envelope;

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "core/dtn/transport_delay.hpp"
+#include "core/lockstep/transport_delay.hpp"
 #include "covernet.h"
 #include "dds/typed_writer.hpp"
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/dtn/published_steps_log.hpp"
+#include "core/lockstep/published_steps_log.hpp"
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
 #include "dds/cdr_bytes.hpp"

@@ -14,8 +14,8 @@
 #include <functional>
 #include <string>
 
-#include "core/agents/agent.hpp"
-#include "core/dtn/transport_delay.hpp"
+#include "core/step/agent.hpp"
+#include "core/lockstep/transport_delay.hpp"
 
 namespace covernet::core {
 class PublishedStepsLog;

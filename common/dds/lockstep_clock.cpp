@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/mission/lockstep_scheduler.hpp"
-#include "core/mission/loss_announcer.hpp"
+#include "core/lockstep/lockstep_scheduler.hpp"
+#include "core/lockstep/loss_announcer.hpp"
 #include "dds/agent_liveliness.hpp"
 #include "covernet.h"
 #include "dds/envelope_conversion.hpp"

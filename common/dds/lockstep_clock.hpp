@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
+#include "core/step/agent.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::dds {

@@ -12,8 +12,8 @@
 #include <string>
 #include <thread>
 
-#include "core/agents/agent.hpp"
-#include "core/agents/messages.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/messages.hpp"
 
 namespace covernet::dds {
 

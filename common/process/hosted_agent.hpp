@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
-#include "core/dtn/published_steps_log.hpp"
+#include "core/step/agent.hpp"
+#include "core/lockstep/published_steps_log.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
 #include "dds/participant.hpp"

@@ -5,15 +5,15 @@
 #include <exception>
 #include <iostream>
 
-#include "coverage_command.hpp"
+#include "commands/coverage_command.hpp"
 #include "exit_codes.hpp"
-#include "experiment_command.hpp"
-#include "figure_command.hpp"
-#include "plan_ropes_command.hpp"
-#include "plan_scatter_command.hpp"
-#include "replay_command.hpp"
-#include "run_command.hpp"
-#include "sim_command.hpp"
+#include "commands/experiment_command.hpp"
+#include "commands/figure_command.hpp"
+#include "commands/plan_ropes_command.hpp"
+#include "commands/plan_scatter_command.hpp"
+#include "commands/replay_command.hpp"
+#include "commands/run_command.hpp"
+#include "commands/sim_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace covernet::cli;

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "core/ropeway/kmeans_planner.hpp"
-#include "core/ropeway/proposed_planner.hpp"
-#include "core/ropeway/ropeway_maps.hpp"
+#include "ropeway/planner/kmeans_planner.hpp"
+#include "ropeway/planner/proposed_planner.hpp"
+#include "ropeway/planner/ropeway_maps.hpp"
 
 namespace {
 using namespace covernet::core;

@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "core/scatter/scatter_experiment.hpp"
-#include "core/scatter/scatter_gp.hpp"
+#include "scatter/planner/scatter_experiment.hpp"
+#include "scatter/planner/scatter_gp.hpp"
 
 namespace {
 using namespace covernet::core;

@@ -21,7 +21,7 @@
 #include <system_error>
 #include <vector>
 
-#include "core/dtn/bundle.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::test {
 

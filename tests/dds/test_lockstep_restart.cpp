@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/agents/agent.hpp"
-#include "core/agents/outbox.hpp"
-#include "core/dtn/published_steps_log.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/outbox.hpp"
+#include "core/lockstep/published_steps_log.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"

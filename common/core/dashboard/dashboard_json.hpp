@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/agents/agent.hpp"
+#include "core/step/agent.hpp"
 #include "core/geometry/motion_segment.hpp"
 #include "core/geometry/vec3.hpp"
 

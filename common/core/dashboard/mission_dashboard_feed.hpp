@@ -11,8 +11,8 @@
 #include <mutex>
 #include <string>
 
-#include "core/agents/agent.hpp"
-#include "core/agents/messages.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/messages.hpp"
 #include "core/dashboard/dashboard_hub.hpp"
 
 namespace covernet::core {

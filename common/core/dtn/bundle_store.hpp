@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "core/dtn/bundle.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

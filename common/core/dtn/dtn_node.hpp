@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
+#include "core/step/agent.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
-#include "core/agents/outbox.hpp"
+#include "core/step/outbox.hpp"
 
 namespace covernet::core {
 

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/dtn/bundle.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

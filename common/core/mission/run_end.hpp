@@ -9,8 +9,8 @@
 #include <map>
 #include <string>
 
-#include "core/agents/agent.hpp"
-#include "core/mission/in_process_runner.hpp"
+#include "core/step/agent.hpp"
+#include "core/lockstep/in_process_runner.hpp"
 
 namespace covernet::core {
 

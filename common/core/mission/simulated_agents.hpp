@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
+#include "core/step/agent.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
-#include "core/mission/in_process_runner.hpp"
+#include "core/lockstep/in_process_runner.hpp"
 #include "core/mission/simulation_options.hpp"
 
 namespace covernet::core {

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/mission/in_process_runner.hpp"
+#include "core/lockstep/in_process_runner.hpp"
 
 namespace covernet::core {
 

@@ -1,0 +1,102 @@
+#include "area/area_mission.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "core/relay/gateway_agent.hpp"
+#include "area/gateway_uav_agent.hpp"
+#include "area/ground_station_agent.hpp"
+#include "area/sensing_plan.hpp"
+#include "area/sensing_uav_agent.hpp"
+#include "core/relay/field_gateway.hpp"
+
+namespace covernet::core {
+
+AreaMission::AreaMission(AreaScenario scenario)
+    : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
+  for (int i = 0; i < scenario_.sn_count(); ++i) agents_.push_back({sn_id(i), "sn"});
+  agents_.push_back({kGnId, "gn"});
+  agents_.push_back({kGatewayId, "gateway"});
+  agents_.push_back({kGroundStationId, "ground_station"});
+}
+
+GroundStationConfig AreaMission::ground_station_config() const {
+  GroundStationConfig c;
+  c.id = kGroundStationId;
+  c.side = scenario_.side;
+  c.depth = scenario_.depth;
+  c.level_weights = scenario_.level_weights;
+  for (int i = 0; i < scenario_.sn_count(); ++i) c.sources.insert(sn_id(i));
+  c.gateway_link = scenario_.gateway_ground;
+  c.ack_timeout_steps = scenario_.ack_timeout_steps;
+  return c;
+}
+
+std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStore& store) const {
+  const AreaScenario& s = scenario_;
+  std::vector<std::string> sns;
+  for (int i = 0; i < s.sn_count(); ++i) sns.push_back(sn_id(i));
+
+  for (int i = 0; i < s.sn_count(); ++i) {
+    if (id != sn_id(i)) continue;
+    SensingUavConfig c;
+    c.id = id;
+    c.plan = sensing_points(s.policy, s.sub_area_origin(i), s.sub_area_side(), s.sub_area_blocks());
+    c.speed = s.sn_speed;
+    c.sensing_time = s.sensing_time;
+    c.mode = s.mode;
+    c.batch = s.batch;
+    c.gns = {kGnId};
+    c.link = s.sn_gn;
+    c.dt = s.dt;
+    c.destination = kGroundStationId;
+    c.bundle_lifetime = s.bundle_lifetime;
+    c.ack_timeout_steps = s.ack_timeout_steps;
+    return std::make_unique<SensingUavAgent>(std::move(c), store, contacts_);
+  }
+  if (id == kGnId) {
+    GatewayUavConfig c;
+    c.id = id;
+    if (s.mode == ConnectionMode::mobile_intermittent) {
+      // Patrol the sub-area centres in SN order, from the first at t = 0.
+      const double half = s.sub_area_side() / 2.0;
+      for (int i = 0; i < s.sn_count(); ++i) c.route.push_back(s.sub_area_origin(i) + Vec3{half, half, 0.0});
+    } else {
+      c.route = {Vec3{s.side / 2.0, s.side / 2.0, 0.0}};
+    }
+    c.speed = s.gn_speed;
+    c.sns = sns;
+    c.sn_link = s.sn_gn;
+    c.gateway = kGatewayId;
+    c.gateway_link = s.gn_gateway;
+    c.dt = s.dt;
+    c.ack_timeout_steps = s.ack_timeout_steps;
+    return std::make_unique<GatewayUavAgent>(std::move(c), store, contacts_);
+  }
+  if (id == kGatewayId) {
+    return std::make_unique<GatewayAgent>(
+        field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout_steps), store, contacts_);
+  }
+  if (id == kGroundStationId) {
+    return std::make_unique<GroundStationAgent>(ground_station_config(), store, contacts_);
+  }
+  throw std::invalid_argument("no agent '" + id + "' in this mission");
+}
+
+const LinkSpec* AreaMission::link_between(const std::string& a, const std::string& b) const {
+  auto role_of = [&](const std::string& id) -> std::string {
+    for (const AgentSpec& s : agents_) {
+      if (s.id == id) return s.role;
+    }
+    return {};
+  };
+  const std::string ra = role_of(a);
+  const std::string rb = role_of(b);
+  auto is = [&](const char* x, const char* y) { return (ra == x && rb == y) || (ra == y && rb == x); };
+  if (is("sn", "gn")) return &scenario_.sn_gn;
+  if (is("gn", "gateway")) return &scenario_.gn_gateway;
+  if (is("gateway", "ground_station")) return &scenario_.gateway_ground;
+  return nullptr;
+}
+
+}  // namespace covernet::core

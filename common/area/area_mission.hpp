@@ -1,0 +1,42 @@
+#pragma once
+// Turns an area scenario into its agents: which agents exist, with which
+// role, and the configured behaviour object for each. `covernet sim` builds
+// all of them in one process; each `covernet-<role>` process builds its own.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/step/agent.hpp"
+#include "core/mission/agent_spec.hpp"
+#include "area/area_scenario.hpp"
+#include "core/dtn/bundle_store.hpp"
+#include "core/dtn/contact_model.hpp"
+#include "area/ground_station_agent.hpp"
+
+namespace covernet::core {
+
+class AreaMission {
+ public:
+  explicit AreaMission(AreaScenario scenario);
+
+  const AreaScenario& scenario() const { return scenario_; }
+  const ContactModel& contacts() const { return contacts_; }
+  // Every agent, in a fixed order: SNs, GN, gateway, ground station.
+  const std::vector<AgentSpec>& agents() const { return agents_; }
+  // Throws std::invalid_argument for an id that is not in agents().
+  // The ground station is made like any other agent but without a report
+  // log; callers that persist reports build it from this config.
+  std::unique_ptr<Agent> make_agent(const std::string& id, BundleStore& store) const;
+  GroundStationConfig ground_station_config() const;
+  // The scenario link between two agents (either order: sn_gn, gn_gateway,
+  // gateway_ground), or null if they are not neighbours.
+  const LinkSpec* link_between(const std::string& a, const std::string& b) const;
+
+ private:
+  AreaScenario scenario_;
+  ContactModel contacts_;
+  std::vector<AgentSpec> agents_;
+};
+
+}  // namespace covernet::core

@@ -1,0 +1,37 @@
+#include "area/area_simulation.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "area/ground_station_agent.hpp"
+#include "core/dtn/report_log.hpp"
+#include "area/area_mission.hpp"
+#include "core/mission/run_end.hpp"
+#include "core/mission/simulated_agents.hpp"
+
+namespace covernet::core {
+
+SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const AreaMission mission(scenario);
+  std::unique_ptr<ReportLog> report_log;  // outlives the station that writes it
+  const GroundStationAgent* ground = nullptr;
+  const SimulatedAgents agents(mission.agents(), options, [&](const AgentSpec& spec, BundleStore& store) {
+    if (spec.role != "ground_station") return mission.make_agent(spec.id, store);
+    if (options.store_dir) report_log = std::make_unique<ReportLog>(*options.store_dir / (spec.id + "-reports.db"));
+    auto station =
+        std::make_unique<GroundStationAgent>(mission.ground_station_config(), store, mission.contacts(), report_log.get());
+    ground = station.get();
+    return std::unique_ptr<Agent>(std::move(station));
+  });
+
+  SimulationResult result;
+  result.run = agents.run(scenario.dt, scenario.limit_step());
+  result.timeline = ground->timeline();
+  result.summary = summarize(result.run.counters, result.timeline);
+  result.summary.scenario = scenario.name;
+  stamp_run_end(result.summary, simulated_run_end(result.run, scenario.dt, wall_start));
+  return result;
+}
+
+}  // namespace covernet::core

@@ -1,0 +1,145 @@
+#include "area/experiment_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace covernet::core {
+
+const std::vector<std::string>& experiment_hops() {
+  static const std::vector<std::string> hops{"sn", "gn", "gateway"};
+  return hops;
+}
+
+namespace {
+
+double number(const nlohmann::json& j, const std::string& key) {
+  if (!j.contains(key) || !j.at(key).is_number()) throw std::runtime_error("summary.json has no number '" + key + "'");
+  return j.at(key).get<double>();
+}
+
+std::optional<double> optional_number(const nlohmann::json& j, const std::string& key) {
+  if (!j.contains(key)) throw std::runtime_error("summary.json has no '" + key + "'");
+  if (j.at(key).is_null()) return std::nullopt;
+  return number(j, key);
+}
+
+// The hop an agent id belongs to for the peak columns; empty if none.
+std::string hop_of(const std::string& id) {
+  if (id.rfind("sn", 0) == 0) return "sn";
+  if (id.rfind("gn", 0) == 0) return "gn";
+  if (id == "gateway") return "gateway";
+  return {};
+}
+
+std::optional<double> difference(const std::optional<double>& a, const std::optional<double>& b) {
+  if (!a || !b) return std::nullopt;
+  return *a - *b;
+}
+
+std::string format(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+std::string format(const std::optional<double>& v) { return v ? format(*v) : ""; }
+// Wall time for people: centiseconds are all a noisy machine can vouch for.
+std::string format_wall(double seconds) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.2f", seconds);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& labels,
+                                               const std::vector<std::vector<nlohmann::json>>& summaries,
+                                               const std::string& loss_kind) {
+  if (labels.size() != summaries.size()) throw std::invalid_argument("tabulate_experiment: one label per setting");
+  std::vector<SettingResult> rows;
+  for (std::size_t s = 0; s < labels.size(); ++s) {
+    SettingResult row;
+    row.label = labels[s];
+    row.loss_kind = loss_kind;
+    row.repeats = summaries[s].size();
+    if (row.repeats == 0) throw std::invalid_argument("tabulate_experiment: setting without runs");
+    double t05 = 0.0;
+    double t10 = 0.0;
+    bool all05 = true;
+    bool all10 = true;
+    for (const std::string& hop : experiment_hops()) row.peak_held[hop] = 0.0;
+    for (const nlohmann::json& run : summaries[s]) {
+      row.generated += number(run, "generated");
+      row.delivered += number(run, "delivered");
+      row.duplicates_dropped += number(run, "duplicates_dropped");
+      row.retransmissions += number(run, "retransmissions");
+      row.wall_s += number(run, "wall_s");
+      std::map<std::string, double> peak;
+      if (!run.contains("agents") || !run.at("agents").is_object()) throw std::runtime_error("summary.json has no 'agents'");
+      for (const auto& [id, counters] : run.at("agents").items()) {
+        const std::string hop = hop_of(id);
+        if (!hop.empty()) peak[hop] = std::max(peak[hop], number(counters, "peak_held"));
+      }
+      for (const auto& [hop, v] : peak) row.peak_held[hop] += v;
+      const std::optional<double> a = optional_number(run, "t_mscr_0.5");
+      const std::optional<double> b = optional_number(run, "t_mscr_1.0");
+      all05 = all05 && a.has_value();
+      all10 = all10 && b.has_value();
+      if (a) t05 += *a;
+      if (b) t10 += *b;
+    }
+    const double n = static_cast<double>(row.repeats);
+    row.generated /= n;
+    row.delivered /= n;
+    row.duplicates_dropped /= n;
+    row.retransmissions /= n;
+    row.wall_s /= n;
+    for (auto& [hop, v] : row.peak_held) v /= n;
+    if (all05) row.t_mscr_05 = t05 / n;
+    if (all10) row.t_mscr_10 = t10 / n;
+    rows.push_back(std::move(row));
+  }
+  for (SettingResult& row : rows) {
+    row.delay_05 = difference(row.t_mscr_05, rows.front().t_mscr_05);
+    row.delay_10 = difference(row.t_mscr_10, rows.front().t_mscr_10);
+  }
+  return rows;
+}
+
+std::string experiment_csv(const std::vector<SettingResult>& rows) {
+  std::string out = "setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions";
+  for (const std::string& hop : experiment_hops()) out += ",peak_held_" + hop;
+  out += ",t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s\n";
+  for (const SettingResult& r : rows) {
+    // Labels hold commas when several keys are swept: quote them.
+    out += "\"" + r.label + "\"," + r.loss_kind + "," + std::to_string(r.repeats) + "," + format(r.generated) +
+           "," + format(r.delivered) + "," + format(r.duplicates_dropped) + "," + format(r.retransmissions);
+    for (const std::string& hop : experiment_hops()) out += "," + format(r.peak_held.at(hop));
+    out += "," + format(r.t_mscr_05) + "," + format(r.t_mscr_10) + "," + format(r.delay_05) + "," +
+           format(r.delay_10) + "," + format(r.wall_s) + "\n";
+  }
+  return out;
+}
+
+std::string experiment_markdown(const std::vector<SettingResult>& rows, const std::string& scenario) {
+  auto cell = [](const std::optional<double>& v) { return v ? format(*v) : std::string("never"); };
+  std::string out = "# Experiment: " + scenario + "\n\n";
+  out += "Means over the repeats of each setting. Delays are against the first setting (`" +
+         (rows.empty() ? std::string() : rows.front().label) +
+         "`). Times in sim seconds; peak held = bundles buffered at peak per hop (SN: the fullest SN).\n\n";
+  out += "| setting | loss | repeats | generated | delivered | duplicates dropped | retransmissions | "
+         "peak held SN | peak held GN | peak held gateway | t_mscr_0.5 | t_mscr_1.0 | delay 0.5 | delay 1.0 | wall [s] |\n";
+  out += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const SettingResult& r : rows) {
+    out += "| `" + r.label + "` | " + r.loss_kind + " | " + std::to_string(r.repeats) + " | " + format(r.generated) +
+           " | " + format(r.delivered) + " | " + format(r.duplicates_dropped) + " | " + format(r.retransmissions);
+    for (const std::string& hop : experiment_hops()) out += " | " + format(r.peak_held.at(hop));
+    out += " | " + cell(r.t_mscr_05) + " | " + cell(r.t_mscr_10) + " | " + cell(r.delay_05) + " | " +
+           cell(r.delay_10) + " | " + format_wall(r.wall_s) + " |\n";
+  }
+  out += "\nLoss kinds: `emulated` = the scenario's link loss, drawn per bundle transmission in sim time "
+         "(identical in `sim` and `run`); `netns` = real packet loss on the DDS transport.\n";
+  return out;
+}
+
+}  // namespace covernet::core

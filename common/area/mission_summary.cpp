@@ -1,0 +1,137 @@
+#include "area/mission_summary.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/plot/svg_chart.hpp"
+
+namespace covernet::core {
+
+MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
+                         const MscrTimeline& timeline) {
+  MissionSummary s;
+  s.agents = agents;
+  for (const auto& [id, c] : agents) {
+    s.generated += c.generated;
+    s.delivered += c.delivered;
+    s.duplicates_dropped += c.duplicates_dropped;
+    s.retransmissions += c.retransmissions;
+    s.lost_transmissions += c.lost_transmissions;
+    s.envelopes_delayed += c.transport_delayed;
+    s.rejected += c.rejected;
+    s.expired += c.expired;
+  }
+  if (!timeline.rows().empty()) s.final_mscr = timeline.rows().back().mscr;
+  s.t_mscr_05 = timeline.first_time_at_least(0.5);
+  s.t_mscr_085 = timeline.first_time_at_least(0.85);
+  s.t_mscr_10 = timeline.first_time_at_least(1.0);
+  return s;
+}
+
+namespace {
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json counters_json(const AgentCounters& c) {
+  return {{"generated", c.generated},
+          {"held", c.held},
+          {"peak_held", c.peak_held},
+          {"transmissions", c.transmissions},
+          {"retransmissions", c.retransmissions},
+          {"lost_transmissions", c.lost_transmissions},
+          {"transport_delayed", c.transport_delayed},
+          {"duplicates_dropped", c.duplicates_dropped},
+          {"expired", c.expired},
+          {"delivered", c.delivered},
+          {"rejected", c.rejected}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const MissionSummary& s) {
+  nlohmann::json agents = nlohmann::json::object();
+  for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
+  return {{"scenario", s.scenario},
+          {"mode", s.mode},
+          {"processes", s.processes},
+          {"generated", s.generated},
+          {"delivered", s.delivered},
+          {"duplicates_dropped", s.duplicates_dropped},
+          {"retransmissions", s.retransmissions},
+          {"lost_transmissions", s.lost_transmissions},
+          {"envelopes_delayed", s.envelopes_delayed},
+          {"rejected", s.rejected},
+          {"expired", s.expired},
+          {"final_mscr", s.final_mscr},
+          {"t_mscr_0.5", optional_number(s.t_mscr_05)},
+          {"t_mscr_0.85", optional_number(s.t_mscr_085)},
+          {"t_mscr_1.0", optional_number(s.t_mscr_10)},
+          {"sim_end", s.sim_end},
+          {"wall_s", s.wall_s},
+          {"steps_executed", s.steps_executed},
+          {"reached_time_limit", s.reached_time_limit},
+          {"agents", agents}};
+}
+
+std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title) {
+  LineChart chart;
+  chart.title = title;
+  chart.x_label = "sim time [s]";
+  chart.y_label = "coverage";
+  chart.y_range = AxisRange{0.0, 1.0};
+  chart.x_range.min = 0.0;
+  std::vector<double> t{0.0};
+  std::vector<double> q{0.0};
+  std::vector<std::vector<double>> r(static_cast<std::size_t>(timeline.depth()), {0.0});
+  for (const MscrRow& row : timeline.rows()) {
+    t.push_back(row.t);
+    q.push_back(row.mscr);
+    for (std::size_t i = 0; i < r.size() && i < row.ratios.size(); ++i) r[i].push_back(row.ratios[i]);
+  }
+  chart.add_series("MSCR", t, q, Interpolation::step);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    Series& s = chart.add_series("r" + std::to_string(i + 1), t, r[i], Interpolation::step);
+    s.dash = "4 3";
+  }
+  chart.add_reference_line(0.5, "0.5");
+  chart.add_reference_line(0.85, "0.85");
+  return chart.to_svg();
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void reset_run_folder(const std::string& dir) {
+  const std::filesystem::path root(dir);
+  for (const char* stale : {"stores", "logs", "dashboard", "netns", "mscr.csv", "summary.json", "mscr.svg",
+                            "scatter_run.csv", "scatter_map.svg", "coverage.csv", "coverage.json"}) {
+    std::filesystem::remove_all(root / stale);
+  }
+  std::filesystem::create_directories(root);
+}
+
+void write_run_folder(const std::string& dir, const MissionSummary& summary,
+                      const MscrTimeline& timeline, bool write_csv) {
+  const std::filesystem::path root(dir);
+  std::filesystem::create_directories(root);
+  write_text_file(root / "summary.json", to_json(summary).dump(2) + "\n");
+  if (write_csv) write_text_file(root / "mscr.csv", timeline.to_csv());
+  write_text_file(root / "mscr.svg", mscr_chart_svg(timeline, summary.scenario + " — MSCR"));
+}
+
+}  // namespace covernet::core

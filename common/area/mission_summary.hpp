@@ -1,0 +1,64 @@
+#pragma once
+// What a finished area mission leaves in its run folder (summary.json,
+// mscr.csv, mscr.svg), built the same way by `covernet sim` and `covernet run`.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/step/agent.hpp"
+#include "core/mscr/mscr_timeline.hpp"
+
+namespace covernet::core {
+
+struct MissionSummary {
+  std::string scenario;
+  std::string mode;  // "lockstep", "realtime" or "sim"
+  std::uint64_t processes = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t delivered = 0;
+  std::uint64_t duplicates_dropped = 0;
+  std::uint64_t retransmissions = 0;
+  std::uint64_t lost_transmissions = 0;
+  std::uint64_t envelopes_delayed = 0;  // by the application-level transport model
+  std::uint64_t rejected = 0;
+  std::uint64_t expired = 0;
+  double final_mscr = 0.0;
+  std::optional<double> t_mscr_05;
+  std::optional<double> t_mscr_085;
+  std::optional<double> t_mscr_10;
+  double sim_end = 0.0;
+  double wall_s = 0.0;
+  std::uint64_t steps_executed = 0;
+  bool reached_time_limit = false;
+  std::map<std::string, AgentCounters> agents;
+};
+
+// Totals over the agents' counters and threshold times from the timeline.
+MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
+                         const MscrTimeline& timeline);
+
+nlohmann::json to_json(const MissionSummary& summary);
+
+// An SVG of MSCR and r_1..r_N against sim time.
+std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title);
+
+// Writes `text` to `path` as is; throws std::runtime_error naming the path.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+// The whole file as is; throws std::runtime_error naming the path.
+std::string read_text_file(const std::filesystem::path& path);
+
+// Empties what an earlier run left in dir (stores, logs, outputs): a run
+// folder describes one run, and old stores would otherwise be resumed.
+void reset_run_folder(const std::string& dir);
+
+// Writes summary.json, mscr.svg and (unless the ground station already wrote
+// it during the run) mscr.csv into dir, which is created if missing.
+void write_run_folder(const std::string& dir, const MissionSummary& summary,
+                      const MscrTimeline& timeline, bool write_csv = true);
+
+}  // namespace covernet::core

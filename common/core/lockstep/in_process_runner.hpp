@@ -1,0 +1,50 @@
+#pragma once
+// Runs agents in lockstep inside one process with in-memory queues: the
+// reference execution (`covernet sim`) that the distributed run must equal.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/step/agent.hpp"
+#include "core/lockstep/lockstep_scheduler.hpp"
+
+namespace covernet::core {
+
+struct RunProgress {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::uint64_t steps_executed = 0;
+};
+
+struct RunResult {
+  std::uint64_t steps_executed = 0;
+  std::uint64_t last_step = 0;
+  bool reached_limit = false;
+  std::uint64_t undeliverable = 0;  // envelopes addressed to no known agent
+  std::map<std::string, AgentCounters> counters;
+};
+
+class InProcessRunner {
+ public:
+  InProcessRunner(std::vector<Agent*> agents, double dt, std::uint64_t limit_step, bool skip_idle);
+
+  // Called before each step: the agents that died just before it (for good).
+  // They are marked lost and every other agent is told in that step.
+  using LossFn = std::function<std::vector<std::string>(std::uint64_t step)>;
+  void on_losses(LossFn fn) { losses_ = std::move(fn); }
+
+  using ProgressFn = std::function<void(const RunProgress&)>;
+  // progress is called after every executed step.
+  RunResult run(const ProgressFn& progress = {});
+
+ private:
+  std::vector<Agent*> agents_;
+  double dt_;
+  LockstepScheduler scheduler_;
+  LossFn losses_;
+};
+
+}  // namespace covernet::core

@@ -1,0 +1,16 @@
+#pragma once
+// The gateway that both the area and the ropeway mission put between their
+// field (the GN, or the rope cameras) and the ground station.
+
+#include <cstdint>
+
+#include "core/relay/gateway_agent.hpp"
+#include "core/dtn/contact_model.hpp"
+
+namespace covernet::core {
+
+// field_link: field -> gateway; ground_link: gateway -> ground station.
+GatewayConfig field_gateway_config(const LinkSpec& field_link, const LinkSpec& ground_link, double dt,
+                                   std::uint64_t ack_timeout_steps);
+
+}  // namespace covernet::core

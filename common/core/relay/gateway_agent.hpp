@@ -1,0 +1,41 @@
+#pragma once
+// The gateway: the field's exit to the ground station. Takes custody of what
+// the GNs deliver and relays it to the ground station at once.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/step/agent.hpp"
+#include "core/dtn/contact_model.hpp"
+#include "core/dtn/dtn_node.hpp"
+#include "core/step/outbox.hpp"
+
+namespace covernet::core {
+
+struct GatewayConfig {
+  std::string id = "gateway";
+  LinkSpec gn_link;            // GN -> gateway (range-less: outages and loss)
+  std::string ground_station = "ground_station";
+  LinkSpec ground_link;        // gateway -> ground station
+  double dt = 0.5;
+  std::uint64_t ack_timeout_steps = 2;
+  std::uint64_t contact_scan_steps = 4096;
+};
+
+class GatewayAgent : public Agent {
+ public:
+  GatewayAgent(GatewayConfig config, BundleStore& store, const ContactModel& contacts);
+
+  const std::string& id() const override { return config_.id; }
+  StepOutput step(const StepInput& input) override;
+  std::optional<std::uint64_t> resumed_after() const override { return resumed_after_; }
+
+ private:
+  GatewayConfig config_;
+  DtnNode dtn_;
+  Outbox outbox_;
+  std::optional<std::uint64_t> resumed_after_;
+};
+
+}  // namespace covernet::core

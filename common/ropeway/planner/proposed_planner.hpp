@@ -1,0 +1,33 @@
+#pragma once
+// The paper's proposed method (§4, SPEC §6), read as documented in
+// docs/ropeway.md: a chain of merged points grown from an initial monitoring
+// point (merge phase, then the next merged point towards the nearest
+// unmerged point reachable by one rope plus the merge radius, preferring an
+// angle >= theta with the incoming rope), then the leftover phase, then the
+// shared completion; restarted from every monitoring point, keeping the plan
+// with the fewest ropes (ties: the lowest initial point index).
+
+#include <cstddef>
+#include <vector>
+
+#include "core/geometry/vec3.hpp"
+#include "ropeway/planner/rope_parameters.hpp"
+#include "ropeway/planner/rope_plan.hpp"
+
+namespace covernet::core {
+
+struct ProposedPlan {
+  RopePlan plan;
+  std::size_t initial_point = 0;  // the restart that won
+};
+
+// One restart: the plan grown from monitoring point `initial`.
+RopePlan plan_proposed_from(const std::vector<Vec3>& points, const RopeParameters& params,
+                            std::size_t initial);
+
+// Every restart, over `threads` workers (0: one per core). The result does
+// not depend on the thread count. points must not be empty.
+ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params,
+                           unsigned threads = 0);
+
+}  // namespace covernet::core

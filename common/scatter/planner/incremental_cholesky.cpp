@@ -1,0 +1,102 @@
+#include "scatter/planner/incremental_cholesky.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+
+namespace covernet::core {
+
+IncrementalCholesky::IncrementalCholesky(const Eigen::MatrixXd& k) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+  if (llt.info() != Eigen::Success) {
+    throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
+  }
+  storage_ = llt.matrixL();
+  n_ = k.rows();
+}
+
+void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) {
+  if (cross.size() != n_) throw std::invalid_argument("IncrementalCholesky: cross has wrong size");
+  if (n_ == storage_.rows()) {
+    // Doubling keeps appends amortised O(n^2) rather than copying every time.
+    const Eigen::Index capacity = n_ == 0 ? 16 : 2 * n_;
+    Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(capacity, capacity);
+    grown.topLeftCorner(n_, n_) = storage_.topLeftCorner(n_, n_);
+    storage_.swap(grown);
+  }
+  Eigen::VectorXd row = cross;
+  if (n_ > 0) {
+    storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(row);
+  }
+  const double pivot2 = variance - row.squaredNorm();
+  if (!(pivot2 > 0.0)) {
+    throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
+  }
+  storage_.row(n_).head(n_) = row.transpose();
+  storage_(n_, n_) = std::sqrt(pivot2);
+  ++n_;
+}
+
+void IncrementalCholesky::remove(Eigen::Index i) {
+  if (i < 0 || i >= n_) throw std::out_of_range("IncrementalCholesky: no such variable");
+  const Eigen::Index tail = n_ - i - 1;
+  if (tail > 0) {
+    // Dropping row i leaves L33 L33^T + l32 l32^T for the trailing block:
+    // a rank-one update, done in place with Givens-like rotations.
+    Eigen::VectorXd x = storage_.block(i + 1, i, tail, 1);
+    auto l33 = storage_.block(i + 1, i + 1, tail, tail);
+    for (Eigen::Index k = 0; k < tail; ++k) {
+      const double lkk = l33(k, k);
+      const double r = std::hypot(lkk, x(k));
+      const double c = r / lkk;
+      const double s = x(k) / lkk;
+      l33(k, k) = r;
+      for (Eigen::Index j = k + 1; j < tail; ++j) {
+        l33(j, k) = (l33(j, k) + s * x(j)) / c;
+        x(j) = c * x(j) - s * l33(j, k);
+      }
+    }
+    // Shift the trailing rows up and the trailing columns left by one.
+    storage_.block(i, 0, tail, i) = storage_.block(i + 1, 0, tail, i).eval();
+    storage_.block(i, i, tail, tail) = storage_.block(i + 1, i + 1, tail, tail).eval();
+  }
+  storage_.row(n_ - 1).head(n_).setZero();
+  storage_.col(n_ - 1).head(n_).setZero();
+  --n_;
+}
+
+Eigen::MatrixXd IncrementalCholesky::solve_lower(const Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ == 0) return b;
+  return storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solve(b);
+}
+
+Eigen::MatrixXd IncrementalCholesky::solve_upper(const Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ == 0) return b;
+  return storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().transpose().solve(b);
+}
+
+void IncrementalCholesky::solve_lower_in_place(Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ > 0) storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(b);
+}
+
+void IncrementalCholesky::solve_upper_in_place(Eigen::MatrixXd& b) const {
+  if (b.rows() != n_) throw std::invalid_argument("IncrementalCholesky: rhs has wrong size");
+  if (n_ > 0) {
+    storage_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().transpose().solveInPlace(b);
+  }
+}
+
+double IncrementalCholesky::precision_diagonal(Eigen::Index i) const {
+  if (i < 0 || i >= n_) throw std::out_of_range("IncrementalCholesky: no such variable");
+  // L^-1 e_i is zero above row i, so only the trailing block takes part.
+  const Eigen::Index m = n_ - i;
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+  e(0) = 1.0;
+  storage_.block(i, i, m, m).triangularView<Eigen::Lower>().solveInPlace(e);
+  return e.squaredNorm();
+}
+
+}  // namespace covernet::core

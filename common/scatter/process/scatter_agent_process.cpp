@@ -1,0 +1,60 @@
+#include "scatter/process/scatter_agent_process.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "scatter/scatter_planner_agent.hpp"
+#include "scatter/scatter_mission.hpp"
+#include "dds/lockstep_agent_host.hpp"
+#include "dds/participant.hpp"
+#include "process/hosted_agent.hpp"
+#include "scatter/process/scatter_station_dashboard.hpp"
+
+namespace covernet::process {
+
+namespace {
+namespace fs = std::filesystem;
+
+void append(std::ofstream& out, const std::vector<core::ScatterDrop>& drops) {
+  for (const core::ScatterDrop& d : drops) out << core::scatter_drop_csv_row(d);
+  if (!drops.empty()) out.flush();
+}
+}  // namespace
+
+void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
+  const core::ScatterMission mission(core::load_scatter_scenario_file(o.scenario_path));
+  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop);
+  if (!station_resources) return;
+  core::SqliteBundleStore& store = *station_resources->store;
+  const dds::Participant& participant = *station_resources->participant;
+  core::ScatterPlannerAgent planner(mission.planner_config(), store);
+  spdlog::info("{}: {} drops on record", o.id, planner.drops().size());
+  const fs::path csv = fs::path(o.run_dir) / "scatter_run.csv";
+  std::ofstream out(csv, std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + csv.string());
+  out << core::scatter_drop_csv_header();
+  append(out, planner.take_new_drops());
+  ScatterStationDashboard dashboard(mission, participant, planner, o.run_dir, o.http);
+  const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
+  dds::LockstepAgentHost host(participant, planner, o.clock_mode);
+  host.keep_published_steps(published.get());
+  host.on_step([&](const core::StepInput&, const core::StepOutput&) {
+    const std::vector<core::ScatterDrop> drops = planner.take_new_drops();
+    for (const core::ScatterDrop& d : drops) {
+      spdlog::info("{}: sensor {} from {} landed at ({:.3f}, {:.3f}), delta {:.4f}", o.id, d.sensor + 1, d.drone,
+                   d.landed.x, d.landed.y, d.delta);
+    }
+    append(out, drops);
+    dashboard.after_step();
+  });
+  host.stop_when(&stop);
+  host.run();
+  dashboard.finish(o.linger_s, &stop);
+  spdlog::info("{}: {} of {} drops recorded", o.id, planner.drops().size(), mission.scenario().sensors);
+}
+
+}  // namespace covernet::process

@@ -1,0 +1,27 @@
+#include "scatter/scatter_simulation.hpp"
+
+#include <chrono>
+
+#include "area/area_scenario.hpp"  // kGroundStationId
+#include "scatter/scatter_mission.hpp"
+#include "core/mission/run_end.hpp"
+#include "core/mission/simulated_agents.hpp"
+
+namespace covernet::core {
+
+ScatterSimulationResult simulate_scatter(const ScatterScenario& scenario, const SimulationOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ScatterMission mission(scenario);
+  const SimulatedAgents agents(mission.agents(), options, [&](const AgentSpec& spec, BundleStore& store) {
+    return mission.make_agent(spec.id, store);
+  });
+
+  ScatterSimulationResult result;
+  result.run = agents.run(scenario.dt, scenario.limit_step());
+  result.drops = dynamic_cast<const ScatterPlannerAgent&>(agents.agent(kGroundStationId)).drops();
+  result.summary = summarize_scatter(scenario, result.run.counters, result.drops);
+  stamp_run_end(result.summary, simulated_run_end(result.run, scenario.dt, wall_start));
+  return result;
+}
+
+}  // namespace covernet::core

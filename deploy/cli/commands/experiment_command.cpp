@@ -1,0 +1,236 @@
+#include "commands/experiment_command.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "area/area_scenario.hpp"
+#include "area/experiment_chart.hpp"
+#include "area/experiment_table.hpp"
+#include "area/mission_summary.hpp"
+#include "core/scenario/scenario_error.hpp"
+#include "core/scenario/scenario_sweep.hpp"
+#include "exit_codes.hpp"
+
+namespace covernet::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct ExperimentOptions {
+  std::string scenario;
+  std::vector<std::string> sweeps;
+  int repeat = 1;
+  std::string engine = "run";
+  std::string mode = "lockstep";
+  bool netns = false;
+  std::string out;
+  bool quiet = false;
+};
+
+// Runs `argv` with stdout and stderr into `log`; returns its exit status.
+int run_child(const std::vector<std::string>& argv, const fs::path& log) {
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + log.string());
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd);
+    throw std::runtime_error("fork failed");
+  }
+  if (pid == 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(fd);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// Whether this build's `covernet run` knows --netns (the netns engineer's
+// flag); until it does, --netns is refused instead of silently ignored.
+bool run_supports_netns(const std::string& self) {
+  const std::string command = "'" + self + "' run --help 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return false;
+  std::string text;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
+  pclose(pipe);
+  return text.find("--netns") != std::string::npos;
+}
+
+struct PreparedRun {
+  std::size_t setting = 0;
+  int repeat = 0;
+  fs::path dir;
+  fs::path scenario;
+};
+
+int run_experiment(const ExperimentOptions& o) {
+  const char* me = "covernet experiment";
+  std::vector<core::SweepAxis> axes;
+  std::vector<core::SweepSetting> grid;
+  try {
+    for (const std::string& s : o.sweeps) axes.push_back(core::parse_sweep_axis(s));
+    grid = core::sweep_grid(axes);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << me << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  if (o.netns && o.engine == "run" && !run_supports_netns(self)) {
+    std::cerr << me << ": --netns needs `covernet run --netns` (real packet loss in network namespaces), "
+                       "which this build does not have yet\n";
+    return kExitBadInput;
+  }
+  if (o.netns && o.engine == "sim") {
+    std::cerr << me << ": --netns applies to --engine run only (sim has no network)\n";
+    return kExitBadInput;
+  }
+
+  // Every setting is validated before anything runs: a typo in the third
+  // value must not surface after an hour of runs.
+  YAML::Node document;
+  try {
+    document = core::YamlReader::load_file(o.scenario).node();
+  } catch (const core::ScenarioError& e) {
+    std::cerr << me << ": " << e.located(o.scenario) << "\n";
+    return kExitBadInput;
+  }
+  const fs::path out(o.out);
+  std::vector<PreparedRun> runs;
+  std::string scenario_name;
+  for (std::size_t s = 0; s < grid.size(); ++s) {
+    for (int r = 0; r < o.repeat; ++r) {
+      YAML::Node doc = YAML::Clone(document);
+      core::AreaScenario scenario;
+      try {
+        for (const auto& [key, value] : grid[s].assignments) core::apply_override(doc, key, value);
+        scenario = core::load_area_scenario(core::YamlReader(doc));
+        // Repeats differ in their seed, hence in the loss draws.
+        if (r > 0) {
+          core::apply_override(doc, "seed", std::to_string(scenario.seed + static_cast<std::uint64_t>(r)));
+          scenario = core::load_area_scenario(core::YamlReader(doc));
+        }
+      } catch (const core::ScenarioError& e) {
+        std::cerr << me << ": " << o.scenario << " with --sweep " << grid[s].label() << ": " << e.what() << "\n";
+        return kExitBadInput;
+      }
+      if (scenario_name.empty()) {
+        scenario_name = scenario.name.empty() ? fs::path(o.scenario).stem().string() : scenario.name;
+      }
+      if (!doc["name"]) doc["name"] = scenario_name;
+      PreparedRun run{s, r, out / grid[s].label() / std::to_string(r), {}};
+      fs::create_directories(run.dir);
+      run.scenario = run.dir / "scenario.yaml";
+      YAML::Emitter emitter;
+      emitter << doc;
+      core::write_text_file(run.scenario, std::string(emitter.c_str()) + "\n");
+      runs.push_back(run);
+    }
+  }
+
+  const std::string loss_kind = o.netns ? "netns" : "emulated";
+  std::vector<std::vector<nlohmann::json>> summaries(grid.size());
+  std::vector<core::MscrTimeline> curves;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PreparedRun& run = runs[i];
+    std::vector<std::string> argv{self, o.engine, run.scenario.string(), "--out", run.dir.string(), "-q"};
+    if (o.engine == "run") {
+      argv.insert(argv.end(), {"--mode", o.mode});
+      if (o.netns) argv.push_back("--netns");
+    }
+    if (!o.quiet) {
+      std::fprintf(stderr, "[%zu/%zu] %s, repeat %d ... ", i + 1, runs.size(), grid[run.setting].label().c_str(),
+                   run.repeat);
+      std::fflush(stderr);
+    }
+    const fs::path log = run.dir / "experiment.log";
+    const int status = run_child(argv, log);
+    if (status != 0) {
+      if (!o.quiet) std::fprintf(stderr, "failed\n");
+      std::cerr << me << ": `covernet " << o.engine << "` for " << grid[run.setting].label() << " repeat "
+                << run.repeat << " exited with " << status << "; log: " << log.string() << "\n";
+      return kExitFailure;
+    }
+    nlohmann::json summary;
+    try {
+      summary = nlohmann::json::parse(core::read_text_file(run.dir / "summary.json"));
+      if (run.repeat == 0) {
+        curves.push_back(core::MscrTimeline::from_csv(core::read_text_file(run.dir / "mscr.csv")));
+      }
+    } catch (const std::exception& e) {
+      std::cerr << me << ": " << run.dir.string() << ": " << e.what() << "\n";
+      return kExitFailure;
+    }
+    if (!o.quiet) {
+      const nlohmann::json& t = summary["t_mscr_1.0"];
+      std::fprintf(stderr, "delivered %s / %s, MSCR 1.0 at %s s, wall %.1f s\n",
+                   summary["delivered"].dump().c_str(), summary["generated"].dump().c_str(),
+                   t.is_null() ? "never" : t.dump().c_str(), summary.value("wall_s", 0.0));
+    }
+    summaries[run.setting].push_back(std::move(summary));
+  }
+
+  std::vector<std::string> labels;
+  std::vector<std::vector<std::string>> values;
+  std::vector<std::string> keys;
+  for (const core::SweepAxis& a : axes) keys.push_back(a.key);
+  for (const core::SweepSetting& s : grid) {
+    labels.push_back(s.label());
+    std::vector<std::string> v;
+    for (const auto& [key, value] : s.assignments) v.push_back(value);
+    values.push_back(v);
+  }
+  try {
+    const std::vector<core::SettingResult> rows = core::tabulate_experiment(labels, summaries, loss_kind);
+    core::write_text_file(out / "experiment.csv", core::experiment_csv(rows));
+    core::write_text_file(out / "experiment.md", core::experiment_markdown(rows, scenario_name));
+    core::write_text_file(out / "experiment.svg",
+                          core::experiment_svg(rows, curves, core::experiment_axis(keys, values), scenario_name));
+  } catch (const std::exception& e) {
+    std::cerr << me << ": " << e.what() << "\n";
+    return kExitFailure;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "experiment: " << grid.size() << " setting(s) x " << o.repeat << " repeat(s) in " << wall
+            << " s wall; " << (out / "experiment.md").string() << ", experiment.csv, experiment.svg\n";
+  return kExitOk;
+}
+}  // namespace
+
+void register_experiment_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ExperimentOptions>();
+  CLI::App* cmd = app.add_subcommand("experiment", "Run a scenario over a grid of settings and compare them");
+  cmd->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--sweep", o->sweeps,
+                  "KEY=V1,V2,...: any scenario key path (e.g. links.sn_gn.loss=0,0.1,0.3); repeat the flag "
+                  "for a grid. The first value of each is the baseline");
+  cmd->add_option("--repeat", o->repeat, "Runs per setting (repeat r uses seed + r)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--engine", o->engine, "run (one process per agent over DDS) or sim (in one process, fast)")
+      ->check(CLI::IsMember({"run", "sim"}));
+  cmd->add_option("--mode", o->mode, "--engine run: lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  cmd->add_flag("--netns", o->netns, "Pass --netns to `covernet run` (real packet loss on the transport)");
+  cmd->add_option("--out", o->out, "Experiment folder to write")->required();
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->callback([o, &exit_code] { exit_code = run_experiment(*o); });
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,125 @@
+#include "commands/plan_ropes_command.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "ropeway/planner/monitoring_points_csv.hpp"
+#include "ropeway/planner/plan_json.hpp"
+#include "ropeway/planner/plan_svg.hpp"
+#include "exit_codes.hpp"
+
+namespace covernet::cli {
+
+namespace {
+struct PlanRopesOptions {
+  std::string points;
+  double rd = 10.0;
+  double lmax = 10.0;
+  double theta_deg = 90.0;
+  double q = 0.75;
+  std::string method = "proposed";
+  std::string out;
+  std::string svg;
+  unsigned threads = 0;
+};
+
+// The first bad flag with its allowed range, or empty.
+std::string flag_problem(const PlanRopesOptions& o) {
+  std::ostringstream m;
+  if (!(o.rd > 0.0) || !std::isfinite(o.rd)) {
+    m << "--rd must be > 0 (metres), got " << o.rd;
+  } else if (!(o.lmax > 0.0) || !std::isfinite(o.lmax)) {
+    m << "--lmax must be > 0 (metres), got " << o.lmax;
+  } else if (!(o.theta_deg > 0.0 && o.theta_deg <= 180.0)) {
+    m << "--theta-deg must be in (0, 180], got " << o.theta_deg;
+  } else if (!(o.q >= 0.0 && o.q <= 1.0)) {
+    m << "--q must be in [0, 1], got " << o.q;
+  }
+  return m.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+int run_plan_ropes(const PlanRopesOptions& o) {
+  if (const std::string problem = flag_problem(o); !problem.empty()) {
+    std::cerr << "covernet plan-ropes: " << problem << "\n";
+    return kExitBadInput;
+  }
+  std::vector<core::Vec3> points;
+  try {
+    points = core::read_monitoring_points(o.points);
+  } catch (const core::PointsCsvError& e) {
+    std::cerr << "covernet plan-ropes: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  core::RopeParameters params;
+  params.rd = o.rd;
+  params.lmax = o.lmax;
+  params.theta = o.theta_deg * std::numbers::pi / 180.0;
+  params.q = o.q;
+
+  const core::PlanReport report = core::make_plan_report(o.method, points, params, o.threads);
+  write_text(o.out, core::plan_json(report).dump(1) + "\n");
+  std::cout << "wrote    " << o.out << "\n";
+  if (!o.svg.empty()) {
+    const std::string title = o.method + ", q = " + std::to_string(o.q).substr(0, 4) + ": " +
+                              std::to_string(report.metrics.n_ropes) + " ropes";
+    write_text(o.svg, core::plan_svg(points, report.plan, title));
+    std::cout << "wrote    " << o.svg << "\n";
+  }
+  const core::PlanMetrics& m = report.metrics;
+  std::printf("%s: %zu monitoring points -> %zu merged points, %zu ropes (= cameras), angle rate "
+              "%.1f %%, movable mean %.2f m, min %.2f m\n",
+              o.method.c_str(), points.size(), m.n_merged, m.n_ropes, 100.0 * m.angle_rate,
+              m.movable_mean, m.movable_min);
+  if (!report.violations.empty()) {
+    std::cerr << "covernet plan-ropes: the plan breaks " << report.violations.size()
+              << " constraint(s) of SPEC §6:\n";
+    for (const auto& v : report.violations) std::cerr << "  " << v << "\n";
+    return kExitFailure;
+  }
+  std::cout << "constraints ok (independent checker)\n";
+  return kExitOk;
+}
+}  // namespace
+
+void register_plan_ropes_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanRopesOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan-ropes", "Seed 001: where to hang ropes for rope cameras over monitoring points");
+  cmd->add_option("points", options->points, "Monitoring points CSV: x,y[,z] per row")->required();
+  cmd->add_option("--rd", options->rd, "Camera range r_d [m] (> 0)")->capture_default_str();
+  cmd->add_option("--lmax", options->lmax, "Longest rope l_max [m] (> 0)")->capture_default_str();
+  cmd->add_option("--theta-deg", options->theta_deg, "Wanted angle between ropes [deg] (0, 180]")
+      ->capture_default_str();
+  cmd->add_option("--q", options->q, "Merging coefficient q in [0, 1]")->capture_default_str();
+  cmd->add_option("--method", options->method, "proposed (the paper's) or kmeans (baseline)")
+      ->check(CLI::IsMember({"proposed", "kmeans"}))
+      ->capture_default_str();
+  cmd->add_option("--out", options->out, "plan.json to write")->required();
+  cmd->add_option("--svg", options->svg, "Also draw the plan (plan view) to this SVG");
+  cmd->add_option("--threads", options->threads, "Worker threads for the proposed method's restarts (0: one per core)")
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] {
+    try {
+      exit_code = run_plan_ropes(*options);
+    } catch (const std::exception& e) {
+      std::cerr << "covernet plan-ropes: " << e.what() << "\n";
+      exit_code = kExitFailure;
+    }
+  });
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,114 @@
+#include "commands/plan_scatter_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scatter/planner/scatter_experiment.hpp"
+#include "scatter/planner/scatter_output.hpp"
+#include "exit_codes.hpp"
+
+namespace covernet::cli {
+
+namespace {
+struct PlanScatterOptions {
+  std::vector<double> alpha{0.3, 0.2};
+  int sensors = 12;
+  int trials = 100;
+  std::uint64_t seed = 1;
+  int grid = 5;
+  int quadrature = 7;
+  std::string objective = "delta";
+  unsigned threads = 0;
+  std::string out;
+};
+
+int run_plan_scatter(const PlanScatterOptions& o) {
+  if (o.alpha.size() != 2) {
+    std::cerr << "covernet plan-scatter: --alpha needs two numbers AX,AY, got " << o.alpha.size()
+              << "\n";
+    return kExitBadInput;
+  }
+  core::ScatterConfig config;
+  config.alpha_x = o.alpha[0];
+  config.alpha_y = o.alpha[1];
+  config.sensors = o.sensors;
+  config.trials = o.trials;
+  config.seed = o.seed;
+  config.grid = o.grid;
+  config.quadrature_order = o.quadrature;
+  config.threads = o.threads;
+  config.objective = o.objective == "ratio" ? core::SmiObjective::expected_ratio
+                                            : core::SmiObjective::expected_delta;
+  if (const auto problem = core::validate(config)) {
+    std::cerr << "covernet plan-scatter: " << *problem << "\n";
+    return kExitBadInput;
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  const int step = std::max(1, config.trials / 10);
+  const auto result = core::run_scatter_experiment(config, [&](int done, int total) {
+    // A line per tenth keeps long runs visibly alive without flooding logs.
+    if (done % step == 0 || done == total) {
+      std::printf("trials %d/%d\n", done, total);
+      std::fflush(stdout);
+    }
+  });
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  std::printf("\n(alpha_x, alpha_y) = (%g, %g), %d trials, seed %llu, %.2f s\n", config.alpha_x,
+              config.alpha_y, config.trials, static_cast<unsigned long long>(config.seed), wall);
+  std::printf("%-7s %7s %11s %9s %12s %10s\n", "method", "sensors", "mean_cum_d", "sem",
+              "diff_vs_mi", "paired_sem");
+  for (const auto& r : result.rows) {
+    std::printf("%-7s %7d %11.4f %9.4f %+12.4f %10.4f\n", core::to_string(r.method).c_str(),
+                r.sensors, r.mean, r.sem, r.paired_diff_vs_mi, r.paired_sem_vs_mi);
+  }
+  for (const auto& path : core::write_scatter_outputs(o.out, result)) {
+    std::cout << "wrote    " << path.string() << "\n";
+  }
+  return kExitOk;
+}
+}  // namespace
+
+void register_plan_scatter_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanScatterOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan-scatter",
+      "Seed 002, Fig. 5: SMI vs MI greedy vs random sensor scattering by drone");
+  cmd->add_option("--alpha", options->alpha, "Scatter growth per metre flown, AX,AY (>= 0)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--sensors", options->sensors, "Sensors dropped per trial (<= candidates)")
+      ->capture_default_str();
+  cmd->add_option("--trials", options->trials, "Trials per method (>= 1)")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the landing draws")->capture_default_str();
+  cmd->add_option("--grid", options->grid, "Candidate grid edge (grid x grid, 1 m apart)")
+      ->capture_default_str();
+  cmd->add_option("--quadrature", options->quadrature,
+                  "Gauss-Hermite nodes per axis for SMI's expectation")
+      ->capture_default_str();
+  cmd->add_option("--objective", options->objective,
+                  "SMI objective: delta = E[1/2 log ratio], ratio = eq. (6) literally, E[ratio]")
+      ->check(CLI::IsMember({"delta", "ratio"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  cmd->add_option("--out", options->out, "Folder to write scatter.csv and scatter.svg to")
+      ->required();
+  cmd->callback([options, &exit_code] {
+    try {
+      exit_code = run_plan_scatter(*options);
+    } catch (const std::exception& e) {
+      std::cerr << "covernet plan-scatter: " << e.what() << "\n";
+      exit_code = kExitFailure;
+    }
+  });
+}
+
+}  // namespace covernet::cli

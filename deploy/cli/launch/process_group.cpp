@@ -1,0 +1,173 @@
+#include "launch/process_group.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace covernet::cli {
+
+ProcessGroup::~ProcessGroup() { kill_all(); }
+
+pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path,
+                          std::optional<unsigned> participant_id) {
+  // Built before fork: between fork and exec the child may only make
+  // async-signal-safe calls (the launcher has DDS threads), so no setenv.
+  const std::string id_var = "COVERNET_PARTICIPANT_ID=";
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (!participant_id || std::strncmp(*e, id_var.c_str(), id_var.size()) != 0) env_text.emplace_back(*e);
+  }
+  if (participant_id) env_text.push_back(id_var + std::to_string(*participant_id));
+  std::vector<char*> env;
+  for (std::string& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
+  const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(log);
+    throw std::runtime_error("fork failed for " + argv[0] + ": " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    dup2(log, STDOUT_FILENO);
+    dup2(log, STDERR_FILENO);
+    // Its own process group: a Ctrl-C at the terminal reaches the launcher,
+    // which then stops the children in order instead of all dying at once.
+    setpgid(0, 0);
+    execve(args[0], args.data(), env.data());
+    std::fprintf(stderr, "exec %s failed: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  close(log);
+  return pid;
+}
+
+void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv,
+                         const std::string& log_path) {
+  if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
+    throw std::runtime_error("cannot start " + name + ": " + (argv.empty() ? "" : argv[0]) +
+                             " is not an executable (is the build complete?)");
+  }
+  const pid_t pid = spawn(argv, log_path);
+  children_.push_back(Child{name, argv, log_path, pid, true, 0});
+}
+
+void ProcessGroup::restart(const std::string& name) {
+  for (Child& c : children_) {
+    if (c.name != name || c.running) continue;
+    std::optional<unsigned> id;
+    if (fresh_ids_ && next_participant_id_ <= last_participant_id_) id = next_participant_id_++;
+    c.pid = spawn(c.argv, c.log_path, id);
+    c.running = true;
+    c.down_on_purpose = false;
+    c.status = 0;
+  }
+}
+
+void ProcessGroup::fresh_participant_ids_on_restart(unsigned first, unsigned last) {
+  fresh_ids_ = true;
+  next_participant_id_ = first;
+  last_participant_id_ = last;
+}
+
+void ProcessGroup::kill_on_purpose(const std::string& name) {
+  for (Child& c : children_) {
+    if (c.name != name || !c.running) continue;
+    kill(c.pid, SIGKILL);
+    int status = 0;
+    waitpid(c.pid, &status, 0);
+    c.running = false;
+    c.down_on_purpose = true;
+    c.status = status;
+  }
+}
+
+bool ProcessGroup::signal(const std::string& name, int sig) {
+  bool sent = false;
+  for (Child& c : children_) {
+    if (c.name == name && c.running) sent = kill(c.pid, sig) == 0 || sent;
+  }
+  return sent;
+}
+
+void ProcessGroup::reap(bool block) {
+  for (Child& c : children_) {
+    if (!c.running) continue;
+    int status = 0;
+    const pid_t r = waitpid(c.pid, &status, block ? 0 : WNOHANG);
+    if (r == c.pid) {
+      c.running = false;
+      c.status = status;
+    }
+  }
+}
+
+std::string ProcessGroup::describe(const Child& c) {
+  std::string how;
+  if (WIFEXITED(c.status)) {
+    how = "exited with code " + std::to_string(WEXITSTATUS(c.status));
+  } else if (WIFSIGNALED(c.status)) {
+    how = std::string("was killed by signal ") + strsignal(WTERMSIG(c.status));
+  } else {
+    how = "ended";
+  }
+  return c.name + " " + how + "; log: " + c.log_path;
+}
+
+std::optional<ProcessGroup::Failure> ProcessGroup::first_failure() {
+  reap(false);
+  for (const Child& c : children_) {
+    if (!c.running && !c.down_on_purpose) return Failure{c.name, describe(c)};
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> ProcessGroup::finish(std::chrono::milliseconds grace) {
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  for (;;) {
+    reap(false);
+    bool any = false;
+    for (const Child& c : children_) any = any || c.running;
+    if (!any || std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill_all();
+  std::vector<std::string> failed;
+  for (const Child& c : children_) {
+    if (c.down_on_purpose) continue;
+    if (!(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) failed.push_back(describe(c));
+  }
+  return failed;
+}
+
+void ProcessGroup::kill_all() {
+  for (Child& c : children_) {
+    if (!c.running) continue;
+    kill(c.pid, SIGTERM);
+    kill(c.pid, SIGCONT);  // a frozen child must run to act on it
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  for (;;) {
+    reap(false);
+    bool any = false;
+    for (const Child& c : children_) any = any || c.running;
+    if (!any) return;
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (Child& c : children_) {
+    if (c.running) kill(c.pid, SIGKILL);
+  }
+  reap(true);
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,24 @@
+#include "launch/sim_options.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "area/mission_summary.hpp"
+
+namespace covernet::cli {
+
+core::SimulationOptions prepare_simulation(const SimOptions& o) {
+  core::reset_run_folder(o.out);
+  core::SimulationOptions options;
+  if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";
+  options.skip_idle = !o.every_step;
+  return options;
+}
+
+void note_ignored_faults(std::size_t count) {
+  if (count == 0) return;
+  std::cerr << "covernet sim: note: " << count
+            << " fault(s) ignored: nothing dies in one process (`covernet run` injects them)\n";
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,148 @@
+#include "netns/netns_session.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "launch/system_tool.hpp"
+
+namespace covernet::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int outage_at(const core::LinkSpec& spec, double t) {
+  for (std::size_t i = 0; i < spec.outages.size(); ++i) {
+    if (spec.outages[i].start <= t && t < spec.outages[i].end) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+}  // namespace
+
+NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, std::vector<HostLink> links,
+                           const fs::path& run_dir, NetnsSessionOptions options)
+    : options_(options), run_dir_(run_dir), links_(std::move(links)) {
+  if (const std::string why = netns_unavailable_reason(); !why.empty()) throw NetnsError(why);
+  if (options_.discovery == NetnsDiscovery::server && find_tool("fast-discovery-server").empty()) {
+    throw NetnsError("--discovery server needs /usr/bin/fast-discovery-server (Debian package fastdds-tools)");
+  }
+  remove_netns_leftovers();
+  std::vector<std::string> agents;
+  std::string ground_station;
+  for (const core::AgentSpec& a : mission_agents) {
+    agents.push_back(a.id);
+    if (a.role == "ground_station") ground_station = a.id;
+  }
+  NetnsPlan plan = plan_netns(static_cast<int>(getpid()), agents);
+  for (const NetnsHost& h : plan.hosts) address_of_[h.name] = h.address;
+
+  // Profiles first: writing files can fail without anything to undo.
+  fs::create_directories(run_dir_ / "netns");
+  NetnsProfileOptions profile;
+  profile.discovery = options_.discovery;
+  for (const NetnsHost& h : plan.hosts) profile.peer_addresses.push_back(h.address);
+  if (options_.discovery == NetnsDiscovery::server) {
+    profile.server_address = address_of_.at(ground_station);
+    std::ofstream(run_dir_ / "netns" / "discovery-server.xml")
+        << netns_discovery_server_profile(profile.server_address);
+  }
+  for (const NetnsHost& h : plan.hosts) {
+    profile.own_address = h.address;
+    std::ofstream(run_dir_ / "netns" / (h.name + ".xml")) << netns_fastdds_profile(profile);
+  }
+
+  topology_ = std::make_unique<NetnsTopology>(std::move(plan));
+  down_.assign(links_.size(), false);
+  outage_index_.assign(links_.size(), -1);
+  down_since_.assign(links_.size(), {});
+  capped_.assign(links_.size(), false);
+  apply(down_);
+  at_sim_time(0.0);
+
+  if (options_.discovery == NetnsDiscovery::server) {
+    server_ = std::make_unique<ProcessGroup>();
+    std::vector<std::string> argv = topology_->exec_prefix(ground_station);
+    argv.push_back(find_tool("fast-discovery-server"));
+    argv.push_back("-x");
+    argv.push_back(fs::absolute(run_dir_ / "netns" / "discovery-server.xml").string());
+    server_->start("discovery-server", argv, (run_dir_ / "logs" / "discovery-server.log").string());
+  }
+}
+
+NetnsSession::~NetnsSession() {
+  server_.reset();
+  topology_.reset();
+}
+
+fs::path NetnsSession::profile_of(const std::string& host) const {
+  return fs::absolute(run_dir_ / "netns" / (host + ".xml"));
+}
+
+std::vector<std::string> NetnsSession::command_for(const std::string& agent,
+                                                   const std::vector<std::string>& argv) const {
+  if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
+    throw NetnsError("cannot start " + agent + ": " + (argv.empty() ? "" : argv[0]) +
+                     " is not an executable (is the build complete?)");
+  }
+  std::vector<std::string> wrapped = topology_->exec_prefix(agent);
+  wrapped.push_back(find_tool("env"));
+  wrapped.push_back("COVERNET_FASTDDS_PROFILE=" + profile_of(agent).string());
+  wrapped.insert(wrapped.end(), argv.begin(), argv.end());
+  return wrapped;
+}
+
+fs::path NetnsSession::enter_clock_host() {
+  topology_->enter(kClockHost);
+  return profile_of(kClockHost);
+}
+
+void NetnsSession::apply(const std::vector<bool>& down) {
+  auto rules = host_rules(links_, address_of_, down);
+  // Hosts whose rules went away get an empty table, so nothing stale stays loaded.
+  for (const auto& [host, _] : loaded_) rules.try_emplace(host);
+  for (const auto& [host, r] : rules) {
+    auto it = loaded_.find(host);
+    if (it != loaded_.end() && it->second == r) continue;
+    if (it != loaded_.end()) dropped_before_reloads_ += cli::dropped_packets(topology_->list_rules(host));
+    topology_->load_rules(host, nft_ruleset(r));
+    loaded_[host] = r;
+  }
+  down_ = down;
+}
+
+void NetnsSession::at_sim_time(double t) {
+  last_time_ = t;
+  std::vector<bool> down(links_.size(), false);
+  const auto now = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const int o = outage_at(links_[i].spec, t);
+    if (o != outage_index_[i]) {
+      outage_index_[i] = o;
+      down_since_[i] = now;
+      capped_[i] = false;
+    }
+    if (o >= 0 && options_.lockstep && now - down_since_[i] >= options_.lockstep_outage_cap) capped_[i] = true;
+    down[i] = o >= 0 && !capped_[i];
+  }
+  if (down != down_) apply(down);
+}
+
+void NetnsSession::poll() {
+  if (options_.lockstep) at_sim_time(last_time_);
+}
+
+std::uint64_t NetnsSession::dropped_packets() {
+  std::uint64_t total = dropped_before_reloads_;
+  for (const auto& [host, _] : loaded_) total += cli::dropped_packets(topology_->list_rules(host));
+  return total;
+}
+
+std::string NetnsSession::failure() {
+  if (!server_) return "";
+  if (auto f = server_->first_failure()) return "the Discovery Server stopped: " + f->description;
+  return "";
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,88 @@
+#include "netns/packet_loss_rules.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace covernet::cli {
+
+std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
+                                         const core::AreaScenario& scenario) {
+  std::string gn;
+  std::string gateway;
+  std::string ground;
+  for (const core::AgentSpec& a : agents) {
+    if (a.role == "gn") gn = a.id;
+    if (a.role == "gateway") gateway = a.id;
+    if (a.role == "ground_station") ground = a.id;
+  }
+  std::vector<HostLink> links;
+  for (const core::AgentSpec& a : agents) {
+    if (a.role == "sn" && !gn.empty()) links.push_back({"sn_gn", a.id, gn, scenario.sn_gn});
+  }
+  if (!gn.empty() && !gateway.empty()) links.push_back({"gn_gateway", gn, gateway, scenario.gn_gateway});
+  if (!gateway.empty() && !ground.empty()) {
+    links.push_back({"gateway_ground", gateway, ground, scenario.gateway_ground});
+  }
+  return links;
+}
+
+std::string nft_ruleset(const std::vector<PeerRule>& rules) {
+  std::ostringstream s;
+  // Declaring the table first makes the delete valid when it does not exist
+  // yet; nft applies the whole script as one transaction.
+  s << "table inet " << kNftTable << " {}\n"
+    << "delete table inet " << kNftTable << "\n"
+    << "table inet " << kNftTable << " {\n"
+    << "  chain output {\n"
+    << "    type filter hook output priority 0; policy accept;\n";
+  for (const PeerRule& r : rules) {
+    if (!(r.loss >= 0.0 && r.loss < 1.0)) {
+      throw std::invalid_argument("packet loss for " + r.peer_address + " must be in [0, 1)");
+    }
+    const std::string to = "    ip daddr " + r.peer_address;
+    if (r.down) {
+      s << to << " counter drop\n";
+      continue;
+    }
+    // Permille: numgen's modulus must be an integer.
+    const long permille = std::lround(r.loss * 1000.0);
+    if (permille > 0) s << to << " numgen random mod 1000 < " << permille << " counter drop\n";
+    if (r.bytes_per_second > 0) s << to << " limit rate over " << r.bytes_per_second << " bytes/second counter drop\n";
+  }
+  s << "  }\n}\n";
+  return s.str();
+}
+
+std::map<std::string, std::vector<PeerRule>> host_rules(const std::vector<HostLink>& links,
+                                                        const std::map<std::string, std::string>& address_of,
+                                                        const std::vector<bool>& link_down) {
+  std::map<std::string, std::vector<PeerRule>> rules;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const HostLink& l = links[i];
+    const bool down = i < link_down.size() && link_down[i];
+    const auto bytes = static_cast<std::uint64_t>(l.spec.bandwidth);
+    if (!down && l.spec.packet_loss <= 0.0 && bytes == 0) continue;
+    for (const auto& [from, to] : {std::pair{l.a, l.b}, std::pair{l.b, l.a}}) {
+      rules[from].push_back(PeerRule{address_of.at(to), l.spec.packet_loss, bytes, down});
+    }
+  }
+  return rules;
+}
+
+
+std::uint64_t dropped_packets(const std::string& listing) {
+  std::uint64_t total = 0;
+  const std::string key = "counter packets ";
+  for (std::size_t at = listing.find(key); at != std::string::npos; at = listing.find(key, at + 1)) {
+    std::size_t pos = at + key.size();
+    std::uint64_t n = 0;
+    while (pos < listing.size() && listing[pos] >= '0' && listing[pos] <= '9') {
+      n = n * 10 + static_cast<std::uint64_t>(listing[pos++] - '0');
+    }
+    total += n;
+  }
+  return total;
+}
+
+}  // namespace covernet::cli

@@ -1,0 +1,56 @@
+#pragma once
+// Real-network impairments of `covernet run --netns`: which hosts each
+// scenario link joins, and the nftables ruleset that imposes a link's packet
+// loss, bandwidth cap and outage in one host's namespace. Pure text
+// generation; netns_topology loads the result with `nft -f`.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/dtn/contact_model.hpp"
+#include "area/area_mission.hpp"
+
+namespace covernet::cli {
+
+// One scenario link between two hosts (for sn_gn: one per SN).
+struct HostLink {
+  std::string link;  // the scenario key: sn_gn, gn_gateway, gateway_ground
+  std::string a;     // agent ids
+  std::string b;
+  core::LinkSpec spec;
+};
+
+// Every host pair a scenario link joins, from the mission's agents.
+std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
+                                         const core::AreaScenario& scenario);
+
+// What one host does to the packets it sends to one peer.
+struct PeerRule {
+  std::string peer_address;
+  double loss = 0.0;                // drop this fraction at random
+  std::uint64_t bytes_per_second = 0;  // 0: no cap; above it, packets are dropped
+  bool down = false;                // drop everything (a real outage)
+  bool operator==(const PeerRule&) const = default;
+};
+
+// The nftables table every host namespace gets, replaced atomically on each load.
+inline constexpr const char* kNftTable = "covernet";
+
+// A complete `nft -f` script that replaces table inet covernet with an output
+// chain holding `rules`. Loss is applied on the sender's side, so a link with
+// loss p loses p of the packets in each direction. Throws
+// std::invalid_argument for a loss outside [0, 1).
+std::string nft_ruleset(const std::vector<PeerRule>& rules);
+
+// The rules of every host that has any, given the addresses of the hosts and
+// which of the links are down now (indices into `links`).
+std::map<std::string, std::vector<PeerRule>> host_rules(const std::vector<HostLink>& links,
+                                                        const std::map<std::string, std::string>& address_of,
+                                                        const std::vector<bool>& link_down);
+
+// The packets the rules dropped, summed over the counters of an `nft list` listing.
+std::uint64_t dropped_packets(const std::string& listing);
+
+}  // namespace covernet::cli

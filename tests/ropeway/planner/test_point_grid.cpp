@@ -1,0 +1,46 @@
+// The grid's range query equals brute force, before and after points leave play.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "ropeway/planner/point_grid.hpp"
+
+using namespace covernet::core;
+
+namespace {
+
+std::vector<std::size_t> brute(const std::vector<Vec3>& p, const std::vector<bool>& gone, Vec3 c, double r) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!gone[i] && dot(p[i] - c, p[i] - c) <= r * r) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(PointGrid, RangeQueryMatchesBruteForceAsPointsLeave) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-20, 60);
+  std::vector<Vec3> p;
+  for (int i = 0; i < 400; ++i) p.push_back({u(rng), u(rng), i % 3 == 0 ? 0.0 : u(rng) / 4});
+  p.push_back({1e5, 0, 0});  // one far outlier: the grid must coarsen, not explode
+  PointGrid grid(p, 3.0);
+  std::vector<bool> gone(p.size(), false);
+  for (int round = 0; round < 60; ++round) {
+    const Vec3 c{u(rng), u(rng), u(rng) / 4};
+    const double r = 2.0 + round % 13;
+    std::vector<std::size_t> got;
+    grid.for_each_within(c, r, [&](std::size_t i, double) { got.push_back(i); });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, brute(p, gone, c, r)) << "round " << round;
+    for (int k = 0; k < 5; ++k) {
+      const std::size_t i = rng() % p.size();
+      grid.remove(i);
+      gone[i] = true;
+      EXPECT_FALSE(grid.in_play(i));
+    }
+  }
+  EXPECT_EQ(grid.in_play_count(), static_cast<std::size_t>(std::count(gone.begin(), gone.end(), false)));
+}
+
+}  // namespace

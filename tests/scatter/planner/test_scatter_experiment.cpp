@@ -1,0 +1,93 @@
+// Seed 002's Fig. 5 experiment: validation, common random numbers, a result
+// independent of the thread count, and the paper's ordering for
+// (alpha_x, alpha_y) = (0.3, 0.2) judged on paired standard errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cstdio>
+
+#include "scatter/planner/scatter_experiment.hpp"
+#include "scatter/planner/scatter_output.hpp"
+
+namespace {
+using namespace covernet::core;
+
+TEST(ScatterExperiment, ValidatesItsConfiguration) {
+  ScatterConfig c;
+  EXPECT_FALSE(validate(c).has_value());
+  c.alpha_x = -0.1;
+  EXPECT_TRUE(validate(c).has_value());
+  c = {};
+  c.sensors = 26;
+  EXPECT_TRUE(validate(c).has_value());
+  c = {};
+  c.trials = 0;
+  EXPECT_TRUE(validate(c).has_value());
+  EXPECT_THROW(run_scatter_experiment(c), std::invalid_argument);
+}
+
+TEST(ScatterExperiment, MethodsShareLandingDrawsAndFirstTargetIsTheCentre) {
+  ScatterConfig c;
+  c.sensors = 6;
+  const auto smi = run_scatter_trial(c, ScatterMethod::smi, 3);
+  const auto mi = run_scatter_trial(c, ScatterMethod::mi, 3);
+  const auto rnd = run_scatter_trial(c, ScatterMethod::random, 3);
+  EXPECT_EQ(smi.targets[0], 12u);
+  EXPECT_EQ(mi.targets[0], 12u);
+  EXPECT_EQ(smi.landings[0], mi.landings[0]);
+  EXPECT_DOUBLE_EQ(smi.realised_delta[0], mi.realised_delta[0]);
+  // Same draw, different target: L(target)^-1 (landing - target) is the same z.
+  const auto grid = scatter_grid(5, 1.0);
+  const LandingModel landing{c.alpha_x, c.alpha_y, c.beta, default_scatter_start(5, 1.0)};
+  auto z_of = [&](const ScatterTrial& t, std::size_t k) -> Eigen::Vector2d {
+    const ScatterPoint target = grid[t.targets[k]];
+    return landing.covariance_factor(target).triangularView<Eigen::Lower>().solve(t.landings[k] - target);
+  };
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_LT((z_of(rnd, k) - z_of(mi, k)).norm(), 1e-12);
+    EXPECT_LT((z_of(smi, k) - z_of(mi, k)).norm(), 1e-12);
+  }
+  // Reproducible.
+  EXPECT_EQ(run_scatter_trial(c, ScatterMethod::smi, 3).realised_delta, smi.realised_delta);
+}
+
+TEST(ScatterExperiment, ResultDoesNotDependOnThreadCount) {
+  ScatterConfig c;
+  c.trials = 12;
+  c.sensors = 5;
+  c.quadrature_order = 3;
+  c.threads = 1;
+  const auto one = run_scatter_experiment(c);
+  c.threads = 3;
+  const auto three = run_scatter_experiment(c);
+  EXPECT_EQ(scatter_csv(one), scatter_csv(three));
+  ASSERT_EQ(one.rows.size(), 15u);
+  EXPECT_DOUBLE_EQ(one.row(ScatterMethod::mi, 3).paired_diff_vs_mi, 0.0);
+}
+
+// The paper (Fig. 5 left): SMI >= MI and >= random at every sensor count.
+// Judged per count on the paired difference over 1,000 trials with common
+// landings: SMI must beat random by more than 2 paired s.e., and must not be
+// below MI by more than 2 paired s.e. (the measured gap to MI is within noise;
+// docs/reproduction.md gives the numbers). Quadrature 5 x 5 keeps it quick.
+TEST(ScatterReproduction, SmiIsNotBelowMiAndAboveRandomAtEveryCount) {
+  ScatterConfig c;
+  c.alpha_x = 0.3;
+  c.alpha_y = 0.2;
+  c.trials = 1000;
+  c.sensors = 12;
+  c.quadrature_order = 5;
+  const auto r = run_scatter_experiment(c);
+  for (int k = 1; k <= c.sensors; ++k) {
+    const auto& smi = r.row(ScatterMethod::smi, k);
+    const auto& rnd = r.row(ScatterMethod::random, k);
+    std::printf("k=%2d smi %.4f  smi-mi %+.4f (se %.4f)  random-mi %+.4f (se %.4f)\n", k, smi.mean,
+                smi.paired_diff_vs_mi, smi.paired_sem_vs_mi, rnd.paired_diff_vs_mi, rnd.paired_sem_vs_mi);
+    EXPECT_GE(smi.paired_diff_vs_mi, -2.0 * smi.paired_sem_vs_mi) << "SMI below MI at " << k;
+    // SMI - random = (SMI - MI) - (random - MI); its s.e. bounded by the sum.
+    const double diff = smi.paired_diff_vs_mi - rnd.paired_diff_vs_mi;
+    EXPECT_GT(diff, 2.0 * (smi.paired_sem_vs_mi + rnd.paired_sem_vs_mi)) << "SMI not above random at " << k;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,161 @@
+// Seed 002's planners: Krause's delta against a log-determinant MI, the MI
+// objective's submodularity, lazy greedy against plain greedy, SMI's batched
+// expectation against a node-by-node one, and SMI collapsing onto MI when the
+// landing scatter vanishes.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "scatter/planner/landing_model.hpp"
+#include "scatter/planner/mi_greedy.hpp"
+#include "scatter/planner/scatter_experiment.hpp"
+#include "scatter/planner/scatter_gp.hpp"
+#include "scatter/planner/smi_planner.hpp"
+
+namespace {
+using namespace covernet::core;
+
+double log_det(const RbfKernel& k, const std::vector<ScatterPoint>& s) {
+  if (s.empty()) return 0.0;
+  const auto n = static_cast<Eigen::Index>(s.size());
+  Eigen::MatrixXd m(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) m(i, j) = k(s[i], s[j]);
+  const Eigen::MatrixXd l = Eigen::LLT<Eigen::MatrixXd>(m).matrixL();
+  return 2.0 * l.diagonal().array().log().sum();
+}
+
+// MI(A) = I(A; V \ A) = H(A) + H(V \ A) - H(V), from log-determinants; A as a bit mask.
+double mutual_information(const RbfKernel& k, const std::vector<ScatterPoint>& v, unsigned a) {
+  std::vector<ScatterPoint> in, out;
+  for (std::size_t i = 0; i < v.size(); ++i) ((a >> i) & 1u ? in : out).push_back(v[i]);
+  return 0.5 * (log_det(k, in) + log_det(k, out) - log_det(k, v));
+}
+
+ScatterGp state_with(const std::vector<ScatterPoint>& v, unsigned a) {
+  ScatterGp gp(v, RbfKernel{});
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if ((a >> i) & 1u) gp.place(v[i]);
+  return gp;
+}
+
+std::vector<ScatterPoint> random_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 3.0);
+  std::vector<ScatterPoint> v;
+  for (std::size_t i = 0; i < n; ++i) v.emplace_back(u(rng), u(rng));
+  return v;
+}
+
+TEST(ScatterMi, DeltaIsTheIncrementOfLogDetMutualInformation) {
+  const auto v = random_points(7, 5);
+  const RbfKernel k;
+  for (unsigned a : {0u, 0b1u, 0b100101u, 0b11u}) {
+    const ScatterGp gp = state_with(v, a);
+    for (std::size_t y = 0; y < v.size(); ++y) {
+      if ((a >> y) & 1u) continue;
+      const double inc = mutual_information(k, v, a | (1u << y)) - mutual_information(k, v, a);
+      EXPECT_NEAR(gp.delta_at_candidate(y), inc, 1e-9) << "A=" << a << " y=" << y;
+    }
+  }
+}
+
+TEST(ScatterMi, ObjectiveIsSubmodularAndGainsArePositiveWhileSmall) {
+  const auto v = random_points(8, 9);
+  const unsigned all = (1u << v.size()) - 1u;
+  int pairs = 0;
+  for (unsigned b = 0; b <= all; ++b) {
+    if (__builtin_popcount(b) > 3) continue;
+    const ScatterGp gb = state_with(v, b);
+    for (unsigned a = b;; a = (a - 1) & b) {  // every subset a of b
+      const ScatterGp ga = state_with(v, a);
+      for (std::size_t y = 0; y < v.size(); ++y) {
+        if ((b >> y) & 1u) continue;
+        // Diminishing returns: delta_y(A) >= delta_y(B) for A within B.
+        EXPECT_GE(ga.delta_at_candidate(y), gb.delta_at_candidate(y) - 1e-12);
+        ++pairs;
+      }
+      if (a == 0) break;
+    }
+  }
+  EXPECT_GT(pairs, 1000);
+  // Approximately monotone: on the paper's grid the greedy gains stay
+  // positive up to |V| / 2 sensors.
+  ScatterGp gp(scatter_grid(5, 1.0), RbfKernel{});
+  for (int i = 0; i < 12; ++i) {
+    const std::size_t y = greedy_mi_target(gp);
+    EXPECT_GT(gp.delta_at_candidate(y), 0.0) << "sensor " << i + 1;
+    gp.place(gp.candidates()[y]);
+  }
+}
+
+TEST(ScatterMi, LazyGreedyPicksWhatPlainGreedyPicks) {
+  const auto v = scatter_grid(5, 1.0);
+  for (const double spread : {0.0, 0.4}) {  // exact landings (many ties) and scattered
+    ScatterGp gp(v, RbfKernel{});
+    LazyGreedyMi lazy;
+    std::mt19937_64 rng(21);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::size_t plain_evaluations = 0;
+    for (int i = 0; i < 20; ++i) {
+      const std::size_t plain = greedy_mi_target(gp);
+      plain_evaluations += gp.unselected().size();
+      ASSERT_EQ(lazy.next(gp), plain) << "spread " << spread << " sensor " << i + 1;
+      gp.place(v[plain] + spread * ScatterPoint(n(rng), n(rng)));
+    }
+    EXPECT_LT(lazy.evaluations(), plain_evaluations);
+  }
+}
+
+TEST(ScatterSmi, BatchedExpectationMatchesNodeByNode) {
+  const auto v = scatter_grid(5, 1.0);
+  const LandingModel landing{0.3, 0.2, 0.01, {2.0, -2.0}};
+  const auto nodes = std::make_shared<const SmiNodes>(v, RbfKernel{}, landing, 5);
+  const auto rule = gauss_hermite_normal_2d(5);
+  for (const SmiObjective objective : {SmiObjective::expected_delta, SmiObjective::expected_ratio}) {
+    ScatterGp gp(v, RbfKernel{});
+    SmiPlanner smi(nodes, objective);
+    for (const ScatterPoint& p : {ScatterPoint(2.1, 1.8), ScatterPoint(0.4, 3.3), ScatterPoint(3.9, 0.2)}) {
+      const auto gains = smi.expected_gains(gp);
+      for (std::size_t i = 0; i < gp.unselected().size(); ++i) {
+        EXPECT_NEAR(gains[i], reference_expected_gain(gp, landing, rule, gp.unselected()[i], objective),
+                    1e-9);
+      }
+      gp.place(p);
+    }
+  }
+}
+
+TEST(ScatterSmi, EqualsMiGreedyWhenTheScatterVanishes) {
+  // alpha = 0 and a tiny beta: every landing is (almost) on target, so
+  // E[delta] is delta at the target. On a jittered grid there are no ties
+  // and the picks must coincide; on the symmetric grid SMI's pick must reach
+  // MI's best delta (mirror-image candidates may break a tie differently).
+  const LandingModel still{0.0, 0.0, 1e-14, {2.0, -2.0}};
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  std::vector<ScatterPoint> jittered = scatter_grid(5, 1.0);
+  for (auto& p : jittered) p += ScatterPoint(jitter(rng), jitter(rng));
+  for (const auto& v : {jittered, scatter_grid(5, 1.0)}) {
+    const bool symmetric = v[1] == ScatterPoint(1.0, 0.0);
+    ScatterGp gp(v, RbfKernel{});
+    SmiPlanner smi(std::make_shared<const SmiNodes>(v, RbfKernel{}, still, 3),
+                   SmiObjective::expected_delta);
+    gp.place(v[12]);
+    for (int i = 1; i < 12; ++i) {
+      const std::size_t mi = greedy_mi_target(gp);
+      const std::size_t pick = smi.next(gp);
+      if (symmetric) {
+        EXPECT_NEAR(gp.delta_at_candidate(pick), gp.delta_at_candidate(mi), 1e-6) << "sensor " << i + 1;
+      } else {
+        EXPECT_EQ(pick, mi) << "sensor " << i + 1;
+      }
+      gp.place(v[mi]);
+    }
+  }
+}
+
+}  // namespace
