@@ -1,4 +1,4 @@
-// covernet-gn: one gateway UAV of an area mission (see process/agent_process.hpp).
+// covernet-gn: one gateway UAV of an area mission (see kinds/agent_process.hpp).
 #include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "gn"); }

@@ -1,4 +1,4 @@
-// covernet-rope-camera: one rope camera of a ropeway mission (see process/agent_process.hpp).
+// covernet-rope-camera: one rope camera of a ropeway mission (see kinds/agent_process.hpp).
 #include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "rope_camera"); }

@@ -1,4 +1,4 @@
-// covernet-uav: one scatter drone (see process/agent_process.hpp).
+// covernet-uav: one scatter drone (see kinds/agent_process.hpp).
 #include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "uav"); }

@@ -1,4 +1,4 @@
-// covernet-gateway: the gateway that relays field data to the ground station (see process/agent_process.hpp).
+// covernet-gateway: the gateway that relays field data to the ground station (see kinds/agent_process.hpp).
 #include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "gateway"); }

@@ -1,4 +1,4 @@
-// covernet-ground-station: the ground station of any mission kind (see process/agent_process.hpp).
+// covernet-ground-station: the ground station of any mission kind (see kinds/agent_process.hpp).
 #include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) { return covernet::process::run_agent_process(argc, argv, "ground_station"); }

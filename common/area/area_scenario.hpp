@@ -11,6 +11,7 @@
 #include "core/dtn/contact_model.hpp"
 #include "area/sensing_plan.hpp"
 #include "core/mission/fault.hpp"
+#include "core/mission/station_ids.hpp"
 #include "core/scenario/yaml_reader.hpp"
 
 namespace covernet::core {
@@ -63,7 +64,5 @@ AreaScenario load_area_scenario_file(const std::string& path);
 // The agent ids of a mission, in a fixed order.
 std::string sn_id(int i);
 inline const std::string kGnId = "gn0";
-inline const std::string kGatewayId = "gateway";
-inline const std::string kGroundStationId = "ground_station";
 
 }  // namespace covernet::core

@@ -1,8 +1,6 @@
 #include "area/mission_summary.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
@@ -99,30 +97,6 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
   chart.add_reference_line(0.5, "0.5");
   chart.add_reference_line(0.85, "0.85");
   return chart.to_svg();
-}
-
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void reset_run_folder(const std::string& dir) {
-  const std::filesystem::path root(dir);
-  for (const char* stale : {"stores", "logs", "dashboard", "netns", "mscr.csv", "summary.json", "mscr.svg",
-                            "scatter_run.csv", "scatter_map.svg", "coverage.csv", "coverage.json"}) {
-    std::filesystem::remove_all(root / stale);
-  }
-  std::filesystem::create_directories(root);
 }
 
 void write_run_folder(const std::string& dir, const MissionSummary& summary,

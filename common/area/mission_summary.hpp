@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/step/agent.hpp"
+#include "core/mission/run_folder.hpp"
 #include "core/mscr/mscr_timeline.hpp"
 
 namespace covernet::core {
@@ -46,15 +47,6 @@ nlohmann::json to_json(const MissionSummary& summary);
 
 // An SVG of MSCR and r_1..r_N against sim time.
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title);
-
-// Writes `text` to `path` as is; throws std::runtime_error naming the path.
-void write_text_file(const std::filesystem::path& path, const std::string& text);
-// The whole file as is; throws std::runtime_error naming the path.
-std::string read_text_file(const std::filesystem::path& path);
-
-// Empties what an earlier run left in dir (stores, logs, outputs): a run
-// folder describes one run, and old stores would otherwise be resumed.
-void reset_run_folder(const std::string& dir);
 
 // Writes summary.json, mscr.svg and (unless the ground station already wrote
 // it during the run) mscr.csv into dir, which is created if missing.

@@ -1,23 +1,24 @@
-# covernet_dds: the only code in covernet that includes Fast DDS headers.
-add_library(covernet_dds STATIC
-  agent_liveliness.cpp
-  coverage_status_publisher.cpp
-  envelope_conversion.cpp
-  impaired_outbox.cpp
-  lockstep_agent_host.cpp
-  lockstep_clock.cpp
-  mission_monitor.cpp
-  mscr_status_publisher.cpp
-  participant.cpp
-  heartbeat.cpp
-  qos.cpp
-  state_writer.cpp
-  untyped_writer.cpp
-  untyped_reader.cpp
+# covernet_dds: the only code in covernet that includes Fast DDS headers; it sees
+# no mission kind (area/, ropeway/, scatter/), only the core mechanisms.
+covernet_layer(NAME covernet_dds DIR dds
+  SOURCES
+    agent_liveliness.cpp
+    coverage_status_publisher.cpp
+    envelope_conversion.cpp
+    impaired_outbox.cpp
+    lockstep_agent_host.cpp
+    lockstep_clock.cpp
+    mission_monitor.cpp
+    mscr_status_publisher.cpp
+    participant.cpp
+    heartbeat.cpp
+    qos.cpp
+    state_writer.cpp
+    untyped_writer.cpp
+    untyped_reader.cpp
+  DEPS covernet_step covernet_dtn covernet_lockstep covernet_coverage covernet_mscr
+  LIBS covernet_idl fastrtps spdlog::spdlog
 )
-target_include_directories(covernet_dds PUBLIC ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(covernet_dds PUBLIC covernet_core covernet_idl fastrtps spdlog::spdlog)
-covernet_target_options(covernet_dds)
 
 # Programs find their profile at <exe dir>/../share/covernet/fastdds/, so the build
 # tree mirrors the install layout (bin/ and tests/ are both one level below the root).

@@ -1,7 +1,7 @@
 #pragma once
 // A generated IDL sample as the bytes DDS would put on the wire (CDR, with
 // its encapsulation header), and back: for keeping samples on disk (see
-// core/dtn/published_steps_log.hpp). Throws DdsError if the bytes are not a T.
+// core/lockstep/published_steps_log.hpp). Throws DdsError if the bytes are not a T.
 
 #include <cstring>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // An agent host's envelope writer with the application-level transport model
-// in front (core/dtn/transport_delay.hpp): an envelope to a peer whose link
+// in front (core/lockstep/transport_delay.hpp): an envelope to a peer whose link
 // has packet_loss or a bandwidth cap is held back for its modelled delay and
 // published once that has passed, in sending order per link (one reliable
 // writer delivers in order: a repaired sample holds back the ones after it).

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "area/area_scenario.hpp"
+#include "core/mission/station_ids.hpp"
 #include "core/relay/field_gateway.hpp"
 
 namespace covernet::core {

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "area/area_scenario.hpp"
+#include "core/mission/station_ids.hpp"
 #include "core/mission/link_spec_reader.hpp"
 #include "ropeway/planner/monitoring_points_csv.hpp"
 #include "ropeway/planner/plan_checker.hpp"

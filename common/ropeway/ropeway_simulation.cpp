@@ -1,6 +1,6 @@
 #include "ropeway/ropeway_simulation.hpp"
 
-#include "area/area_scenario.hpp"  // kGroundStationId
+#include "core/mission/station_ids.hpp"  // kGroundStationId
 #include "core/mission/fault_schedule.hpp"
 #include "ropeway/ropeway_mission.hpp"
 #include "ropeway/ropeway_output.hpp"

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "area/area_scenario.hpp"
+#include "core/mission/station_ids.hpp"
 
 namespace covernet::core {
 

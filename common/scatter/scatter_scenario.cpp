@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "area/area_scenario.hpp"  // kGroundStationId
+#include "core/mission/station_ids.hpp"  // kGroundStationId
 #include "scatter/planner/scatter_gp.hpp"
 
 namespace covernet::core {

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "area/area_scenario.hpp"  // kGroundStationId
+#include "core/mission/station_ids.hpp"  // kGroundStationId
 #include "scatter/scatter_mission.hpp"
 #include "core/mission/run_end.hpp"
 #include "core/mission/simulated_agents.hpp"

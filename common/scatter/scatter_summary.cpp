@@ -1,6 +1,6 @@
 #include "scatter/scatter_summary.hpp"
 
-#include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 #include "scatter/scatter_map.hpp"
 
 namespace covernet::core {

@@ -17,8 +17,9 @@ add_custom_command(
   DEPENDS ${DASHBOARD_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
   COMMENT "Embedding the dashboard page"
   VERBATIM)
-add_library(covernet_web STATIC dashboard_server.cpp ${ASSETS_HEADER})
-target_include_directories(covernet_web PUBLIC ${PROJECT_SOURCE_DIR}/common
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(covernet_web PUBLIC covernet_core PkgConfig::HTTPLIB Threads::Threads)
-covernet_target_options(covernet_web)
+covernet_layer(NAME covernet_web DIR web
+  SOURCES dashboard_server.cpp ${ASSETS_HEADER}
+  DEPS covernet_dashboard
+  LIBS PkgConfig::HTTPLIB Threads::Threads
+)
+target_include_directories(covernet_web PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

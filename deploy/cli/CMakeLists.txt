@@ -1,41 +1,45 @@
-# `covernet`: the front door (offline tools now; launcher with the area mission).
+# `covernet`: the front door. commands/ holds one file pair per subcommand,
+# launch/ what starts and supervises a run (launch plan, process group, fault
+# injector, run outputs, summary printer), netns/ the private network namespaces
+# (addresses, topology, nft loss rules, Fast DDS profiles, link heartbeat).
+# Includes are rooted here: "commands/...", "launch/...", "netns/...".
 # The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
 # profiles; the process group), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
-  link_heartbeat.cpp
-  netns_fastdds_profile.cpp
-  netns_plan.cpp
-  packet_loss_rules.cpp
-  process_group.cpp
+  netns/link_heartbeat.cpp
+  netns/netns_fastdds_profile.cpp
+  netns/netns_plan.cpp
+  netns/packet_loss_rules.cpp
+  launch/process_group.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(covernet_cli_netns PUBLIC covernet_core)
+target_link_libraries(covernet_cli_netns PUBLIC covernet_area)
 covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet
-  area_run_output.cpp
-  coverage_command.cpp
-  dashboard_options.cpp
-  experiment_command.cpp
-  fault_injector.cpp
-  figure_command.cpp
-  figure_ropes_command.cpp
-  launch_plan.cpp
+  commands/coverage_command.cpp
+  commands/experiment_command.cpp
+  commands/figure_command.cpp
+  commands/figure_ropes_command.cpp
+  commands/plan_ropes_command.cpp
+  commands/plan_scatter_command.cpp
+  commands/replay_command.cpp
+  commands/run_command.cpp
+  commands/sim_command.cpp
+  launch/area_run_output.cpp
+  launch/dashboard_options.cpp
+  launch/fault_injector.cpp
+  launch/launch_plan.cpp
+  launch/ropeway_run_output.cpp
+  launch/scatter_run_output.cpp
+  launch/shm_janitor.cpp
+  launch/sim_options.cpp
+  launch/summary_printer.cpp
+  launch/system_tool.cpp
+  netns/netns_session.cpp
+  netns/netns_topology.cpp
   main.cpp
-  netns_session.cpp
-  netns_topology.cpp
-  plan_ropes_command.cpp
-  plan_scatter_command.cpp
-  replay_command.cpp
-  ropeway_run_output.cpp
-  run_command.cpp
-  scatter_run_output.cpp
-  sim_options.cpp
-  shm_janitor.cpp
-  sim_command.cpp
-  summary_printer.cpp
-  system_tool.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_core covernet_dds covernet_web CLI11::CLI11 spdlog::spdlog
-  nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_area covernet_ropeway covernet_scatter
+  covernet_coverage covernet_dds covernet_web CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

@@ -6,5 +6,5 @@ add_executable(covernet-bench
   bench_ropeway.cpp
   bench_scatter.cpp
 )
-target_link_libraries(covernet-bench PRIVATE covernet_core benchmark::benchmark)
+target_link_libraries(covernet-bench PRIVATE covernet_dtn covernet_coverage covernet_mscr covernet_ropeway_planner covernet_scatter_planner benchmark::benchmark)
 covernet_target_options(covernet-bench)

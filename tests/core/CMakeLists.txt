@@ -1,67 +1,40 @@
+# Unit tests of the shared mechanisms, one folder per common/core/ folder.
+# test_quota_coverage plays rope schedules (ropeway/planner); test_fault and
+# test_scenario_sweep read area scenarios: tests may use any layer.
 add_executable(covernet_core_tests
-  test_area_dashboard_feed.cpp
-  test_area_mission.cpp
-  test_area_reproduction.cpp
-  test_area_scenario.cpp
-  test_block_grid.cpp
-  test_camera_scenario.cpp
-  test_camera_trajectory.cpp
-  test_client_queue.cpp
-  test_contact_model.cpp
-  test_coverage_evaluator.cpp
-  test_coverage_functions.cpp
-  test_dashboard_event.cpp
-  test_dashboard_hub.cpp
-  test_dashboard_state.cpp
-  test_dtn_node.cpp
-  test_experiment_table.cpp
-  test_mission_summary.cpp
-  test_fault.cpp
-  test_fault_schedule.cpp
-  test_gateway_uav_agent.cpp
-  test_ground_station_agent.cpp
-  test_http_address.cpp
-  test_interval_union.cpp
-  test_lockstep_scheduler.cpp
-  test_memory_bundle_store.cpp
-  test_mscr_accumulator.cpp
-  test_mscr_timeline.cpp
-  test_quota_coverage.cpp
-  test_published_steps_log.cpp
-  test_transport_delay.cpp
-  test_report_log.cpp
-  test_rope_camera_agent.cpp
-  test_rope_schedule.cpp
-  test_ropeway_dashboard_feed.cpp
-  test_ropeway_mission.cpp
-  ropeway/test_kmeans_planner.cpp
-  ropeway/test_monitoring_points_csv.cpp
-  ropeway/test_nearest_point_index.cpp
-  ropeway/test_plan_checker.cpp
-  ropeway/test_plan_metrics.cpp
-  ropeway/test_point_grid.cpp
-  ropeway/test_proposed_planner.cpp
-  ropeway/test_ropeway_maps.cpp
-  ropeway/test_ropeway_property.cpp
-  ropeway/test_ropeway_reproduction.cpp
-  test_scatter_dashboard_feed.cpp
-  test_scatter_experiment.cpp
-  test_scatter_gp.cpp
-  test_scatter_drone_agent.cpp
-  test_scatter_mission.cpp
-  test_scatter_planner.cpp
-  test_scatter_planner_agent.cpp
-  test_scenario_error.cpp
-  test_scenario_sweep.cpp
-  test_sensing_plan.cpp
-  test_sensing_uav_agent.cpp
-  test_sqlite_bundle_store.cpp
-  test_sse_frame.cpp
-  test_svg_chart.cpp
-  test_value_range.cpp
-  test_yaml_reader.cpp
+  coverage/test_camera_scenario.cpp
+  coverage/test_camera_trajectory.cpp
+  coverage/test_coverage_evaluator.cpp
+  coverage/test_coverage_functions.cpp
+  coverage/test_interval_union.cpp
+  coverage/test_quota_coverage.cpp
+  dashboard/test_client_queue.cpp
+  dashboard/test_dashboard_event.cpp
+  dashboard/test_dashboard_hub.cpp
+  dashboard/test_dashboard_state.cpp
+  dashboard/test_http_address.cpp
+  dashboard/test_sse_frame.cpp
+  dtn/test_contact_model.cpp
+  dtn/test_dtn_node.cpp
+  dtn/test_memory_bundle_store.cpp
+  dtn/test_report_log.cpp
+  dtn/test_sqlite_bundle_store.cpp
+  lockstep/test_lockstep_scheduler.cpp
+  lockstep/test_published_steps_log.cpp
+  lockstep/test_transport_delay.cpp
+  mission/test_fault.cpp
+  mission/test_fault_schedule.cpp
+  mscr/test_block_grid.cpp
+  mscr/test_mscr_accumulator.cpp
+  mscr/test_mscr_timeline.cpp
+  plot/test_svg_chart.cpp
+  scenario/test_scenario_error.cpp
+  scenario/test_scenario_sweep.cpp
+  scenario/test_value_range.cpp
+  scenario/test_yaml_reader.cpp
 )
-target_link_libraries(covernet_core_tests PRIVATE covernet_core GTest::gtest_main GTest::gmock)
+target_include_directories(covernet_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(covernet_core_tests PRIVATE covernet_step covernet_dtn covernet_lockstep covernet_mscr covernet_coverage covernet_dashboard covernet_mission covernet_scenario covernet_plot covernet_ropeway_planner covernet_area GTest::gtest_main GTest::gmock)
 covernet_target_options(covernet_core_tests)
 target_compile_definitions(covernet_core_tests PRIVATE COVERNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(covernet_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

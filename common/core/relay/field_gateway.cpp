@@ -1,6 +1,6 @@
 #include "core/relay/field_gateway.hpp"
 
-#include "area/area_scenario.hpp"  // kGatewayId, kGroundStationId
+#include "core/mission/station_ids.hpp"  // kGatewayId, kGroundStationId
 
 namespace covernet::core {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <memory>
 
-#include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 #include "ropeway/ropeway_mission.hpp"
 #include "ropeway/ropeway_output.hpp"
 #include "dds/coverage_status_publisher.hpp"

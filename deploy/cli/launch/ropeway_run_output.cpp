@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 #include "ropeway/ropeway_simulation.hpp"
 #include "exit_codes.hpp"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 #include "scatter/scatter_simulation.hpp"
 #include "exit_codes.hpp"
 

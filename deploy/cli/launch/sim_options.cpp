@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 
 namespace covernet::cli {
 

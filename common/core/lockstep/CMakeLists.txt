@@ -1,0 +1,11 @@
+# covernet_lockstep: lockstep scheduling: scheduler, in-process runner, loss announcer, published steps log, transport delay.
+covernet_layer(NAME covernet_lockstep DIR core/lockstep
+  SOURCES
+    in_process_runner.cpp
+    lockstep_scheduler.cpp
+    loss_announcer.cpp
+    published_steps_log.cpp
+    transport_delay.cpp
+  DEPS covernet_step covernet_dtn
+  LIBS Threads::Threads
+)

@@ -1,0 +1,8 @@
+# covernet_scenario: validating YAML reading, scenario errors, value ranges and sweeps.
+covernet_layer(NAME covernet_scenario DIR core/scenario
+  SOURCES
+    scenario_sweep.cpp
+    value_range.cpp
+    yaml_reader.cpp
+  LIBS yaml-cpp
+)

@@ -1,0 +1,18 @@
+# covernet_scatter_planner: seed 002: GP sensor scattering by drone (SMI, MI greedy), Fig. 5 experiment.
+covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
+  SOURCES
+    gauss_hermite.cpp
+    incremental_cholesky.cpp
+    landing_model.cpp
+    mi_greedy.cpp
+    rbf_kernel.cpp
+    scatter_drop.cpp
+    scatter_experiment.cpp
+    scatter_gp.cpp
+    scatter_output.cpp
+    scatter_random.cpp
+    scatter_target_chooser.cpp
+    smi_planner.cpp
+  DEPS covernet_geometry covernet_plot
+  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json
+)

@@ -1,0 +1,16 @@
+# Unit tests of the scatter mission (common/scatter/) and its planner (planner/).
+add_executable(covernet_scatter_tests
+  planner/test_scatter_experiment.cpp
+  planner/test_scatter_gp.cpp
+  planner/test_scatter_planner.cpp
+  test_scatter_dashboard_feed.cpp
+  test_scatter_drone_agent.cpp
+  test_scatter_mission.cpp
+  test_scatter_planner_agent.cpp
+)
+target_include_directories(covernet_scatter_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_link_libraries(covernet_scatter_tests PRIVATE covernet_scatter GTest::gtest_main GTest::gmock)
+covernet_target_options(covernet_scatter_tests)
+target_compile_definitions(covernet_scatter_tests PRIVATE COVERNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(covernet_scatter_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(covernet_scatter_tests)
