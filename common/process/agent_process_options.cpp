@@ -5,7 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/agents/agent_roles.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/scenario/file_readability.hpp"
 
 namespace covernet::process {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
-#include "core/agents/agent_roles.hpp"
-#include "core/dtn/published_steps_log.hpp"
+#include "core/step/agent.hpp"
+#include "core/lockstep/published_steps_log.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
 #include "core/mission/agent_spec.hpp"
 #include "dds/participant.hpp"
