@@ -101,6 +101,7 @@ add_library(covernet_core STATIC
   ropeway/ropeway_figure.cpp
   ropeway/ropeway_maps.cpp
   scatter/gauss_hermite.cpp
+  scatter/lattice_rule.cpp
   scatter/incremental_cholesky.cpp
   scatter/landing_model.cpp
   scatter/mi_greedy.cpp

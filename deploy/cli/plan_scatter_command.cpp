@@ -22,6 +22,8 @@ struct PlanScatterOptions {
   std::uint64_t seed = 1;
   int grid = 5;
   int quadrature = 7;
+  int lattice = 0;
+  std::uint64_t lattice_shift = 0;
   std::string objective = "delta";
   unsigned threads = 0;
   std::string out;
@@ -41,6 +43,8 @@ int run_plan_scatter(const PlanScatterOptions& o) {
   config.seed = o.seed;
   config.grid = o.grid;
   config.quadrature_order = o.quadrature;
+  config.lattice_points = o.lattice;
+  config.lattice_shift = o.lattice_shift;
   config.threads = o.threads;
   config.objective = o.objective == "ratio" ? core::SmiObjective::expected_ratio
                                             : core::SmiObjective::expected_delta;
@@ -92,6 +96,12 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--quadrature", options->quadrature,
                   "Gauss-Hermite nodes per axis for SMI's expectation")
+      ->capture_default_str();
+  cmd->add_option("--lattice", options->lattice,
+                  "SMI's expectation by a shifted Fibonacci lattice of N points (e.g. 4181) instead of "
+                  "Gauss-Hermite; 0: Gauss-Hermite")
+      ->capture_default_str();
+  cmd->add_option("--lattice-shift", options->lattice_shift, "Shift number of the lattice (0, 1, ...)")
       ->capture_default_str();
   cmd->add_option("--objective", options->objective,
                   "SMI objective: delta = E[1/2 log ratio], ratio = eq. (6) literally, E[ratio]")

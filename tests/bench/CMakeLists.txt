@@ -5,6 +5,7 @@ add_executable(covernet-bench
   bench_mscr.cpp
   bench_ropeway.cpp
   bench_scatter.cpp
+  bench_scatter_greedy.cpp
 )
 target_link_libraries(covernet-bench PRIVATE covernet_core benchmark::benchmark)
 covernet_target_options(covernet-bench)

@@ -1,8 +1,9 @@
-// Seed 001's proposed rope planner with its full restart over every initial
-// point, on the paper's 98-point grid and on jittered 4 m grids of 1,000 and
-// 10,000 points (same density, same slope), with one and with two worker
-// threads in the same run: the ratio of the two is the parallel speed-up.
-// The k-means baseline on the 98-point map for scale.
+// Seed 001's rope planners on the paper's 98-point grid and on jittered 4 m
+// grids of 1,000 and 10,000 points (same density, same slope). The proposed
+// method (restarts deduplicated by their first merged point, stopped once
+// they cannot win) against growing every restart in full, the reference, in
+// the same run; each with one and two worker threads. The k-means baseline
+// on the 98-point map and the 1,000-point grid.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -30,32 +31,55 @@ std::vector<Vec3> bench_points(std::size_t n) {
   return points;
 }
 
-void BM_RopesProposed(benchmark::State& state) {
+template <ProposedPlan (*Plan)(const std::vector<Vec3>&, const RopeParameters&, unsigned)>
+void proposed(benchmark::State& state) {
   const auto points = bench_points(static_cast<std::size_t>(state.range(0)));
   const auto threads = static_cast<unsigned>(state.range(1));
   RopeParameters p;
   p.q = 0.75;
   std::size_t ropes = 0;
   for (auto _ : state) {
-    const ProposedPlan plan = plan_proposed(points, p, threads);
+    const ProposedPlan plan = Plan(points, p, threads);
     ropes = plan.plan.ropes.size();
     benchmark::DoNotOptimize(ropes);
   }
   state.counters["points"] = static_cast<double>(points.size());
   state.counters["ropes"] = static_cast<double>(ropes);
 }
+
+void BM_RopesProposed(benchmark::State& state) { proposed<plan_proposed>(state); }
 BENCHMARK(BM_RopesProposed)
-    ->ArgsProduct({{98, 1000, 10000}, {1, 2}})
+    ->ArgsProduct({{98, 1000, 3000, 10000}, {1, 2}})
     ->ArgNames({"points", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The reference at 10,000 points takes tens of seconds: once, two threads.
+void BM_RopesProposedExhaustive(benchmark::State& state) { proposed<plan_proposed_exhaustive>(state); }
+BENCHMARK(BM_RopesProposedExhaustive)
+    ->ArgsProduct({{98, 1000, 3000}, {1, 2}})
+    ->ArgNames({"points", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RopesProposedExhaustive)
+    ->Args({10000, 2})
+    ->ArgNames({"points", "threads"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_RopesKmeans(benchmark::State& state) {
-  const auto points = ropeway_grid_map();
+  const auto points = bench_points(static_cast<std::size_t>(state.range(0)));
   RopeParameters p;
-  p.q = static_cast<double>(state.range(0)) / 100.0;
-  for (auto _ : state) benchmark::DoNotOptimize(plan_kmeans(points, p).plan.ropes.size());
+  p.q = static_cast<double>(state.range(1)) / 100.0;
+  std::size_t ropes = 0;
+  for (auto _ : state) {
+    ropes = plan_kmeans(points, p).plan.ropes.size();
+    benchmark::DoNotOptimize(ropes);
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+  state.counters["ropes"] = static_cast<double>(ropes);
 }
-BENCHMARK(BM_RopesKmeans)->Arg(75)->Arg(25)->ArgName("q_percent")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RopesKmeans)->Args({98, 75})->Args({98, 25})->ArgNames({"points", "q_percent"})->Unit(benchmark::kMillisecond);
 
 }  // namespace

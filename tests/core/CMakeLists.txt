@@ -44,6 +44,7 @@ add_executable(covernet_core_tests
   ropeway/test_ropeway_maps.cpp
   ropeway/test_ropeway_property.cpp
   ropeway/test_ropeway_reproduction.cpp
+  test_lattice_rule.cpp
   test_scatter_dashboard_feed.cpp
   test_scatter_experiment.cpp
   test_scatter_gp.cpp

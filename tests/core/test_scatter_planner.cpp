@@ -1,7 +1,7 @@
 // Seed 002's planners: Krause's delta against a log-determinant MI, the MI
 // objective's submodularity, lazy greedy against plain greedy, SMI's batched
-// expectation against a node-by-node one, and SMI collapsing onto MI when the
-// landing scatter vanishes.
+// expectation against a node-by-node one, lazy SMI against the plain argmax,
+// and SMI collapsing onto MI when the landing scatter vanishes.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -154,6 +154,42 @@ TEST(ScatterSmi, EqualsMiGreedyWhenTheScatterVanishes) {
         EXPECT_EQ(pick, mi) << "sensor " << i + 1;
       }
       gp.place(v[mi]);
+    }
+  }
+}
+
+// Lazy SMI (stale expected gains as upper bounds) must pick what the plain
+// argmax over every open target picks, for both objectives, on scattered
+// landings and on exact ones (the symmetric grid's ties), while evaluating
+// fewer targets; and every node's realised delta must never increase from
+// one drop to the next, which is what makes a stale gain an upper bound.
+TEST(ScatterSmi, LazyPicksWhatThePlainArgmaxPicks) {
+  const auto v = scatter_grid(5, 1.0);
+  const LandingModel landing{0.3, 0.2, 0.01, {2.0, -2.0}};
+  const auto nodes = std::make_shared<const SmiNodes>(v, RbfKernel{}, landing, 7);
+  for (const SmiObjective objective : {SmiObjective::expected_delta, SmiObjective::expected_ratio}) {
+    for (const double spread : {1.0, 0.0}) {
+      for (int trial = 0; trial < 6; ++trial) {
+        std::mt19937_64 rng(static_cast<std::uint64_t>(40 + trial));
+        std::normal_distribution<double> n(0.0, 1.0);
+        ScatterGp gp(v, RbfKernel{});
+        SmiPlanner lazy(nodes, objective), plain(nodes, objective);
+        gp.place(v[12]);
+        std::size_t plain_evaluations = 0;
+        std::vector<double> before;
+        for (int i = 1; i < 16; ++i) {
+          const std::size_t want = plain.next_plain(gp);
+          plain_evaluations += gp.unselected().size();
+          ASSERT_EQ(lazy.next(gp), want) << "spread " << spread << " trial " << trial << " sensor " << i + 1;
+          std::vector<double> now;
+          for (const auto& p : nodes->points()) now.push_back(gp.realised_delta(p));
+          for (std::size_t j = 0; j < before.size(); ++j) ASSERT_LE(now[j], before[j] + 1e-12) << j;
+          before = now;
+          const Eigen::Vector2d z(n(rng), n(rng));
+          gp.place(landing.landing(v[want], spread * z));
+        }
+        EXPECT_LT(lazy.evaluations(), plain_evaluations);
+      }
     }
   }
 }

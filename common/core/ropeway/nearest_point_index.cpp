@@ -30,6 +30,16 @@ void NearestPointIndex::add(Vec3 p) {
   points_.push_back(p);
 }
 
+double NearestPointIndex::unseen_distance(Vec3 at, Cell c, std::int64_t ring) const {
+  const auto gap = [&](double v, std::int64_t cell) {
+    const double lo = static_cast<double>(cell - ring) * cell_;
+    const double hi = static_cast<double>(cell + ring + 1) * cell_;
+    return std::min(v - lo, hi - v);
+  };
+  // Rounding in floor() can put `at` a hair outside its cell: never below ring · cell.
+  return std::max(static_cast<double>(ring) * cell_, std::min({gap(at.x, c.x), gap(at.y, c.y), gap(at.z, c.z)}));
+}
+
 std::size_t NearestPointIndex::nearest(Vec3 at, std::size_t except) const {
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::size_t best = kNone;
@@ -60,8 +70,9 @@ std::size_t NearestPointIndex::nearest(Vec3 at, std::size_t except) const {
         }
       }
     }
-    // Anything in ring + 1 or further is at least ring · cell away.
-    if (best != kNone && best_d < static_cast<double>(ring) * cell_) break;
+    // Anything outside the rings searched so far is at least as far as the
+    // nearest face of their box of cells (which is at least ring · cell away).
+    if (best != kNone && best_d < unseen_distance(at, c, ring)) break;
   }
   return best;
 }

@@ -28,6 +28,9 @@ class NearestPointIndex {
     std::int64_t x, y, z;
   };
   Cell cell_of(Vec3 p) const;
+  // A lower bound on the distance from `at` (in cell c) to any point outside
+  // the cells within `ring` of c.
+  double unseen_distance(Vec3 at, Cell c, std::int64_t ring) const;
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z);
 
   double cell_;

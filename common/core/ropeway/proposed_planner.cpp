@@ -1,9 +1,14 @@
 #include "core/ropeway/proposed_planner.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -57,14 +62,24 @@ std::size_t next_target(const PointGrid& grid, const std::vector<Vec3>& points, 
   return best_angle != kNone ? best_angle : best_any;
 }
 
-RopePlan grow(const std::vector<Vec3>& points, const RopeParameters& p, std::size_t initial,
-              PointGrid grid) {
+MergeOutcome first_merge(const std::vector<Vec3>& points, const RopeParameters& p, std::size_t initial,
+                         const PointGrid& grid) {
+  return merge_around(points.at(initial), grid, points, p.merge_radius(), std::nullopt);
+}
+
+// The plan grown from a first merged point; nullopt once stop(ropes so far)
+// holds. A restart's rope count only ever grows, so a caller can stop a
+// restart as soon as its count so far cannot beat the best plan known.
+template <class Stop>
+std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParameters& p, MergeOutcome first,
+                             PointGrid grid, const Stop& stop) {
   RopePlan plan;
   const double radius = p.merge_radius();
   // Main phase: merge, pick the next merged point, rope it to the current one.
-  std::size_t current = add_merged(plan, grid, merge_around(points.at(initial), grid, points, radius, std::nullopt));
+  std::size_t current = add_merged(plan, grid, std::move(first));
   std::optional<Vec3> previous;
   while (grid.in_play_count() > 0) {
+    if (stop(plan.ropes.size())) return std::nullopt;
     const Vec3 at = plan.merged_points[current].position;
     const std::size_t target = next_target(grid, points, at, previous, p);
     if (target == kNone) break;
@@ -84,6 +99,7 @@ RopePlan grow(const std::vector<Vec3>& points, const RopeParameters& p, std::siz
   // The mean shift can carry a merged point away from the point it started
   // at, so a point is revisited until it has been merged.
   for (std::size_t s = 0; s < points.size() && grid.in_play_count() > 0;) {
+    if (stop(plan.ropes.size())) return std::nullopt;
     if (!grid.in_play(s)) {
       ++s;
       continue;
@@ -95,43 +111,100 @@ RopePlan grow(const std::vector<Vec3>& points, const RopeParameters& p, std::siz
     for (std::size_t e = before; e < plan.merged_points.size(); ++e) index.add(plan.merged_points[e].position);
   }
   complete_plan(plan, p);
+  if (stop(plan.ropes.size())) return std::nullopt;
   return plan;
+}
+
+bool never_stop(std::size_t) { return false; }
+
+// (ropes, initial point) packed so that comparing the numbers compares the
+// pairs in the planner's order: fewer ropes first, then the lower index.
+std::uint64_t rank_of(std::size_t ropes, std::size_t initial) {
+  return (static_cast<std::uint64_t>(ropes) << 32) | static_cast<std::uint64_t>(initial);
+}
+
+// Two restarts whose first merged points coincide (same members, hence the
+// same mean, bit for bit) grow the same plan, so only the lowest index of
+// each such group needs growing: the others would lose its tie.
+std::vector<std::size_t> distinct_first_merges(const std::vector<MergeOutcome>& firsts) {
+  using Key = std::pair<std::array<std::uint64_t, 3>, const std::vector<std::size_t>*>;
+  const auto less = [](const Key& a, const Key& b) {
+    return a.first != b.first ? a.first < b.first : *a.second < *b.second;
+  };
+  std::set<Key, decltype(less)> seen(less);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < firsts.size(); ++i) {
+    const Vec3 at = firsts[i].position;
+    const Key key{{std::bit_cast<std::uint64_t>(at.x), std::bit_cast<std::uint64_t>(at.y),
+                   std::bit_cast<std::uint64_t>(at.z)},
+                  &firsts[i].members};
+    if (seen.insert(key).second) out.push_back(i);
+  }
+  return out;
+}
+
+unsigned worker_count(unsigned threads, std::size_t jobs) {
+  const unsigned workers = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(workers, jobs)));
+}
+
+// Runs job(i) for i in [0, jobs) on `workers` threads, lowest i first.
+template <class Job>
+void parallel_for(unsigned workers, std::size_t jobs, const Job& job) {
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < jobs; i = next++) job(i);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
 }
 }  // namespace
 
 RopePlan plan_proposed_from(const std::vector<Vec3>& points, const RopeParameters& params,
                             std::size_t initial) {
-  return grow(points, params, initial, PointGrid(points, grid_cell(params)));
+  const PointGrid grid(points, grid_cell(params));
+  return *grow(points, params, first_merge(points, params, initial, grid), grid, never_stop);
+}
+
+ProposedPlan plan_proposed_exhaustive(const std::vector<Vec3>& points, const RopeParameters& params,
+                                      unsigned threads) {
+  if (points.empty()) throw std::invalid_argument("plan_proposed: no monitoring points");
+  const PointGrid base(points, grid_cell(params));
+  std::vector<std::size_t> ropes(points.size());
+  parallel_for(worker_count(threads, points.size()), points.size(), [&](std::size_t i) {
+    ropes[i] = grow(points, params, first_merge(points, params, i, base), base, never_stop)->ropes.size();
+  });
+  const auto winner = static_cast<std::size_t>(std::min_element(ropes.begin(), ropes.end()) - ropes.begin());
+  return {plan_proposed_from(points, params, winner), winner};
 }
 
 ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params,
                            unsigned threads) {
   if (points.empty()) throw std::invalid_argument("plan_proposed: no monitoring points");
+  if (points.size() >= (std::size_t{1} << 32)) throw std::invalid_argument("plan_proposed: too many points");
   const PointGrid base(points, grid_cell(params));
-  unsigned workers = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  workers = static_cast<unsigned>(std::min<std::size_t>(workers, points.size()));
-  struct Best {
-    std::size_t ropes = kNone;
-    std::size_t initial = kNone;
-  };
-  std::vector<Best> best(workers);
-  // Worker w takes initial points w, w + workers, ...; each keeps its own
-  // best by (ropes, initial index), so the reduction below is order-free.
-  const auto work = [&](unsigned w) {
-    for (std::size_t i = w; i < points.size(); i += workers) {
-      const std::size_t ropes = grow(points, params, i, base).ropes.size();
-      if (ropes < best[w].ropes) best[w] = {ropes, i};
+  std::vector<MergeOutcome> firsts(points.size());
+  parallel_for(worker_count(threads, points.size()), points.size(),
+               [&](std::size_t i) { firsts[i] = first_merge(points, params, i, base); });
+  const std::vector<std::size_t> restarts = distinct_first_merges(firsts);
+  // The best (ropes, initial) so far, shared by the workers. A restart stops
+  // once its rank cannot beat it; the winner is never stopped (nothing ranks
+  // below it), so which losers stop early depends on timing, the result not.
+  std::atomic<std::uint64_t> best{std::numeric_limits<std::uint64_t>::max()};
+  parallel_for(worker_count(threads, restarts.size()), restarts.size(), [&](std::size_t r) {
+    const std::size_t i = restarts[r];
+    const auto beaten = [&](std::size_t ropes) { return rank_of(ropes, i) > best.load(); };
+    const auto plan = grow(points, params, firsts[i], base, beaten);
+    if (!plan) return;
+    const std::uint64_t rank = rank_of(plan->ropes.size(), i);
+    std::uint64_t known = best.load();
+    while (rank < known && !best.compare_exchange_weak(known, rank)) {
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-  Best winner;
-  for (const Best& b : best) {
-    if (b.ropes < winner.ropes || (b.ropes == winner.ropes && b.initial < winner.initial)) winner = b;
-  }
-  return {grow(points, params, winner.initial, base), winner.initial};
+  });
+  const auto winner = static_cast<std::size_t>(best.load() & 0xffffffffULL);
+  return {*grow(points, params, firsts[winner], base, never_stop), winner};
 }
 
 }  // namespace covernet::core

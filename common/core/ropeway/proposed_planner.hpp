@@ -5,7 +5,9 @@
 // unmerged point reachable by one rope plus the merge radius, preferring an
 // angle >= theta with the incoming rope), then the leftover phase, then the
 // shared completion; restarted from every monitoring point, keeping the plan
-// with the fewest ropes (ties: the lowest initial point index).
+// with the fewest ropes (ties: the lowest initial point index). Restarts
+// whose first merged point equals a lower one's grow the same plan and are
+// skipped, and a restart stops once its ropes so far cannot beat the best.
 
 #include <cstddef>
 #include <vector>
@@ -29,5 +31,10 @@ RopePlan plan_proposed_from(const std::vector<Vec3>& points, const RopeParameter
 // not depend on the thread count. points must not be empty.
 ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params,
                            unsigned threads = 0);
+
+// The same plan by growing every restart in full: the reference that
+// plan_proposed is tested and benchmarked against.
+ProposedPlan plan_proposed_exhaustive(const std::vector<Vec3>& points, const RopeParameters& params,
+                                      unsigned threads = 0);
 
 }  // namespace covernet::core

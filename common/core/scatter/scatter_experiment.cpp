@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/scatter/lattice_rule.hpp"
 #include "core/scatter/mi_greedy.hpp"
 #include "core/scatter/scatter_gp.hpp"
 #include "core/scatter/scatter_random.hpp"
@@ -109,15 +110,23 @@ std::optional<std::string> validate(const ScatterConfig& c) {
   }
   if (c.trials < 1) return "trials must be at least 1";
   if (c.quadrature_order < 1 || c.quadrature_order > 64) return "quadrature order must be in 1..64";
+  if (c.lattice_points != 0) {
+    if (const auto problem = lattice_size_problem(c.lattice_points)) return *problem;
+  }
   if (!(c.kernel.gamma > 0.0) || !(c.kernel.floor >= 0.0)) return "kernel gamma must be > 0, floor >= 0";
   return std::nullopt;
+}
+
+std::vector<QuadratureNode> smi_rule(const ScatterConfig& c) {
+  if (c.lattice_points != 0) return fibonacci_lattice_normal_2d(c.lattice_points, c.lattice_shift);
+  return gauss_hermite_normal_2d(c.quadrature_order);
 }
 
 ScatterTrial run_scatter_trial(const ScatterConfig& config, ScatterMethod method, int trial) {
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
   const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
-                                                      config.quadrature_order);
+                                                      smi_rule(config));
   return run_trial(config, method, trial, candidates, nodes);
 }
 
@@ -133,7 +142,7 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
   const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
-                                                      config.quadrature_order);
+                                                      smi_rule(config));
   const auto s = static_cast<std::size_t>(config.sensors);
   const auto trials = static_cast<std::size_t>(config.trials);
   constexpr std::size_t kMethods = std::size(kScatterMethods);
@@ -196,6 +205,7 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
       result.rows.push_back(row);
     }
   }
+  result.cumulative = std::move(cumulative);
   return result;
 }
 

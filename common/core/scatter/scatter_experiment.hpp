@@ -42,12 +42,19 @@ struct ScatterConfig {
   int trials = 100;
   std::uint64_t seed = 1;
   int quadrature_order = 7;  // Gauss-Hermite nodes per axis
+  // > 0: SMI's expectation by the shifted Fibonacci lattice of this many
+  // points (shift number lattice_shift) instead of Gauss-Hermite.
+  int lattice_points = 0;
+  std::uint64_t lattice_shift = 0;
   SmiObjective objective = SmiObjective::expected_delta;
   unsigned threads = 0;  // 0: std::thread::hardware_concurrency()
 };
 
 // Returns the first problem with the configuration, or nothing if it is valid.
 std::optional<std::string> validate(const ScatterConfig& config);
+
+// The standard-normal rule SMI's expectation uses under config.
+std::vector<QuadratureNode> smi_rule(const ScatterConfig& config);
 
 // One method's drops in one trial.
 struct ScatterTrial {
@@ -74,6 +81,8 @@ struct ScatterRow {
 struct ScatterResult {
   ScatterConfig config;
   std::vector<ScatterRow> rows;  // method-major (smi, mi, random), then sensors 1..n
+  // cumulative[method][trial * sensors + k]: trial's cumulative delta after k + 1 drops.
+  std::vector<std::vector<double>> cumulative;
   const ScatterRow& row(ScatterMethod method, int sensors) const;
 };
 

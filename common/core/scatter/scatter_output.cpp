@@ -23,6 +23,20 @@ std::string scatter_csv(const ScatterResult& result) {
   return out;
 }
 
+std::string scatter_trials_csv(const ScatterResult& result) {
+  std::string out = "method,trial,sensors,cumulative_delta\n";
+  const auto s = static_cast<std::size_t>(result.config.sensors);
+  char value[64];
+  for (std::size_t m = 0; m < result.cumulative.size(); ++m) {
+    const std::string method = to_string(kScatterMethods[m]) + ",";
+    for (std::size_t i = 0; i < result.cumulative[m].size(); ++i) {
+      std::snprintf(value, sizeof value, "%.17g", result.cumulative[m][i]);
+      out += method + std::to_string(i / s) + "," + std::to_string(i % s + 1) + "," + value + "\n";
+    }
+  }
+  return out;
+}
+
 LineChart scatter_chart(const ScatterResult& result) {
   const auto& c = result.config;
   LineChart chart;
@@ -60,9 +74,15 @@ std::vector<std::filesystem::path> write_scatter_outputs(const std::filesystem::
     out << scatter_csv(result);
     if (!out) throw std::runtime_error("cannot write " + csv.string());
   }
+  const auto trials = dir / "trials.csv";
+  {
+    std::ofstream out(trials);
+    out << scatter_trials_csv(result);
+    if (!out) throw std::runtime_error("cannot write " + trials.string());
+  }
   const auto svg = dir / "scatter.svg";
   scatter_chart(result).save_svg(svg.string());
-  return {csv, svg};
+  return {csv, trials, svg};
 }
 
 }  // namespace covernet::core

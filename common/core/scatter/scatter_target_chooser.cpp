@@ -41,13 +41,9 @@ std::size_t ScatterTargetChooser::next(const ScatterGp& gp, std::size_t drone, s
   if (method_ == ScatterMethod::random) return open[uniform_index(choices_, open.size())];
   if (sensor == 0 && !gp.selected(centre_) && !pending.contains(centre_)) return centre_;
 
+  if (method_ == ScatterMethod::smi) return smi_.at(drone)->next(gp, open);
   std::vector<double> gains;
-  if (method_ == ScatterMethod::smi) {
-    const std::vector<double> all = smi_.at(drone)->expected_gains(gp);  // in gp.unselected() order
-    for (std::size_t c : open) gains.push_back(all[static_cast<std::size_t>(gp.slot(c))]);
-  } else {
-    for (std::size_t c : open) gains.push_back(gp.delta_at_candidate(c));
-  }
+  for (std::size_t c : open) gains.push_back(gp.delta_at_candidate(c));
   return open[argmax_lowest_id(open, gains)];
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/scatter/mi_greedy.hpp"
@@ -17,8 +18,11 @@ double gain_of(double var_placed, double var_others, SmiObjective objective) {
 }  // namespace
 
 SmiNodes::SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
-                   const LandingModel& landing, int quadrature_order) {
-  const auto rule = gauss_hermite_normal_2d(quadrature_order);
+                   const LandingModel& landing, int quadrature_order)
+    : SmiNodes(candidates, kernel, landing, gauss_hermite_normal_2d(quadrature_order)) {}
+
+SmiNodes::SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
+                   const LandingModel& landing, const std::vector<QuadratureNode>& rule) {
   for (const auto& node : rule) weights_.push_back(node.weight);
   points_.reserve(candidates.size() * rule.size());
   for (const auto& target : candidates) {
@@ -51,19 +55,36 @@ void SmiPlanner::sync_placed(const ScatterGp& gp) {
   }
 }
 
+double SmiPlanner::precision_diagonal(const ScatterGp& gp, Eigen::Index slot) {
+  const std::size_t step = gp.placed().size();
+  if (p_diag_step_ != step) {
+    p_diag_.assign(gp.unselected().size(), -1.0);
+    p_diag_step_ = step;
+  }
+  double& p = p_diag_[static_cast<std::size_t>(slot)];
+  if (p < 0.0) p = gp.others_factor().precision_diagonal(slot);
+  return p;
+}
+
 std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
+  return expected_gains_of(gp, gp.unselected());
+}
+
+std::vector<double> SmiPlanner::expected_gains_of(const ScatterGp& gp, const std::vector<std::size_t>& targets) {
   sync_placed(gp);
   const auto& ids = gp.unselected();
   const auto n = static_cast<Eigen::Index>(ids.size());
+  const auto t_count = static_cast<Eigen::Index>(targets.size());
   const auto q = static_cast<Eigen::Index>(nodes_->nodes_per_target());
-  const Eigen::Index cols = n * q;
+  const Eigen::Index cols = t_count * q;
   const Eigen::MatrixXd& k_vn = nodes_->kernel_to_candidates();
+  evaluations_ += targets.size();
 
-  // Only the nodes of targets still open, and only the rows of U.
+  // Only the nodes of the targets asked for, and only the rows of U.
   open_un_.resize(n, cols);
   open_an_.resize(k_an_.rows(), cols);
-  for (Eigen::Index t = 0; t < n; ++t) {
-    const auto first = static_cast<Eigen::Index>(ids[static_cast<std::size_t>(t)]) * q;
+  for (Eigen::Index t = 0; t < t_count; ++t) {
+    const auto first = static_cast<Eigen::Index>(targets[static_cast<std::size_t>(t)]) * q;
     for (Eigen::Index r = 0; r < n; ++r) {
       open_un_.block(r, t * q, 1, q) =
           k_vn.block(static_cast<Eigen::Index>(ids[static_cast<std::size_t>(r)]), first, 1, q);
@@ -78,19 +99,17 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
   var_all_ = (1.0 - open_un_.colwise().squaredNorm().array()).max(0.0).transpose();
   gp.others_factor().solve_upper_in_place(open_un_);
   const Eigen::MatrixXd& s_u = open_un_;
-  Eigen::VectorXd p_diag(n);
-  for (Eigen::Index r = 0; r < n; ++r) p_diag(r) = gp.others_factor().precision_diagonal(r);
 
-  std::vector<double> gains(ids.size(), 0.0);
-  for (Eigen::Index t = 0; t < n; ++t) {
-    const std::size_t target = ids[static_cast<std::size_t>(t)];
+  std::vector<double> gains(targets.size(), 0.0);
+  for (Eigen::Index t = 0; t < t_count; ++t) {
+    const std::size_t target = targets[static_cast<std::size_t>(t)];
     double sum = 0.0;
     for (Eigen::Index j = 0; j < q; ++j) {
       const Eigen::Index col = t * q + j;
       const ScatterPoint& p = nodes_->point(target, static_cast<std::size_t>(j));
       const Eigen::Index s = gp.slot(gp.nearest_unselected(p));
       const double var_others =
-          std::max(var_all_(col) + s_u(s, col) * s_u(s, col) / p_diag(s), kMinConditionalVariance);
+          std::max(var_all_(col) + s_u(s, col) * s_u(s, col) / precision_diagonal(gp, s), kMinConditionalVariance);
       sum += nodes_->weight(static_cast<std::size_t>(j)) * gain_of(var_placed_(col), var_others, objective_);
     }
     gains[static_cast<std::size_t>(t)] = sum;
@@ -98,8 +117,48 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
   return gains;
 }
 
-std::size_t SmiPlanner::next(const ScatterGp& gp) {
+std::size_t SmiPlanner::next_plain(const ScatterGp& gp) {
   return gp.unselected()[argmax_lowest_id(gp.unselected(), expected_gains(gp))];
+}
+
+std::size_t SmiPlanner::next(const ScatterGp& gp) { return next(gp, gp.unselected()); }
+
+std::size_t SmiPlanner::next(const ScatterGp& gp, const std::vector<std::size_t>& open) {
+  constexpr double kUnknown = std::numeric_limits<double>::infinity();
+  if (open.empty()) throw std::logic_error("SmiPlanner: no open candidate");
+  if (bound_.empty()) bound_.assign(gp.candidates().size(), kUnknown);
+  std::vector<bool> fresh(gp.candidates().size(), false);
+  double best_fresh = -kUnknown;
+  for (;;) {
+    // Evaluate, in one batch, every stale target whose bound reaches the tie
+    // band of the best fresh gain (at first: the top bound, or all unknown ones).
+    double top = -kUnknown;
+    for (const std::size_t c : open) {
+      if (!fresh[c]) top = std::max(top, bound_[c]);
+    }
+    if (top == -kUnknown || (best_fresh > -kUnknown && !scatter_tie_or_better(top, best_fresh))) break;
+    const double cut = best_fresh > -kUnknown ? best_fresh : top;
+    std::vector<std::size_t> batch;
+    for (const std::size_t c : open) {
+      const bool reaches = cut == kUnknown ? bound_[c] == kUnknown : scatter_tie_or_better(bound_[c], cut);
+      if (!fresh[c] && reaches) batch.push_back(c);
+    }
+    const std::vector<double> gains = expected_gains_of(gp, batch);
+    for (std::size_t b = 0; b < batch.size(); ++b) {
+      bound_[batch[b]] = gains[b];
+      fresh[batch[b]] = true;
+      best_fresh = std::max(best_fresh, gains[b]);
+    }
+  }
+  std::vector<std::size_t> fresh_ids;
+  std::vector<double> values;
+  for (const std::size_t c : open) {
+    if (fresh[c]) {
+      fresh_ids.push_back(c);
+      values.push_back(bound_[c]);
+    }
+  }
+  return fresh_ids[argmax_lowest_id(fresh_ids, values)];
 }
 
 double reference_expected_gain(const ScatterGp& gp, const LandingModel& landing,

@@ -28,6 +28,9 @@ class SmiNodes {
  public:
   SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
            const LandingModel& landing, int quadrature_order);
+  // Any rule for N(0, I_2) (e.g. fibonacci_lattice_normal_2d), mapped through Sigma's factor.
+  SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
+           const LandingModel& landing, const std::vector<QuadratureNode>& rule);
 
   std::size_t nodes_per_target() const { return weights_.size(); }
   // Landing point of node j of target t.
@@ -47,21 +50,44 @@ class SmiNodes {
 
 // One run's SMI planner. Keeps the kernel between the placed sensors and all
 // nodes, extended by a row as each sensor lands, so no kernel value is computed twice.
+//
+// next() is lazy (Minoux / CELF) and picks exactly what the plain argmax
+// picks: every node's realised delta is non-increasing from one drop to the
+// next (A only grows; U \ {c(p)} only shrinks, also when c(p) itself is
+// taken, since then the new nearest candidate c' gives U \ {c(p), c'}), and
+// the nodes and weights of a target never change, so a target's expected
+// gain (both objectives) never increases and a stale value is an upper bound.
 class SmiPlanner {
  public:
   SmiPlanner(std::shared_ptr<const SmiNodes> nodes, SmiObjective objective);
 
   // Expected gain of targeting each unselected candidate, in gp.unselected() order.
   std::vector<double> expected_gains(const ScatterGp& gp);
-  // argmax of expected_gains, ties to the lowest candidate index.
+  // The same for the given unselected candidates only, in their order.
+  std::vector<double> expected_gains_of(const ScatterGp& gp, const std::vector<std::size_t>& targets);
+  // argmax of expected_gains over `open` (unselected candidates; all of them
+  // if omitted), ties to the lowest candidate index, evaluating only the
+  // targets whose bound could still win.
   std::size_t next(const ScatterGp& gp);
+  std::size_t next(const ScatterGp& gp, const std::vector<std::size_t>& open);
+  // The plain argmax of expected_gains: the reference next() is tested against.
+  std::size_t next_plain(const ScatterGp& gp);
+  // Targets evaluated so far (the plain argmax evaluates every open one per step).
+  std::size_t evaluations() const { return evaluations_; }
 
  private:
   void sync_placed(const ScatterGp& gp);
+  double precision_diagonal(const ScatterGp& gp, Eigen::Index slot);
 
   std::shared_ptr<const SmiNodes> nodes_;
   SmiObjective objective_;
   Eigen::MatrixXd k_an_;  // K(placed sensor i, node), rows as sensors landed
+  std::vector<double> bound_;  // per candidate, its last expected gain (an upper bound)
+  std::size_t evaluations_ = 0;
+  // (K_UU^-1)_ss by slot for the current U, computed on first use: all n of
+  // them cost O(n^3), and a lazy step needs only the slots its nodes fall in.
+  std::vector<double> p_diag_;
+  std::size_t p_diag_step_ = static_cast<std::size_t>(-1);
   // Work buffers reused across steps: at 25 targets x 49 nodes they are big
   // enough that fresh allocations cost more than the solves.
   Eigen::MatrixXd open_an_;

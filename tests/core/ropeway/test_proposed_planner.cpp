@@ -1,5 +1,6 @@
 // The proposed method: legal plans, its restart keeps the fewest ropes with
-// ties to the lowest initial point, and threads change nothing.
+// ties to the lowest initial point, skipping and stopping restarts changes
+// no plan, and threads change nothing.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -105,6 +106,31 @@ TEST(ProposedPlanner, ThreadCountDoesNotChangeThePlan) {
       const auto many = plan_proposed(points, with_q(q), t);
       EXPECT_EQ(many.initial_point, one.initial_point) << t;
       EXPECT_TRUE(same(many.plan, one.plan)) << t;
+    }
+  }
+}
+
+// Restarts skipped for a repeated first merged point, or stopped once they
+// cannot win, must leave exactly the plan that growing every restart gives:
+// on the paper's maps, and on random sets dense enough that many restarts
+// share a first merged point.
+TEST(ProposedPlanner, SkippingAndStoppingRestartsChangesNoPlan) {
+  std::vector<std::vector<Vec3>> sets{ropeway_grid_map(), ropeway_trail_map()};
+  std::mt19937_64 rng(5);
+  for (const double side : {20.0, 60.0}) {
+    std::uniform_real_distribution<double> u(0, side);
+    std::vector<Vec3> points;
+    for (int i = 0; i < 300; ++i) points.push_back({u(rng), u(rng), u(rng) / 4});
+    sets.push_back(points);
+  }
+  for (const auto& points : sets) {
+    for (const double q : {0.75, 0.25, 1.0}) {
+      const auto reference = plan_proposed_exhaustive(points, with_q(q), 1);
+      for (const unsigned threads : {1u, 2u}) {
+        const auto fast = plan_proposed(points, with_q(q), threads);
+        EXPECT_EQ(fast.initial_point, reference.initial_point) << points.size() << " q " << q;
+        EXPECT_TRUE(same(fast.plan, reference.plan)) << points.size() << " q " << q;
+      }
     }
   }
 }

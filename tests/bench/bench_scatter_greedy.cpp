@@ -1,0 +1,87 @@
+// The greedy planners' whole runs: `sensors` drops on a grid x grid candidate
+// set, each target chosen by the planner, each landing drawn from the
+// paper's landing model (alpha 0.3, 0.2) on fixed draws. SMI lazy (CELF)
+// against the plain argmax over every open target, and MI lazy against
+// plain greedy, in the same run; the counters give the targets evaluated.
+// Large sets use floor 0 (the floored kernel is indefinite beyond 5 x 5).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "core/scatter/mi_greedy.hpp"
+#include "core/scatter/scatter_experiment.hpp"
+#include "core/scatter/scatter_gp.hpp"
+#include "core/scatter/smi_planner.hpp"
+
+namespace {
+using namespace covernet::core;
+
+RbfKernel kernel_for(int grid) { return grid <= 5 ? RbfKernel{} : RbfKernel{1.0, 0.0}; }
+
+LandingModel landing_for(int grid) { return {0.3, 0.2, 0.01, default_scatter_start(grid, 1.0)}; }
+
+std::vector<Eigen::Vector2d> draws(int sensors) {
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> n;
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < sensors; ++i) out.emplace_back(n(rng), n(rng));
+  return out;
+}
+
+// One run; choose(gp) picks each target after the first (the centre).
+template <class Choose>
+void run(int grid, int sensors, const Choose& choose) {
+  const auto v = scatter_grid(grid, 1.0);
+  const LandingModel landing = landing_for(grid);
+  const auto z = draws(sensors);
+  ScatterGp gp(v, kernel_for(grid));
+  for (int k = 0; k < sensors; ++k) {
+    const std::size_t target = k == 0 ? centre_candidate(v) : choose(gp);
+    gp.place(landing.landing(v[target], z[static_cast<std::size_t>(k)]));
+  }
+}
+
+void BM_SmiGreedy(benchmark::State& state, bool lazy) {
+  const int grid = static_cast<int>(state.range(0));
+  const int sensors = static_cast<int>(state.range(1));
+  const auto v = scatter_grid(grid, 1.0);
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    // The nodes' kernel to every candidate is part of planning, so timed.
+    auto nodes = std::make_shared<const SmiNodes>(v, kernel_for(grid), landing_for(grid), 7);
+    SmiPlanner smi(nodes, SmiObjective::expected_delta);
+    run(grid, sensors, [&](const ScatterGp& gp) { return lazy ? smi.next(gp) : smi.next_plain(gp); });
+    evaluations = smi.evaluations();
+  }
+  state.counters["candidates"] = static_cast<double>(v.size());
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+
+void BM_MiGreedy(benchmark::State& state, bool lazy) {
+  const int grid = static_cast<int>(state.range(0));
+  const int sensors = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    LazyGreedyMi mi;
+    run(grid, sensors, [&](const ScatterGp& gp) { return lazy ? mi.next(gp) : greedy_mi_target(gp); });
+  }
+  state.counters["candidates"] = static_cast<double>(grid * grid);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_SmiGreedy, lazy, true)
+    ->Args({5, 12})->Args({10, 12})->Args({10, 50})->Args({20, 12})->Args({20, 50})
+    ->ArgNames({"grid", "sensors"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
+    ->Args({5, 12})->Args({10, 12})->Args({10, 50})
+    ->ArgNames({"grid", "sensors"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
+    ->Args({20, 12})->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MiGreedy, lazy, true)
+    ->Args({5, 12})->Args({20, 50})->Args({50, 12})->Args({50, 200})
+    ->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
+    ->Args({5, 12})->Args({20, 50})->Args({50, 12})
+    ->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
