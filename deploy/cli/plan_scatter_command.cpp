@@ -109,7 +109,7 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")
       ->capture_default_str();
-  cmd->add_option("--out", options->out, "Folder to write scatter.csv and scatter.svg to")
+  cmd->add_option("--out", options->out, "Folder to write scatter.csv, trials.csv and scatter.svg to")
       ->required();
   cmd->callback([options, &exit_code] {
     try {

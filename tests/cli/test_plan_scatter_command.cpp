@@ -1,5 +1,6 @@
 // `covernet plan-scatter` end to end: a small run writes scatter.csv with the
-// documented columns (3 methods x sensors rows) and scatter.svg; bad flags exit 2.
+// documented columns (3 methods x sensors rows), trials.csv and scatter.svg;
+// bad flags exit 2.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -40,6 +41,14 @@ TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {
   EXPECT_THAT(lines[1], ::testing::StartsWith("smi,1,"));
   EXPECT_THAT(lines[5], ::testing::StartsWith("mi,1,"));
   EXPECT_THAT(lines[9], ::testing::StartsWith("random,1,"));
+  // Every trial's cumulative delta, method-major: 3 methods x 6 trials x 4 sensors.
+  std::ifstream trials(out / "trials.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(trials, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 1u + 3u * 6u * 4u);
+  EXPECT_EQ(rows[0], "method,trial,sensors,cumulative_delta");
+  EXPECT_THAT(rows[1], ::testing::StartsWith("smi,0,1,"));
+  EXPECT_THAT(rows[1 + 6 * 4], ::testing::StartsWith("mi,0,1,"));
   std::ifstream svg(out / "scatter.svg");
   const std::string text{std::istreambuf_iterator<char>(svg), {}};
   EXPECT_THAT(text, HasSubstr("<svg"));
@@ -57,7 +66,8 @@ TEST(PlanScatterCommand, BadFlagsExitTwoWithAReason) {
                         Case{"--alpha 0.3,-1" + out, "alpha"},
                         Case{"--sensors 26" + out, "candidates"},
                         Case{"--trials 0" + out, "trials"},
-                        Case{"--alpha x,y" + out, "alpha"}}) {
+                        Case{"--alpha x,y" + out, "alpha"},
+                        Case{"--lattice 1000" + out, "Fibonacci"}}) {
     const auto r = run_cli("plan-scatter " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
