@@ -10,6 +10,6 @@ covernet_layer(NAME covernet_dashboard DIR core/dashboard
     http_address.cpp
     mission_dashboard_feed.cpp
     sse_frame.cpp
-  DEPS covernet_step covernet_geometry
+  DEPS covernet_step covernet_geometry covernet_scenario
   LIBS nlohmann_json::nlohmann_json Threads::Threads
 )
