@@ -36,6 +36,8 @@ add_library(covernet_core STATIC
   dashboard/dashboard_state.cpp
   dashboard/event_log.cpp
   dashboard/http_address.cpp
+  dashboard/link_packets.cpp
+  dashboard/link_quality_tracker.cpp
   dashboard/mission_dashboard_feed.cpp
   dashboard/ropeway_dashboard_feed.cpp
   dashboard/scatter_dashboard_feed.cpp

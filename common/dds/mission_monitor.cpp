@@ -48,14 +48,20 @@ bool MissionMonitor::poll() {
   io_->envelopes.take(envelopes);
   io_->done.take(done);
   for (const msg::Envelope& e : envelopes) {
-    if (e.body()._d() != msg::TELEMETRY_MSG) continue;
+    const auto kind = e.body()._d();
+    const bool hop = kind == msg::BUNDLE_MSG || kind == msg::CUSTODY_ACK_MSG;
+    if (kind != msg::TELEMETRY_MSG && !(hop && callbacks_.hop)) continue;
     std::string error;
     std::optional<core::Envelope> env = from_idl(e, error);
     if (!env) {
       ++malformed_;
       continue;
     }
-    if (callbacks_.telemetry) callbacks_.telemetry(env->from, std::get<core::Telemetry>(env->payload), env->sent_at);
+    if (hop) {
+      callbacks_.hop(*env);
+    } else if (callbacks_.telemetry) {
+      callbacks_.telemetry(env->from, std::get<core::Telemetry>(env->payload), env->sent_at);
+    }
   }
   for (const msg::StepDone& d : done) {
     if (d.step() == kReadyStep) continue;

@@ -1,7 +1,8 @@
 #pragma once
 // Watches a mission from the side for the dashboard: every agent's motion
-// segments (the telemetry envelopes agents already send each other) and every
-// agent's step-done counters (what the clock already receives). It only
+// segments (the telemetry envelopes agents already send each other), the
+// bundle transfers and custody acks between them, and every agent's step-done
+// counters (what the clock already receives). It only
 // reads; it publishes nothing and nobody waits for it, so lockstep results
 // are unchanged. Runs its own thread; callbacks are called from it.
 
@@ -23,6 +24,8 @@ struct MissionMonitorCallbacks {
   // sent_at: the sim time the agent sent it at.
   std::function<void(const std::string& agent, const core::Telemetry&, double sent_at)> telemetry;
   std::function<void(const std::string& agent, std::uint64_t step, const core::AgentCounters&)> step_done;
+  // Bundle transfers and custody acks between agents (the links' measured figures).
+  std::function<void(const core::Envelope&)> hop;
 };
 
 class MissionMonitor {

@@ -4,6 +4,7 @@ add_library(covernet_process STATIC
   agent_process_options.cpp
   area_agent_process.cpp
   ground_station_dashboard.cpp
+  link_packets_watcher.cpp
   hosted_agent.cpp
   ropeway_agent_process.cpp
   ropeway_station_dashboard.cpp

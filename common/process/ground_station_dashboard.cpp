@@ -1,6 +1,10 @@
 #include "process/ground_station_dashboard.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <vector>
+
+#include "core/mission/mission_summary.hpp"
 
 namespace covernet::process {
 
@@ -8,16 +12,21 @@ GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission,
                                                const core::GroundStationAgent& station,
                                                const std::filesystem::path& run_dir,
                                                const std::optional<core::HttpAddress>& http)
-    : station_(station), service_(run_dir), feed_(mission, service_.hub()) {
+    : run_dir_(run_dir), station_(station), service_(run_dir), feed_(mission, service_.hub()) {
   feed_.publish_mission();
   // A restarted station starts its log over with what it already holds.
   feed_.on_reports(station.accepted());
   feed_.on_mscr_rows(station.timeline().rows());
   reports_seen_ = station.accepted().size();
   service_.start(participant, feed_, http);
+  packets_ = std::make_unique<LinkPacketsWatcher>(
+      run_dir, [this](const std::vector<core::LinkPackets>& p) { feed_.on_link_packets(p); });
 }
 
-GroundStationDashboard::~GroundStationDashboard() { service_.finish_in_destructor(); }
+GroundStationDashboard::~GroundStationDashboard() {
+  packets_.reset();
+  service_.finish_in_destructor();
+}
 
 void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_rows) {
   const auto& accepted = station_.accepted();
@@ -29,7 +38,16 @@ void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_ro
 }
 
 void GroundStationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
+  if (service_.finished()) return;
+  packets_.reset();  // its last reading goes out before "end"
   service_.finish(linger_s, stop);
+  nlohmann::json links = nlohmann::json::array();
+  for (const core::LinkQuality& q : feed_.link_quality()) links.push_back(core::to_json(q));
+  try {
+    core::write_text_file(run_dir_ / core::kLinksFile, links.dump(1) + "\n");
+  } catch (const std::exception& e) {
+    spdlog::warn("dashboard: {}", e.what());
+  }
 }
 
 }  // namespace covernet::process

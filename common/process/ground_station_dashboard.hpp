@@ -8,12 +8,14 @@
 #include <atomic>
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "core/agents/ground_station_agent.hpp"
 #include "core/dashboard/area_dashboard_feed.hpp"
 #include "core/dashboard/http_address.hpp"
 #include "core/mission/area_mission.hpp"
+#include "process/link_packets_watcher.hpp"
 #include "process/station_dashboard.hpp"
 
 namespace covernet::process {
@@ -31,12 +33,15 @@ class GroundStationDashboard {
   void after_step(const std::vector<core::MscrRow>& new_rows);
   // The mission is over: last counters in, "end" published; the page stays
   // up `linger_s` more seconds (or until *stop is set), then serving stops.
+  // Each link's final figures go to <run_dir>/dashboard/links.json (the run summary's).
   void finish(double linger_s = 0.0, const std::atomic<bool>* stop = nullptr);
 
  private:
+  std::filesystem::path run_dir_;
   const core::GroundStationAgent& station_;
   StationDashboard service_;
   core::AreaDashboardFeed feed_;
+  std::unique_ptr<LinkPacketsWatcher> packets_;
   std::size_t reports_seen_ = 0;
 };
 

@@ -38,6 +38,7 @@ void StationDashboard::start(const dds::Participant& participant, core::MissionD
   callbacks.step_done = [&feed](const std::string& agent, std::uint64_t step, const core::AgentCounters& c) {
     feed.on_step_done(agent, step, c);
   };
+  callbacks.hop = [&feed](const core::Envelope& e) { feed.on_hop(e); };
   monitor_ = std::make_unique<dds::MissionMonitor>(participant, std::move(callbacks));
   if (!http) return;
   server_ = std::make_unique<web::DashboardServer>(hub_);

@@ -1,7 +1,9 @@
 # `covernet`: the front door (offline tools now; launcher with the area mission).
 # The launcher's parts that need no DDS (--netns addresses, nft rules, Fast DDS
-# profiles; the process group), shared with the unit tests in tests/cli.
+# profiles; the process group; the --netns dashboard relay), shared with the unit
+# tests in tests/cli.
 add_library(covernet_cli_netns STATIC
+  dashboard_relay.cpp
   link_heartbeat.cpp
   netns_fastdds_profile.cpp
   netns_plan.cpp

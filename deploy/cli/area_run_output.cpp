@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/dashboard/link_packets.hpp"
+#include "core/dashboard/link_quality_tracker.hpp"
 #include "core/mission/area_simulation.hpp"
 #include "core/mission/mission_summary.hpp"
 #include "exit_codes.hpp"
@@ -29,6 +31,24 @@ int run_area_sim(const core::AreaScenario& scenario, const SimOptions& o) {
   return kExitOk;
 }
 
+namespace {
+
+// The ground station's final link figures with the launcher's last --netns
+// packet counts; null if the station wrote none (dashboard never started).
+nlohmann::json measured_links(const std::filesystem::path& run_dir) {
+  const std::filesystem::path links = run_dir / core::kLinksFile;
+  if (!std::filesystem::exists(links)) return nullptr;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(core::read_text_file(links));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(links.string() + ": " + e.what());
+  }
+  return core::with_packets(std::move(j), core::read_link_packets(run_dir / core::kLinkPacketsFile));
+}
+
+}  // namespace
+
 int finish_area_run(const core::AreaScenario& scenario, const std::string& out, const core::RunEnd& end) {
   core::MscrTimeline timeline(scenario.depth);
   try {
@@ -40,6 +60,11 @@ int finish_area_run(const core::AreaScenario& scenario, const std::string& out, 
   core::MissionSummary summary = core::summarize(end.agents, timeline);
   summary.scenario = scenario.name;
   core::stamp_run_end(summary, end);
+  try {
+    summary.links = measured_links(out);
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: warning: no link figures in the summary: " << e.what() << "\n";
+  }
   core::write_run_folder(out, summary, timeline, /*write_csv=*/false);
   print_summary(std::cout, summary, out);
   return kExitOk;

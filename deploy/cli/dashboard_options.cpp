@@ -24,14 +24,20 @@ std::vector<std::string> ground_station_dashboard_args(const DashboardOptions& o
   return args;
 }
 
-DashboardAnnouncer::DashboardAnnouncer(std::filesystem::path run_dir, bool enabled)
-    : address_file_(std::move(run_dir) / "dashboard" / "address"), done_(!enabled) {}
+DashboardOptions behind_relay(DashboardOptions options) {
+  options.http = "127.0.0.1:0";
+  return options;
+}
+
+DashboardAnnouncer::DashboardAnnouncer(std::filesystem::path run_dir, bool enabled, std::string shown_url)
+    : address_file_(std::move(run_dir) / "dashboard" / "address"), done_(!enabled), shown_url_(std::move(shown_url)) {}
 
 bool DashboardAnnouncer::poll(std::ostream& out) {
   if (done_) return true;
   std::ifstream in(address_file_);
   std::string url;
   if (!(in >> url)) return false;
+  if (!shown_url_.empty()) url = shown_url_;
   out << "covernet run: dashboard at " << url << std::endl;
   done_ = true;
   return true;

@@ -23,17 +23,22 @@ void add_dashboard_options(CLI::App& command, DashboardOptions& options);
 // The ground station's extra arguments (empty when the dashboard is off).
 // Throws std::invalid_argument for a bad --http value.
 std::vector<std::string> ground_station_dashboard_args(const DashboardOptions& options);
+// The same options for a station in its own namespace behind a relay: it
+// serves on that namespace's loopback, any free port.
+DashboardOptions behind_relay(DashboardOptions options);
 
 // Prints "dashboard: URL" once the ground station has written it.
 class DashboardAnnouncer {
  public:
-  DashboardAnnouncer(std::filesystem::path run_dir, bool enabled);
+  // `shown_url`, if set, is printed instead of the station's own (a relay's).
+  DashboardAnnouncer(std::filesystem::path run_dir, bool enabled, std::string shown_url = {});
   // Returns true once the URL is printed (then does nothing).
   bool poll(std::ostream& out);
 
  private:
   std::filesystem::path address_file_;
   bool done_;
+  std::string shown_url_;
 };
 
 }  // namespace covernet::cli

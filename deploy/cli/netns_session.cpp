@@ -53,6 +53,7 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
     std::ofstream(run_dir_ / "netns" / (h.name + ".xml")) << netns_fastdds_profile(profile);
   }
 
+  counted_ = counted_peers(links_, address_of_);
   topology_ = std::make_unique<NetnsTopology>(std::move(plan));
   down_.assign(links_.size(), false);
   outage_index_.assign(links_.size(), -1);
@@ -100,13 +101,20 @@ fs::path NetnsSession::enter_clock_host() {
 
 void NetnsSession::apply(const std::vector<bool>& down) {
   auto rules = host_rules(links_, address_of_, down);
-  // Hosts whose rules went away get an empty table, so nothing stale stays loaded.
+  // Hosts whose rules went away get an empty table, so nothing stale stays
+  // loaded; every link's ends count their packets.
   for (const auto& [host, _] : loaded_) rules.try_emplace(host);
+  for (const auto& [host, _] : counted_) rules.try_emplace(host);
   for (const auto& [host, r] : rules) {
     auto it = loaded_.find(host);
     if (it != loaded_.end() && it->second == r) continue;
-    if (it != loaded_.end()) dropped_before_reloads_ += cli::dropped_packets(topology_->list_rules(host));
-    topology_->load_rules(host, nft_ruleset(r));
+    if (it != loaded_.end()) {
+      const std::string listing = topology_->list_rules(host);
+      dropped_before_reloads_ += cli::dropped_packets(listing);
+      for (const auto& [peer, p] : peer_packets(listing)) packets_before_reloads_[host][peer] += p;
+    }
+    const auto counted = counted_.find(host);
+    topology_->load_rules(host, nft_ruleset(r, counted == counted_.end() ? std::vector<std::string>{} : counted->second));
     loaded_[host] = r;
   }
   down_ = down;
@@ -131,12 +139,34 @@ void NetnsSession::at_sim_time(double t) {
 
 void NetnsSession::poll() {
   if (options_.lockstep) at_sim_time(last_time_);
+  write_link_packets();
 }
 
 std::uint64_t NetnsSession::dropped_packets() {
   std::uint64_t total = dropped_before_reloads_;
   for (const auto& [host, _] : loaded_) total += cli::dropped_packets(topology_->list_rules(host));
   return total;
+}
+
+std::vector<core::LinkPackets> NetnsSession::link_packets() {
+  std::map<std::string, std::map<std::string, PeerPackets>> now = packets_before_reloads_;
+  for (const auto& [host, _] : loaded_) {
+    for (const auto& [peer, p] : peer_packets(topology_->list_rules(host))) now[host][peer] += p;
+  }
+  std::vector<core::LinkPackets> out;
+  for (const HostLink& l : links_) {
+    PeerPackets both = now[l.a][address_of_.at(l.b)];
+    both += now[l.b][address_of_.at(l.a)];
+    out.push_back({l.link, l.a, l.b, both.sent, both.dropped});
+  }
+  return out;
+}
+
+void NetnsSession::write_link_packets(bool now) {
+  const auto t = std::chrono::steady_clock::now();
+  if (!now && t - last_packets_write_ < std::chrono::seconds(1)) return;
+  last_packets_write_ = t;
+  core::write_link_packets(run_dir_ / core::kLinkPacketsFile, link_packets());
 }
 
 std::string NetnsSession::failure() {

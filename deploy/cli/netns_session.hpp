@@ -14,6 +14,7 @@
 #include "core/mission/agent_spec.hpp"
 #include "netns_fastdds_profile.hpp"
 #include "netns_topology.hpp"
+#include "core/dashboard/link_packets.hpp"
 #include "packet_loss_rules.hpp"
 #include "process_group.hpp"
 
@@ -49,6 +50,12 @@ class NetnsSession {
   std::string failure();
   // Packets the real-link rules dropped so far (counters are read before each reload).
   std::uint64_t dropped_packets();
+  // Per scenario link, packets sent both ways and how many the rules dropped, so far.
+  std::vector<core::LinkPackets> link_packets();
+  // Writes link_packets() to <run>/dashboard/link_packets.json (replaced
+  // atomically; the ground station's dashboard and the run summary read it),
+  // at most once a second unless `now`.
+  void write_link_packets(bool now = false);
   const NetnsPlan& plan() const { return topology_->plan(); }
 
  private:
@@ -68,6 +75,9 @@ class NetnsSession {
   std::map<std::string, std::vector<PeerRule>> loaded_;
   double last_time_ = 0.0;
   std::uint64_t dropped_before_reloads_ = 0;
+  std::map<std::string, std::vector<std::string>> counted_;  // per host, the peers it counts
+  std::map<std::string, std::map<std::string, PeerPackets>> packets_before_reloads_;  // host -> peer
+  std::chrono::steady_clock::time_point last_packets_write_{};
 };
 
 }  // namespace covernet::cli

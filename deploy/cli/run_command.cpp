@@ -21,6 +21,7 @@
 #include "dds/participant.hpp"
 #include "area_run_output.hpp"
 #include "dashboard_options.hpp"
+#include "dashboard_relay.hpp"
 #include "exit_codes.hpp"
 #include "fault_injector.hpp"
 #include "launch_plan.hpp"
@@ -138,6 +139,18 @@ int run_mission(const RunOptions& o) {
     }
   }
 
+  // --netns: the station serves in its own namespace; the host reaches the page through a relay.
+  std::unique_ptr<DashboardRelay> relay;
+  if (netns && !o.dashboard.off) {
+    try {
+      relay = relay_into_station(o.dashboard.http, plan.agents, netns->plan(), out);
+      dashboard_args = ground_station_dashboard_args(behind_relay(o.dashboard));
+    } catch (const std::exception& e) {
+      std::cerr << "covernet run: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+
   // Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
   // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
   // (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
@@ -232,7 +245,7 @@ int run_mission(const RunOptions& o) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto interval = std::chrono::milliseconds(tty ? 250 : 3000);
   auto last_print = std::chrono::steady_clock::now();
-  DashboardAnnouncer dashboard(out, !o.dashboard.off);
+  DashboardAnnouncer dashboard(out, !o.dashboard.off, relay ? relay->url() : "");
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
     if (netns) netns->at_sim_time(s.time);
@@ -315,6 +328,7 @@ int run_mission(const RunOptions& o) {
   for (const std::string& f : failed) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
+  if (netns) netns->write_link_packets(/*now=*/true);  // the summary's final per-link packet counts
   close_bus(!failed.empty() || restarts_left != o.restarts || faults.killed_any());
   if (netns && !o.quiet) {
     std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",

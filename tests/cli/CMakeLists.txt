@@ -23,6 +23,7 @@ gtest_discover_tests(covernet_cli_tests)
 # The parts of `covernet run` that need no DDS (--netns addresses, nft rules,
 # Fast DDS profile; the process group), in-process.
 add_executable(covernet_cli_netns_tests
+  test_dashboard_relay.cpp
   test_link_heartbeat.cpp
   test_netns_plan.cpp
   test_packet_loss_rules.cpp

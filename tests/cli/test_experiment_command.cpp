@@ -66,14 +66,21 @@ TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_EQ(csv[0],
             "setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions,peak_held_sn,"
-            "peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s");
+            "peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s,"
+            "sn_gn_packet_loss,sn_gn_retransmissions,sn_gn_duplicates,sn_gn_delay_p95,"
+            "gn_gateway_packet_loss,gn_gateway_retransmissions,gn_gateway_duplicates,gn_gateway_delay_p95,"
+            "gateway_ground_packet_loss,gateway_ground_retransmissions,gateway_ground_duplicates,"
+            "gateway_ground_delay_p95");
   EXPECT_THAT(csv[1], ::testing::StartsWith("\"links.sn_gn.loss=0\",emulated,2,"));
   EXPECT_THAT(csv[1], HasSubstr(",0,0,"));  // the baseline's delays
   EXPECT_THAT(csv[2], ::testing::StartsWith("\"links.sn_gn.loss=0.4\",emulated,2,"));
   // Everything arrives in both; loss costs retransmissions and never gains time.
   const std::vector<std::string> base = fields(csv[1]);
   const std::vector<std::string> lossy = fields(csv[2]);
+  // The link columns stay empty with the sim engine (no measured links); a
+  // trailing empty field is not split off.
   ASSERT_EQ(lossy.size(), 15u);
+  EXPECT_THAT(csv[2], ::testing::EndsWith(",,,,,,,,,,,,"));
   EXPECT_EQ(lossy[3], lossy[4]);                   // generated == delivered
   EXPECT_EQ(base[6], "0");                         // no retransmissions without loss
   EXPECT_GT(std::stod(lossy[6]), 0.0);

@@ -45,6 +45,43 @@ TEST(NftRuleset, DroppedPacketsSumTheCounters) {
   EXPECT_EQ(dropped_packets("table inet covernet {}"), 0u);
 }
 
+TEST(NftRuleset, CountedPeersComeFirstWithoutAVerdict) {
+  const std::string s = nft_ruleset({PeerRule{"10.77.0.3", 0.3, 0, false}}, {"10.77.0.3", "10.77.0.4"});
+  const std::size_t count = s.find("    ip daddr 10.77.0.3 counter\n");
+  ASSERT_NE(count, std::string::npos) << s;
+  EXPECT_LT(count, s.find("numgen")) << s;  // counted before any drop
+  EXPECT_TRUE(contains(s, "    ip daddr 10.77.0.4 counter\n")) << s;
+}
+
+TEST(NftRuleset, PeerPacketsSplitSentFromDropped) {
+  // As `nft list table inet covernet` prints nft_ruleset's rules.
+  const std::string listing =
+      "table inet covernet {\n"
+      "\tchain output {\n"
+      "\t\ttype filter hook output priority filter; policy accept;\n"
+      "\t\tip daddr 10.77.0.3 counter packets 40 bytes 4000\n"
+      "\t\tip daddr 10.77.0.4 counter packets 7 bytes 700\n"
+      "\t\tip daddr 10.77.0.3 numgen random mod 1000 < 300 counter packets 12 bytes 1200 drop\n"
+      "\t\tip daddr 10.77.0.3 limit rate over 125000 bytes/second counter packets 3 bytes 300 drop\n"
+      "\t}\n}\n";
+  const auto p = peer_packets(listing);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p.at("10.77.0.3").sent, 40u);
+  EXPECT_EQ(p.at("10.77.0.3").dropped, 15u);
+  EXPECT_EQ(p.at("10.77.0.4").sent, 7u);
+  EXPECT_EQ(p.at("10.77.0.4").dropped, 0u);
+  EXPECT_EQ(dropped_packets(listing), 15u);  // the counting rules are not drops
+  EXPECT_TRUE(peer_packets("").empty());
+}
+
+TEST(HostLinks, BothEndsOfEveryLinkCountTheirPackets) {
+  const std::vector<HostLink> links{{"sn_gn", "sn0", "gn0", {}}, {"sn_gn", "sn1", "gn0", {}}};
+  const std::map<std::string, std::string> address{{"sn0", "10.0.0.2"}, {"sn1", "10.0.0.3"}, {"gn0", "10.0.0.4"}};
+  const auto peers = counted_peers(links, address);
+  EXPECT_EQ(peers.at("sn0"), (std::vector<std::string>{"10.0.0.4"}));
+  EXPECT_EQ(peers.at("gn0"), (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
+}
+
 // A small valid mission plus `links` (the YAML after the base).
 core::AreaScenario scenario_from(const std::string& links) {
   return core::load_area_scenario(core::YamlReader::parse(

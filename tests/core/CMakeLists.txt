@@ -13,6 +13,7 @@ add_executable(covernet_core_tests
   test_dashboard_event.cpp
   test_dashboard_hub.cpp
   test_dashboard_state.cpp
+  test_link_quality_tracker.cpp
   test_dtn_node.cpp
   test_experiment_table.cpp
   test_mission_summary.cpp

@@ -100,3 +100,33 @@ TEST(AreaDashboardFeed, MscrRowsBecomeTheHistory) {
   EXPECT_DOUBLE_EQ(s["mscr"]["mscr"].get<double>(), 0.2);
   EXPECT_EQ(s["mscr"]["delivered"], 2);
 }
+
+TEST(AreaDashboardFeed, LinkQualityEventsCarryEachLinksFiguresAndBuildTheirHistory) {
+  const AreaMission mission = small_mission();
+  DashboardHub hub;
+  AreaDashboardFeed feed(mission, hub);
+  Bundle b;
+  b.id = {"sn0", 1};
+  b.created = 1.0;
+  feed.on_hop(Envelope{"sn0", "gn0", 1, 2.0, BundleTransfer{b}});
+  feed.on_hop(Envelope{"gn0", "sn0", 1, 4.0, CustodyAck{{b.id}}});
+  AgentCounters c;
+  c.transmissions = 1;
+  c.peak_held = 1;
+  feed.on_step_done("sn0", 8, c);  // 4 s: due
+  feed.on_link_packets({{"sn_gn", "sn0", "gn0", 40, 10}});
+  feed.publish_end();  // publishes what changed since
+  const json s = state(hub);
+  const json q = s["link_quality"]["sn0|gn0"];
+  EXPECT_EQ(q["link"], "sn_gn");
+  EXPECT_EQ(q["bundles_sent"], 1);
+  EXPECT_EQ(q["peak_held"], 1);
+  EXPECT_DOUBLE_EQ(q["delay_p50"].get<double>(), 3.0);  // created at 1, the GN's custody at 4
+  EXPECT_EQ(q["packets_dropped"], 10);
+  EXPECT_DOUBLE_EQ(q["packet_loss"].get<double>(), 0.25);
+  const json h = s["link_quality_history"]["sn0|gn0"];
+  ASSERT_EQ(h.size(), 2u);  // once with the step, once before the end with the packets
+  EXPECT_TRUE(h[0][1].is_null());
+  EXPECT_DOUBLE_EQ(h[1][1].get<double>(), 0.25);
+  EXPECT_EQ(feed.link_quality().size(), mission.agents().size() - 1);  // every agent but the station sends
+}

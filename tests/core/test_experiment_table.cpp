@@ -42,8 +42,9 @@ TEST(ExperimentTable, MeansOverRepeatsAndDelayAgainstTheBaseline) {
   const std::string csv = experiment_csv(rows);
   EXPECT_THAT(csv, HasSubstr("setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions,"
                              "peak_held_sn,peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,"
-                             "delay_1.0,wall_s\n"));
-  EXPECT_THAT(csv, HasSubstr("\"loss=0.5\",emulated,2,10,10,2,4,7,8,1,160,320,60,120,1.5\n"));
+                             "delay_1.0,wall_s,sn_gn_packet_loss,sn_gn_retransmissions,sn_gn_duplicates,"
+                             "sn_gn_delay_p95,gn_gateway_packet_loss,"));
+  EXPECT_THAT(csv, HasSubstr("\"loss=0.5\",emulated,2,10,10,2,4,7,8,1,160,320,60,120,1.5,,,,,,,,,,,,\n"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| `loss=0.5` | emulated | 2 |"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| 60 | 120 | 1.50 |\n"));  // wall to 1/100 s
 }
@@ -54,8 +55,36 @@ TEST(ExperimentTable, ANeverReachedThresholdHasNoTimeNorDelay) {
       "emulated");
   EXPECT_FALSE(rows[1].t_mscr_10.has_value());
   EXPECT_FALSE(rows[1].delay_10.has_value());
-  EXPECT_THAT(experiment_csv(rows), HasSubstr("\"b\",emulated,2,10,10,2,4,7,4,1,100,,0,,1.5\n"));
+  EXPECT_THAT(experiment_csv(rows), HasSubstr("\"b\",emulated,2,10,10,2,4,7,4,1,100,,0,,1.5,"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("never"));
+}
+
+nlohmann::json measured_link(const std::string& kind, const std::string& a, double sent, double dropped,
+                             double retransmissions, double p95) {
+  return {{"link", kind}, {"a", a}, {"b", "x"}, {"packets_sent", sent}, {"packets_dropped", dropped},
+          {"retransmissions", retransmissions}, {"duplicates", 1}, {"delay_p95", p95}};
+}
+
+TEST(ExperimentTable, LinkFiguresPerKindFromTheMeasuredLinks) {
+  nlohmann::json a = summary(10, 100, 200, 4);
+  a["links"] = {measured_link("sn_gn", "sn0", 100, 10, 2, 30), measured_link("sn_gn", "sn1", 300, 50, 4, 50),
+                measured_link("gn_gateway", "gn0", 200, 0, 0, 5)};
+  nlohmann::json b = a;
+  b["links"][0]["packets_dropped"] = 30;  // sn_gn loss (30 + 50) / 400 = 0.2
+  const std::vector<SettingResult> rows = tabulate_experiment({"s"}, {{a, b}}, "netns");
+  const SettingResult::LinkFigures& sn = rows[0].links.at("sn_gn");
+  EXPECT_DOUBLE_EQ(*sn.packet_loss, (0.15 + 0.2) / 2);
+  EXPECT_DOUBLE_EQ(*sn.retransmissions, 6.0);
+  EXPECT_DOUBLE_EQ(*sn.duplicates, 2.0);
+  EXPECT_DOUBLE_EQ(*sn.delay_p95, 50.0);  // the worse SN link
+  EXPECT_DOUBLE_EQ(*rows[0].links.at("gn_gateway").packet_loss, 0.0);
+  EXPECT_FALSE(rows[0].links.at("gateway_ground").retransmissions.has_value());  // no such link measured
+  EXPECT_THAT(experiment_csv(rows), HasSubstr(",1.5,0.175,6,2,50,0,0,1,5,,,,\n"));
+  EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| `s` | 0.175 | 6 | 2 | 50 | 0 | 0 | 1 | 5 | – |"));
+
+  // A repeat without packet counts (no --netns) leaves the mean unset.
+  b["links"][0].erase("packets_sent");
+  EXPECT_FALSE(tabulate_experiment({"s"}, {{a, b}}, "netns")[0].links.at("sn_gn").packet_loss.has_value());
 }
 
 TEST(ExperimentTable, MissingFieldIsAnError) {

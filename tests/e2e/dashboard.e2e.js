@@ -9,7 +9,10 @@
 // Ropeway scenario (`kind: ropeway`): the page's H1..H5, C_u per point,
 // observations and counters equal coverage.json and summary.json, the map
 // shows every rope's camera and marks the dead ones, and replay's slider goes
-// back in time. Saves screenshots into OUT_DIR.
+// back in time. With a fourth argument `--netns` the mission runs with `covernet
+// run --netns` and the page is opened at the address the launcher printed (its
+// relay into the ground station's namespace), never the station's own.
+// Saves screenshots into OUT_DIR.
 'use strict';
 const { chromium } = require('playwright-core');
 const { spawn } = require('child_process');
@@ -17,7 +20,8 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 
-const [binDir, scenario, outDir] = process.argv.slice(2);
+const [binDir, scenario, outDir, netnsFlag] = process.argv.slice(2);
+const netns = netnsFlag === '--netns';
 if (!outDir) { console.error('usage: dashboard.e2e.js BIN_DIR SCENARIO OUT_DIR'); process.exit(2); }
 const runDir = path.join(outDir, 'run');
 const sleep = ms => new Promise(r => setTimeout(r, ms));
@@ -183,6 +187,46 @@ async function pageNumbers(page) {
   });
 }
 
+async function linkRows(page) {
+  return page.evaluate(() => [...document.querySelectorAll('#link-table tr.link-row')].map(r => ({
+    link: r.dataset.link, bundlesSent: r.dataset.bundlesSent, retransmissions: r.dataset.retransmissions,
+    duplicates: r.dataset.duplicates, peakHeld: r.dataset.peakHeld, packetsSent: r.dataset.packetsSent,
+    packetsDropped: r.dataset.packetsDropped, loss: r.dataset.packetLoss, delayP95: r.dataset.delayP95,
+    drawnLoss: (document.querySelector(`#map line.link[data-link="${r.dataset.link}"]`) || { dataset: {} }).dataset.loss,
+  })));
+}
+
+// Each link's figures on the page against summary.json's "links"; with
+// --netns the real packets too: every link carried some, the lossy ones
+// (30 % in the scenario) lost about that share, the clean one none.
+async function checkLinks(page, summary) {
+  const rows = await linkRows(page);
+  const links = summary.links || [];
+  check(links.length > 0 && rows.length === links.length, `${rows.length} links on the page, ${links.length} in summary.json`);
+  for (const l of links) {
+    const r = rows.find(x => x.link === `${l.a}|${l.b}`);
+    if (!r) { check(false, `link ${l.a}|${l.b} on the page`); continue; }
+    check(Number(r.bundlesSent) === l.bundles_sent && Number(r.retransmissions) === l.retransmissions &&
+          Number(r.duplicates) === l.duplicates && Number(r.peakHeld) === l.peak_held,
+          `${r.link}: bundles ${r.bundlesSent} sent, ${r.retransmissions} retransmitted, ${r.duplicates} duplicates, ` +
+          `peak ${r.peakHeld} held = summary`);
+    if (!netns) continue;
+    check(Number(r.packetsSent) > 0 && l.packets_sent >= Number(r.packetsSent),
+          `${r.link}: ${r.packetsSent} packets on the page, ${l.packets_sent} in the summary`);
+    const lossy = l.link !== 'gateway_ground';
+    check(lossy ? l.packet_loss > 0.15 && l.packet_loss < 0.45 : l.packets_dropped === 0,
+          `${r.link} (${l.link}): measured loss ${l.packet_loss} (${l.packets_dropped}/${l.packets_sent})`);
+    check(r.drawnLoss !== undefined && Math.abs(Number(r.drawnLoss) - Number(r.loss)) < 1e-12,
+          `${r.link}: drawn by its loss ${r.drawnLoss}`);
+  }
+  const delays = rows.filter(r => r.delayP95 !== '' && r.delayP95 !== undefined).length;
+  check(delays > 0, `${delays} links with a measured bundle delay`);
+  const chart = await page.evaluate(() => ({
+    loss: document.querySelectorAll('#link-chart polyline.loss-line').length,
+    delay: document.querySelectorAll('#link-chart polyline.delay-p95-line').length }));
+  check(chart.delay === 1 && (!netns || chart.loss === 1), `link chart: ${chart.loss} loss and ${chart.delay} delay lines`);
+}
+
 (async () => {
   fs.mkdirSync(outDir, { recursive: true });
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'covernet-chromium-'));
@@ -198,19 +242,30 @@ async function pageNumbers(page) {
   page.on('pageerror', e => { console.log('page error: ' + e.message); failures++; });
   try {
     // The page must load while the station still serves: it lingers 20 s after the mission.
-    const run = spawn(path.join(binDir, 'covernet'),
-                      ['run', scenario, '--out', runDir, '--http', '127.0.0.1:8470', '--dashboard-linger', '20', '-q'],
-                      { stdio: ['ignore', 'pipe', 'pipe'] });
+    const runArgs = ['run', scenario, '--out', runDir, '--http', '127.0.0.1:8470', '--dashboard-linger', '20', '-q'];
+    if (netns) runArgs.push('--netns');
+    const run = spawn(path.join(binDir, 'covernet'), runArgs, { stdio: ['ignore', 'pipe', 'pipe'] });
     let runOut = '', runErr = '';
     run.stdout.on('data', d => runOut += d);
     run.stderr.on('data', d => runErr += d);
     const runExit = exited(run);
     const addressFile = path.join(runDir, 'dashboard', 'address');
-    const url = (await waitFor('the dashboard address', () => fs.existsSync(addressFile) &&
-                               fs.readFileSync(addressFile, 'utf8').trim())).trim();
+    // --netns: the station's own address lives in its namespace; the host's is the one printed.
+    const url = netns
+      ? await waitFor('the printed dashboard address', () => (runErr.match(/dashboard at (\S+)/) || [])[1], 120000)
+      : (await waitFor('the dashboard address', () => fs.existsSync(addressFile) &&
+                       fs.readFileSync(addressFile, 'utf8').trim())).trim();
     console.log('dashboard at ' + url);
     await page.goto(url);
-    await page.waitForSelector('body[data-status="over"]', { timeout: 120000 });
+    if (netns) {
+      // Live means streamed: the page must see events arrive while the mission runs.
+      const streamed = await waitFor('an event streamed through the relay',
+                                     () => page.evaluate(() => Number(document.body.dataset.streamed || 0)), 120000);
+      check(streamed > 0, `the relayed page streams events live (${streamed} after the snapshot)`);
+      const own = fs.readFileSync(addressFile, 'utf8').trim();
+      check(own !== url, `the printed address ${url} is the relay's, not the station's own ${own}`);
+    }
+    await page.waitForSelector('body[data-status="over"]', { timeout: 180000 });
     const code = await runExit;
     check(code === 0, `covernet run exited ${code}`);
     check(/dashboard at http:\/\/127\.0\.0\.1:\d+\//.test(runErr), 'covernet run printed the dashboard address');
@@ -233,6 +288,7 @@ async function pageNumbers(page) {
       const agents = Object.keys(summary.agents).length;
       check(agents > 0 && live.agents === agents, `map shows ${live.agents} agents, the mission has ${agents}`);
       check(live.blocks > 0, `map shades ${live.blocks} sensed blocks`);
+      await checkLinks(page, summary);
     }
 
     // Replay the recorded run: same final numbers; the slider goes back in time.

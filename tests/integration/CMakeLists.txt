@@ -114,6 +114,13 @@ add_test(NAME dashboard_e2e_browser_scatter
 add_test(NAME dashboard_e2e_browser_ropeway
   COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-ropeway-kill.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e_ropeway)
+# `covernet run --netns` with real packet loss: the page opened at the launcher's relay
+# into the station's namespace streams live, and shows each link's measured figures.
+add_test(NAME dashboard_e2e_browser_netns
+  COMMAND ${NETNS_RUN} ${PROJECT_SOURCE_DIR}/tests/e2e/dashboard_e2e_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-packet-loss30.yaml ${CMAKE_BINARY_DIR}/test-output/dashboard_e2e_netns --netns)
+set_tests_properties(dashboard_e2e_browser_netns PROPERTIES LABELS "dds;integration;e2e;netns" TIMEOUT 300
+  RUN_SERIAL TRUE)
 set_tests_properties(dashboard_api PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
 set_tests_properties(dashboard_e2e_browser dashboard_e2e_browser_scatter dashboard_e2e_browser_ropeway PROPERTIES
   LABELS "dds;integration;e2e" TIMEOUT 180 RUN_SERIAL TRUE)

@@ -7,12 +7,62 @@
 
 namespace covernet::core {
 
+namespace {
+
+std::vector<AreaDashboardFeed::Link> mission_links(const AreaScenario& s) {
+  std::vector<AreaDashboardFeed::Link> links;
+  for (int i = 0; i < s.sn_count(); ++i) links.push_back({sn_id(i), kGnId, s.sn_gn, "sn_gn"});
+  links.push_back({kGnId, kGatewayId, s.gn_gateway, "gn_gateway"});
+  links.push_back({kGatewayId, kGroundStationId, s.gateway_ground, "gateway_ground"});
+  return links;
+}
+
+// Bundles flow from a link's first end to its second.
+std::vector<LinkQuality> unmeasured(const std::vector<AreaDashboardFeed::Link>& links) {
+  std::vector<LinkQuality> out;
+  for (const auto& l : links) {
+    LinkQuality q;
+    q.link = l.key;
+    q.a = l.a;
+    q.b = l.b;
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace
+
 AreaDashboardFeed::AreaDashboardFeed(const AreaMission& mission, DashboardHub& hub)
-    : MissionDashboardFeed(hub, mission.scenario().dt), mission_(mission), grid_(mission.scenario().side, mission.scenario().depth) {
-  const AreaScenario& s = mission.scenario();
-  for (int i = 0; i < s.sn_count(); ++i) links_.push_back({sn_id(i), kGnId, s.sn_gn});
-  links_.push_back({kGnId, kGatewayId, s.gn_gateway});
-  links_.push_back({kGatewayId, kGroundStationId, s.gateway_ground});
+    : MissionDashboardFeed(hub, mission.scenario().dt),
+      mission_(mission),
+      grid_(mission.scenario().side, mission.scenario().depth),
+      links_(mission_links(mission.scenario())),
+      quality_(unmeasured(links_)) {}
+
+void AreaDashboardFeed::on_link_packets(const std::vector<LinkPackets>& packets) {
+  std::lock_guard lock(mutex_);
+  quality_.on_packets(packets);
+}
+
+std::vector<LinkQuality> AreaDashboardFeed::link_quality() {
+  std::lock_guard lock(mutex_);
+  return quality_.links();
+}
+
+void AreaDashboardFeed::after_counters(const std::string& agent, const AgentCounters& counters) {
+  quality_.on_counters(agent, counters);
+}
+
+void AreaDashboardFeed::after_hop(const Envelope& e) {
+  if (const auto* transfer = std::get_if<BundleTransfer>(&e.payload)) quality_.on_transfer(e.from, e.to, transfer->bundle);
+  if (const auto* ack = std::get_if<CustodyAck>(&e.payload)) quality_.on_ack(e.from, e.to, ack->ids, e.sent_at);
+}
+
+void AreaDashboardFeed::before_end(double t) { publish_link_quality(t); }
+
+void AreaDashboardFeed::publish_link_quality(double t) {
+  quality_published_at_ = t;
+  for (std::size_t i : quality_.take_changed()) hub_.publish("link_quality", t, to_json(quality_.links()[i]));
 }
 
 void AreaDashboardFeed::publish_mission() {
@@ -77,6 +127,7 @@ void AreaDashboardFeed::after_agent_report(double t) {
     link_up_[key] = up;
     hub_.publish("link", t, {{"a", l.a}, {"b", l.b}, {"up", up}});
   }
+  if (t >= quality_published_at_ + kLinkQualityInterval) publish_link_quality(t);
 }
 
 }  // namespace covernet::core

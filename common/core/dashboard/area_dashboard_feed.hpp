@@ -18,6 +18,8 @@
 #include "core/agents/agent.hpp"
 #include "core/agents/messages.hpp"
 #include "core/dashboard/dashboard_hub.hpp"
+#include "core/dashboard/link_packets.hpp"
+#include "core/dashboard/link_quality_tracker.hpp"
 #include "core/dashboard/mission_dashboard_feed.hpp"
 #include "core/dtn/report_log.hpp"
 #include "core/mission/area_mission.hpp"
@@ -40,17 +42,33 @@ class AreaDashboardFeed : public MissionDashboardFeed {
     std::string a;
     std::string b;
     LinkSpec spec;
+    std::string key;  // the scenario's: sn_gn, gn_gateway, gateway_ground
   };
   const std::vector<Link>& links() const { return links_; }
 
+  // The links' real packets so far (from the --netns launcher's counts).
+  void on_link_packets(const std::vector<LinkPackets>& packets);
+  // Every link's figures now (for the run summary).
+  std::vector<LinkQuality> link_quality();
+
+  // Sim seconds between two "link_quality" events of one link (at most).
+  static constexpr double kLinkQualityInterval = 2.0;
+
  private:
-  // Publishes the links whose up/down state changed at t.
+  // Publishes the links whose up/down state changed at t, and (every
+  // kLinkQualityInterval) those whose measured figures changed.
   void after_agent_report(double t) override;
+  void after_counters(const std::string& agent, const AgentCounters& counters) override;
+  void after_hop(const Envelope& envelope) override;
+  void before_end(double t) override;
+  void publish_link_quality(double t);
 
   const AreaMission& mission_;
   BlockGrid grid_;
   std::vector<Link> links_;
   std::map<std::string, bool> link_up_;
+  LinkQualityTracker quality_;
+  double quality_published_at_ = -1e300;
   std::set<std::uint64_t> sensed_blocks_;
 };
 

@@ -16,6 +16,8 @@ DashboardState::DashboardState(std::string mode) {
             {"mscr_history", nlohmann::json::array()},
             {"blocks", nlohmann::json::array()},
             {"links", nlohmann::json::object()},
+            {"link_quality", nlohmann::json::object()},
+            {"link_quality_history", nlohmann::json::object()},
             {"drops", nlohmann::json::array()},
             {"coverage", nullptr},
             {"coverage_history", nlohmann::json::array()},
@@ -62,6 +64,16 @@ void DashboardState::apply(const DashboardEvent& e) {
     const std::string a = f.value("a", "");
     const std::string b = f.value("b", "");
     state_["links"][a + "|" + b] = {{"a", a}, {"b", b}, {"up", f.value("up", false)}, {"t", e.t}};
+  } else if (e.kind == "link_quality") {
+    const std::string key = f.value("a", "") + "|" + f.value("b", "");
+    nlohmann::json q = f;
+    q["t"] = e.t;
+    state_["link_quality"][key] = q;
+    nlohmann::json& history = state_["link_quality_history"][key];
+    if (!history.is_array()) history = nlohmann::json::array();
+    history.push_back({e.t, f.value("packet_loss", nlohmann::json()), f.value("delay_p50", nlohmann::json()),
+                       f.value("delay_p95", nlohmann::json())});
+    if (history.size() > kLinkHistoryPoints) history.erase(history.begin());
   } else if (e.kind == "drop") {
     nlohmann::json d = f;
     d["t"] = e.t;

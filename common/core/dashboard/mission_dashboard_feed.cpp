@@ -31,12 +31,19 @@ void MissionDashboardFeed::on_step_done(const std::string& agent, std::uint64_t 
   if (it == counters_.end() || !(it->second == counters)) {
     counters_[agent] = counters;
     hub_.publish("counters", t, {{"agent", agent}, {"counters", counters_json(counters)}});
+    after_counters(agent, counters);
   }
   after_agent_report(t);
 }
 
+void MissionDashboardFeed::on_hop(const Envelope& envelope) {
+  std::lock_guard lock(mutex_);
+  after_hop(envelope);
+}
+
 void MissionDashboardFeed::publish_end() {
   std::lock_guard lock(mutex_);
+  before_end(latest_t_);
   hub_.publish("end", latest_t_);
 }
 

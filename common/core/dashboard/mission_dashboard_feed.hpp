@@ -26,6 +26,8 @@ class MissionDashboardFeed {
   void on_telemetry(const std::string& agent, const Telemetry& telemetry, double t);
   // A "counters" event at step * dt when the agent's counters changed.
   void on_step_done(const std::string& agent, std::uint64_t step, const AgentCounters& counters);
+  // A bundle transfer or custody ack seen on the bus (the area feed measures its links with them).
+  void on_hop(const Envelope& envelope);
   // The "end" event, at the latest time any input carried.
   void publish_end();
 
@@ -36,6 +38,10 @@ class MissionDashboardFeed {
   // Called with mutex_ held after a new segment or any step-done report at
   // sim time t (the area feed derives its links' state here).
   virtual void after_agent_report(double /*t*/) {}
+  // Caller holds mutex_: an agent's counters changed / a hop was seen / "end" is next.
+  virtual void after_counters(const std::string& /*agent*/, const AgentCounters& /*counters*/) {}
+  virtual void after_hop(const Envelope& /*envelope*/) {}
+  virtual void before_end(double /*t*/) {}
   // Caller holds mutex_.
   void note_time(double t);
   // The latest segment of each agent; caller holds mutex_.

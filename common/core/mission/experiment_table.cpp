@@ -1,6 +1,7 @@
 #include "core/mission/experiment_table.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <stdexcept>
 
@@ -11,7 +12,49 @@ const std::vector<std::string>& experiment_hops() {
   return hops;
 }
 
+const std::vector<std::string>& experiment_link_kinds() {
+  static const std::vector<std::string> kinds{"sn_gn", "gn_gateway", "gateway_ground"};
+  return kinds;
+}
+
 namespace {
+
+using LinkFigures = SettingResult::LinkFigures;
+
+// One run's figures for the links of `kind`; unset where its summary has none.
+LinkFigures link_figures(const nlohmann::json& run, const std::string& kind) {
+  LinkFigures f;
+  if (!run.contains("links") || !run.at("links").is_array()) return f;
+  double sent = 0.0;
+  double dropped = 0.0;
+  bool packets = true;
+  bool any = false;
+  for (const nlohmann::json& l : run.at("links")) {
+    if (l.value("link", "") != kind) continue;
+    any = true;
+    const nlohmann::json& s = l.contains("packets_sent") ? l.at("packets_sent") : nlohmann::json();
+    const nlohmann::json& d = l.contains("packets_dropped") ? l.at("packets_dropped") : nlohmann::json();
+    if (s.is_number() && d.is_number()) {
+      sent += s.get<double>();
+      dropped += d.get<double>();
+    } else {
+      packets = false;
+    }
+    f.retransmissions = f.retransmissions.value_or(0.0) + l.value("retransmissions", 0.0);
+    f.duplicates = f.duplicates.value_or(0.0) + l.value("duplicates", 0.0);
+    if (l.contains("delay_p95") && l.at("delay_p95").is_number()) {
+      f.delay_p95 = std::max(f.delay_p95.value_or(0.0), l.at("delay_p95").get<double>());
+    }
+  }
+  if (any && packets && sent > 0.0) f.packet_loss = dropped / sent;
+  return f;
+}
+
+// Adds `v` to the sum in `total`; a repeat without it leaves the mean unset for good.
+void accumulate(std::optional<double>& total, bool& complete, const std::optional<double>& v) {
+  if (!v) complete = false;
+  if (complete) total = total.value_or(0.0) + *v;
+}
 
 double number(const nlohmann::json& j, const std::string& key) {
   if (!j.contains(key) || !j.at(key).is_number()) throw std::runtime_error("summary.json has no number '" + key + "'");
@@ -68,7 +111,21 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
     bool all05 = true;
     bool all10 = true;
     for (const std::string& hop : experiment_hops()) row.peak_held[hop] = 0.0;
+    std::map<std::string, std::array<bool, 4>> complete;
+    for (const std::string& kind : experiment_link_kinds()) {
+      row.links[kind] = {};
+      complete[kind] = {true, true, true, true};
+    }
     for (const nlohmann::json& run : summaries[s]) {
+      for (const std::string& kind : experiment_link_kinds()) {
+        const LinkFigures f = link_figures(run, kind);
+        LinkFigures& total = row.links[kind];
+        std::array<bool, 4>& c = complete[kind];
+        accumulate(total.packet_loss, c[0], f.packet_loss);
+        accumulate(total.retransmissions, c[1], f.retransmissions);
+        accumulate(total.duplicates, c[2], f.duplicates);
+        accumulate(total.delay_p95, c[3], f.delay_p95);
+      }
       row.generated += number(run, "generated");
       row.delivered += number(run, "delivered");
       row.duplicates_dropped += number(run, "duplicates_dropped");
@@ -95,6 +152,11 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
     row.retransmissions /= n;
     row.wall_s /= n;
     for (auto& [hop, v] : row.peak_held) v /= n;
+    for (auto& [kind, f] : row.links) {
+      for (std::optional<double>* v : {&f.packet_loss, &f.retransmissions, &f.duplicates, &f.delay_p95}) {
+        if (*v) **v /= n;
+      }
+    }
     if (all05) row.t_mscr_05 = t05 / n;
     if (all10) row.t_mscr_10 = t10 / n;
     rows.push_back(std::move(row));
@@ -109,14 +171,24 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
 std::string experiment_csv(const std::vector<SettingResult>& rows) {
   std::string out = "setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions";
   for (const std::string& hop : experiment_hops()) out += ",peak_held_" + hop;
-  out += ",t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s\n";
+  out += ",t_mscr_0.5,t_mscr_1.0,delay_0.5,delay_1.0,wall_s";
+  for (const std::string& k : experiment_link_kinds()) {
+    out += "," + k + "_packet_loss," + k + "_retransmissions," + k + "_duplicates," + k + "_delay_p95";
+  }
+  out += "\n";
   for (const SettingResult& r : rows) {
     // Labels hold commas when several keys are swept: quote them.
     out += "\"" + r.label + "\"," + r.loss_kind + "," + std::to_string(r.repeats) + "," + format(r.generated) +
            "," + format(r.delivered) + "," + format(r.duplicates_dropped) + "," + format(r.retransmissions);
     for (const std::string& hop : experiment_hops()) out += "," + format(r.peak_held.at(hop));
     out += "," + format(r.t_mscr_05) + "," + format(r.t_mscr_10) + "," + format(r.delay_05) + "," +
-           format(r.delay_10) + "," + format(r.wall_s) + "\n";
+           format(r.delay_10) + "," + format(r.wall_s);
+    for (const std::string& k : experiment_link_kinds()) {
+      const LinkFigures& f = r.links.at(k);
+      out += "," + format(f.packet_loss) + "," + format(f.retransmissions) + "," + format(f.duplicates) + "," +
+             format(f.delay_p95);
+    }
+    out += "\n";
   }
   return out;
 }
@@ -136,6 +208,26 @@ std::string experiment_markdown(const std::vector<SettingResult>& rows, const st
     for (const std::string& hop : experiment_hops()) out += " | " + format(r.peak_held.at(hop));
     out += " | " + cell(r.t_mscr_05) + " | " + cell(r.t_mscr_10) + " | " + cell(r.delay_05) + " | " +
            cell(r.delay_10) + " | " + format_wall(r.wall_s) + " |\n";
+  }
+  out += "\nPer link kind (`covernet run` only; packet loss with `--netns`): real packets dropped / sent, "
+         "bundles retransmitted and duplicates summed over the kind's links, the largest delay p95 of a bundle "
+         "on one of them [sim s].\n\n";
+  out += "| setting |";
+  for (const std::string& k : experiment_link_kinds()) {
+    out += " " + k + " loss | " + k + " retrans. | " + k + " dup. | " + k + " delay p95 |";
+  }
+  out += "\n|---|";
+  for (std::size_t i = 0; i < experiment_link_kinds().size() * 4; ++i) out += "---:|";
+  out += "\n";
+  auto blank = [](const std::optional<double>& v) { return v ? format(*v) : std::string("–"); };
+  for (const SettingResult& r : rows) {
+    out += "| `" + r.label + "` |";
+    for (const std::string& k : experiment_link_kinds()) {
+      const LinkFigures& f = r.links.at(k);
+      out += " " + blank(f.packet_loss) + " | " + blank(f.retransmissions) + " | " + blank(f.duplicates) + " | " +
+             blank(f.delay_p95) + " |";
+    }
+    out += "\n";
   }
   out += "\nLoss kinds: `emulated` = the scenario's link loss, drawn per bundle transmission in sim time "
          "(identical in `sim` and `run`); `netns` = real packet loss on the DDS transport.\n";

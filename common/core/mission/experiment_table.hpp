@@ -29,10 +29,21 @@ struct SettingResult {
   std::optional<double> delay_05;   // against the baseline setting
   std::optional<double> delay_10;
   double wall_s = 0.0;
+  // Per link kind (sn_gn, gn_gateway, gateway_ground), from the summaries'
+  // measured "links" (`covernet run` only); unset if a repeat lacks it.
+  struct LinkFigures {
+    std::optional<double> packet_loss;      // real packets dropped / sent, over the kind's links (--netns)
+    std::optional<double> retransmissions;  // bundles, summed over the kind's links
+    std::optional<double> duplicates;
+    std::optional<double> delay_p95;        // the largest over the kind's links
+  };
+  std::map<std::string, LinkFigures> links;
 };
 
 // The hop names of SettingResult::peak_held, in column order.
 const std::vector<std::string>& experiment_hops();
+// The link kinds of SettingResult::links, in column order.
+const std::vector<std::string>& experiment_link_kinds();
 
 // summaries[s][r]: the parsed summary.json of setting s, repeat r; labels[s]
 // names setting s; setting 0 is the baseline. Throws std::runtime_error if a
@@ -43,7 +54,8 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
 
 // Header: setting,loss_kind,repeats,generated,delivered,duplicates_dropped,
 // retransmissions,peak_held_sn,peak_held_gn,peak_held_gateway,t_mscr_0.5,
-// t_mscr_1.0,delay_0.5,delay_1.0,wall_s; an unset time is empty.
+// t_mscr_1.0,delay_0.5,delay_1.0,wall_s, then per link kind K
+// K_packet_loss,K_retransmissions,K_duplicates,K_delay_p95; an unset value is empty.
 std::string experiment_csv(const std::vector<SettingResult>& rows);
 // A Markdown table of the same, with a title line naming the scenario.
 std::string experiment_markdown(const std::vector<SettingResult>& rows, const std::string& scenario);

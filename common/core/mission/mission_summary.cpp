@@ -49,9 +49,7 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"rejected", c.rejected}};
 }
 
-}  // namespace
-
-nlohmann::json to_json(const MissionSummary& s) {
+nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
   return {{"scenario", s.scenario},
@@ -74,6 +72,14 @@ nlohmann::json to_json(const MissionSummary& s) {
           {"steps_executed", s.steps_executed},
           {"reached_time_limit", s.reached_time_limit},
           {"agents", agents}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const MissionSummary& s) {
+  nlohmann::json j = summary_json(s);
+  if (!s.links.is_null()) j["links"] = s.links;
+  return j;
 }
 
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title) {

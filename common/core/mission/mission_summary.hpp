@@ -36,6 +36,9 @@ struct MissionSummary {
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;
+  // `covernet run` only: each link's measured figures (dashboard/links.json
+  // with the --netns packet counts); null: none, and no "links" key.
+  nlohmann::json links;
 };
 
 // Totals over the agents' counters and threshold times from the timeline.

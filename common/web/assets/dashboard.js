@@ -6,11 +6,12 @@
 'use strict';
 
 const TRACK_POINTS = 200;
+const LINK_HISTORY_POINTS = 300;  // DashboardState::kLinkHistoryPoints
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
 function emptyState(mode) {
   return { mode, seq: 0, t: 0, finished: false, mission: null, agents: {}, counters: {},
-           mscr: null, mscr_history: [], blocks: [], links: {}, drops: [],
+           mscr: null, mscr_history: [], blocks: [], links: {}, link_quality: {}, link_quality_history: {}, drops: [],
            coverage: null, coverage_history: [], point_coverage: null, lost: [], latest: {} };
 }
 
@@ -36,6 +37,15 @@ function applyEvent(state, ev) {
       break;
     case 'block': state.blocks.push([ev.col, ev.row, ev.t]); break;
     case 'link': state.links[ev.a + '|' + ev.b] = { a: ev.a, b: ev.b, up: ev.up, t: ev.t }; break;
+    case 'link_quality': {
+      const key = ev.a + '|' + ev.b;
+      const q = Object.assign({}, ev); delete q.seq; delete q.kind;
+      state.link_quality[key] = q;
+      const h = state.link_quality_history[key] || (state.link_quality_history[key] = []);
+      h.push([ev.t, ev.packet_loss ?? null, ev.delay_p50 ?? null, ev.delay_p95 ?? null]);
+      if (h.length > LINK_HISTORY_POINTS) h.shift();
+      break;
+    }
     case 'drop': {
       const d = Object.assign({}, ev); delete d.seq; delete d.kind;
       state.drops.push(d);
@@ -149,14 +159,22 @@ function drawMap(state, t) {
                        'stroke-width': side / 400, 'stroke-opacity': 0.6, class: 'track' }, world);
     }
   }
-  // Links up (solid green) or down (dashed red); unknown ones are not drawn.
+  // Links up (solid) or down (dashed red); unknown ones are not drawn. An up
+  // link with measured packet loss is coloured from green (none) to red
+  // (half or more lost) and drawn thinner the more it loses.
   for (const l of m.links) {
-    const s = state.links[l.a + '|' + l.b];
+    const key = l.a + '|' + l.b;
+    const s = state.links[key];
     if (!s || s.t > t || !where[l.a] || !where[l.b]) continue;
-    el('line', { x1: where[l.a][0], y1: where[l.a][1], x2: where[l.b][0], y2: where[l.b][1],
-                 stroke: s.up ? '#2b8a3e' : '#c92a2a', 'stroke-width': side / (s.up ? 250 : 500),
-                 'stroke-dasharray': s.up ? 'none' : `${side / 80} ${side / 120}`,
-                 class: 'link ' + (s.up ? 'up' : 'down'), 'data-link': l.a + '|' + l.b }, world);
+    const q = state.link_quality[key];
+    const loss = q && q.t <= t ? q.packet_loss : null;
+    const attrs = { x1: where[l.a][0], y1: where[l.a][1], x2: where[l.b][0], y2: where[l.b][1],
+                    stroke: s.up ? lossColour(loss) : '#c92a2a',
+                    'stroke-width': s.up ? side / 250 * (loss === null || loss === undefined ? 1 : 1 - Math.min(loss, 0.6)) : side / 500,
+                    'stroke-dasharray': s.up ? 'none' : `${side / 80} ${side / 120}`,
+                    class: 'link ' + (s.up ? 'up' : 'down'), 'data-link': key };
+    if (loss !== null && loss !== undefined) attrs['data-loss'] = String(loss);
+    el('line', attrs, world);
   }
   for (const a of m.agents) {
     const p = where[a.id];
@@ -482,6 +500,90 @@ function drawNumbers(state, t) {
   text('mission-name', state.mission ? state.mission.name : '');
 }
 
+// Green for no loss, through yellow, to red at 50 % loss or more; grey: not measured.
+function lossColour(loss) {
+  if (loss === null || loss === undefined) return '#2b8a3e';
+  const f = Math.min(loss / 0.5, 1);
+  return `hsl(${Math.round(130 * (1 - f))}, 70%, 38%)`;
+}
+
+const fmt = (v, digits) => v === null || v === undefined ? '–' : Number(v).toFixed(digits);
+let selectedLink = null;  // the link whose loss and delay the chart shows (default: the lossiest)
+
+// Each link's measured figures, one row per link (data-* carry the numbers for tests).
+function drawLinkTable(state, t) {
+  const table = document.getElementById('link-table');
+  table.replaceChildren();
+  const m = state.mission;
+  if (!m || m.kind !== 'area') return;
+  const head = document.createElement('tr');
+  for (const h of ['link', 'packets sent', 'dropped', 'loss', 'bundles sent', 'retrans.', 'dup.', 'held', 'peak', 'delay p50', 'p95']) {
+    const th = document.createElement('th'); th.textContent = h; head.appendChild(th);
+  }
+  table.appendChild(head);
+  for (const l of m.links) {
+    const key = l.a + '|' + l.b;
+    const q = state.link_quality[key];
+    const tr = document.createElement('tr');
+    tr.className = 'link-row' + (key === chartLink(state) ? ' selected' : '');
+    tr.dataset.link = key;
+    const cells = [`${l.a}→${l.b}`];
+    if (q) {
+      for (const k of ['packets_sent', 'packets_dropped', 'packet_loss', 'bundles_sent', 'retransmissions', 'duplicates',
+                       'held', 'peak_held', 'delay_p50', 'delay_p95']) {
+        tr.dataset[k.replace(/_(.)/g, (_, c) => c.toUpperCase())] = q[k] === null || q[k] === undefined ? '' : String(q[k]);
+      }
+      cells.push(fmt(q.packets_sent, 0), fmt(q.packets_dropped, 0),
+                 q.packet_loss === null || q.packet_loss === undefined ? '–' : (100 * q.packet_loss).toFixed(1) + ' %',
+                 String(q.bundles_sent), String(q.retransmissions), String(q.duplicates), String(q.held),
+                 String(q.peak_held), fmt(q.delay_p50, 1), fmt(q.delay_p95, 1));
+    }
+    for (const c of cells) { const td = document.createElement('td'); td.textContent = c; tr.appendChild(td); }
+    tr.addEventListener('click', () => { selectedLink = key; redraw(); });
+    table.appendChild(tr);
+  }
+}
+
+function chartLink(state) {
+  if (selectedLink && state.link_quality_history[selectedLink]) return selectedLink;
+  let best = null, worst = -1;
+  for (const [key, q] of Object.entries(state.link_quality)) {
+    const loss = q.packet_loss ?? 0;
+    if (best === null || loss > worst) { best = key; worst = loss; }
+  }
+  return best;
+}
+
+// The chosen link's packet loss (red, 0..1 on the left) and bundle delay p50/p95 (blue, right) against sim time.
+function drawLinkChart(state, t) {
+  const svg = document.getElementById('link-chart');
+  svg.replaceChildren();
+  const key = chartLink(state);
+  const W = 400, H = 140, L = 30, R = 40, B = 18;
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  text('link-chart-name', key ? key.replace('|', '→') : 'no link measured yet');
+  if (!key) return;
+  const rows = (state.link_quality_history[key] || []).filter(r => r[0] <= t);
+  const tmax = Math.max(t, 1);
+  const dmax = Math.max(1e-9, ...rows.map(r => r[3] ?? 0));
+  const x = v => L + (W - L - R) * v / tmax, yl = v => (H - B) - (H - B - 5) * v, yd = v => (H - B) - (H - B - 5) * v / dmax;
+  el('line', { x1: L, y1: yl(0), x2: W - R, y2: yl(0), stroke: '#999' }, svg);
+  const lab = (x0, y0, s, c) => { const e = el('text', { x: x0, y: y0, 'font-size': 10, fill: c || '#333' }, svg); e.textContent = s; };
+  lab(2, yl(1) + 8, '100%', '#c92a2a'); lab(2, yl(0), '0', '#c92a2a');
+  lab(W - R + 2, yd(dmax) + 8, `${dmax.toFixed(0)} s`, '#1971c2');
+  lab(W - R - 30, H - 4, `${tmax.toFixed(0)} s`);
+  const line = (col, y, stroke, cls, dash) => {
+    const pts = rows.filter(r => r[col] !== null && r[col] !== undefined).map(r => `${x(r[0])},${y(r[col])}`);
+    if (pts.length > 0) {
+      el('polyline', { points: pts.join(' '), fill: 'none', stroke, 'stroke-width': 1.5, class: cls,
+                       'stroke-dasharray': dash || 'none' }, svg);
+    }
+  };
+  line(1, yl, '#c92a2a', 'loss-line');
+  line(2, yd, '#1971c2', 'delay-p50-line', '4 3');
+  line(3, yd, '#1971c2', 'delay-p95-line');
+}
+
 let state = emptyState('live');
 let dirty = false;
 function viewTime() { return replay ? replay.t : state.t; }
@@ -492,6 +594,8 @@ function render() {
   drawMap(state, t);
   drawChart(state, t);
   drawNumbers(state, t);
+  drawLinkTable(state, t);
+  drawLinkChart(state, t);
   drawScatterMap(state, t);
   drawDeltaChart(state, t);
   drawScatterNumbers(state, t);
@@ -520,6 +624,8 @@ function live() {
     const ev = JSON.parse(e.data);
     if (ev.seq <= state.seq) return;  // already in the snapshot
     applyEvent(state, ev);
+    // How many events arrived after the snapshot: tests tell a live stream from a late snapshot.
+    document.body.dataset.streamed = String(Number(document.body.dataset.streamed || 0) + 1);
     if (state.finished) setStatus('over', 'mission over');
     redraw();
   };
