@@ -90,7 +90,8 @@ for mode in without with; do
 done
 events=$(wc -l < "$work/big-with/dashboard/events.jsonl")
 bytes=$(stat -c %s "$work/big-with/dashboard/events.jsonl")
-kinds=$(sed -E 's/.*"kind":"([a-z_]+)".*/\1/' "$work/big-with/dashboard/events.jsonl" | sort | uniq -c | sort -rn |
+kinds=$(awk 'match($0, /"kind":"[a-z_]+"/) { print substr($0, RSTART + 8, RLENGTH - 9) }' \
+          "$work/big-with/dashboard/events.jsonl" | sort | uniq -c | sort -rn |
         awk '{ printf "%s%s %d", (NR > 1 ? ", " : ""), $2, $1 }')
 run_wall=$(field "$work/big-with" wall_s); sim_end=$(field "$work/big-with" sim_end)
 awk -v e="$events" -v b="$bytes" -v w="$run_wall" -v s="$sim_end" -v k="$kinds" \
