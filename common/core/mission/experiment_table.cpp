@@ -52,7 +52,10 @@ LinkFigures link_figures(const nlohmann::json& run, const std::string& kind) {
 
 // Adds `v` to the sum in `total`; a repeat without it leaves the mean unset for good.
 void accumulate(std::optional<double>& total, bool& complete, const std::optional<double>& v) {
-  if (!v) complete = false;
+  if (!v) {
+    complete = false;
+    total.reset();  // an earlier repeat's sum must not pass for the mean
+  }
   if (complete) total = total.value_or(0.0) + *v;
 }
 
