@@ -4,6 +4,7 @@ covernet_layer(NAME covernet_process DIR process
   SOURCES
     agent_process_options.cpp
     hosted_agent.cpp
+    link_packets_watcher.cpp
     station_dashboard.cpp
     stop_signal.cpp
   DEPS covernet_step covernet_dtn covernet_lockstep covernet_mission covernet_dashboard covernet_dds covernet_web

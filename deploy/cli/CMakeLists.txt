@@ -14,6 +14,7 @@ add_library(covernet_cli_netns STATIC
   netns/netns_topology.cpp
   netns/packet_loss_rules.cpp
   launch/child_process.cpp
+  launch/dashboard_relay.cpp
   launch/fault_injector.cpp
   launch/process_group.cpp
   launch/run_supervisor.cpp

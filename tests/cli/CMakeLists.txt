@@ -28,6 +28,7 @@ add_executable(covernet_cli_netns_tests
   netns/test_link_heartbeat.cpp
   netns/test_netns_plan.cpp
   netns/test_packet_loss_rules.cpp
+  launch/test_dashboard_relay.cpp
   launch/test_fault_injector.cpp
   launch/test_process_group.cpp
   launch/test_run_supervisor.cpp

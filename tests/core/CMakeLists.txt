@@ -13,6 +13,7 @@ add_executable(covernet_core_tests
   dashboard/test_dashboard_hub.cpp
   dashboard/test_dashboard_state.cpp
   dashboard/test_http_address.cpp
+  dashboard/test_link_quality_tracker.cpp
   dashboard/test_sse_frame.cpp
   dtn/test_contact_model.cpp
   dtn/test_dtn_node.cpp

@@ -8,6 +8,8 @@ covernet_layer(NAME covernet_dashboard DIR core/dashboard
     dashboard_state.cpp
     event_log.cpp
     http_address.cpp
+    link_packets.cpp
+    link_quality_tracker.cpp
     mission_dashboard_feed.cpp
     sse_frame.cpp
   DEPS covernet_step covernet_geometry covernet_scenario

@@ -21,6 +21,7 @@
 #include "dds/participant.hpp"
 #include "launch/area_run_output.hpp"
 #include "launch/dashboard_options.hpp"
+#include "launch/dashboard_relay.hpp"
 #include "exit_codes.hpp"
 #include "launch/fault_injector.hpp"
 #include "launch/launch_plan.hpp"
@@ -203,6 +204,7 @@ struct Launch {
   int run();
   void prepare_run_folder() const;
   int open_namespaces();
+  int relay_dashboard();
   int spawn_agents();
   dds::ClockOptions clock_options(FaultInjector& faults, RunSupervisor& supervisor) const;
   std::string stop_reason(RunSupervisor& supervisor) const;
@@ -218,6 +220,7 @@ struct Launch {
   std::optional<core::AreaMission> mission;
   std::vector<HostLink> links;
   std::unique_ptr<NetnsSession> netns;
+  std::unique_ptr<DashboardRelay> relay;
   bool model_transport = false;
   std::chrono::steady_clock::time_point wall_start;
   ProcessGroup children;
@@ -242,7 +245,21 @@ int Launch::open_namespaces() {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
   }
+  if (const int failed = relay_dashboard(); failed != 0) return failed;
   slow_heartbeat_for_links(o, links);
+  return 0;
+}
+
+// --netns: the station serves in its own namespace; the host reaches the page through a relay.
+int Launch::relay_dashboard() {
+  if (o.dashboard.off) return 0;
+  try {
+    relay = relay_into_station(o.dashboard.http, plan.agents, netns->plan(), out);
+    dashboard_args = ground_station_dashboard_args(behind_relay(o.dashboard));
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
+  }
   return 0;
 }
 
@@ -308,7 +325,7 @@ int Launch::run_clock() {
   RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
   bus.clock = std::make_unique<dds::LockstepClock>(*bus.participant, clock_options(faults, supervisor));
   ProgressLine line(plan.kind, wall_start);
-  DashboardAnnouncer dashboard(out, !o.dashboard.off);
+  DashboardAnnouncer dashboard(out, !o.dashboard.off, relay ? relay->url() : "");
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
     if (netns) netns->at_sim_time(s.time);
@@ -342,6 +359,7 @@ void Launch::end_processes(ClockBus& bus, bool any_killed) {
   for (const std::string& f : failed) {
     std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
   }
+  if (netns) netns->write_link_packets(/*now=*/true);  // the summary's final per-link packet counts
   bus.close(!failed.empty() || any_killed);
   if (netns && !o.quiet) {
     std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",

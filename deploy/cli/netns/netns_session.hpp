@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mission/agent_spec.hpp"
+#include "core/dashboard/link_packets.hpp"
 #include "netns/netns_fastdds_profile.hpp"
 #include "netns/netns_topology.hpp"
 #include "netns/packet_loss_rules.hpp"
@@ -49,6 +50,12 @@ class NetnsSession {
   std::string failure();
   // Packets the real-link rules dropped so far (counters are read before each reload).
   std::uint64_t dropped_packets();
+  // Per scenario link, packets sent both ways and how many the rules dropped, so far.
+  std::vector<core::LinkPackets> link_packets();
+  // Writes link_packets() to <run>/dashboard/link_packets.json (replaced
+  // atomically; the ground station's dashboard and the run summary read it),
+  // at most once a second unless `now`.
+  void write_link_packets(bool now = false);
   const NetnsPlan& plan() const { return topology_->plan(); }
 
  private:
@@ -68,6 +75,9 @@ class NetnsSession {
   std::map<std::string, std::vector<PeerRule>> loaded_;
   double last_time_ = 0.0;
   std::uint64_t dropped_before_reloads_ = 0;
+  std::map<std::string, std::vector<std::string>> counted_;  // per host, the peers it counts
+  std::map<std::string, std::map<std::string, PeerPackets>> packets_before_reloads_;  // host -> peer
+  std::chrono::steady_clock::time_point last_packets_write_{};
 };
 
 }  // namespace covernet::cli
