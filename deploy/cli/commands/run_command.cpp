@@ -15,10 +15,12 @@
 #include "area/mission_summary.hpp"
 #include "core/mission/run_end.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "core/step/agent_roles.hpp"
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "process/stop_signal.hpp"
 #include "launch/area_run_output.hpp"
 #include "launch/dashboard_options.hpp"
 #include "exit_codes.hpp"
@@ -38,8 +40,8 @@ namespace covernet::cli {
 namespace {
 namespace fs = std::filesystem;
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted = true; }
+// Set by catch_interrupts(): SIGINT, SIGTERM or SIGHUP end the mission cleanly.
+const std::atomic<bool>* g_interrupted = nullptr;
 
 struct RunOptions {
   std::string scenario;
@@ -66,8 +68,8 @@ void clean_shared_memory() {
 fs::path bin_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 std::string executable_for(const std::string& role) {
-  if (role == "ground_station") return "covernet-ground-station";
-  if (role == "rope_camera") return "covernet-rope-camera";
+  if (role == core::kGroundStationRole) return "covernet-ground-station";
+  if (role == core::kRopeCameraRole) return "covernet-rope-camera";
   return "covernet-" + role;
 }
 
@@ -108,11 +110,7 @@ std::optional<int> choose_domain(const RunOptions& o) {
   }
 }
 
-void catch_interrupts() {
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  std::signal(SIGHUP, on_interrupt);
-}
+void catch_interrupts() { g_interrupted = &process::install_stop_signal({SIGINT, SIGTERM, SIGHUP}); }
 
 // Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
 // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
@@ -259,7 +257,7 @@ int Launch::spawn_agents() {
     for (const core::AgentSpec& spec : plan.agents) {
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
-      if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      if (spec.role == core::kGroundStationRole) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (model_transport) argv.push_back("--model-transport");
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
@@ -289,7 +287,7 @@ dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& su
 }
 
 std::string Launch::stop_reason(RunSupervisor& supervisor) const {
-  if (g_interrupted) return "interrupted";
+  if (g_interrupted != nullptr && *g_interrupted) return "interrupted";
   if (netns) {
     if (std::string f = netns->failure(); !f.empty()) return f;
     netns->poll();
