@@ -7,7 +7,6 @@
 #include "core/step/agent_roles.hpp"
 #include "core/relay/field_gateway.hpp"
 #include "core/step/agent_roles.hpp"
-#include "area/area_scenario.hpp"
 
 namespace covernet::core {
 

@@ -5,7 +5,6 @@
 
 #include "core/step/agent_roles.hpp"
 #include "core/step/agent_roles.hpp"
-#include "area/area_scenario.hpp"
 
 namespace covernet::core {
 

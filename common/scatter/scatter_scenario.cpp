@@ -5,7 +5,6 @@
 #include "core/step/agent_roles.hpp"  // kGroundStationId
 #include "scatter/planner/scatter_gp.hpp"
 #include "core/step/agent_roles.hpp"
-#include "area/area_scenario.hpp"  // kGroundStationId
 
 namespace covernet::core {
 
