@@ -40,6 +40,7 @@ add_library(covernet_core STATIC
   dashboard/ropeway_dashboard_feed.cpp
   dashboard/scatter_dashboard_feed.cpp
   dashboard/sse_frame.cpp
+  dtn/ack_timeout.cpp
   dtn/bundle.cpp
   dtn/bundle_store.cpp
   dtn/contact_model.cpp
@@ -48,6 +49,8 @@ add_library(covernet_core STATIC
   dtn/published_steps_log.cpp
   dtn/transport_delay.cpp
   dtn/report_log.cpp
+  dtn/retransmission_timer.cpp
+  dtn/rtt_estimator.cpp
   dtn/sqlite_bundle_store.cpp
   dtn/sqlite_database.cpp
   mission/area_figure.cpp
@@ -69,12 +72,15 @@ add_library(covernet_core STATIC
   mission/loss_announcer.cpp
   mission/mission_kind.cpp
   mission/mission_summary.cpp
+  mission/realtime_completion.cpp
+  mission/realtime_pace.cpp
   mission/ropeway_mission.cpp
   mission/ropeway_output.cpp
   mission/ropeway_scenario.cpp
   mission/ropeway_simulation.cpp
   mission/run_end.cpp
   mission/scatter_map.cpp
+  mission/schedule_lag.cpp
   mission/scatter_mission.cpp
   mission/scatter_scenario.cpp
   mission/scatter_simulation.cpp

@@ -7,6 +7,12 @@
 
 namespace covernet::process {
 
+std::optional<core::MeasuredAckTimeout> AgentProcessOptions::measured_ack_timeout(std::uint64_t fixed_steps,
+                                                                                double dt) const {
+  if (clock_mode != dds::ClockMode::realtime) return std::nullopt;
+  return core::AckTimeout::wall_clock(fixed_steps, rate, dt).measured;
+}
+
 std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role, AgentProcessOptions& out) {
   out.role = role;
   std::string mode = "lockstep";
@@ -16,6 +22,8 @@ std::optional<int> parse_agent_process_options(int argc, char** argv, const char
   app.add_option("--id", out.id, "Agent id in the mission (e.g. sn0, gn0, uav0, ground_station)")->required();
   app.add_option("--run-dir", out.run_dir, "Run folder: stores/ and the mission's outputs go there")->required();
   app.add_option("--mode", mode, "Clock mode")->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--rate", out.rate, "Real time: sim seconds per wall second (as given to the clock)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--model-transport", out.model_transport,
                "Delay envelopes as the links' packet_loss and bandwidth would (processes on one network; with "
                "real links leave it off)");

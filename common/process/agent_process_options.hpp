@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/dashboard/http_address.hpp"
+#include "core/dtn/ack_timeout.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::process {
@@ -18,6 +19,7 @@ struct AgentProcessOptions {
   std::string id;
   std::string run_dir;
   dds::ClockMode clock_mode = dds::ClockMode::lockstep;
+  double rate = 1.0;  // real time: sim seconds per wall second, as the clock ticks
   std::optional<core::HttpAddress> http;  // ground station only
   double linger_s = 0.0;                  // ground station only
   // Model the links' packet_loss and bandwidth as delivery delays (the
@@ -25,6 +27,9 @@ struct AgentProcessOptions {
   bool model_transport = false;
 
   std::filesystem::path stores() const { return std::filesystem::path(run_dir) / "stores"; }
+  // In real time the hops measure their links' round trips (a step is
+  // dt / rate of wall time); in lockstep nullopt: the scenario's fixed timeout.
+  std::optional<core::MeasuredAckTimeout> measured_ack_timeout(std::uint64_t fixed_steps, double dt) const;
 };
 
 // Fills `out` from argv. Returns an exit code when the process must end now

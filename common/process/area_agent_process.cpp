@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/mission/area_mission.hpp"
@@ -43,7 +44,9 @@ class TimelineFile {
 }  // namespace
 
 void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
-  const core::AreaMission mission(core::load_area_scenario_file(o.scenario_path));
+  core::AreaScenario scenario = core::load_area_scenario_file(o.scenario_path);
+  scenario.measured_ack_timeout = o.measured_ack_timeout(scenario.ack_timeout_steps, scenario.dt);
+  const core::AreaMission mission(std::move(scenario));
   // The application-level transport model of this agent's links.
   auto configure = [&](dds::LockstepAgentHost& host) {
     if (!o.model_transport) return;

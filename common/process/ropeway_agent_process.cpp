@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <utility>
 
 #include "core/mission/mission_summary.hpp"
 #include "core/mission/ropeway_mission.hpp"
@@ -20,7 +21,9 @@ namespace covernet::process {
 namespace fs = std::filesystem;
 
 void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop) {
-  const core::RopewayMission mission(core::load_ropeway_scenario_file(o.scenario_path));
+  core::RopewayScenario scenario = core::load_ropeway_scenario_file(o.scenario_path);
+  scenario.measured_ack_timeout = o.measured_ack_timeout(scenario.ack_timeout_steps, scenario.dt);
+  const core::RopewayMission mission(std::move(scenario));
   std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop);
   if (!station_resources) return;
   const std::unique_ptr<core::SqliteBundleStore>& store = station_resources->store;

@@ -31,10 +31,21 @@ struct ExperimentOptions {
   int repeat = 1;
   std::string engine = "run";
   std::string mode = "lockstep";
+  std::string rate;  // real time: passed on as given
   bool netns = false;
   std::string out;
   bool quiet = false;
 };
+
+// For the chart's title: an effect measured in real time over real packets
+// is not the same claim as one from the deterministic engines.
+std::string how_it_ran(const ExperimentOptions& o) {
+  if (o.engine == "sim") return " (sim)";
+  std::string how = o.mode == "realtime" ? "real time" + (o.rate.empty() ? std::string() : ", rate " + o.rate)
+                                         : std::string("lockstep");
+  if (o.netns) how += ", real packet loss (netns)";
+  return " (" + how + ")";
+}
 
 // Runs `argv` with stdout and stderr into `log`; returns its exit status.
 int run_child(const std::vector<std::string>& argv, const fs::path& log) {
@@ -154,6 +165,7 @@ int run_experiment(const ExperimentOptions& o) {
     std::vector<std::string> argv{self, o.engine, run.scenario.string(), "--out", run.dir.string(), "-q"};
     if (o.engine == "run") {
       argv.insert(argv.end(), {"--mode", o.mode});
+      if (!o.rate.empty()) argv.insert(argv.end(), {"--rate", o.rate});
       if (o.netns) argv.push_back("--netns");
     }
     if (!o.quiet) {
@@ -203,7 +215,8 @@ int run_experiment(const ExperimentOptions& o) {
     core::write_text_file(out / "experiment.csv", core::experiment_csv(rows));
     core::write_text_file(out / "experiment.md", core::experiment_markdown(rows, scenario_name));
     core::write_text_file(out / "experiment.svg",
-                          core::experiment_svg(rows, curves, core::experiment_axis(keys, values), scenario_name));
+                          core::experiment_svg(rows, curves, core::experiment_axis(keys, values),
+                                               scenario_name + how_it_ran(o)));
   } catch (const std::exception& e) {
     std::cerr << me << ": " << e.what() << "\n";
     return kExitFailure;
@@ -227,6 +240,8 @@ void register_experiment_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"run", "sim"}));
   cmd->add_option("--mode", o->mode, "--engine run: lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
+  cmd->add_option("--rate", o->rate, "--mode realtime: sim seconds per wall second (default: run's)")
+      ->check(CLI::Range(1e-3, 1e6));
   cmd->add_flag("--netns", o->netns, "Pass --netns to `covernet run` (real packet loss on the transport)");
   cmd->add_option("--out", o->out, "Experiment folder to write")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");

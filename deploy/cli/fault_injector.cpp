@@ -13,9 +13,10 @@ FaultInjector::FaultInjector(std::vector<core::Fault> faults, double dt, bool lo
 std::string FaultInjector::unsupported(const std::vector<core::Fault>& faults, bool lockstep) {
   if (lockstep) return {};
   for (const core::Fault& f : faults) {
-    if (f.action == core::FaultAction::kill) {
-      return "the kill fault on '" + f.target + "' needs --mode lockstep (in real time only freeze is "
-             "supported: a killed process stalls the bus until its DDS lease ends)";
+    if (f.permanent()) {
+      return "the kill fault on '" + f.target + "' without restart_after needs --mode lockstep (in real time "
+             "a process may be killed and restarted, or frozen: the clock would have to stop until DDS "
+             "liveliness confirms the loss)";
     }
   }
   return {};

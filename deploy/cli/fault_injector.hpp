@@ -20,8 +20,9 @@ class FaultInjector {
   FaultInjector(std::vector<core::Fault> faults, double dt, bool lockstep, ProcessGroup& children);
 
   // Why these faults cannot run in this mode, or "" if they can. Real time
-  // takes freezes only: a killed participant stays matched on the bus until
-  // its DDS lease ends and stalls the clock's writers (Fast DDS 2.9).
+  // takes freezes and kills with a restart, not a kill for good: the clock
+  // must see the process's DDS liveliness lost before it tells the others,
+  // and a clock ticking in wall time cannot stop for that.
   static std::string unsupported(const std::vector<core::Fault>& faults, bool lockstep);
 
   // Applies what falls due before `step`; returns the agents it restarted.

@@ -88,6 +88,13 @@ void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std
                 s.at("sim_end").get<double>(), static_cast<unsigned long long>(s.at("steps_executed").get<std::uint64_t>()),
                 s.at("wall_s").get<double>(), s.at("reached_time_limit").get<bool>() ? " (stopped at time.limit)" : "");
   out << buf;
+  if (const auto lag = s.find("schedule_lag"); lag != s.end()) {
+    std::snprintf(buf, sizeof buf, "pace     step lag p50 %.1f ms, p99 %.1f ms, max %.1f ms (a step is %.1f ms): %s\n",
+                  lag->at("p50_ms").get<double>(), lag->at("p99_ms").get<double>(), lag->at("max_ms").get<double>(),
+                  lag->at("step_wall_ms").get<double>(),
+                  lag->at("kept_up").get<bool>() ? "kept up" : "fell behind (p99 over one step)");
+    out << buf;
+  }
   out << "files    " << dir << "/coverage.csv, " << dir << "/coverage.json, " << dir << "/summary.json\n";
 }
 

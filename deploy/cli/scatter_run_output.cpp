@@ -54,6 +54,7 @@ void print_scatter_summary(std::ostream& out, const core::ScatterSummary& s,
                 static_cast<unsigned long long>(s.steps_executed), s.wall_s,
                 s.reached_time_limit ? " (stopped at time.limit)" : "");
   out << buf;
+  if (s.schedule_lag) out << core::pace_line(*s.schedule_lag);
   out << "files    " << dir << "/scatter_run.csv, " << dir << "/scatter_map.svg\n";
 }
 

@@ -32,6 +32,7 @@ void print_summary(std::ostream& out, const core::MissionSummary& s, const std::
                 s.sim_end, static_cast<unsigned long long>(s.steps_executed), s.wall_s,
                 s.reached_time_limit ? " (stopped at time.limit)" : "");
   out << buf;
+  if (s.schedule_lag) out << core::pace_line(*s.schedule_lag);
   out << "plot     " << dir << "/mscr.svg\n";
 }
 

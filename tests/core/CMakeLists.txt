@@ -14,6 +14,11 @@ add_executable(covernet_core_tests
   test_dashboard_hub.cpp
   test_dashboard_state.cpp
   test_dtn_node.cpp
+  test_retransmission_timer.cpp
+  test_realtime_completion.cpp
+  test_realtime_pace.cpp
+  test_rtt_estimator.cpp
+  test_schedule_lag.cpp
   test_experiment_table.cpp
   test_mission_summary.cpp
   test_fault.cpp

@@ -303,7 +303,7 @@ TEST(DtnNode, ResumesCustodyOfWhatTheStoreHolds) {
 
 TEST(DtnNode, StepBatchCommitsReceipts) {
   Hop hop;
-  hop.node.begin_step(0.0);
+  hop.node.begin_step(0, 0.0);
   EXPECT_TRUE(hop.store.in_batch());
   hop.node.receive(transfer("sn0", "gn0", make_bundle("sn0", 0)));
   hop.node.end_step();
@@ -319,11 +319,11 @@ TEST(DtnNode, ExpiredBundlesAreDroppedCountedAndNeverForwarded) {
   hop.node.originate(short_lived);
   hop.node.originate(forever);
 
-  hop.node.begin_step(16.0);  // exactly at the end of its lifetime: still alive
+  hop.node.begin_step(32, 16.0);  // exactly at the end of its lifetime: still alive
   hop.node.end_step();
   EXPECT_EQ(hop.node.held(), 2u);
 
-  hop.node.begin_step(16.5);
+  hop.node.begin_step(33, 16.5);
   hop.node.forward(hop.out, "gateway", LinkSpec{}, 33, 16.5);
   hop.node.end_step();
   EXPECT_EQ(transferred_ids(hop.out.take()), std::vector<BundleId>{forever.id});
@@ -333,4 +333,58 @@ TEST(DtnNode, ExpiredBundlesAreDroppedCountedAndNeverForwarded) {
   AgentCounters c;
   hop.node.add_counters(c);
   EXPECT_EQ(c.expired, 1u);
+}
+
+namespace {
+AckTimeout measured_timeout(double initial_steps) {
+  AckTimeout t(2);
+  t.measured = MeasuredAckTimeout{initial_steps, 6};
+  return t;
+}
+}  // namespace
+
+TEST(DtnNode, AMeasuredTimeoutWaitsWhatTheLinksRoundTripNeeds) {
+  MemoryBundleStore store;
+  const ContactModel contacts(1);
+  DtnNode node(store, contacts, measured_timeout(30));
+  Outbox out("sn0");
+  node.originate(make_bundle("sn0", 0));
+  node.originate(make_bundle("sn0", 1));
+  node.begin_step(0, 0.0);
+  node.forward(out, "gn0", LinkSpec{}, 0, 0.0);
+  node.end_step();
+  EXPECT_EQ(out.take().size(), 2u);
+  EXPECT_EQ(node.next_timeout_step(), 30u);  // nothing measured yet
+
+  // The ack of sn0/0 comes back 6 steps later (a slow DDS round trip in real time).
+  node.begin_step(6, 3.0);
+  node.receive(ack("gn0", "sn0", {BundleId{"sn0", 0}}));
+  node.end_step();
+  ASSERT_EQ(node.round_trips().count("gn0"), 1u);
+  EXPECT_DOUBLE_EQ(node.round_trips().at("gn0").smoothed(), 6.0);
+  EXPECT_EQ(node.next_timeout_step(), 18u);  // 6 + 4 x 3
+  EXPECT_FALSE(node.has_due(17));
+  EXPECT_TRUE(node.has_due(18));
+  node.forward(out, "gn0", LinkSpec{}, 17, 8.5);
+  EXPECT_TRUE(out.take().empty());
+
+  // A restarted hop keeps its estimate and its timers.
+  node.save_agent_state("{}");
+  DtnNode restarted(store, contacts, measured_timeout(30));
+  EXPECT_EQ(restarted.next_timeout_step(), 18u);
+  EXPECT_EQ(restarted.round_trips().at("gn0").samples(), 1u);
+}
+
+TEST(DtnNode, AFixedTimeoutSavesTheStateItAlwaysDid) {
+  MemoryBundleStore store;
+  const ContactModel contacts(1);
+  DtnNode node(store, contacts, 2);
+  Outbox out("sn0");
+  node.originate(make_bundle("sn0", 0));
+  node.forward(out, "gn0", LinkSpec{}, 10, 5.0);
+  node.save_agent_state("{\"step\":10}");
+  EXPECT_EQ(store.agent_state().value(),
+            "{\"agent\":{\"step\":10},\"dtn\":{\"duplicates\":0,\"expired\":0,\"in_flight\":[[\"sn0\",0,10]],"
+            "\"lost\":0,\"peak_held\":1,\"retransmissions\":0,\"transmissions\":1}}");
+  EXPECT_TRUE(node.round_trips().empty());
 }

@@ -58,6 +58,21 @@ TEST(ExperimentTable, ANeverReachedThresholdHasNoTimeNorDelay) {
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("never"));
 }
 
+TEST(ExperimentTable, ASettingThatLostReportsSaysSoInTheChart) {
+  nlohmann::json lossy = summary(10, 150, 300, 6);
+  lossy["delivered"] = 9;
+  const std::vector<SettingResult> rows =
+      tabulate_experiment({"loss=0", "loss=0.5"}, {{summary(10, 100, 200, 4)}, {summary(10, 150, 300, 6), lossy}},
+                          "netns");
+  EXPECT_TRUE(rows[0].all_delivered);
+  EXPECT_FALSE(rows[1].all_delivered);
+  MscrTimeline curve(2);
+  curve.append(MscrRow{50.0, 0.6, {0.5, 0.7}, 3});
+  const std::string svg = experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
+  EXPECT_THAT(svg, HasSubstr("loss=0: all 10 reports delivered"));
+  EXPECT_THAT(svg, HasSubstr("loss=0.5: 9.5 of 10.0 reports delivered"));
+}
+
 TEST(ExperimentTable, MissingFieldIsAnError) {
   nlohmann::json broken = summary(10, 100, 200, 4);
   broken.erase("retransmissions");
@@ -75,6 +90,7 @@ TEST(ExperimentChart, NumericSweepGivesTheDelayAxis) {
   curve.append(MscrRow{50.0, 0.6, {0.5, 0.7}, 3});
   const std::string svg = experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
   EXPECT_THAT(svg, HasSubstr("MSCR per setting"));
+  EXPECT_THAT(svg, HasSubstr("loss=0.5: all 10 reports delivered"));
   EXPECT_THAT(svg, HasSubstr("covernet-plot-area-mscr"));
   EXPECT_THAT(svg, HasSubstr("covernet-plot-area-delay"));
   EXPECT_THROW(experiment_svg(rows, {curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny"),

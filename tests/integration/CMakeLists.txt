@@ -83,6 +83,17 @@ endif()
 add_test(NAME fault_run_kill_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh faults ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-faults.yaml)
+add_test(NAME fault_run_realtime_kill
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh realtime-kill ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-faults.yaml ${AREA_SCENARIOS}/small-ropeway-kill.yaml)
+# Real time ends when the mission is done; its ack timeouts follow the measured
+# round trips (retransmissions under 1 % loss-free); --restart in real time.
+add_test(NAME realtime_run_ends
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/realtime_run_test.sh ends ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-bfs-mobile.yaml 50)
+add_test(NAME realtime_run_restart
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/realtime_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-bfs-mobile.yaml 50)
 add_test(NAME fault_run_realtime_freeze
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh realtime-freeze ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-freeze.yaml)
@@ -90,7 +101,8 @@ add_test(NAME fault_run_outage
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh outage ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-outage.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
 set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
-    fault_run_kill_restart fault_run_realtime_freeze fault_run_outage)
+    fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
+    realtime_run_ends realtime_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)

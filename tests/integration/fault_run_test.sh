@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# Usage: fault_run_test.sh faults|realtime-freeze|outage BIN_DIR SCENARIO [BASELINE]
+# Usage: fault_run_test.sh faults|realtime-kill|realtime-freeze|outage BIN_DIR SCENARIO [BASELINE]
 # Must run inside netns_run.sh (it starts DDS processes).
 #   faults: SCENARIO has kill faults on gn0, gateway and ground_station (and may
 #           freeze others). `covernet run` (lockstep) must apply each at its sim
 #           time, every killed process must resume from its store, every report
 #           must arrive exactly once, and mscr.csv must equal `covernet sim`'s
-#           byte for byte (sim ignores the faults). Real time refuses kills.
+#           byte for byte (sim ignores the faults).
+#   realtime-kill: the same SCENARIO in real time (rate 50): every kill and
+#           restart applied, each killed process resumes from its store, every
+#           report delivered exactly once, and the mission ends before its
+#           limit. BASELINE, a scenario with a kill for good (no
+#           restart_after), is refused in real time (exit 2, saying why).
 #   realtime-freeze: SCENARIO freezes processes; a real-time run must still
 #           deliver every report exactly once.
 #   outage: SCENARIO is BASELINE plus a 200 s GN-gateway outage. In sim the GN
@@ -43,14 +48,28 @@ if [[ $kind == faults ]]; then
   cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run with faults and sim timelines differ"
   echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
   no_children_left
-  status=0
-  "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime -q > /dev/null 2> "$work/rt.err" || status=$?
-  [[ $status -eq 2 ]] || fail "real time with kill faults exited $status, expected 2"
-  grep -q "needs --mode lockstep" "$work/rt.err" || fail "real time did not say why it refuses kills"
   # SIGKILLed participants leave shared memory that the launcher removes as
   # far as it can tell (see area_run_test.sh restart); this namespace's
   # private /dev/shm goes away with the test. Reported, not failed.
   echo "  shared-memory files left: $(ls /dev/shm | grep -c fastrtps || true)"
+elif [[ $kind == realtime-kill ]]; then
+  status=0
+  timeout 150 "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime --rate 50 -q > /dev/null 2> "$work/rt.err" || status=$?
+  cat "$work/rt.err"
+  [[ $status -eq 0 ]] || fail "launcher exited $status"
+  for target in gn0 gateway ground_station; do
+    grep -Eq "fault [0-9]+: kill $target\$" "$work/rt.err" || fail "$target was not killed"
+    grep -Eq "fault [0-9]+: restart $target\$" "$work/rt.err" || fail "$target was not restarted"
+    grep -q "resuming after step" "$work/rt/logs/$target.log" || fail "$target did not resume from its store"
+  done
+  check_delivery "$work/rt"
+  [[ "$(field "$work/rt" rejected)" == "0" ]] || fail "reports rejected"
+  [[ "$(field "$work/rt" reached_time_limit)" == false ]] || fail "ran into time.limit"
+  no_children_left
+  status=0
+  "$bin/covernet" run "$baseline" --out "$work/rt-for-good" --mode realtime -q > /dev/null 2> "$work/fg.err" || status=$?
+  [[ $status -eq 2 ]] || fail "real time with a kill for good exited $status, expected 2"
+  grep -q "without restart_after needs --mode lockstep" "$work/fg.err" || fail "real time did not say why it refuses a kill for good"
 elif [[ $kind == realtime-freeze ]]; then
   status=0
   timeout 120 "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime --rate 50 -q > /dev/null 2> "$work/rt.err" || status=$?

@@ -9,7 +9,7 @@
 namespace covernet::core {
 
 GatewayAgent::GatewayAgent(GatewayConfig config, BundleStore& store, const ContactModel& contacts)
-    : config_(std::move(config)), dtn_(store, contacts, config_.ack_timeout_steps), outbox_(config_.id) {
+    : config_(std::move(config)), dtn_(store, contacts, config_.ack_timeout), outbox_(config_.id) {
   if (std::optional<std::string> state = dtn_.agent_state()) {
     resumed_after_ = state_json::parse(config_.id, *state).at("step").get<std::uint64_t>();
   }
@@ -17,7 +17,7 @@ GatewayAgent::GatewayAgent(GatewayConfig config, BundleStore& store, const Conta
 
 StepOutput GatewayAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   for (const Envelope& e : input.inbox) dtn_.receive(e);
   dtn_.send_acks(outbox_, input.step, t, [&](const std::string&) -> std::optional<LinkSpec> {
     if (ContactModel::in_outage(config_.gn_link, t)) return std::nullopt;

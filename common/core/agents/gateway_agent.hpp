@@ -19,7 +19,7 @@ struct GatewayConfig {
   std::string ground_station = "ground_station";
   LinkSpec ground_link;        // gateway -> ground station
   double dt = 0.5;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;
 };
 

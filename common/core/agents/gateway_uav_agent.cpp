@@ -13,7 +13,7 @@ namespace covernet::core {
 GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store,
                                  const ContactModel& contacts)
     : config_(std::move(config)),
-      dtn_(store, contacts, config_.ack_timeout_steps),
+      dtn_(store, contacts, config_.ack_timeout),
       clock_(config_.dt),
       outbox_(config_.id) {
   if (config_.route.empty()) throw std::invalid_argument(config_.id + ": empty route");
@@ -58,7 +58,7 @@ std::optional<LinkSpec> GatewayUavAgent::sn_link_if_up(const std::string& sn, do
 
 StepOutput GatewayUavAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   advance_to(t);
   for (const Envelope& e : input.inbox) {
     if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {

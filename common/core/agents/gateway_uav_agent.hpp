@@ -28,7 +28,7 @@ struct GatewayUavConfig {
   std::string gateway = "gateway";
   LinkSpec gateway_link;
   double dt = 0.5;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;
 };
 

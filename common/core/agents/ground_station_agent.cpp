@@ -17,7 +17,7 @@ MscrAccumulator make_accumulator(const GroundStationConfig& c) {
 GroundStationAgent::GroundStationAgent(GroundStationConfig config, BundleStore& store,
                                        const ContactModel& contacts, ReportLog* log)
     : config_(std::move(config)),
-      dtn_(store, contacts, config_.ack_timeout_steps),
+      dtn_(store, contacts, config_.ack_timeout),
       outbox_(config_.id),
       grid_(config_.side, config_.depth),
       mscr_(make_accumulator(config_)),
@@ -62,7 +62,7 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
   const double t = input.time;
   // The custody store and the report log commit together at the step's end,
   // before any ack leaves: an acked report is always on disk.
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   std::optional<ReportLog::Batch> log_batch;
   if (log_) log_batch.emplace(*log_);
   bool changed = false;

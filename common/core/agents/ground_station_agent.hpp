@@ -29,7 +29,7 @@ struct GroundStationConfig {
   std::vector<double> level_weights;  // empty: uniform
   std::set<std::string> sources;      // origins whose reports are accepted
   LinkSpec gateway_link;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
 };
 
 class GroundStationAgent : public Agent {

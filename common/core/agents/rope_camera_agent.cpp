@@ -20,7 +20,7 @@ std::uint64_t step_at_or_after(double t, double dt) {
 
 RopeCameraAgent::RopeCameraAgent(RopeCameraConfig config, BundleStore& store, const ContactModel& contacts)
     : config_(std::move(config)),
-      dtn_(store, contacts, config_.ack_timeout_steps),
+      dtn_(store, contacts, config_.ack_timeout),
       outbox_(config_.id),
       schedule_(config_.ends, config_.speed, config_.dwell),
       leg_(schedule_.first()) {
@@ -85,7 +85,7 @@ void RopeCameraAgent::on_loss(const std::string& camera, double t) {
 
 StepOutput RopeCameraAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   advance_to(t);
   for (const Envelope& e : input.inbox) {
     if (const auto* lost = std::get_if<AgentLost>(&e.payload)) {

@@ -42,7 +42,7 @@ struct RopeCameraConfig {
   LinkSpec link;  // camera -> gateway (range-less: outages and loss)
   double dt = 0.5;
   double horizon = 600.0;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;
 };
 

@@ -18,7 +18,7 @@ bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::is
 RopewayStationAgent::RopewayStationAgent(RopewayStationConfig config, BundleStore& store,
                                          const ContactModel& contacts)
     : config_(std::move(config)),
-      dtn_(store, contacts, config_.ack_timeout_steps),
+      dtn_(store, contacts, config_.ack_timeout),
       outbox_(config_.id),
       coverage_(config_.points, config_.quotas) {
   if (dtn_.agent_state()) {
@@ -38,7 +38,7 @@ bool RopewayStationAgent::valid(const Bundle& b) const {
 StepOutput RopewayStationAgent::step(const StepInput& input) {
   const double t = input.time;
   now_ = t;
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   bool changed = false;
   for (const Envelope& e : input.inbox) {
     if (const auto* lost = std::get_if<AgentLost>(&e.payload)) {

@@ -29,7 +29,7 @@ struct RopewayStationConfig {
   std::set<std::string> cameras;  // whose observations are accepted
   double horizon = 600.0;         // T
   LinkSpec gateway_link;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
 };
 
 // H1..H5 over [0, t] as known at the ground station at t.

@@ -18,7 +18,7 @@ SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store,
                                  const ContactModel& contacts)
     : config_(std::move(config)),
       contacts_(contacts),
-      dtn_(store, contacts, config_.ack_timeout_steps),
+      dtn_(store, contacts, config_.ack_timeout),
       clock_(config_.dt),
       outbox_(config_.id) {
   if (config_.plan.empty()) throw std::invalid_argument(config_.id + ": empty sensing plan");
@@ -200,7 +200,7 @@ std::uint64_t SensingUavAgent::next_event(std::uint64_t step) const {
 
 StepOutput SensingUavAgent::step(const StepInput& input) {
   const double t = input.time;
-  dtn_.begin_step(t);
+  dtn_.begin_step(input.step, t);
   advance_to(t);  // catch up over steps the clock skipped
   for (const Envelope& e : input.inbox) {
     if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {

@@ -31,7 +31,7 @@ struct SensingUavConfig {
   double dt = 0.5;
   std::string destination = "ground_station";
   double bundle_lifetime = 1e300;
-  std::uint64_t ack_timeout_steps = 2;
+  AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;  // how far ahead to look for a contact
 };
 

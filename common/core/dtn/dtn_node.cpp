@@ -17,23 +17,23 @@ std::uint64_t ack_key(const std::vector<BundleId>& ids) {
 }
 }  // namespace
 
-DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t ack_timeout_steps)
-    : store_(store), contacts_(contacts), ack_timeout_steps_(std::max<std::uint64_t>(1, ack_timeout_steps)) {
+DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, AckTimeout ack_timeout)
+    : store_(store), contacts_(contacts), timer_(ack_timeout) {
   for (Bundle& b : store_.held()) held_.emplace(b.id, std::move(b));
   restore_state();
 }
 
-// Stored form: {"agent": <the agent's state>, "dtn": {...}}.
+// Stored form: {"agent": <the agent's state>, "dtn": {...}}; "round_trips"
+// only with measured ack timeouts, so a fixed timer's state is as it always was.
 void DtnNode::save_agent_state(const std::string& state) {
-  nlohmann::json flights = nlohmann::json::array();
-  for (const auto& [id, step] : in_flight_) flights.push_back({id.origin, id.seq, step});
-  const nlohmann::json dtn{{"in_flight", flights},
+  nlohmann::json dtn{{"in_flight", timer_.save_flights()},
                            {"transmissions", transmissions_},
                            {"retransmissions", retransmissions_},
                            {"lost", lost_},
                            {"duplicates", duplicates_},
                            {"expired", expired_},
                            {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
+  if (!timer_.links().empty()) dtn["round_trips"] = timer_.save_links();
   store_.save_agent_state("{\"agent\":" + state + ",\"dtn\":" + dtn.dump() + "}");
   agent_state_ = state;
 }
@@ -44,9 +44,8 @@ void DtnNode::restore_state() {
   try {
     const nlohmann::json j = nlohmann::json::parse(*saved);
     const nlohmann::json& dtn = j.at("dtn");
-    for (const nlohmann::json& f : dtn.at("in_flight")) {
-      in_flight_[BundleId{f.at(0).get<std::string>(), f.at(1).get<std::uint64_t>()}] = f.at(2).get<std::uint64_t>();
-    }
+    const auto links = dtn.find("round_trips");
+    timer_.restore(dtn.at("in_flight"), links == dtn.end() ? nullptr : &*links);
     transmissions_ = dtn.at("transmissions").get<std::uint64_t>();
     retransmissions_ = dtn.at("retransmissions").get<std::uint64_t>();
     lost_ = dtn.at("lost").get<std::uint64_t>();
@@ -59,11 +58,12 @@ void DtnNode::restore_state() {
   }
 }
 
-void DtnNode::begin_step(double now) {
+void DtnNode::begin_step(std::uint64_t step, double now) {
+  step_ = step;
   batch_.emplace(store_);
   for (const Bundle& b : store_.expire(now)) {
     held_.erase(b.id);
-    in_flight_.erase(b.id);
+    timer_.forget(b.id);
     ++expired_;
   }
 }
@@ -89,7 +89,7 @@ std::optional<Bundle> DtnNode::receive(const Envelope& envelope) {
   if (const auto* ack = std::get_if<CustodyAck>(&envelope.payload)) {
     for (const BundleId& id : ack->ids) {
       if (held_.erase(id) != 0) store_.release(id);
-      in_flight_.erase(id);
+      timer_.acknowledge(id, step_);
     }
   }
   return std::nullopt;
@@ -109,13 +109,9 @@ void DtnNode::send_acks(Outbox& out, std::uint64_t step, double t, const LinkLoo
 void DtnNode::forward(Outbox& out, const std::string& next_hop, const LinkSpec& link,
                       std::uint64_t step, double t) {
   for (const auto& [id, bundle] : held_) {
-    auto flight = in_flight_.find(id);
-    if (flight != in_flight_.end()) {
-      if (step < flight->second + ack_timeout_steps_) continue;
-      ++retransmissions_;
-    }
+    if (timer_.in_flight(id) && !timer_.due(id, step)) continue;
+    if (timer_.transmit(id, next_hop, step)) ++retransmissions_;
     ++transmissions_;
-    in_flight_[id] = step;
     if (contacts_.lost(link, out.self(), next_hop, bundle_key(id), step)) {
       ++lost_;
       continue;
@@ -126,13 +122,12 @@ void DtnNode::forward(Outbox& out, const std::string& next_hop, const LinkSpec& 
 
 void DtnNode::consume(const BundleId& id) {
   if (held_.erase(id) != 0) store_.release(id);
-  in_flight_.erase(id);
+  timer_.forget(id);
 }
 
 bool DtnNode::has_due(std::uint64_t step) const {
-  if (held_.size() > in_flight_.size()) return true;
-  return std::any_of(in_flight_.begin(), in_flight_.end(),
-                     [&](const auto& f) { return step >= f.second + ack_timeout_steps_; });
+  if (held_.size() > timer_.size()) return true;
+  return timer_.any_due(step);
 }
 
 std::uint64_t DtnNode::next_forwarding_step(const LinkSpec& link, double dt, std::uint64_t step,
@@ -146,9 +141,7 @@ std::uint64_t DtnNode::next_forwarding_step(const LinkSpec& link, double dt, std
 }
 
 std::uint64_t DtnNode::next_timeout_step() const {
-  std::uint64_t next = kNoEvent;
-  for (const auto& [id, sent] : in_flight_) next = std::min(next, sent + ack_timeout_steps_);
-  return next;
+  return timer_.next_due_step();
 }
 
 void DtnNode::add_counters(AgentCounters& c) const {

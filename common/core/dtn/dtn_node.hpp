@@ -12,17 +12,19 @@
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
+#include "core/dtn/retransmission_timer.hpp"
 #include "core/agents/outbox.hpp"
 
 namespace covernet::core {
 
 class DtnNode {
  public:
-  // ack_timeout_steps: steps after a transmission before it is sent again; a
-  // custody ack takes two steps to come back (one there, one back).
-  DtnNode(BundleStore& store, const ContactModel& contacts, std::uint64_t ack_timeout_steps);
+  // ack_timeout: when a transmission not acknowledged goes again; a custody
+  // ack takes at least two steps to come back (one there, one back).
+  DtnNode(BundleStore& store, const ContactModel& contacts, AckTimeout ack_timeout);
 
   // Takes custody of a bundle this agent made (a new sensing report).
   void originate(const Bundle& bundle);
@@ -54,6 +56,8 @@ class DtnNode {
   std::size_t held() const { return held_.size(); }
   const std::map<BundleId, Bundle>& held_bundles() const { return held_; }
   void add_counters(AgentCounters& c) const;
+  // Each next hop's measured round trip (measured ack timeouts only).
+  const std::map<std::string, RttEstimator>& round_trips() const { return timer_.links(); }
 
   // The agent's saved state (a JSON object), stored in this step's
   // transaction with the bundles and with this node's own state: the
@@ -64,8 +68,9 @@ class DtnNode {
   std::optional<std::string> agent_state() const { return agent_state_; }
 
   // Groups the step's store writes into one durable transaction, and drops
-  // bundles whose lifetime ended by `now` (counted, never forwarded again).
-  void begin_step(double now);
+  // bundles whose lifetime ended by `now` (counted, never forwarded again);
+  // acks received until the next call arrived at `step`.
+  void begin_step(std::uint64_t step, double now);
   void end_step() {
     batch_->commit();
     batch_.reset();
@@ -77,9 +82,9 @@ class DtnNode {
   BundleStore& store_;
   std::optional<BundleStore::Batch> batch_;
   const ContactModel& contacts_;
-  std::uint64_t ack_timeout_steps_;
-  std::map<BundleId, Bundle> held_;               // mirror of the store, ordered by id
-  std::map<BundleId, std::uint64_t> in_flight_;   // id -> step of last transmission
+  std::map<BundleId, Bundle> held_;  // mirror of the store, ordered by id
+  RetransmissionTimer timer_;        // the held bundles awaiting an ack
+  std::uint64_t step_ = 0;           // the step being run
   std::map<std::string, std::vector<BundleId>> acks_owed_;
   std::uint64_t transmissions_ = 0;
   std::uint64_t retransmissions_ = 0;

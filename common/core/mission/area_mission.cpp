@@ -28,7 +28,7 @@ GroundStationConfig AreaMission::ground_station_config() const {
   c.level_weights = scenario_.level_weights;
   for (int i = 0; i < scenario_.sn_count(); ++i) c.sources.insert(sn_id(i));
   c.gateway_link = scenario_.gateway_ground;
-  c.ack_timeout_steps = scenario_.ack_timeout_steps;
+  c.ack_timeout = scenario_.ack_timeout();
   return c;
 }
 
@@ -51,7 +51,7 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     c.dt = s.dt;
     c.destination = kGroundStationId;
     c.bundle_lifetime = s.bundle_lifetime;
-    c.ack_timeout_steps = s.ack_timeout_steps;
+    c.ack_timeout = s.ack_timeout();
     return std::make_unique<SensingUavAgent>(std::move(c), store, contacts_);
   }
   if (id == kGnId) {
@@ -70,12 +70,12 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     c.gateway = kGatewayId;
     c.gateway_link = s.gn_gateway;
     c.dt = s.dt;
-    c.ack_timeout_steps = s.ack_timeout_steps;
+    c.ack_timeout = s.ack_timeout();
     return std::make_unique<GatewayUavAgent>(std::move(c), store, contacts_);
   }
   if (id == kGatewayId) {
     return std::make_unique<GatewayAgent>(
-        field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout_steps), store, contacts_);
+        field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout()), store, contacts_);
   }
   if (id == kGroundStationId) {
     return std::make_unique<GroundStationAgent>(ground_station_config(), store, contacts_);

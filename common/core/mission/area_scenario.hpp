@@ -4,10 +4,12 @@
 // read from a scenario file. Loading validates every key.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/agents/connection_mode.hpp"
+#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/agents/sensing_plan.hpp"
 #include "core/mission/fault.hpp"
@@ -42,6 +44,14 @@ struct AreaScenario {
 
   double bundle_lifetime = 1e300;
   std::uint64_t ack_timeout_steps = 2;
+  // Not a scenario key: a real-time agent process measures its links' round
+  // trips (AckTimeout::wall_clock); sim and lockstep keep the fixed timeout.
+  std::optional<MeasuredAckTimeout> measured_ack_timeout;
+  AckTimeout ack_timeout() const {
+    AckTimeout t(ack_timeout_steps);
+    t.measured = measured_ack_timeout;
+    return t;
+  }
 
   std::vector<Fault> faults;  // injected by `covernet run`, ordered by time
 

@@ -1,5 +1,6 @@
 #include "core/mission/experiment_chart.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
@@ -19,6 +20,17 @@ std::string nested(const std::string& svg, int y, const std::string& suffix) {
     body.insert(at + id.size(), suffix);
   }
   return body.replace(0, 4, "<svg x=\"0\" y=\"" + std::to_string(y) + "\"");
+}
+// The legend says whether the setting lost anything: a delay is only a delay
+// if every report still arrived.
+std::string delivery_note(const SettingResult& row) {
+  char text[96];
+  if (row.all_delivered) {
+    std::snprintf(text, sizeof text, ": all %.0f reports delivered", row.generated);
+  } else {
+    std::snprintf(text, sizeof text, ": %.1f of %.1f reports delivered", row.delivered, row.generated);
+  }
+  return text;
 }
 }  // namespace
 
@@ -61,7 +73,7 @@ std::string experiment_svg(const std::vector<SettingResult>& rows, const std::ve
       t.push_back(row.t);
       q.push_back(row.mscr);
     }
-    mscr.add_series(rows[s].label, t, q, Interpolation::step);
+    mscr.add_series(rows[s].label + delivery_note(rows[s]), t, q, Interpolation::step);
   }
   mscr.add_reference_line(0.5, "0.5");
 

@@ -71,6 +71,7 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
     for (const nlohmann::json& run : summaries[s]) {
       row.generated += number(run, "generated");
       row.delivered += number(run, "delivered");
+      row.all_delivered = row.all_delivered && number(run, "delivered") == number(run, "generated");
       row.duplicates_dropped += number(run, "duplicates_dropped");
       row.retransmissions += number(run, "retransmissions");
       row.wall_s += number(run, "wall_s");

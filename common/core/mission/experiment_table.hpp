@@ -20,6 +20,7 @@ struct SettingResult {
   std::size_t repeats = 0;
   double generated = 0.0;
   double delivered = 0.0;
+  bool all_delivered = true;  // every repeat delivered exactly what it generated
   double duplicates_dropped = 0.0;
   double retransmissions = 0.0;
   // Bundles held at peak per hop: "sn" (the largest over the SNs), "gn", "gateway".

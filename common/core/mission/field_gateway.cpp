@@ -5,14 +5,14 @@
 namespace covernet::core {
 
 GatewayConfig field_gateway_config(const LinkSpec& field_link, const LinkSpec& ground_link, double dt,
-                                   std::uint64_t ack_timeout_steps) {
+                                   AckTimeout ack_timeout) {
   GatewayConfig c;
   c.id = kGatewayId;
   c.gn_link = field_link;
   c.ground_station = kGroundStationId;
   c.ground_link = ground_link;
   c.dt = dt;
-  c.ack_timeout_steps = ack_timeout_steps;
+  c.ack_timeout = ack_timeout;
   return c;
 }
 

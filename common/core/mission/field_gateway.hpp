@@ -11,6 +11,6 @@ namespace covernet::core {
 
 // field_link: field -> gateway; ground_link: gateway -> ground station.
 GatewayConfig field_gateway_config(const LinkSpec& field_link, const LinkSpec& ground_link, double dt,
-                                   std::uint64_t ack_timeout_steps);
+                                   AckTimeout ack_timeout);
 
 }  // namespace covernet::core

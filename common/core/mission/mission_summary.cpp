@@ -54,7 +54,7 @@ nlohmann::json counters_json(const AgentCounters& c) {
 nlohmann::json to_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
-  return {{"scenario", s.scenario},
+  nlohmann::json j{{"scenario", s.scenario},
           {"mode", s.mode},
           {"processes", s.processes},
           {"generated", s.generated},
@@ -74,6 +74,8 @@ nlohmann::json to_json(const MissionSummary& s) {
           {"steps_executed", s.steps_executed},
           {"reached_time_limit", s.reached_time_limit},
           {"agents", agents}};
+  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  return j;
 }
 
 std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& title) {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/mission/schedule_lag.hpp"
 #include "core/agents/agent.hpp"
 #include "core/mscr/mscr_timeline.hpp"
 
@@ -33,6 +34,7 @@ struct MissionSummary {
   std::optional<double> t_mscr_10;
   double sim_end = 0.0;
   double wall_s = 0.0;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;

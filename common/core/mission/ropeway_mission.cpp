@@ -43,13 +43,13 @@ RopeCameraConfig RopewayMission::camera_config(std::size_t rope) const {
   c.link = s.camera_gateway;
   c.dt = s.dt;
   c.horizon = s.horizon;
-  c.ack_timeout_steps = s.ack_timeout_steps;
+  c.ack_timeout = s.ack_timeout();
   return c;
 }
 
 GatewayConfig RopewayMission::gateway_config() const {
   return field_gateway_config(scenario_.camera_gateway, scenario_.gateway_ground, scenario_.dt,
-                              scenario_.ack_timeout_steps);
+                              scenario_.ack_timeout());
 }
 
 RopewayStationConfig RopewayMission::station_config() const {
@@ -60,7 +60,7 @@ RopewayStationConfig RopewayMission::station_config() const {
   for (std::size_t e = 0; e < scenario_.camera_count(); ++e) c.cameras.insert(rope_camera_id(e));
   c.horizon = scenario_.horizon;
   c.gateway_link = scenario_.gateway_ground;
-  c.ack_timeout_steps = scenario_.ack_timeout_steps;
+  c.ack_timeout = scenario_.ack_timeout();
   return c;
 }
 

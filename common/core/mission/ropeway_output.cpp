@@ -96,7 +96,7 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
     if (id.rfind("cam", 0) == 0) generated += c.generated;
     retransmissions += c.retransmissions;
   }
-  return {{"scenario", scenario.name},
+  nlohmann::json j{{"scenario", scenario.name},
           {"kind", "ropeway"},
           {"mode", run.mode},
           {"processes", run.processes},
@@ -113,6 +113,8 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
           {"wall_s", run.wall_s},
           {"coverage", coverage},
           {"agents", agents}};
+  if (run.schedule_lag) j["schedule_lag"] = to_json(*run.schedule_lag);
+  return j;
 }
 
 }  // namespace covernet::core

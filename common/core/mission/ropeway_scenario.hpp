@@ -8,10 +8,12 @@
 // the plan with the independent plan checker.
 
 #include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/mission/fault.hpp"
 #include "core/ropeway/rope_parameters.hpp"
@@ -47,6 +49,14 @@ struct RopewayScenario {
   LinkSpec camera_gateway;
   LinkSpec gateway_ground;
   std::uint64_t ack_timeout_steps = 2;
+  // Not a scenario key: a real-time agent process measures its links' round
+  // trips (AckTimeout::wall_clock); sim and lockstep keep the fixed timeout.
+  std::optional<MeasuredAckTimeout> measured_ack_timeout;
+  AckTimeout ack_timeout() const {
+    AckTimeout t(ack_timeout_steps);
+    t.measured = measured_ack_timeout;
+    return t;
+  }
 
   std::vector<Fault> faults;  // a camera may be killed for good (no restart_after)
 

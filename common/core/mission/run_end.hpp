@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "core/agents/agent.hpp"
 #include "core/mission/in_process_runner.hpp"
+#include "core/mission/schedule_lag.hpp"
 
 namespace covernet::core {
 
@@ -22,6 +24,7 @@ struct RunEnd {
   bool reached_time_limit = false;
   double wall_s = 0.0;
   std::map<std::string, AgentCounters> agents;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only
 };
 
 // The end of a run in this process that began at wall_start: one process,
@@ -38,6 +41,7 @@ void stamp_run_end(Summary& summary, const RunEnd& end) {
   summary.steps_executed = end.steps_executed;
   summary.reached_time_limit = end.reached_time_limit;
   summary.wall_s = end.wall_s;
+  summary.schedule_lag = end.schedule_lag;
 }
 
 }  // namespace covernet::core

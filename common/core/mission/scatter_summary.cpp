@@ -27,7 +27,7 @@ nlohmann::json to_json(const ScatterSummary& s) {
   for (const auto& [id, c] : s.agents) {
     agents[id] = {{"drops_made", c.generated}, {"drops_recorded", c.delivered}, {"rejected", c.rejected}};
   }
-  return {{"scenario", s.scenario},
+  nlohmann::json j{{"scenario", s.scenario},
           {"kind", "scatter"},
           {"mode", s.mode},
           {"processes", s.processes},
@@ -43,6 +43,8 @@ nlohmann::json to_json(const ScatterSummary& s) {
           {"steps_executed", s.steps_executed},
           {"reached_time_limit", s.reached_time_limit},
           {"agents", agents}};
+  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  return j;
 }
 
 void write_scatter_run_folder(const std::string& dir, const ScatterScenario& scenario, const ScatterSummary& summary,

@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/mission/schedule_lag.hpp"
 #include "core/agents/agent.hpp"
 #include "core/mission/scatter_scenario.hpp"
 #include "core/scatter/scatter_drop.hpp"
@@ -31,6 +33,7 @@ struct ScatterSummary {
   double cumulative_delta = 0.0;
   double sim_end = 0.0;
   double wall_s = 0.0;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;

@@ -1,0 +1,64 @@
+#pragma once
+// The bundles a hop has sent and awaits custody acks for, and when each is due
+// to go again: after AckTimeout's fixed steps, or, measured, after its link's
+// RTO (RttEstimator) doubled for every time the bundle already went unacked
+// (RFC 6298's back-off, per bundle). Fixed timers keep today's exact timing,
+// so `covernet sim` and lockstep runs are unchanged.
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/dtn/ack_timeout.hpp"
+#include "core/dtn/bundle.hpp"
+#include "core/dtn/rtt_estimator.hpp"
+
+namespace covernet::core {
+
+class RetransmissionTimer {
+ public:
+  explicit RetransmissionTimer(AckTimeout timeout);
+
+  // Records a transmission of `id` to `peer` at `step`; true if the bundle
+  // was in flight already (a retransmission).
+  bool transmit(const BundleId& id, const std::string& peer, std::uint64_t step);
+  // The next hop took custody of `id`, as learnt at `step`.
+  void acknowledge(const BundleId& id, std::uint64_t step);
+  // Stops timing `id` without a sample (expired, consumed).
+  void forget(const BundleId& id);
+
+  bool in_flight(const BundleId& id) const { return flights_.count(id) != 0; }
+  std::size_t size() const { return flights_.size(); }
+  // Whether a bundle in flight may go again at `step`.
+  bool due(const BundleId& id, std::uint64_t step) const;
+  bool any_due(std::uint64_t step) const;
+  // The earliest step at which some bundle in flight falls due; kNoEvent if none.
+  std::uint64_t next_due_step() const;
+  // The timeout a first transmission to `peer` would get now, in steps.
+  std::uint64_t timeout_steps(const std::string& peer) const;
+  const std::map<std::string, RttEstimator>& links() const { return links_; }
+
+  // The saved form, inside the hop's state: fixed timers save exactly what
+  // they always did ([origin, seq, step] per bundle), measured ones add the
+  // attempts, the peer and each link's estimate.
+  nlohmann::json save_flights() const;
+  nlohmann::json save_links() const;
+  void restore(const nlohmann::json& flights, const nlohmann::json* links);
+
+ private:
+  struct Flight {
+    std::uint64_t sent = 0;      // step of the last transmission
+    std::uint64_t attempts = 0;  // transmissions so far
+    std::string peer;
+  };
+  std::uint64_t deadline(const Flight& f) const;
+  RttEstimator& link(const std::string& peer);
+
+  AckTimeout timeout_;
+  std::map<BundleId, Flight> flights_;
+  std::map<std::string, RttEstimator> links_;  // measured timers only
+};
+
+}  // namespace covernet::core

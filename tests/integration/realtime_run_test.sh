@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Usage: realtime_run_test.sh ends|restart BIN_DIR SCENARIO RATE
+# Must run inside netns_run.sh (it starts DDS processes). Real time
+# (`covernet run --mode realtime --rate RATE`) on a loss-free SCENARIO:
+#   ends:    the mission ends by the lockstep rule, not at time.limit: well
+#            before the limit (under a quarter of it), every report delivered
+#            once, MSCR 1; summary.json has the schedule lag; the hops' ack
+#            timeouts follow the measured round trips, so retransmissions stay
+#            under 1 % of the deliveries.
+#   restart: with --restart 2, SIGKILL of the GN and then of the ground
+#            station mid-mission (after rows in mscr.csv, not after wall
+#            times): each resumes from its store and the mission completes
+#            with every report delivered exactly once.
+set -euo pipefail
+kind=$1; bin=$2; scenario=$3; rate=$4
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+limit=$(sed -nE 's/^time: \{step: [0-9.]+, limit: ([0-9.]+)\}.*/\1/p' "$scenario")
+[[ -n "$limit" ]] || fail "no time.limit in $scenario"
+
+if [[ $kind == ends ]]; then
+  dir=$work/rt
+  t0=$(date +%s.%N)
+  timeout 120 "$bin/covernet" run "$scenario" --out "$dir" --mode realtime --rate "$rate" > "$work/out" 2> "$work/err" \
+    || { cat "$work/err"; fail "launcher failed"; }
+  t1=$(date +%s.%N)
+  cat "$work/out"
+  check_delivery "$dir"
+  [[ "$(field "$dir" reached_time_limit)" == false ]] || fail "ran into time.limit"
+  sim_end=$(field "$dir" sim_end)
+  awk -v e="$sim_end" -v l="$limit" 'BEGIN { exit !(e < l / 4) }' || fail "ended at $sim_end s of a $limit s limit"
+  grep -q '"schedule_lag": {' "$dir/summary.json" || fail "no schedule_lag in summary.json"
+  grep -q '^pace     step lag p50 ' "$work/out" || fail "the summary does not show the pace"
+  retx=$(field "$dir" retransmissions); delivered=$(field "$dir" delivered)
+  [[ $((retx * 100)) -lt $delivered ]] || fail "$retx retransmissions for $delivered deliveries (bound: under 1 %)"
+  [[ "$(field "$dir" duplicates_dropped)" -le "$retx" ]] || fail "more duplicates than retransmissions"
+  awk -v e="$sim_end" -v a="$t0" -v b="$t1" -v r="$retx" -v d="$delivered" 'BEGIN {
+    printf "  ended at %.1f s sim (limit '"$limit"' s) after %.1f s wall; %d retransmissions for %d deliveries\n", e, b - a, r, d }'
+elif [[ $kind == restart ]]; then
+  dir=$work/rt-restart
+  timeout 150 "$bin/covernet" run "$scenario" --out "$dir" --mode realtime --rate "$rate" --restart 2 -q \
+    > /dev/null 2> "$work/err" &
+  launcher=$!
+  rows() { [[ -f $dir/mscr.csv ]] && wc -l < "$dir/mscr.csv" || echo 0; }
+  await() {  # await WHAT CONDITION...: polls up to 60 s
+    local what=$1; shift
+    for _ in $(seq 1200); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
+    fail "gave up waiting for $what"
+  }
+  more_rows() { [[ $(rows) -ge $1 ]]; }
+  count_in() { [[ -f $2 && $(grep -c "$1" "$2") -ge $3 ]]; }
+  await "10 MSCR rows" more_rows 10
+  pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
+  await "the GN's resumption" count_in "resuming after step" "$dir/logs/gn0.log" 1
+  target=$(( $(rows) + 10 ))
+  await "$target MSCR rows" more_rows $target
+  pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
+  status=0; wait $launcher || status=$?
+  cat "$work/err"
+  [[ $status -eq 0 ]] || fail "launcher exited $status"
+  [[ $(grep -c "restarting it" "$work/err") -eq 2 ]] || fail "expected two restarts"
+  check_delivery "$dir"
+  [[ "$(field "$dir" rejected)" == 0 ]] || fail "reports rejected"
+  [[ "$(field "$dir" reached_time_limit)" == false ]] || fail "ran into time.limit"
+  for p in gn0 ground_station; do
+    grep -q "resuming after step" "$dir/logs/$p.log" || fail "$p did not resume"
+  done
+else
+  echo "unknown kind $kind" >&2; exit 2
+fi
+echo "PASS"
