@@ -12,6 +12,7 @@
 
 #include "core/mission/lockstep_scheduler.hpp"
 #include "core/mission/loss_announcer.hpp"
+#include "core/mission/realtime_pace.hpp"
 #include "dds/agent_liveliness.hpp"
 #include "covernet.h"
 #include "dds/envelope_conversion.hpp"
@@ -65,9 +66,10 @@ struct LockstepClock::Session {
   void apply_faults();
   void absorb(const msg::StepDone& report);
   void await_reports();
-  void take_reports_so_far();
+  void take_reports_until_next_step();
   void record_step(const ProgressFn& progress);
   bool advance();
+  double wall_s() const;
 
   const ClockOptions& options;
   Endpoints& io;
@@ -76,6 +78,7 @@ struct LockstepClock::Session {
   core::LockstepScheduler scheduler;
   StepBarrier barrier;
   core::LossAnnouncer announcer;
+  core::RealtimePace pace;  // real time only
   ClockResult result;
   std::uint64_t step = 0;
   std::uint64_t previous = kReadyStep;
@@ -90,7 +93,8 @@ LockstepClock::Session::Session(LockstepClock& clock, const AbortFn& abort_fn)
       abort(abort_fn),
       lockstep(options.mode == ClockMode::lockstep),
       scheduler(options.agents.size(), options.limit_step, options.skip_idle && lockstep),
-      barrier(options.agents, lockstep) {}
+      barrier(options.agents, lockstep),
+      pace(options.agents.size(), options.dt / options.rate) {}
 
 void LockstepClock::Session::check_abort() const {
   if (!abort) return;
@@ -173,6 +177,7 @@ std::map<std::string, std::uint64_t> LockstepClock::Session::announce_losses() {
       ++notices[e.to];
     }
     result.status.lost.push_back(dead);
+    if (const auto i = barrier.index_of(dead)) pace.lose(*i);
     spdlog::info("clock: {} lost before step {}; told the other agents", dead, step);
   }
   return notices;
@@ -233,6 +238,7 @@ void LockstepClock::Session::absorb(const msg::StepDone& d) {
     case StepBarrier::Report::awaited:
       break;
   }
+  if (!lockstep) pace.report(*barrier.index_of(d.source()), d.step(), d.finished(), wall_s());
   result.status.counters[d.source()] = from_idl(d.counters());
   if (d.mscr() > 0.0) result.status.mscr = d.mscr();
   if (verdict != StepBarrier::Report::awaited) return;
@@ -255,11 +261,24 @@ void LockstepClock::Session::await_reports() {
   }
 }
 
-// Real time never waits: whoever has not reported yet counts as busy.
-void LockstepClock::Session::take_reports_so_far() {
-  check_abort();
-  for (const msg::StepDone& d : take_reports(0ms)) absorb(d);
+// Real time never waits for an agent: it takes reports as they come (each
+// one's arrival times its step) until the next step is due, and whoever has
+// not reported by then counts as busy.
+void LockstepClock::Session::take_reports_until_next_step() {
+  const auto next_due =
+      wall_start + std::chrono::duration<double>(static_cast<double>(step + 1) * options.dt / options.rate);
+  for (;;) {
+    check_abort();
+    for (const msg::StepDone& d : take_reports(0ms)) absorb(d);
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_due) break;
+    io.done.wait(std::min<std::chrono::steady_clock::duration>(next_due - now, 50ms));
+  }
   for (const std::string& a : barrier.waiting()) scheduler.report(*barrier.index_of(a), step + 1, false);
+}
+
+double LockstepClock::Session::wall_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 }
 
 void LockstepClock::Session::record_step(const ProgressFn& progress) {
@@ -267,14 +286,24 @@ void LockstepClock::Session::record_step(const ProgressFn& progress) {
   ++status.steps_executed;
   status.step = step;
   status.time = tick.sim_time();
+  if (!lockstep) {
+    status.lag_s = pace.latest_lag_s();
+    if (const std::optional<std::string> warning = pace.falling_behind(wall_s())) spdlog::warn("clock: {}", *warning);
+  }
   if (progress) progress(status);
 }
 
-// Whether the mission goes on: the scheduler decides when it is done.
+// Whether the mission goes on: the scheduler decides when it is done; in real
+// time the same rule, read over late reports, can end it first.
 bool LockstepClock::Session::advance() {
+  if (!lockstep && pace.complete()) {
+    result.schedule_lag = pace.lag_summary();
+    return false;
+  }
   const std::optional<std::uint64_t> next = scheduler.next_step();
   if (!next) {
     result.reached_limit = scheduler.reached_limit();
+    if (!lockstep) result.schedule_lag = pace.lag_summary();
     return false;
   }
   previous = step;
@@ -300,7 +329,7 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     if (s.lockstep) {
       s.await_reports();
     } else {
-      s.take_reports_so_far();
+      s.take_reports_until_next_step();
     }
     s.record_step(progress);
   } while (s.advance());

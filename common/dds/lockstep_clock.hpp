@@ -9,10 +9,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/agents/agent.hpp"
+#include "core/mission/schedule_lag.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::dds {
@@ -60,11 +62,13 @@ struct ClockStatus {
   double mscr = 0.0;  // the latest one any agent reported
   std::map<std::string, core::AgentCounters> counters;
   std::vector<std::string> lost;  // agents declared dead, in order
+  std::optional<double> lag_s;    // real time: how late the newest step done was
 };
 
 struct ClockResult {
   ClockStatus status;
   bool reached_limit = false;
+  std::optional<core::ScheduleLagSummary> schedule_lag;  // real time only
 };
 
 class LockstepClock {

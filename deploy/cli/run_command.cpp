@@ -136,6 +136,13 @@ bool agents_model_transport(const std::vector<HostLink>& links) {
   return false;
 }
 
+// A number on a child's command line, as exact as the double holds it.
+std::string exact_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
 // One line of progress: on a terminal it updates in place; in a log, a line
 // every few seconds.
 class ProgressLine {
@@ -151,6 +158,14 @@ class ProgressLine {
   const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
   std::chrono::steady_clock::time_point last_print_ = std::chrono::steady_clock::now();
 };
+
+// Real time: how late the newest step was done.
+std::string lag_note(const dds::ClockStatus& s) {
+  if (!s.lag_s) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "   lag %6.1f ms", *s.lag_s * 1e3);
+  return text;
+}
 
 void ProgressLine::print(const dds::ClockStatus& s) {
   const auto now = std::chrono::steady_clock::now();
@@ -168,18 +183,18 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const char* end = tty_ ? "" : "\n";
   switch (kind_) {
     case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s %s", start,
-                   s.time, delivered, generated, rate, end);
+      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s", start,
+                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
       return;
     case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s %s", start, s.time,
-                   delivered, generated, rate, end);
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start, s.time,
+                   delivered, generated, rate, lag_note(s).c_str(), end);
       return;
     case core::MissionKind::area:
       break;
   }
-  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s %s", start, s.time,
-               s.mscr, delivered, generated, rate, end);
+  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start, s.time,
+               s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
@@ -260,6 +275,7 @@ int Launch::spawn_agents() {
                                     "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
       if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (model_transport) argv.push_back("--model-transport");
+      if (o.mode == "realtime") argv.insert(argv.end(), {"--rate", exact_number(o.rate)});
       if (netns) argv = netns->command_for(spec.id, argv);
       children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
     }
@@ -357,6 +373,7 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.reached_time_limit = result.reached_limit;
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   end.agents = result.status.counters;
+  end.schedule_lag = result.schedule_lag;
   switch (plan.kind) {
     case core::MissionKind::scatter: return finish_scatter_run(*plan.scatter, out.string(), end);
     case core::MissionKind::ropeway: return finish_ropeway_run(*plan.ropeway, out.string(), end);
