@@ -272,7 +272,8 @@ void LockstepClock::Session::take_reports_until_next_step() {
     for (const msg::StepDone& d : take_reports(0ms)) absorb(d);
     const auto now = std::chrono::steady_clock::now();
     if (now >= next_due) break;
-    io.done.wait(std::min<std::chrono::steady_clock::duration>(next_due - now, 50ms));
+    io.done.wait(std::min<std::chrono::nanoseconds>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(next_due - now), 50ms));
   }
   for (const std::string& a : barrier.waiting()) scheduler.report(*barrier.index_of(a), step + 1, false);
 }

@@ -15,9 +15,9 @@ TEST(ScheduleLag, AStepIsDoneWhenTheLastAgentReportsIt) {
   lag.report(1, 0, 0.004);
   ASSERT_TRUE(lag.latest_s().has_value());
   EXPECT_DOUBLE_EQ(*lag.latest_s(), 0.004);
-  lag.report(0, 1, 0.013);
   lag.report(1, 1, 0.012);
-  EXPECT_NEAR(*lag.latest_s(), 0.003, 1e-12);  // due at 0.010
+  lag.report(0, 1, 0.013);
+  EXPECT_NEAR(*lag.latest_s(), 0.003, 1e-12);  // due at 0.010, done when agent 0 reported
   EXPECT_EQ(lag.summary().steps, 2u);
 }
 
