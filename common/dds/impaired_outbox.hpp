@@ -1,6 +1,6 @@
 #pragma once
 // An agent host's envelope writer with the application-level transport model
-// in front (core/dtn/transport_delay.hpp): an envelope to a peer whose link
+// in front (core/lockstep/transport_delay.hpp): an envelope to a peer whose link
 // has packet_loss or a bandwidth cap is held back for its modelled delay and
 // published once that has passed, in sending order per link (one reliable
 // writer delivers in order: a repaired sample holds back the ones after it).
@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "core/dtn/transport_delay.hpp"
+#include "core/lockstep/transport_delay.hpp"
 #include "covernet.h"
 #include "dds/typed_writer.hpp"
 

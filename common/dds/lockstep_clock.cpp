@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/mission/lockstep_scheduler.hpp"
-#include "core/mission/loss_announcer.hpp"
-#include "core/mission/realtime_pace.hpp"
+#include "core/lockstep/lockstep_scheduler.hpp"
+#include "core/lockstep/loss_announcer.hpp"
+#include "core/lockstep/realtime_pace.hpp"
 #include "dds/agent_liveliness.hpp"
 #include "covernet.h"
 #include "dds/envelope_conversion.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The mission clock on the bus (SPEC §3). Lockstep: publishes step k with the
+// The mission clock on the bus (docs/model.md#time). Lockstep: publishes step k with the
 // number of envelopes each agent must hold from the previous step, waits for
 // every agent's step-done report, and lets the core scheduler pick the next
 // step (skipping idle stretches). Real time: ticks at rate x wall time and
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
-#include "core/mission/schedule_lag.hpp"
+#include "core/step/agent.hpp"
+#include "core/lockstep/schedule_lag.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::dds {

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "core/agents/agent.hpp"
-#include "core/dtn/ack_timeout.hpp"
+#include "core/step/agent.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
+#include "core/step/outbox.hpp"
+#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/retransmission_timer.hpp"
-#include "core/agents/outbox.hpp"
 
 namespace covernet::core {
 

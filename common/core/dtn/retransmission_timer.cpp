@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/agents/agent.hpp"  // kNoEvent
+#include "core/step/agent.hpp"  // kNoEvent
 
 namespace covernet::core {
 

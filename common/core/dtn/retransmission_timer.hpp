@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/dtn/ack_timeout.hpp"
-#include "core/dtn/bundle.hpp"
+#include "core/step/bundle.hpp"
 #include "core/dtn/rtt_estimator.hpp"
 
 namespace covernet::core {

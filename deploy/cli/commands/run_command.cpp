@@ -1,0 +1,441 @@
+#include "commands/run_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "area/area_mission.hpp"
+#include "area/mission_summary.hpp"
+#include "core/mission/run_end.hpp"
+#include "core/scenario/scenario_error.hpp"
+#include "dds/error.hpp"
+#include "dds/heartbeat.hpp"
+#include "dds/lockstep_clock.hpp"
+#include "dds/participant.hpp"
+#include "launch/area_run_output.hpp"
+#include "launch/dashboard_options.hpp"
+#include "exit_codes.hpp"
+#include "launch/fault_injector.hpp"
+#include "launch/launch_plan.hpp"
+#include "netns/link_heartbeat.hpp"
+#include "netns/netns_session.hpp"
+#include "launch/process_group.hpp"
+#include "launch/ropeway_run_output.hpp"
+#include "launch/scatter_run_output.hpp"
+#include "launch/shm_janitor.hpp"
+#include "launch/readable_file_check.hpp"
+#include "launch/run_supervisor.hpp"
+
+namespace covernet::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;
+  std::string mode = "lockstep";
+  double rate = 1.0;
+  int domain = -1;
+  bool every_step = false;
+  bool quiet = false;
+  int restarts = 0;
+  DashboardOptions dashboard;
+  bool netns = false;
+  bool no_spawn = false;
+  std::string discovery = "peers";
+};
+
+// A killed participant leaves its shared-memory files in /dev/shm.
+void clean_shared_memory() {
+  if (const std::size_t n = remove_orphaned_fastdds_shm(); n > 0) {
+    std::cerr << "covernet run: removed " << n << " shared-memory files left by killed processes\n";
+  }
+}
+
+fs::path bin_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
+
+std::string executable_for(const std::string& role) {
+  if (role == "ground_station") return "covernet-ground-station";
+  if (role == "rope_camera") return "covernet-rope-camera";
+  return "covernet-" + role;
+}
+
+// Returns 0, or the exit code after saying what in the scenario or the
+// options cannot be run.
+int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::string>& dashboard_args) {
+  try {
+    plan = load_launch_plan(o.scenario);
+  } catch (const core::ScenarioError& e) {
+    std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
+    return kExitBadInput;
+  }
+  try {
+    dashboard_args = ground_station_dashboard_args(o.dashboard);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "covernet run: --http " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
+    std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+// A domain of its own keeps two missions on one machine apart, unless the
+// user chose one: --domain, or $COVERNET_DOMAIN, which agents started
+// elsewhere (systemd units, docs/deploy.md) read too. Empty after a bad $COVERNET_DOMAIN.
+std::optional<int> choose_domain(const RunOptions& o) {
+  if (o.domain >= 0) return o.domain;
+  const char* env = std::getenv(dds::kDomainEnv);
+  try {
+    return env != nullptr && *env != '\0' ? static_cast<int>(dds::resolve_domain_id())
+                                          : 1 + static_cast<int>(getpid() % 200);
+  } catch (const dds::ConfigError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+void catch_interrupts() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGHUP, on_interrupt);
+}
+
+// Real capped links need a slower DDS heartbeat than shared memory: at 10 ms
+// the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
+// (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
+void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& links) {
+  const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
+  if (ms == dds::kDefaultHeartbeatMs) return;
+  setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
+  if (!o.quiet) std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
+}
+
+// Without real links the agents model the transport's loss and bandwidth
+// themselves (LockstepAgentHost::impair_transport).
+bool agents_model_transport(const std::vector<HostLink>& links) {
+  for (const HostLink& l : links) {
+    if (l.spec.packet_loss > 0.0 || l.spec.bandwidth > 0.0) {
+      std::cerr << "covernet run: links' packet_loss and bandwidth are modelled by the agents (delays, no "
+                   "real packets; --netns applies them to real packets)\n";
+      return true;
+    }
+  }
+  return false;
+}
+
+// A number on a child's command line, as exact as the double holds it.
+std::string exact_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// One line of progress: on a terminal it updates in place; in a log, a line
+// every few seconds.
+class ProgressLine {
+ public:
+  ProgressLine(core::MissionKind kind, std::chrono::steady_clock::time_point wall_start)
+      : kind_(kind), wall_start_(wall_start) {}
+  void print(const dds::ClockStatus& s);
+
+ private:
+  const core::MissionKind kind_;
+  const std::chrono::steady_clock::time_point wall_start_;
+  const bool tty_ = isatty(STDERR_FILENO) != 0;
+  const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
+  std::chrono::steady_clock::time_point last_print_ = std::chrono::steady_clock::now();
+};
+
+// Real time: how late the newest step was done.
+std::string lag_note(const dds::ClockStatus& s) {
+  if (!s.lag_s) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "   lag %6.1f ms", *s.lag_s * 1e3);
+  return text;
+}
+
+void ProgressLine::print(const dds::ClockStatus& s) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_print_ < interval_) return;
+  last_print_ = now;
+  unsigned long long generated = 0;
+  unsigned long long delivered = 0;
+  for (const auto& [id, c] : s.counters) {
+    generated += c.generated;
+    delivered += c.delivered;
+  }
+  const double wall = std::chrono::duration<double>(now - wall_start_).count();
+  const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
+  const char* start = tty_ ? "\r" : "";
+  const char* end = tty_ ? "" : "\n";
+  switch (kind_) {
+    case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s", start,
+                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
+      return;
+    case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start, s.time,
+                   delivered, generated, rate, lag_note(s).c_str(), end);
+      return;
+    case core::MissionKind::area:
+      break;
+  }
+  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start, s.time,
+               s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
+}
+
+// The launcher's side of the bus. Our own participant maps the segments of
+// the children it talked to: it must be gone before orphaned files can be
+// told from live ones.
+struct ClockBus {
+  void close(bool clean) {
+    clock.reset();
+    participant.reset();
+    if (clean) clean_shared_memory();
+  }
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<dds::LockstepClock> clock;
+};
+
+// What one `covernet run` holds while its mission runs. Declaration order is
+// teardown order in reverse: the mission outlives the children and the bus.
+struct Launch {
+  explicit Launch(const RunOptions& options) : o(options), out(options.out) {}
+  int run();
+  void prepare_run_folder() const;
+  int open_namespaces();
+  int spawn_agents();
+  dds::ClockOptions clock_options(FaultInjector& faults, RunSupervisor& supervisor) const;
+  std::string stop_reason(RunSupervisor& supervisor) const;
+  int run_clock();
+  void end_processes(ClockBus& bus, bool any_killed);
+  int write_results(const dds::ClockResult& result) const;
+
+  const RunOptions& o;
+  const fs::path out;
+  LaunchPlan plan;
+  std::vector<std::string> dashboard_args;
+  int domain = 0;
+  std::optional<core::AreaMission> mission;
+  std::vector<HostLink> links;
+  std::unique_ptr<NetnsSession> netns;
+  bool model_transport = false;
+  std::chrono::steady_clock::time_point wall_start;
+  ProcessGroup children;
+};
+
+void Launch::prepare_run_folder() const {
+  // Agents started elsewhere may already have their stores in the folder.
+  if (!o.no_spawn) core::reset_run_folder(o.out);
+  fs::create_directories(out / "logs");
+  fs::create_directories(out / "stores");
+  setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
+}
+
+int Launch::open_namespaces() {
+  if (!o.netns) return 0;
+  try {
+    NetnsSessionOptions netns_options;
+    netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
+    netns_options.lockstep = o.mode != "realtime";
+    netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  slow_heartbeat_for_links(o, links);
+  return 0;
+}
+
+int Launch::spawn_agents() {
+  // Over shared memory a restart must not reuse its predecessor's participant
+  // id (see ProcessGroup). The first lives take the lowest ids (each agent
+  // one, the launcher a few); restarts take ids above them, up to the 119
+  // that the localhost profile's discovery reaches.
+  if (!netns && plan.agents.size() + 8 < 119) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
+  }
+  if (o.no_spawn) return 0;
+  try {
+    for (const core::AgentSpec& spec : plan.agents) {
+      std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
+                                    "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
+      if (spec.role == "ground_station") argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      if (model_transport) argv.push_back("--model-transport");
+      if (o.mode == "realtime") argv.insert(argv.end(), {"--rate", exact_number(o.rate)});
+      if (netns) argv = netns->command_for(spec.id, argv);
+      children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return 0;
+}
+
+dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
+  dds::ClockOptions c;
+  for (const core::AgentSpec& spec : plan.agents) c.agents.push_back(spec.id);
+  c.dt = plan.dt;
+  c.limit_step = plan.limit_step;
+  c.skip_idle = !o.every_step;
+  c.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
+  c.rate = o.rate;
+  c.before_tick = [&faults](std::uint64_t step, const std::vector<std::string>& active) {
+    return faults.before_step(step, active);
+  };
+  c.retry_rejoin = [&faults](const std::string& agent) { return faults.retry_restart(agent); };
+  c.take_killed = [&faults] { return faults.take_killed_for_good(); };
+  c.on_rejoin = [&supervisor](const std::string& agent) { supervisor.rejoined(agent); };
+  return c;
+}
+
+std::string Launch::stop_reason(RunSupervisor& supervisor) const {
+  if (g_interrupted) return "interrupted";
+  if (netns) {
+    if (std::string f = netns->failure(); !f.empty()) return f;
+    netns->poll();
+  }
+  return supervisor.check();
+}
+
+int Launch::run_clock() {
+  dds::ParticipantOptions participant_options;
+  participant_options.name = "covernet-clock";
+  if (netns) participant_options.profile_file = netns->enter_clock_host();
+  ClockBus bus;
+  bus.participant = std::make_unique<dds::Participant>(participant_options);
+  FaultInjector faults(plan.faults, plan.dt, o.mode != "realtime", children);
+  // 30 s: on a loaded machine discovery alone can take over 15 s.
+  RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
+  bus.clock = std::make_unique<dds::LockstepClock>(*bus.participant, clock_options(faults, supervisor));
+  ProgressLine line(plan.kind, wall_start);
+  DashboardAnnouncer dashboard(out, !o.dashboard.off);
+  auto progress = [&](const dds::ClockStatus& s) {
+    dashboard.poll(std::cerr);
+    if (netns) netns->at_sim_time(s.time);
+    if (!o.quiet) line.print(s);
+  };
+  dds::ClockResult result;
+  try {
+    result = bus.clock->run(progress, [&] { return stop_reason(supervisor); });
+  } catch (const std::exception& e) {
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    std::cerr << "covernet run: mission stopped: " << e.what() << "\n";
+    bus.clock->stop_agents();
+    children.finish(std::chrono::milliseconds(2000));
+    bus.close(true);
+    return kExitFailure;
+  }
+  if (!o.quiet && isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
+  dashboard.poll(std::cerr);
+  faults.finish();
+  end_processes(bus, faults.killed_any() || supervisor.restarted_any());
+  return write_results(result);
+}
+
+// The mission is over and its results are on disk; a process that fails
+// while shutting down is worth a warning, not a failed run. (Fast DDS 2.9 can
+// crash deleting a participant whose peer was killed earlier.)
+void Launch::end_processes(ClockBus& bus, bool any_killed) {
+  bus.clock->stop_agents();
+  const auto linger = std::chrono::milliseconds(static_cast<long>(o.dashboard.linger_s * 1000));
+  const std::vector<std::string> failed = children.finish(std::chrono::seconds(15) + linger);
+  for (const std::string& f : failed) {
+    std::cerr << "covernet run: warning: after the mission ended, " << f << "\n";
+  }
+  bus.close(!failed.empty() || any_killed);
+  if (netns && !o.quiet) {
+    std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",
+                 static_cast<unsigned long long>(netns->dropped_packets()));
+  }
+}
+
+int Launch::write_results(const dds::ClockResult& result) const {
+  core::RunEnd end;
+  end.mode = o.mode;
+  end.processes = children.size();
+  end.sim_end = result.status.time;
+  end.steps_executed = result.status.steps_executed;
+  end.reached_time_limit = result.reached_limit;
+  end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  end.agents = result.status.counters;
+  end.schedule_lag = result.schedule_lag;
+  switch (plan.kind) {
+    case core::MissionKind::scatter: return finish_scatter_run(*plan.scatter, out.string(), end);
+    case core::MissionKind::ropeway: return finish_ropeway_run(*plan.ropeway, out.string(), end);
+    case core::MissionKind::area: break;
+  }
+  return finish_area_run(*plan.area, out.string(), end);
+}
+
+int Launch::run() {
+  if (const int bad = read_launch_plan(o, plan, dashboard_args); bad != 0) return bad;
+  const std::optional<int> chosen = choose_domain(o);
+  if (!chosen) return kExitBadInput;
+  domain = *chosen;
+  prepare_run_folder();
+  catch_interrupts();
+  if (plan.area) mission.emplace(*plan.area);
+  // Only area scenarios have links with impairments; the other kinds' hosts talk over clean links.
+  if (mission) links = mission_host_links(mission->agents(), *plan.area);
+  if (const int failed = open_namespaces(); failed != 0) return failed;
+  model_transport = !netns && agents_model_transport(links);
+  wall_start = std::chrono::steady_clock::now();
+  if (const int failed = spawn_agents(); failed != 0) return failed;
+  if (!o.quiet) {
+    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n", children.size(), domain,
+                 (out / "logs").c_str());
+  }
+  return run_clock();
+}
+
+int run_mission(const RunOptions& o) { return Launch(o).run(); }
+}  // namespace
+
+void register_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(readable_file());
+  run->add_option("--out", o->out, "Run folder to write")->required();
+  run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  run->add_option("--rate", o->rate, "Real-time mode: sim seconds per wall second")
+      ->check(CLI::Range(1e-3, 1e6));
+  run->add_option("--domain", o->domain, "DDS domain id (default: $COVERNET_DOMAIN, else derived from the launcher's pid)")
+      ->check(CLI::Range(0, 232));
+  run->add_option("--restart", o->restarts,
+                  "Restart a process that dies, up to N times in all; it resumes from its store "
+                  "(default 0: a death stops the mission)")
+      ->check(CLI::Range(0, 1000));
+  add_dashboard_options(*run, o->dashboard);
+  run->add_flag("--netns", o->netns,
+                "Every process in its own network namespace, joined by veths to a bridge (needs root); "
+                "applies the links' packet_loss, bandwidth and outages to real packets");
+  run->add_option("--discovery", o->discovery, "With --netns: DDS discovery by initial peers or a Discovery "
+                                               "Server in the ground station's namespace")
+      ->check(CLI::IsMember({"peers", "server"}));
+  run->add_flag("--no-spawn", o->no_spawn,
+                "Start no agent processes, only the clock: the agents run elsewhere (other machines, "
+                "systemd units; see docs/deploy.md). --out must be the ground station's --run-dir")
+      ->excludes("--netns")->excludes("--restart");
+  run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
+  run->add_flag("-q,--quiet", o->quiet, "No progress line");
+  run->callback([o, &exit_code] { exit_code = run_mission(*o); });
+}
+
+}  // namespace covernet::cli
