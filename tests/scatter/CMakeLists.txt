@@ -1,6 +1,7 @@
 # Unit tests of the scatter mission (common/scatter/) and its planner (planner/).
 add_executable(covernet_scatter_tests
   planner/test_scatter_experiment.cpp
+  planner/test_lattice_rule.cpp
   planner/test_scatter_gp.cpp
   planner/test_scatter_planner.cpp
   planner/test_scatter_repeated_landing.cpp

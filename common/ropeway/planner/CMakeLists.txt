@@ -17,6 +17,6 @@ covernet_layer(NAME covernet_ropeway_planner DIR ropeway/planner
     rope_schedule.cpp
     ropeway_figure.cpp
     ropeway_maps.cpp
-  DEPS covernet_geometry covernet_plot
+  DEPS covernet_geometry covernet_plot covernet_scenario
   LIBS nlohmann_json::nlohmann_json
 )

@@ -4,6 +4,7 @@ covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
     gauss_hermite.cpp
     incremental_cholesky.cpp
     landing_model.cpp
+    lattice_rule.cpp
     mi_greedy.cpp
     rbf_kernel.cpp
     scatter_drop.cpp
