@@ -74,7 +74,7 @@ TEST(GatewayAgent, RetransmitsAfterTheAckTimeoutAndReleasesOnTheGroundStationsAc
   MemoryBundleStore store;
   const ContactModel contacts(1);
   GatewayConfig c;
-  c.ack_timeout_steps = 3;
+  c.ack_timeout = 3;
   GatewayAgent g(c, store, contacts);
   const StepOutput first = run_step(g, 1, {from_gn(report(1), 0)});
   ASSERT_EQ(sent<BundleTransfer>(first, kGroundStationId).size(), 1u);
@@ -132,7 +132,7 @@ TEST(GatewayAgent, ARestartResumesAfterTheLastStepWithItsBundles) {
   covernet::test::TempDir dir;
   const ContactModel contacts(1);
   GatewayConfig c;
-  c.ack_timeout_steps = 4;
+  c.ack_timeout = 4;
   {
     SqliteBundleStore store(dir.file("gateway.db"));
     GatewayAgent g(c, store, contacts);
