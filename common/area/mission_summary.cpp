@@ -51,7 +51,7 @@ nlohmann::json counters_json(const AgentCounters& c) {
 nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
-  return {{"scenario", s.scenario},
+  nlohmann::json j{{"scenario", s.scenario},
           {"mode", s.mode},
           {"processes", s.processes},
           {"generated", s.generated},
@@ -71,6 +71,8 @@ nlohmann::json summary_json(const MissionSummary& s) {
           {"steps_executed", s.steps_executed},
           {"reached_time_limit", s.reached_time_limit},
           {"agents", agents}};
+  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  return j;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "core/step/agent.hpp"
 #include "core/mission/run_folder.hpp"
+#include "core/lockstep/schedule_lag.hpp"
 #include "core/mscr/mscr_timeline.hpp"
 
 namespace covernet::core {
@@ -34,6 +35,7 @@ struct MissionSummary {
   std::optional<double> t_mscr_10;
   double sim_end = 0.0;
   double wall_s = 0.0;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "core/step/agent.hpp"
 #include "scatter/scatter_scenario.hpp"
 #include "scatter/planner/scatter_drop.hpp"
+#include "core/lockstep/schedule_lag.hpp"
 
 namespace covernet::core {
 
@@ -31,6 +33,7 @@ struct ScatterSummary {
   double cumulative_delta = 0.0;
   double sim_end = 0.0;
   double wall_s = 0.0;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;

@@ -19,10 +19,15 @@ add_executable(covernet_core_tests
   dtn/test_dtn_node.cpp
   dtn/test_memory_bundle_store.cpp
   dtn/test_report_log.cpp
+  dtn/test_retransmission_timer.cpp
+  dtn/test_rtt_estimator.cpp
   dtn/test_sqlite_bundle_store.cpp
   lockstep/test_lockstep_scheduler.cpp
   lockstep/test_loss_announcer.cpp
   lockstep/test_published_steps_log.cpp
+  lockstep/test_realtime_completion.cpp
+  lockstep/test_realtime_pace.cpp
+  lockstep/test_schedule_lag.cpp
   lockstep/test_transport_delay.cpp
   mission/test_fault.cpp
   mission/test_fault_schedule.cpp
