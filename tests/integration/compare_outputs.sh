@@ -38,9 +38,11 @@ produce() {
   "$bin" plan-scatter --trials 3 --seed 7 --threads 1 --out "$out/scatter" > /dev/null
 }
 
-# Drops the wall-clock fields, the only ones that differ between two runs of one binary.
+# Drops the wall-clock figures and names the run folder alike, the only things
+# that differ between two runs of one binary into two folders.
 without_wall_time() {
-  grep -v -E '"wall_s"|^wall ' "$1" || true
+  grep -v -E '"wall_s"|^wall ' "$1" | sed -E -e "s#$work/(reference|candidate)#RUN#g" \
+    -e 's/wall [0-9.]+ s/wall X s/' || true
 }
 
 produce "$reference" "$work/reference"
