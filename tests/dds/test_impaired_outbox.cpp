@@ -108,7 +108,8 @@ TEST(ImpairedOutbox, PacketLossDelaysAreTheSameForTheSameSeed) {
     dds::ImpairedOutbox out(bus.writer);
     out.impair(lossy, seed);
     std::vector<bool> held;
-    for (std::uint64_t i = 0; i < 200; ++i) held.push_back(out.plan(envelope("gn0", i), 100));
+    // One envelope per link: a link's envelopes queue behind its first held one.
+    for (std::uint64_t i = 0; i < 200; ++i) held.push_back(out.plan(envelope("gn" + std::to_string(i), i), 100));
     return held;
   };
   const std::vector<bool> a = decisions(42);

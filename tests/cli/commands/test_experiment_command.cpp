@@ -77,9 +77,9 @@ TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
   // Everything arrives in both; loss costs retransmissions and never gains time.
   const std::vector<std::string> base = fields(csv[1]);
   const std::vector<std::string> lossy = fields(csv[2]);
-  // The link columns stay empty with the sim engine (no measured links); a
-  // trailing empty field is not split off.
-  ASSERT_EQ(lossy.size(), 15u);
+  // The link columns stay empty with the sim engine (no measured links): 15
+  // columns and 12 empty link columns, of which getline drops the trailing one.
+  ASSERT_EQ(lossy.size(), 26u);
   EXPECT_THAT(csv[2], ::testing::EndsWith(",,,,,,,,,,,,"));
   EXPECT_EQ(lossy[3], lossy[4]);                   // generated == delivered
   EXPECT_EQ(base[6], "0");                         // no retransmissions without loss

@@ -39,7 +39,7 @@ const std::string kScenarios = COVERNET_SCENARIO_DIR;
 
 TEST(ScatterSimCommand, PaperScenarioWritesTheRunFolder) {
   const auto out = scratch_dir() / "paper";
-  const auto r = run_cli("sim " + kScenarios + "/scatter-paper.yaml -q --out '" + out.string() + "'");
+  const auto r = run_cli("sim '" + kScenarios + "/scatter-paper.yaml' -q --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("scatter, smi, 1 drone"));
   EXPECT_THAT(r.out, HasSubstr("drops    12 of 12 recorded"));
@@ -66,7 +66,7 @@ TEST(ScatterSimCommand, PaperScenarioWritesTheRunFolder) {
 
 TEST(ScatterSimCommand, TwoDronesShareTheDrops) {
   const auto out = scratch_dir() / "two";
-  const auto r = run_cli("sim " + kScenarios + "/scatter-two-drones.yaml -q --out '" + out.string() + "'");
+  const auto r = run_cli("sim '" + kScenarios + "/scatter-two-drones.yaml' -q --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines_of(out / "scatter_run.csv");
   ASSERT_EQ(csv.size(), 13u);

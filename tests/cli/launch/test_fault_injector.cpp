@@ -158,13 +158,13 @@ TEST(FaultInjector, InRealTimeAFreezeLastsItsFullTimeAndFinishThawsIt) {
   EXPECT_TRUE(await_stopped(pid, false));
 }
 
-TEST(FaultInjector, RealTimeRefusesKillsAndTakesFreezes) {
-  const std::vector<core::Fault> kill = {fault(core::FaultAction::freeze, "sn0", 1.0, 2.0),
-                                         fault(core::FaultAction::kill, "gn0", 5.0, 2.0)};
-  const std::vector<core::Fault> freeze = {fault(core::FaultAction::freeze, "gn0", 1.0, 2.0)};
-  EXPECT_EQ(FaultInjector::unsupported(kill, true), "");
-  EXPECT_EQ(FaultInjector::unsupported(freeze, false), "");
-  const std::string why = FaultInjector::unsupported(kill, false);
+TEST(FaultInjector, RealTimeRefusesOnlyAKillForGood) {
+  const std::vector<core::Fault> restarted = {fault(core::FaultAction::freeze, "sn0", 1.0, 2.0),
+                                              fault(core::FaultAction::kill, "gn0", 5.0, 2.0)};
+  const std::vector<core::Fault> for_good = {fault(core::FaultAction::kill, "gn0", 5.0, kForever)};
+  EXPECT_EQ(FaultInjector::unsupported(restarted, false), "");  // kill and restart, freeze: real time takes them
+  EXPECT_EQ(FaultInjector::unsupported(for_good, true), "");
+  const std::string why = FaultInjector::unsupported(for_good, false);
   EXPECT_NE(why.find("'gn0'"), std::string::npos) << why;
   EXPECT_NE(why.find("--mode lockstep"), std::string::npos) << why;
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ std::string rules_in(const NetnsSession& s, const std::string& host) {
       .output;
 }
 
+// Whether a rule of `rules` (as `nft list` prints them) drops packets to `peer`.
+bool drops_to(const std::string& rules, const std::string& peer) {
+  std::istringstream lines(rules);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("ip daddr " + peer + " ") != std::string::npos && line.find(" drop") != std::string::npos) return true;
+  }
+  return false;
+}
+
 NetnsSessionOptions options() {
   NetnsSessionOptions o;
   o.lockstep = false;  // outages follow sim time only, no wall-time cap
@@ -111,17 +121,19 @@ TEST(NetnsSession, LoadsTheLossRulesBothWaysAndFollowsOutagesInSimTime) {
   const std::string sn = s.plan().host("sn0").address;
   const std::string gn = s.plan().host("gn0").address;
   const std::string gateway = s.plan().host(core::kGatewayId).address;
-  // 25 % loss on sn_gn, in both directions; the ideal gn_gateway link gets no rule.
+  // 25 % loss on sn_gn, in both directions; the ideal gn_gateway link gets no drop rule
+  // (only the counting rule every peer has, for the dashboard's packet figures).
   const std::string sn_rules = rules_in(s, "sn0");
   EXPECT_NE(sn_rules.find("ip daddr " + gn + " numgen random mod 1000 < 250"), std::string::npos) << sn_rules;
   const std::string gn_rules = rules_in(s, "gn0");
   EXPECT_NE(gn_rules.find("ip daddr " + sn + " numgen random mod 1000 < 250"), std::string::npos) << gn_rules;
-  EXPECT_EQ(gn_rules.find(gateway), std::string::npos) << gn_rules;
+  EXPECT_FALSE(drops_to(gn_rules, gateway)) << gn_rules;
+  EXPECT_NE(gn_rules.find("ip daddr " + gateway + " counter"), std::string::npos) << gn_rules;
 
   s.at_sim_time(12.0);  // inside the outage [10, 20): everything between sn0 and gn0 is dropped
-  EXPECT_NE(rules_in(s, "sn0").find("ip daddr " + gn + " counter"), std::string::npos);
+  EXPECT_TRUE(drops_to(rules_in(s, "sn0"), gn)) << rules_in(s, "sn0");
   EXPECT_EQ(rules_in(s, "sn0").find("numgen"), std::string::npos) << rules_in(s, "sn0");
-  EXPECT_NE(rules_in(s, "gn0").find("ip daddr " + sn + " counter"), std::string::npos);
+  EXPECT_TRUE(drops_to(rules_in(s, "gn0"), sn)) << rules_in(s, "gn0");
 
   s.at_sim_time(20.0);  // the outage is over: back to the loss rules
   EXPECT_NE(rules_in(s, "sn0").find("numgen random mod 1000 < 250"), std::string::npos) << rules_in(s, "sn0");
