@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "core/plot/svg_chart.hpp"
-#include "core/scenario/file_readability.hpp"
 
 namespace covernet::core {
 

@@ -45,21 +45,15 @@ for scenario in "$@"; do
     dir=$work/$name-restart
     timeout 200 "$bin/covernet" run "$scenario" --out "$dir" --restart 3 -q > /dev/null 2> "$work/err" &
     launcher=$!
-    rows() { [[ -f $dir/mscr.csv ]] && wc -l < "$dir/mscr.csv" || echo 0; }
-    await() {  # await WHAT CONDITION...: polls up to 120 s (a restart that is never discovered is retried after 30 s)
-      local what=$1; shift
-      for _ in $(seq 2400); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
-      fail "gave up waiting for $what"
-    }
-    more_rows() { [[ $(rows) -ge $1 ]]; }
-    count_in() { [[ -f $2 && $(grep -c "$1" "$2") -ge $3 ]]; }
-    await "30 MSCR rows" more_rows 30
+    # Up to 120 s: a restart that is never discovered is retried after 30 s.
+    await() { wait_while_running $launcher 120 "$@"; }
+    await "30 MSCR rows" at_least_rows "$dir" 30
     pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
     await "the GN's restart" count_in "holds .* bundles" "$dir/logs/gn0.log" 2
     pkill -KILL -f "bin/covernet-sn .*--id sn1" || fail "no SN to kill"
     await "the SN's resumption" count_in "resuming after step" "$dir/logs/sn1.log" 1
-    target=$(( $(rows) + 30 ))
-    await "$target MSCR rows" more_rows $target
+    target=$(( $(mscr_rows "$dir") + 30 ))
+    await "$target MSCR rows" at_least_rows "$dir" $target
     pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
     status=0; wait $launcher || status=$?
     cat "$work/err"

@@ -19,6 +19,22 @@ wait_for() {
   done
 }
 
+# wait_while_running PID SECONDS WHAT COMMAND...: as wait_for, but gives up at
+# once when process PID (the launcher) has ended, since COMMAND can then never hold.
+wait_while_running() {
+  local pid=$1 seconds=$2 what=$3 deadline
+  shift 3
+  deadline=$((SECONDS + seconds))
+  until "$@"; do
+    kill -0 "$pid" 2> /dev/null || fail "process $pid ended while waiting for $what"
+    ((SECONDS < deadline)) || fail "gave up after $seconds s waiting for $what"
+    sleep 0.05
+  done
+}
+
+# count_in PATTERN FILE N: FILE exists and has at least N lines matching PATTERN.
+count_in() { [[ -f $2 && $(grep -c "$1" "$2") -ge $3 ]]; }
+
 # mscr_rows RUN_DIR: lines of RUN_DIR/mscr.csv so far (the ground station
 # appends while the mission runs); at_least_rows RUN_DIR N: at least N of them.
 mscr_rows() { [[ -f $1/mscr.csv ]] && wc -l < "$1/mscr.csv" || echo 0; }

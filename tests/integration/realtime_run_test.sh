@@ -42,19 +42,12 @@ elif [[ $kind == restart ]]; then
   timeout 150 "$bin/covernet" run "$scenario" --out "$dir" --mode realtime --rate "$rate" --restart 2 -q \
     > /dev/null 2> "$work/err" &
   launcher=$!
-  rows() { [[ -f $dir/mscr.csv ]] && wc -l < "$dir/mscr.csv" || echo 0; }
-  await() {  # await WHAT CONDITION...: polls up to 60 s
-    local what=$1; shift
-    for _ in $(seq 1200); do "$@" && return 0; kill -0 $launcher 2> /dev/null || break; sleep 0.05; done
-    fail "gave up waiting for $what"
-  }
-  more_rows() { [[ $(rows) -ge $1 ]]; }
-  count_in() { [[ -f $2 && $(grep -c "$1" "$2") -ge $3 ]]; }
-  await "10 MSCR rows" more_rows 10
+  await() { wait_while_running $launcher 60 "$@"; }
+  await "10 MSCR rows" at_least_rows "$dir" 10
   pkill -KILL -f "bin/covernet-gn .*--id gn0" || fail "no GN to kill"
   await "the GN's resumption" count_in "resuming after step" "$dir/logs/gn0.log" 1
-  target=$(( $(rows) + 10 ))
-  await "$target MSCR rows" more_rows $target
+  target=$(( $(mscr_rows "$dir") + 10 ))
+  await "$target MSCR rows" at_least_rows "$dir" $target
   pkill -KILL -f "bin/covernet-ground-station" || fail "no ground station to kill"
   status=0; wait $launcher || status=$?
   cat "$work/err"
