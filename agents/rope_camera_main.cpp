@@ -1,6 +1,6 @@
 // covernet-rope-camera: one rope camera of a ropeway mission (see kinds/agent_process.hpp).
-#include "kinds/agent_process.hpp"
 #include "core/step/agent_roles.hpp"
+#include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) {
   return covernet::process::run_agent_process(argc, argv, covernet::core::kRopeCameraRole.c_str());

@@ -1,6 +1,6 @@
 // covernet-uav: one scatter drone (see kinds/agent_process.hpp).
-#include "kinds/agent_process.hpp"
 #include "core/step/agent_roles.hpp"
+#include "kinds/agent_process.hpp"
 
 int main(int argc, char** argv) {
   return covernet::process::run_agent_process(argc, argv, covernet::core::kScatterDroneRole.c_str());

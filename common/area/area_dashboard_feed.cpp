@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/step/agent_roles.hpp"
 #include "core/dashboard/dashboard_json.hpp"
+#include "core/step/agent_roles.hpp"
 
 namespace covernet::core {
 
@@ -55,8 +55,10 @@ void AreaDashboardFeed::after_counters(const std::string& agent, const AgentCoun
 }
 
 void AreaDashboardFeed::after_hop(const Envelope& e) {
-  if (const auto* transfer = std::get_if<BundleTransfer>(&e.payload)) quality_.on_transfer(e.from, e.to, transfer->bundle);
-  if (const auto* ack = std::get_if<CustodyAck>(&e.payload)) quality_.on_ack(e.from, e.to, ack->ids, e.sent_at);
+  if (const auto* transfer = std::get_if<BundleTransfer>(&e.payload))
+    quality_.on_transfer(e.from, e.to, transfer->bundle);
+  if (const auto* ack = std::get_if<CustodyAck>(&e.payload))
+    quality_.on_ack(e.from, e.to, ack->ids, e.sent_at);
 }
 
 void AreaDashboardFeed::before_end(double t) { publish_link_quality(t); }
@@ -78,7 +80,8 @@ void AreaDashboardFeed::publish_mission() {
     agents.push_back(std::move(j));
   }
   nlohmann::json links = nlohmann::json::array();
-  for (const Link& l : links_) links.push_back({{"a", l.a}, {"b", l.b}, {"range", finite_or_null(l.spec.range)}});
+  for (const Link& l : links_)
+    links.push_back({{"a", l.a}, {"b", l.b}, {"range", finite_or_null(l.spec.range)}});
   nlohmann::json weights = s.level_weights;
   hub_.publish("mission", 0.0,
                {{"mission",

@@ -15,16 +15,16 @@
 #include <utility>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/step/messages.hpp"
+#include "area/area_mission.hpp"
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/link_packets.hpp"
 #include "core/dashboard/link_quality_tracker.hpp"
 #include "core/dashboard/mission_dashboard_feed.hpp"
 #include "core/dtn/report_log.hpp"
-#include "area/area_mission.hpp"
 #include "core/mscr/block_grid.hpp"
 #include "core/mscr/mscr_timeline.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/messages.hpp"
 
 namespace covernet::core {
 

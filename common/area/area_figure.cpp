@@ -5,15 +5,14 @@
 namespace covernet::core {
 
 const std::vector<ConnectionMode>& area_figure_modes() {
-  static const std::vector<ConnectionMode> modes = {ConnectionMode::full_fixed,
-                                                    ConnectionMode::mobile_intermittent,
-                                                    ConnectionMode::fixed_intermittent};
+  static const std::vector<ConnectionMode> modes = {
+      ConnectionMode::full_fixed, ConnectionMode::mobile_intermittent, ConnectionMode::fixed_intermittent};
   return modes;
 }
 
 const std::vector<SensingPolicy>& area_figure_policies() {
-  static const std::vector<SensingPolicy> policies = {SensingPolicy::xy_sweep,
-                                                      SensingPolicy::eddy_sweep, SensingPolicy::bfs};
+  static const std::vector<SensingPolicy> policies = {SensingPolicy::xy_sweep, SensingPolicy::eddy_sweep,
+                                                      SensingPolicy::bfs};
   return policies;
 }
 
@@ -27,18 +26,24 @@ std::vector<AreaFigureCase> area_figure_cases() {
 
 std::string short_name(ConnectionMode mode) {
   switch (mode) {
-    case ConnectionMode::full_fixed: return "full";
-    case ConnectionMode::mobile_intermittent: return "mobile";
-    case ConnectionMode::fixed_intermittent: return "fixed";
+    case ConnectionMode::full_fixed:
+      return "full";
+    case ConnectionMode::mobile_intermittent:
+      return "mobile";
+    case ConnectionMode::fixed_intermittent:
+      return "fixed";
   }
   return "?";
 }
 
 std::string short_name(SensingPolicy policy) {
   switch (policy) {
-    case SensingPolicy::xy_sweep: return "xy";
-    case SensingPolicy::eddy_sweep: return "eddy";
-    case SensingPolicy::bfs: return "bfs";
+    case SensingPolicy::xy_sweep:
+      return "xy";
+    case SensingPolicy::eddy_sweep:
+      return "eddy";
+    case SensingPolicy::bfs:
+      return "bfs";
   }
   return "?";
 }
@@ -49,18 +54,24 @@ std::string area_figure_name(const AreaFigureCase& c) {
 
 std::string display_name(ConnectionMode mode) {
   switch (mode) {
-    case ConnectionMode::full_fixed: return "full-connected fixed GN";
-    case ConnectionMode::mobile_intermittent: return "intermittent mobile GN";
-    case ConnectionMode::fixed_intermittent: return "intermittent fixed GN";
+    case ConnectionMode::full_fixed:
+      return "full-connected fixed GN";
+    case ConnectionMode::mobile_intermittent:
+      return "intermittent mobile GN";
+    case ConnectionMode::fixed_intermittent:
+      return "intermittent fixed GN";
   }
   return "?";
 }
 
 std::string display_name(SensingPolicy policy) {
   switch (policy) {
-    case SensingPolicy::xy_sweep: return "XY-sweep";
-    case SensingPolicy::eddy_sweep: return "Eddy-sweep";
-    case SensingPolicy::bfs: return "BFS";
+    case SensingPolicy::xy_sweep:
+      return "XY-sweep";
+    case SensingPolicy::eddy_sweep:
+      return "Eddy-sweep";
+    case SensingPolicy::bfs:
+      return "BFS";
   }
   return "?";
 }
@@ -76,9 +87,8 @@ std::vector<AreaFigureScenario> load_area_figure_scenarios(const std::filesystem
       throw AreaFigureError(e.located(file.string()));
     }
     if (scenario.policy != c.policy || scenario.mode != c.mode) {
-      throw AreaFigureError(file.string() + ": expected sn.policy " +
-                            std::string(to_string(c.policy)) + " and gn.mode " +
-                            std::string(to_string(c.mode)) + ", got " +
+      throw AreaFigureError(file.string() + ": expected sn.policy " + std::string(to_string(c.policy)) +
+                            " and gn.mode " + std::string(to_string(c.mode)) + ", got " +
                             std::string(to_string(scenario.policy)) + " and " +
                             std::string(to_string(scenario.mode)));
     }

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "area/connection_mode.hpp"
-#include "area/sensing_plan.hpp"
 #include "area/area_scenario.hpp"
 #include "area/area_simulation.hpp"
+#include "area/connection_mode.hpp"
+#include "area/sensing_plan.hpp"
 
 namespace covernet::core {
 
@@ -60,9 +60,8 @@ struct AreaFigureRun {
 };
 
 // Runs each scenario with in-memory stores, calling on_done after each one.
-std::vector<AreaFigureRun> run_area_figure(
-    const std::vector<AreaFigureScenario>& scenarios,
-    const std::function<void(const AreaFigureRun&)>& on_done = {});
+std::vector<AreaFigureRun> run_area_figure(const std::vector<AreaFigureScenario>& scenarios,
+                                           const std::function<void(const AreaFigureRun&)>& on_done = {});
 
 // The run of (mode, policy); throws std::out_of_range if runs lacks it.
 const AreaFigureRun& find_run(const std::vector<AreaFigureRun>& runs, ConnectionMode mode,

@@ -7,9 +7,12 @@ namespace covernet::core {
 std::string policy_colour(SensingPolicy policy) {
   const auto& palette = chart_palette();
   switch (policy) {
-    case SensingPolicy::xy_sweep: return palette[0];
-    case SensingPolicy::eddy_sweep: return palette[1];
-    case SensingPolicy::bfs: return palette[2];
+    case SensingPolicy::xy_sweep:
+      return palette[0];
+    case SensingPolicy::eddy_sweep:
+      return palette[1];
+    case SensingPolicy::bfs:
+      return palette[2];
   }
   return palette[3];
 }
@@ -39,8 +42,7 @@ LineChart area_mscr_chart(const std::vector<AreaFigureRun>& runs, ConnectionMode
       t.push_back(end);
       q.push_back(q.back());
     }
-    Series& s = chart.add_series(display_name(policy), std::move(t), std::move(q),
-                                 Interpolation::step);
+    Series& s = chart.add_series(display_name(policy), std::move(t), std::move(q), Interpolation::step);
     s.colour = policy_colour(policy);
   }
   chart.add_reference_line(0.5, "0.5");

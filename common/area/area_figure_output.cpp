@@ -10,7 +10,6 @@
 
 namespace covernet::core {
 
-
 std::vector<std::filesystem::path> write_area_figure(const std::filesystem::path& dir,
                                                      const std::vector<AreaFigureRun>& runs) {
   std::filesystem::create_directories(dir);

@@ -3,18 +3,17 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/relay/gateway_agent.hpp"
 #include "area/gateway_uav_agent.hpp"
 #include "area/ground_station_agent.hpp"
 #include "area/sensing_plan.hpp"
 #include "area/sensing_uav_agent.hpp"
 #include "core/relay/field_gateway.hpp"
+#include "core/relay/gateway_agent.hpp"
 #include "core/step/agent_roles.hpp"
 
 namespace covernet::core {
 
-AreaMission::AreaMission(AreaScenario scenario)
-    : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
+AreaMission::AreaMission(AreaScenario scenario) : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
   for (int i = 0; i < scenario_.sn_count(); ++i) agents_.push_back({sn_id(i), kSnRole});
   agents_.push_back({kGnId, kGnRole});
   agents_.push_back({kGatewayId, kGatewayRole});
@@ -93,7 +92,9 @@ const LinkSpec* AreaMission::link_between(const std::string& a, const std::strin
   };
   const std::string ra = role_of(a);
   const std::string rb = role_of(b);
-  auto is = [&](const std::string& x, const std::string& y) { return (ra == x && rb == y) || (ra == y && rb == x); };
+  auto is = [&](const std::string& x, const std::string& y) {
+    return (ra == x && rb == y) || (ra == y && rb == x);
+  };
   if (is(kSnRole, kGnRole)) return &scenario_.sn_gn;
   if (is(kGnRole, kGatewayRole)) return &scenario_.gn_gateway;
   if (is(kGatewayRole, kGroundStationRole)) return &scenario_.gateway_ground;

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/mission/agent_spec.hpp"
 #include "area/area_scenario.hpp"
+#include "area/ground_station_agent.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
-#include "area/ground_station_agent.hpp"
+#include "core/mission/agent_spec.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 

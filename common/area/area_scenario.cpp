@@ -1,6 +1,6 @@
 #include "area/area_scenario.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/mission/link_spec_reader.hpp"
+#include "core/step/agent_roles.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -39,8 +39,7 @@ AreaScenario load_area_scenario(YamlReader root) {
   root.optional_choice("kind", {"area"}, "area");
   s.name = root.optional<std::string>("name", "");
   s.description = root.optional<std::string>("description", "");
-  s.seed = static_cast<std::uint64_t>(
-      root.optional<long long>("seed", 1, ValueRange::closed(0, 9.0e15)));
+  s.seed = static_cast<std::uint64_t>(root.optional<long long>("seed", 1, ValueRange::closed(0, 9.0e15)));
 
   if (auto time = root.optional_child("time")) {
     s.dt = time->optional<double>("step", s.dt, ValueRange::closed(1e-3, 3600.0));
@@ -87,8 +86,8 @@ AreaScenario load_area_scenario(YamlReader root) {
 
   if (auto dtn = root.optional_child("dtn")) {
     s.bundle_lifetime = dtn->optional<double>("lifetime", s.bundle_lifetime, ValueRange::positive());
-    s.ack_timeout_steps = static_cast<std::uint64_t>(
-        dtn->optional<int>("ack_timeout_steps", 2, ValueRange::closed(2, 100000)));
+    s.ack_timeout_steps =
+        static_cast<std::uint64_t>(dtn->optional<int>("ack_timeout_steps", 2, ValueRange::closed(2, 100000)));
   }
   s.faults = read_faults(root, s.agent_ids(), s.time_limit);
   root.finish();

@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "area/connection_mode.hpp"
-#include "core/step/agent_roles.hpp"
+#include "area/sensing_plan.hpp"
 #include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/contact_model.hpp"
-#include "area/sensing_plan.hpp"
 #include "core/mission/fault.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/scenario/yaml_reader.hpp"
+#include "core/step/agent_roles.hpp"
 
 namespace covernet::core {
 
@@ -40,7 +39,7 @@ struct AreaScenario {
   ConnectionMode mode = ConnectionMode::full_fixed;
   double gn_speed = 5.0;
 
-  LinkSpec sn_gn;            // range defaults to the mode's
+  LinkSpec sn_gn;  // range defaults to the mode's
   LinkSpec gn_gateway;
   LinkSpec gateway_ground;
 
@@ -56,7 +55,6 @@ struct AreaScenario {
   }
 
   std::vector<Fault> faults;  // injected by `covernet run`, ordered by time
-
 
   int sn_count() const { return split * split; }
   std::uint64_t limit_step() const;

@@ -75,8 +75,7 @@ void check_mode(const std::vector<AreaFigureRun>& runs, ConnectionMode mode,
     return "BFS " + secs(b.*field) + ", Eddy " + secs(e.*field) + ", XY " + secs(x.*field);
   };
 
-  out.push_back({m + "BFS reaches 0.5 first", b.t05 < std::min(x.t05, e.t05),
-                 "t_0.5: " + each(&Times::t05)});
+  out.push_back({m + "BFS reaches 0.5 first", b.t05 < std::min(x.t05, e.t05), "t_0.5: " + each(&Times::t05)});
 
   const double tail_b = b.t10 - b.t085;
   const double tail_sweeps = std::max(x.t10 - x.t085, e.t10 - e.t085);
@@ -85,21 +84,19 @@ void check_mode(const std::vector<AreaFigureRun>& runs, ConnectionMode mode,
                  "t_0.85: " + each(&Times::t085) + "; t_1.0 - t_0.85: BFS " + secs(tail_b) +
                      ", slower sweep " + secs(tail_sweeps)});
 
-  out.push_back({m + "BFS reaches 1.0 last", b.t10 > std::max(x.t10, e.t10),
-                 "t_1.0: " + each(&Times::t10)});
+  out.push_back({m + "BFS reaches 1.0 last", b.t10 > std::max(x.t10, e.t10), "t_1.0: " + each(&Times::t10)});
 
   const double gap = std::abs(x.t10 - e.t10) / std::max(x.t10, e.t10);
-  out.push_back({m + "XY and Eddy reach 1.0 within 5 %", gap <= kSweepFinishTolerance,
-                 "t_1.0: Eddy " + secs(e.t10) + ", XY " + secs(x.t10) + "; gap " +
-                     fmt("%.2f %%", 100.0 * gap)});
+  out.push_back(
+      {m + "XY and Eddy reach 1.0 within 5 %", gap <= kSweepFinishTolerance,
+       "t_1.0: Eddy " + secs(e.t10) + ", XY " + secs(x.t10) + "; gap " + fmt("%.2f %%", 100.0 * gap)});
 
   const double from = std::min(x.t05, e.t05);
   const double to = std::min(x.t085, e.t085);
   AreaShapeFinding middle{m + "Eddy above XY in the middle phase", false,
                           "t_0.5: Eddy " + secs(e.t05) + ", XY " + secs(x.t05)};
   if (std::isfinite(from) && std::isfinite(to) && from < to) {
-    const StepComparison c =
-        compare_mscr(eddy_run.result.timeline, xy_run.result.timeline, from, to);
+    const StepComparison c = compare_mscr(eddy_run.result.timeline, xy_run.result.timeline, from, to);
     middle.holds = e.t05 < x.t05 && c.mean_difference > 0.0;
     middle.detail += "; over [" + secs(from) + ", " + secs(to) + "] mean Q_Eddy - Q_XY " +
                      fmt("%+.4f", c.mean_difference) + ", Eddy >= XY " +
@@ -117,18 +114,16 @@ void check_policy(const std::vector<AreaFigureRun>& runs, SensingPolicy policy,
   const Times fixed = times(find_run(runs, ConnectionMode::fixed_intermittent, policy));
   const std::string p = display_name(policy) + ": ";
   const auto each = [&](double Times::*field) {
-    return "full " + secs(full.*field) + ", mobile " + secs(mobile.*field) + ", fixed " +
-           secs(fixed.*field);
+    return "full " + secs(full.*field) + ", mobile " + secs(mobile.*field) + ", fixed " + secs(fixed.*field);
   };
   const std::string detail = "t_0.5: " + each(&Times::t05) + "; t_1.0: " + each(&Times::t10);
 
-  out.push_back({p + "both intermittent modes reach 0.5 and 1.0 no earlier than full",
-                 mobile.t05 >= full.t05 && fixed.t05 >= full.t05 && mobile.t10 >= full.t10 &&
-                     fixed.t10 >= full.t10,
-                 detail});
+  out.push_back(
+      {p + "both intermittent modes reach 0.5 and 1.0 no earlier than full",
+       mobile.t05 >= full.t05 && fixed.t05 >= full.t05 && mobile.t10 >= full.t10 && fixed.t10 >= full.t10,
+       detail});
   out.push_back({p + "fixed-intermittent reaches 0.5 and 1.0 last",
-                 fixed.t05 > std::max(full.t05, mobile.t05) &&
-                     fixed.t10 > std::max(full.t10, mobile.t10),
+                 fixed.t05 > std::max(full.t05, mobile.t05) && fixed.t10 > std::max(full.t10, mobile.t10),
                  detail});
 }
 }  // namespace

@@ -12,7 +12,7 @@
 namespace covernet::core {
 
 struct AreaShapeFinding {
-  std::string claim;   // what was checked, with the connection mode or policy
+  std::string claim;  // what was checked, with the connection mode or policy
   bool holds = false;
   std::string detail;  // the numbers the verdict rests on
 };
@@ -35,7 +35,7 @@ std::vector<AreaShapeFinding> check_area_shape(const std::vector<AreaFigureRun>&
 double mscr_at(const MscrTimeline& timeline, double t);
 
 struct StepComparison {
-  double mean_difference = 0.0;  // time average of a(t) - b(t) over [from, to]
+  double mean_difference = 0.0;     // time average of a(t) - b(t) over [from, to]
   double share_a_at_least_b = 0.0;  // share of [from, to] where a(t) >= b(t)
 };
 // Compares two MSCR step functions over [from, to]; requires from < to.

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <memory>
 
-#include "area/ground_station_agent.hpp"
-#include "core/step/agent_roles.hpp"
-#include "core/dtn/report_log.hpp"
 #include "area/area_mission.hpp"
+#include "area/ground_station_agent.hpp"
+#include "core/dtn/report_log.hpp"
 #include "core/mission/run_end.hpp"
 #include "core/mission/simulated_agents.hpp"
+#include "core/step/agent_roles.hpp"
 
 namespace covernet::core {
 
@@ -19,9 +19,10 @@ SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOpt
   const GroundStationAgent* ground = nullptr;
   const SimulatedAgents agents(mission.agents(), options, [&](const AgentSpec& spec, BundleStore& store) {
     if (spec.role != kGroundStationRole) return mission.make_agent(spec.id, store);
-    if (options.store_dir) report_log = std::make_unique<ReportLog>(*options.store_dir / (spec.id + "-reports.db"));
-    auto station =
-        std::make_unique<GroundStationAgent>(mission.ground_station_config(), store, mission.contacts(), report_log.get());
+    if (options.store_dir)
+      report_log = std::make_unique<ReportLog>(*options.store_dir / (spec.id + "-reports.db"));
+    auto station = std::make_unique<GroundStationAgent>(mission.ground_station_config(), store,
+                                                        mission.contacts(), report_log.get());
     ground = station.get();
     return std::unique_ptr<Agent>(std::move(station));
   });

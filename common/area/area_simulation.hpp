@@ -4,8 +4,8 @@
 // distributed lockstep run must reproduce byte for byte.
 
 #include "area/area_scenario.hpp"
-#include "core/lockstep/in_process_runner.hpp"
 #include "area/mission_summary.hpp"
+#include "core/lockstep/in_process_runner.hpp"
 #include "core/mission/simulation_options.hpp"
 
 namespace covernet::core {

@@ -30,8 +30,8 @@ std::string cell(const std::optional<double>& t, const char* never) {
 std::string area_thresholds_csv(const std::vector<AreaThresholdRow>& rows) {
   std::string out = "mode,policy,t_mscr_0.5,t_mscr_0.85,t_mscr_1.0,generated,delivered\n";
   for (const AreaThresholdRow& r : rows) {
-    out += std::string(to_string(r.which.mode)) + "," + std::string(to_string(r.which.policy)) +
-           "," + cell(r.t_05, "") + "," + cell(r.t_085, "") + "," + cell(r.t_10, "") + "," +
+    out += std::string(to_string(r.which.mode)) + "," + std::string(to_string(r.which.policy)) + "," +
+           cell(r.t_05, "") + "," + cell(r.t_085, "") + "," + cell(r.t_10, "") + "," +
            std::to_string(r.generated) + "," + std::to_string(r.delivered) + "\n";
   }
   return out;
@@ -42,10 +42,9 @@ std::string area_thresholds_markdown(const std::vector<AreaThresholdRow>& rows) 
       "| mode | policy | t_mscr_0.5 [s] | t_mscr_0.85 [s] | t_mscr_1.0 [s] | generated | delivered |\n"
       "|---|---|---:|---:|---:|---:|---:|\n";
   for (const AreaThresholdRow& r : rows) {
-    out += "| " + std::string(to_string(r.which.mode)) + " | " +
-           std::string(to_string(r.which.policy)) + " | " + cell(r.t_05, "never") + " | " +
-           cell(r.t_085, "never") + " | " + cell(r.t_10, "never") + " | " +
-           std::to_string(r.generated) + " | " + std::to_string(r.delivered) + " |\n";
+    out += "| " + std::string(to_string(r.which.mode)) + " | " + std::string(to_string(r.which.policy)) +
+           " | " + cell(r.t_05, "never") + " | " + cell(r.t_085, "never") + " | " + cell(r.t_10, "never") +
+           " | " + std::to_string(r.generated) + " | " + std::to_string(r.delivered) + " |\n";
   }
   return out;
 }

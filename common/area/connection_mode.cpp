@@ -7,9 +7,12 @@ namespace covernet::core {
 
 std::string_view to_string(ConnectionMode mode) {
   switch (mode) {
-    case ConnectionMode::full_fixed: return "full_fixed";
-    case ConnectionMode::mobile_intermittent: return "mobile_intermittent";
-    case ConnectionMode::fixed_intermittent: return "fixed_intermittent";
+    case ConnectionMode::full_fixed:
+      return "full_fixed";
+    case ConnectionMode::mobile_intermittent:
+      return "mobile_intermittent";
+    case ConnectionMode::fixed_intermittent:
+      return "fixed_intermittent";
   }
   return "?";
 }
@@ -25,9 +28,12 @@ ConnectionMode parse_connection_mode(std::string_view name) {
 
 double default_range(ConnectionMode mode) {
   switch (mode) {
-    case ConnectionMode::full_fixed: return 724.0;
-    case ConnectionMode::mobile_intermittent: return 362.0;
-    case ConnectionMode::fixed_intermittent: return 100.0;
+    case ConnectionMode::full_fixed:
+      return 724.0;
+    case ConnectionMode::mobile_intermittent:
+      return 362.0;
+    case ConnectionMode::fixed_intermittent:
+      return 100.0;
   }
   return 0.0;
 }

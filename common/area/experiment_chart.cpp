@@ -16,7 +16,8 @@ constexpr int kHeight = 500;
 std::string nested(const std::string& svg, int y, const std::string& suffix) {
   std::string body = svg.substr(svg.find("<svg"));
   const std::string id = "covernet-plot-area";
-  for (std::size_t at = body.find(id); at != std::string::npos; at = body.find(id, at + id.size() + suffix.size())) {
+  for (std::size_t at = body.find(id); at != std::string::npos;
+       at = body.find(id, at + id.size() + suffix.size())) {
     body.insert(at + id.size(), suffix);
   }
   return body.replace(0, 4, "<svg x=\"0\" y=\"" + std::to_string(y) + "\"");

@@ -12,8 +12,8 @@
 namespace covernet::core {
 
 struct ExperimentAxis {
-  std::string label;       // x label of the delay chart
-  std::vector<double> x;   // one per setting
+  std::string label;      // x label of the delay chart
+  std::vector<double> x;  // one per setting
 };
 
 // The delay chart's x axis: the values of the single swept key if they are

@@ -62,7 +62,8 @@ void accumulate(std::optional<double>& total, bool& complete, const std::optiona
 }
 
 double number(const nlohmann::json& j, const std::string& key) {
-  if (!j.contains(key) || !j.at(key).is_number()) throw std::runtime_error("summary.json has no number '" + key + "'");
+  if (!j.contains(key) || !j.at(key).is_number())
+    throw std::runtime_error("summary.json has no number '" + key + "'");
   return j.at(key).get<double>();
 }
 
@@ -103,7 +104,8 @@ std::string format_wall(double seconds) {
 std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& labels,
                                                const std::vector<std::vector<nlohmann::json>>& summaries,
                                                const std::string& loss_kind) {
-  if (labels.size() != summaries.size()) throw std::invalid_argument("tabulate_experiment: one label per setting");
+  if (labels.size() != summaries.size())
+    throw std::invalid_argument("tabulate_experiment: one label per setting");
   std::vector<SettingResult> rows;
   for (std::size_t s = 0; s < labels.size(); ++s) {
     SettingResult row;
@@ -138,7 +140,8 @@ std::vector<SettingResult> tabulate_experiment(const std::vector<std::string>& l
       row.retransmissions += number(run, "retransmissions");
       row.wall_s += number(run, "wall_s");
       std::map<std::string, double> peak;
-      if (!run.contains("agents") || !run.at("agents").is_object()) throw std::runtime_error("summary.json has no 'agents'");
+      if (!run.contains("agents") || !run.at("agents").is_object())
+        throw std::runtime_error("summary.json has no 'agents'");
       for (const auto& [id, counters] : run.at("agents").items()) {
         const std::string hop = hop_of(id);
         if (!hop.empty()) peak[hop] = std::max(peak[hop], number(counters, "peak_held"));
@@ -184,15 +187,16 @@ std::string experiment_csv(const std::vector<SettingResult>& rows) {
   out += "\n";
   for (const SettingResult& r : rows) {
     // Labels hold commas when several keys are swept: quote them.
-    out += "\"" + r.label + "\"," + r.loss_kind + "," + std::to_string(r.repeats) + "," + format(r.generated) +
-           "," + format(r.delivered) + "," + format(r.duplicates_dropped) + "," + format(r.retransmissions);
+    out += "\"" + r.label + "\"," + r.loss_kind + "," + std::to_string(r.repeats) + "," +
+           format(r.generated) + "," + format(r.delivered) + "," + format(r.duplicates_dropped) + "," +
+           format(r.retransmissions);
     for (const std::string& hop : experiment_hops()) out += "," + format(r.peak_held.at(hop));
     out += "," + format(r.t_mscr_05) + "," + format(r.t_mscr_10) + "," + format(r.delay_05) + "," +
            format(r.delay_10) + "," + format(r.wall_s);
     for (const std::string& k : experiment_link_kinds()) {
       const LinkFigures& f = r.links.at(k);
-      out += "," + format(f.packet_loss) + "," + format(f.retransmissions) + "," + format(f.duplicates) + "," +
-             format(f.delay_p95);
+      out += "," + format(f.packet_loss) + "," + format(f.retransmissions) + "," + format(f.duplicates) +
+             "," + format(f.delay_p95);
     }
     out += "\n";
   }
@@ -205,19 +209,23 @@ std::string experiment_markdown(const std::vector<SettingResult>& rows, const st
   out += "Means over the repeats of each setting. Delays are against the first setting (`" +
          (rows.empty() ? std::string() : rows.front().label) +
          "`). Times in sim seconds; peak held = bundles buffered at peak per hop (SN: the fullest SN).\n\n";
-  out += "| setting | loss | repeats | generated | delivered | duplicates dropped | retransmissions | "
-         "peak held SN | peak held GN | peak held gateway | t_mscr_0.5 | t_mscr_1.0 | delay 0.5 | delay 1.0 | wall [s] |\n";
+  out +=
+      "| setting | loss | repeats | generated | delivered | duplicates dropped | retransmissions | "
+      "peak held SN | peak held GN | peak held gateway | t_mscr_0.5 | t_mscr_1.0 | delay 0.5 | delay 1.0 | "
+      "wall [s] |\n";
   out += "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SettingResult& r : rows) {
-    out += "| `" + r.label + "` | " + r.loss_kind + " | " + std::to_string(r.repeats) + " | " + format(r.generated) +
-           " | " + format(r.delivered) + " | " + format(r.duplicates_dropped) + " | " + format(r.retransmissions);
+    out += "| `" + r.label + "` | " + r.loss_kind + " | " + std::to_string(r.repeats) + " | " +
+           format(r.generated) + " | " + format(r.delivered) + " | " + format(r.duplicates_dropped) + " | " +
+           format(r.retransmissions);
     for (const std::string& hop : experiment_hops()) out += " | " + format(r.peak_held.at(hop));
     out += " | " + cell(r.t_mscr_05) + " | " + cell(r.t_mscr_10) + " | " + cell(r.delay_05) + " | " +
            cell(r.delay_10) + " | " + format_wall(r.wall_s) + " |\n";
   }
-  out += "\nPer link kind (`covernet run` only; packet loss with `--netns`): real packets dropped / sent, "
-         "bundles retransmitted and duplicates summed over the kind's links, the largest delay p95 of a bundle "
-         "on one of them [sim s].\n\n";
+  out +=
+      "\nPer link kind (`covernet run` only; packet loss with `--netns`): real packets dropped / sent, "
+      "bundles retransmitted and duplicates summed over the kind's links, the largest delay p95 of a bundle "
+      "on one of them [sim s].\n\n";
   out += "| setting |";
   for (const std::string& k : experiment_link_kinds()) {
     out += " " + k + " loss | " + k + " retrans. | " + k + " dup. | " + k + " delay p95 |";
@@ -230,13 +238,14 @@ std::string experiment_markdown(const std::vector<SettingResult>& rows, const st
     out += "| `" + r.label + "` |";
     for (const std::string& k : experiment_link_kinds()) {
       const LinkFigures& f = r.links.at(k);
-      out += " " + blank(f.packet_loss) + " | " + blank(f.retransmissions) + " | " + blank(f.duplicates) + " | " +
-             blank(f.delay_p95) + " |";
+      out += " " + blank(f.packet_loss) + " | " + blank(f.retransmissions) + " | " + blank(f.duplicates) +
+             " | " + blank(f.delay_p95) + " |";
     }
     out += "\n";
   }
-  out += "\nLoss kinds: `emulated` = the scenario's link loss, drawn per bundle transmission in sim time "
-         "(identical in `sim` and `run`); `netns` = real packet loss on the DDS transport.\n";
+  out +=
+      "\nLoss kinds: `emulated` = the scenario's link loss, drawn per bundle transmission in sim time "
+      "(identical in `sim` and `run`); `netns` = real packet loss on the DDS transport.\n";
   return out;
 }
 

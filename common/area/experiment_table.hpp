@@ -27,7 +27,7 @@ struct SettingResult {
   std::map<std::string, double> peak_held;
   std::optional<double> t_mscr_05;  // unset if a repeat never reached it
   std::optional<double> t_mscr_10;
-  std::optional<double> delay_05;   // against the baseline setting
+  std::optional<double> delay_05;  // against the baseline setting
   std::optional<double> delay_10;
   double wall_s = 0.0;
   // Per link kind (sn_gn, gn_gateway, gateway_ground), from the summaries'
@@ -36,7 +36,7 @@ struct SettingResult {
     std::optional<double> packet_loss;      // real packets dropped / sent, over the kind's links (--netns)
     std::optional<double> retransmissions;  // bundles, summed over the kind's links
     std::optional<double> duplicates;
-    std::optional<double> delay_p95;        // the largest over the kind's links
+    std::optional<double> delay_p95;  // the largest over the kind's links
   };
   std::map<std::string, LinkFigures> links;
 };

@@ -1,8 +1,8 @@
 #include "area/gateway_uav_agent.hpp"
 
-#include "core/step/agent_state_json.hpp"
 #include "core/dtn/dtn_step_end.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/agent_state_json.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -11,8 +11,7 @@
 
 namespace covernet::core {
 
-GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store,
-                                 const ContactModel& contacts)
+GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store, const ContactModel& contacts)
     : config_(std::move(config)),
       dtn_(store, contacts, config_.ack_timeout),
       clock_(config_.dt),
@@ -85,17 +84,17 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
     }
     telemetry_dirty_ = false;
   }
-  dtn_.save_agent_state(nlohmann::json{{"step", input.step},
-                                       {"leg_index", leg_index_},
-                                       {"leg", state_json::segment(leg_)},
-                                       {"telemetry_dirty", telemetry_dirty_},
-                                       {"peers", peers_.to_json()}}
-                            .dump());
+  dtn_.save_agent_state(nlohmann::json{
+      {"step", input.step},
+      {"leg_index", leg_index_},
+      {"leg", state_json::segment(leg_)},
+      {"telemetry_dirty", telemetry_dirty_},
+      {"peers",
+       peers_.to_json()}}.dump());
   StepOutput out = end_dtn_step(dtn_, outbox_);
   const std::uint64_t next_leg = std::max(input.step + 1, clock_.step_reaching(leg_.t_end));
   out.next_event_step = std::min(next_leg, dtn_.next_forwarding_step(config_.gateway_link, config_.dt,
-                                                                     input.step,
-                                                                     config_.contact_scan_steps));
+                                                                     input.step, config_.contact_scan_steps));
   out.finished = dtn_.held() == 0;
   return out;
 }

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
 #include "area/connection_mode.hpp"
-#include "core/step/agent_roles.hpp"
+#include "area/peer_tracker.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
-#include "area/peer_tracker.hpp"
 #include "core/step/step_clock.hpp"
 
 namespace covernet::core {

@@ -1,7 +1,7 @@
 #include "area/ground_station_agent.hpp"
 
-#include "core/step/agent_state_json.hpp"
 #include "core/dtn/dtn_step_end.hpp"
+#include "core/step/agent_state_json.hpp"
 
 #include <cmath>
 #include <utility>

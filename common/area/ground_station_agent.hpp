@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/step/agent_roles.hpp"
-#include "core/mscr/block_grid.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/dtn/report_log.hpp"
+#include "core/mscr/block_grid.hpp"
 #include "core/mscr/mscr_accumulator.hpp"
 #include "core/mscr/mscr_timeline.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
-#include "core/dtn/report_log.hpp"
 
 namespace covernet::core {
 

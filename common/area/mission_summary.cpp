@@ -7,8 +7,7 @@
 
 namespace covernet::core {
 
-MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
-                         const MscrTimeline& timeline) {
+MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, const MscrTimeline& timeline) {
   MissionSummary s;
   s.agents = agents;
   for (const auto& [id, c] : agents) {
@@ -51,25 +50,25 @@ nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
   nlohmann::json j{{"scenario", s.scenario},
-          {"mode", s.mode},
-          {"processes", s.processes},
-          {"generated", s.generated},
-          {"delivered", s.delivered},
-          {"duplicates_dropped", s.duplicates_dropped},
-          {"retransmissions", s.retransmissions},
-          {"lost_transmissions", s.lost_transmissions},
-          {"envelopes_delayed", s.envelopes_delayed},
-          {"rejected", s.rejected},
-          {"expired", s.expired},
-          {"final_mscr", s.final_mscr},
-          {"t_mscr_0.5", optional_number(s.t_mscr_05)},
-          {"t_mscr_0.85", optional_number(s.t_mscr_085)},
-          {"t_mscr_1.0", optional_number(s.t_mscr_10)},
-          {"sim_end", s.sim_end},
-          {"wall_s", s.wall_s},
-          {"steps_executed", s.steps_executed},
-          {"reached_time_limit", s.reached_time_limit},
-          {"agents", agents}};
+                   {"mode", s.mode},
+                   {"processes", s.processes},
+                   {"generated", s.generated},
+                   {"delivered", s.delivered},
+                   {"duplicates_dropped", s.duplicates_dropped},
+                   {"retransmissions", s.retransmissions},
+                   {"lost_transmissions", s.lost_transmissions},
+                   {"envelopes_delayed", s.envelopes_delayed},
+                   {"rejected", s.rejected},
+                   {"expired", s.expired},
+                   {"final_mscr", s.final_mscr},
+                   {"t_mscr_0.5", optional_number(s.t_mscr_05)},
+                   {"t_mscr_0.85", optional_number(s.t_mscr_085)},
+                   {"t_mscr_1.0", optional_number(s.t_mscr_10)},
+                   {"sim_end", s.sim_end},
+                   {"wall_s", s.wall_s},
+                   {"steps_executed", s.steps_executed},
+                   {"reached_time_limit", s.reached_time_limit},
+                   {"agents", agents}};
   if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
   return j;
 }
@@ -107,8 +106,8 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
   return chart.to_svg();
 }
 
-void write_run_folder(const std::string& dir, const MissionSummary& summary,
-                      const MscrTimeline& timeline, bool write_csv) {
+void write_run_folder(const std::string& dir, const MissionSummary& summary, const MscrTimeline& timeline,
+                      bool write_csv) {
   const std::filesystem::path root(dir);
   std::filesystem::create_directories(root);
   write_text_file(root / "summary.json", to_json(summary).dump(2) + "\n");

@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent.hpp"
-#include "core/mission/run_folder.hpp"
 #include "core/lockstep/schedule_lag.hpp"
+#include "core/mission/run_folder.hpp"
 #include "core/mscr/mscr_timeline.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 
@@ -45,8 +45,7 @@ struct MissionSummary {
 };
 
 // Totals over the agents' counters and threshold times from the timeline.
-MissionSummary summarize(const std::map<std::string, AgentCounters>& agents,
-                         const MscrTimeline& timeline);
+MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, const MscrTimeline& timeline);
 
 nlohmann::json to_json(const MissionSummary& summary);
 
@@ -55,7 +54,7 @@ std::string mscr_chart_svg(const MscrTimeline& timeline, const std::string& titl
 
 // Writes summary.json, mscr.svg and (unless the ground station already wrote
 // it during the run) mscr.csv into dir, which is created if missing.
-void write_run_folder(const std::string& dir, const MissionSummary& summary,
-                      const MscrTimeline& timeline, bool write_csv = true);
+void write_run_folder(const std::string& dir, const MissionSummary& summary, const MscrTimeline& timeline,
+                      bool write_csv = true);
 
 }  // namespace covernet::core

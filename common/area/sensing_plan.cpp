@@ -15,8 +15,7 @@ void check_sub_area(Vec3 origin, double side, int blocks_per_edge) {
     throw std::invalid_argument("sensing plan: origin must be finite");
   }
   if (!std::isfinite(side) || !(side > 0.0)) {
-    throw std::invalid_argument("sensing plan: side must be finite and > 0, got " +
-                                std::to_string(side));
+    throw std::invalid_argument("sensing plan: side must be finite and > 0, got " + std::to_string(side));
   }
   if (blocks_per_edge < 1 || blocks_per_edge > kMaxPlanBlocksPerEdge) {
     throw std::invalid_argument("sensing plan: blocks per edge must be in [1, " +
@@ -49,9 +48,12 @@ std::size_t block_count(int m) { return static_cast<std::size_t>(m) * static_cas
 
 std::string_view to_string(SensingPolicy policy) {
   switch (policy) {
-    case SensingPolicy::xy_sweep: return "xy_sweep";
-    case SensingPolicy::eddy_sweep: return "eddy_sweep";
-    case SensingPolicy::bfs: return "bfs";
+    case SensingPolicy::xy_sweep:
+      return "xy_sweep";
+    case SensingPolicy::eddy_sweep:
+      return "eddy_sweep";
+    case SensingPolicy::bfs:
+      return "bfs";
   }
   throw std::invalid_argument("sensing plan: unknown policy value");
 }
@@ -64,12 +66,14 @@ SensingPolicy parse_sensing_policy(std::string_view name) {
                               "' (expected xy_sweep, eddy_sweep or bfs)");
 }
 
-std::vector<Vec3> sensing_points(SensingPolicy policy, Vec3 origin, double side,
-                                 int blocks_per_edge) {
+std::vector<Vec3> sensing_points(SensingPolicy policy, Vec3 origin, double side, int blocks_per_edge) {
   switch (policy) {
-    case SensingPolicy::xy_sweep: return xy_sweep_points(origin, side, blocks_per_edge);
-    case SensingPolicy::eddy_sweep: return eddy_sweep_points(origin, side, blocks_per_edge);
-    case SensingPolicy::bfs: return bfs_points(origin, side, blocks_per_edge);
+    case SensingPolicy::xy_sweep:
+      return xy_sweep_points(origin, side, blocks_per_edge);
+    case SensingPolicy::eddy_sweep:
+      return eddy_sweep_points(origin, side, blocks_per_edge);
+    case SensingPolicy::bfs:
+      return bfs_points(origin, side, blocks_per_edge);
   }
   throw std::invalid_argument("sensing plan: unknown policy value");
 }

@@ -26,8 +26,7 @@ inline constexpr int kMaxPlanBlocksPerEdge = 4096;
 // rigidly. Throws std::invalid_argument unless side is finite and > 0,
 // origin is finite, 1 <= blocks_per_edge <= kMaxPlanBlocksPerEdge and, for
 // bfs, blocks_per_edge is a power of two.
-std::vector<Vec3> sensing_points(SensingPolicy policy, Vec3 origin, double side,
-                                 int blocks_per_edge);
+std::vector<Vec3> sensing_points(SensingPolicy policy, Vec3 origin, double side, int blocks_per_edge);
 
 // Block centres, row 0 (lowest y) along +x, row 1 along -x, and so on.
 std::vector<Vec3> xy_sweep_points(Vec3 origin, double side, int blocks_per_edge);

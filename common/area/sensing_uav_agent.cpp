@@ -1,8 +1,8 @@
 #include "area/sensing_uav_agent.hpp"
 
-#include "core/step/agent_state_json.hpp"
 #include "core/dtn/dtn_step_end.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/agent_state_json.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -15,8 +15,7 @@ namespace {
 constexpr double kForever = std::numeric_limits<double>::infinity();
 }
 
-SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store,
-                                 const ContactModel& contacts)
+SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store, const ContactModel& contacts)
     : config_(std::move(config)),
       contacts_(contacts),
       dtn_(store, contacts, config_.ack_timeout),
@@ -123,8 +122,8 @@ void SensingUavAgent::finish_activity() {
       // After the last plan point the SN flies to the GN to park anyway; a
       // round trip back to that point first would only delay the mission end.
       const bool last_point = plan_index_ + 1 >= config_.plan.size();
-      const bool batch_ready = config_.mode == ConnectionMode::fixed_intermittent &&
-                               dtn_.held() >= config_.batch && !last_point;
+      const bool batch_ready =
+          config_.mode == ConnectionMode::fixed_intermittent && dtn_.held() >= config_.batch && !last_point;
       if (batch_ready) {
         // Out of range means no GN within range now; the model's decision point
         // (docs/model.md#connection-modes) is the end of the sensing hover that completed the batch.
@@ -170,12 +169,18 @@ std::optional<std::string> SensingUavAgent::gn_in_contact(double t) const {
 
 const char* SensingUavAgent::activity_name() const {
   switch (current_.purpose) {
-    case Purpose::sense: return "sensing";
-    case Purpose::to_plan_point: return "flying";
-    case Purpose::to_gn: return "to_gn";
-    case Purpose::back_from_gn: return "from_gn";
-    case Purpose::park: return "to_gn";
-    case Purpose::idle: return plan_done_ ? "done" : "idle";
+    case Purpose::sense:
+      return "sensing";
+    case Purpose::to_plan_point:
+      return "flying";
+    case Purpose::to_gn:
+      return "to_gn";
+    case Purpose::back_from_gn:
+      return "from_gn";
+    case Purpose::park:
+      return "to_gn";
+    case Purpose::idle:
+      return plan_done_ ? "done" : "idle";
   }
   return "?";
 }

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
 #include "area/connection_mode.hpp"
-#include "core/step/agent_roles.hpp"
+#include "area/peer_tracker.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
-#include "area/peer_tracker.hpp"
 #include "core/step/step_clock.hpp"
 
 namespace covernet::core {
@@ -27,8 +27,8 @@ struct SensingUavConfig {
   double sensing_time = 10.0;
   ConnectionMode mode = ConnectionMode::full_fixed;
   std::size_t batch = 5;
-  std::vector<std::string> gns;     // GN ids, tried in this order
-  LinkSpec link;                    // the SN-GN link (range from the mode)
+  std::vector<std::string> gns;  // GN ids, tried in this order
+  LinkSpec link;                 // the SN-GN link (range from the mode)
   double dt = 0.5;
   std::string destination = kGroundStationId;
   double bundle_lifetime = 1e300;
@@ -75,7 +75,7 @@ class SensingUavAgent : public Agent {
   StepClock clock_;
   Outbox outbox_;
   Activity current_;
-  std::size_t plan_index_ = 0;     // the plan point being sensed or flown to
+  std::size_t plan_index_ = 0;  // the plan point being sensed or flown to
   Vec3 return_point_;
   bool plan_done_ = false;
   std::uint64_t next_report_seq_ = 0;

@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -10,7 +11,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <spdlog/spdlog.h>
 
 #include "covernet.h"
 #include "covernetPubSubTypes.h"
@@ -80,7 +80,8 @@ AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::st
   if (!impl_->writer->write(&h)) throw DdsError("could not write the liveliness beacon of " + agent);
   impl_->asserter = std::thread([impl = impl_.get()] {
     std::unique_lock<std::mutex> lock(impl->mutex);
-    while (!impl->wake.wait_for(lock, std::chrono::milliseconds(kAgentLeaseMs / 4), [impl] { return impl->stop; })) {
+    while (!impl->wake.wait_for(lock, std::chrono::milliseconds(kAgentLeaseMs / 4),
+                                [impl] { return impl->stop; })) {
       impl->writer->assert_liveliness();
     }
   });

@@ -19,7 +19,8 @@ bool ImpairedOutbox::plan(const msg::Envelope& e, std::size_t bytes) {
       const std::string link = e.from() + ">" + e.to();
       const double now_s = std::chrono::duration<double>(now - start_).count();
       const core::TransportDelay d = model_->delay(link, imp, core::mix64(e.step()) ^ e.seq(), bytes, now_s);
-      Clock::time_point due = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.seconds));
+      Clock::time_point due =
+          now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(d.seconds));
       Clock::time_point& last = link_last_due_[link];
       due = std::max(due, last);
       last = due;
@@ -51,7 +52,8 @@ void ImpairedOutbox::flush() {
 std::chrono::nanoseconds ImpairedOutbox::wait_bound(std::chrono::nanoseconds cap) const {
   if (held_.empty()) return cap;
   const auto until = held_.begin()->first - Clock::now();
-  return std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(until), std::chrono::nanoseconds(0), cap);
+  return std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(until), std::chrono::nanoseconds(0),
+                    cap);
 }
 
 }  // namespace covernet::dds

@@ -46,16 +46,15 @@ struct LockstepAgentHost::Endpoints {
   Writer<msg::StepDone> done;
 };
 
-LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent,
-                                     ClockMode mode)
+LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode)
     : participant_(participant), agent_(agent), mode_(mode) {}
 
 LockstepAgentHost::~LockstepAgentHost() = default;
 
 void require_within_writer_depth(const std::string& agent, const std::string& what, std::size_t envelopes) {
   if (envelopes <= static_cast<std::size_t>(qos::kStreamWriterDepth)) return;
-  throw std::runtime_error(agent + ": " + what + " " + std::to_string(envelopes) + " envelopes, more than the " +
-                           std::to_string(qos::kStreamWriterDepth) +
+  throw std::runtime_error(agent + ": " + what + " " + std::to_string(envelopes) +
+                           " envelopes, more than the " + std::to_string(qos::kStreamWriterDepth) +
                            " a DDS writer keeps (qos::kStreamWriterDepth): a receiver could miss the oldest "
                            "and wait for ever, so nothing is sent");
 }

@@ -14,8 +14,8 @@
 #include <functional>
 #include <string>
 
-#include "core/step/agent.hpp"
 #include "core/lockstep/transport_delay.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 class PublishedStepsLog;
@@ -33,8 +33,8 @@ inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 
 struct AgentHostStats {
   std::uint64_t steps = 0;
-  std::uint64_t malformed = 0;  // envelopes from the bus that were not valid messages
-  std::uint64_t stale = 0;      // envelopes consumed before (replayed after a restart), dropped
+  std::uint64_t malformed = 0;    // envelopes from the bus that were not valid messages
+  std::uint64_t stale = 0;        // envelopes consumed before (replayed after a restart), dropped
   std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
 };
 

@@ -6,15 +6,15 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "core/lockstep/lockstep_scheduler.hpp"
 #include "core/lockstep/loss_announcer.hpp"
 #include "core/lockstep/realtime_pace.hpp"
-#include "dds/agent_liveliness.hpp"
 #include "covernet.h"
+#include "dds/agent_liveliness.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
@@ -114,7 +114,8 @@ const std::vector<msg::StepDone>& LockstepClock::Session::take_reports(std::chro
 void LockstepClock::Session::await_ready() {
   const std::set<std::string> agents(options.agents.begin(), options.agents.end());
   std::set<std::string> ready;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.ready_timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.ready_timeout_s);
   while (ready.size() < agents.size()) {
     check_abort();
     if (std::chrono::steady_clock::now() > deadline) {
@@ -122,7 +123,8 @@ void LockstepClock::Session::await_ready() {
       for (const std::string& a : agents) {
         if (!ready.count(a)) missing += (missing.empty() ? "" : ", ") + a;
       }
-      throw std::runtime_error(fmt::format("agents not ready after {} s: {}", options.ready_timeout_s, missing));
+      throw std::runtime_error(
+          fmt::format("agents not ready after {} s: {}", options.ready_timeout_s, missing));
     }
     for (const msg::StepDone& d : take_reports(100ms)) {
       if (d.step() == kReadyStep && agents.count(d.source())) ready.insert(d.source());
@@ -289,7 +291,8 @@ void LockstepClock::Session::record_step(const ProgressFn& progress) {
   status.time = tick.sim_time();
   if (!lockstep) {
     status.lag_s = pace.latest_lag_s();
-    if (const std::optional<std::string> warning = pace.falling_behind(wall_s())) spdlog::warn("clock: {}", *warning);
+    if (const std::optional<std::string> warning = pace.falling_behind(wall_s()))
+      spdlog::warn("clock: {}", *warning);
   }
   if (progress) progress(status);
 }

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
 #include "core/lockstep/schedule_lag.hpp"
+#include "core/step/agent.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::dds {

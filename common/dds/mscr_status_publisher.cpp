@@ -5,7 +5,8 @@
 
 namespace covernet::dds {
 
-MscrStatusPublisher::MscrStatusPublisher(const Participant& participant) : writer_(participant, topic::mscr_status) {}
+MscrStatusPublisher::MscrStatusPublisher(const Participant& participant)
+    : writer_(participant, topic::mscr_status) {}
 
 void MscrStatusPublisher::publish(const core::MscrRow& row, const core::AgentCounters& counters) {
   msg::MscrStatus s;

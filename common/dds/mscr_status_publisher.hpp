@@ -2,8 +2,8 @@
 // The ground station's MSCR on `covernet/mscr_status` (latest value, so a
 // monitor that joins late sees the current coverage at once).
 
-#include "core/step/agent.hpp"
 #include "core/mscr/mscr_timeline.hpp"
+#include "core/step/agent.hpp"
 #include "dds/state_writer.hpp"
 
 namespace covernet::msg {

@@ -8,6 +8,7 @@
 #include <system_error>
 #include <utility>
 
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -19,7 +20,6 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
-#include <spdlog/spdlog.h>
 
 #include "dds/detail/participant_core.hpp"
 #include "dds/error.hpp"
@@ -32,104 +32,105 @@ namespace covernet::dds {
 namespace {
 
 std::filesystem::path self_exe() {
-    std::error_code ec;
-    auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) {
-        throw ConfigError("cannot resolve /proc/self/exe to locate the Fast DDS profile: " +
-                          ec.message() + " (set " + kProfileEnv + ")");
-    }
-    return exe;
+  std::error_code ec;
+  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) {
+    throw ConfigError("cannot resolve /proc/self/exe to locate the Fast DDS profile: " + ec.message() +
+                      " (set " + kProfileEnv + ")");
+  }
+  return exe;
 }
 
 // Fast DDS keeps profiles in one process-global table and keeps the FIRST definition
 // of each name: loading a second file that also defines covernet_participant "succeeds"
 // but is silently ignored. So a process uses exactly one covernet profile file.
 void load_profile_file_once(const std::filesystem::path& file) {
-    static std::mutex mutex;
-    static std::optional<std::filesystem::path> loaded;
-    std::lock_guard lock(mutex);
-    std::error_code ec;
-    auto key = std::filesystem::weakly_canonical(file, ec);
-    if (ec) key = file;
-    if (loaded) {
-        if (*loaded == key) return;
-        throw ConfigError("this process already uses Fast DDS profile file " + loaded->string() +
-                          "; it cannot switch to " + file.string() +
-                          " (Fast DDS keeps the first definition of each profile name)");
+  static std::mutex mutex;
+  static std::optional<std::filesystem::path> loaded;
+  std::lock_guard lock(mutex);
+  std::error_code ec;
+  auto key = std::filesystem::weakly_canonical(file, ec);
+  if (ec) key = file;
+  if (loaded) {
+    if (*loaded == key) return;
+    throw ConfigError("this process already uses Fast DDS profile file " + loaded->string() +
+                      "; it cannot switch to " + file.string() +
+                      " (Fast DDS keeps the first definition of each profile name)");
+  }
+  if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env != '\0') {
+    auto other = std::filesystem::weakly_canonical(env, ec);
+    if (ec || other != key) {
+      spdlog::warn(
+          "dds: FASTRTPS_DEFAULT_PROFILES_FILE={} is loaded after {}, so covernet's profiles "
+          "win over any of the same name; set ${} to choose covernet's profile",
+          env, key.string(), kProfileEnv);
     }
-    if (const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE"); env != nullptr && *env != '\0') {
-        auto other = std::filesystem::weakly_canonical(env, ec);
-        if (ec || other != key) {
-            spdlog::warn("dds: FASTRTPS_DEFAULT_PROFILES_FILE={} is loaded after {}, so covernet's profiles "
-                         "win over any of the same name; set ${} to choose covernet's profile",
-                         env, key.string(), kProfileEnv);
-        }
-    }
-    if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(key.string()) !=
-        ReturnCode::RETCODE_OK) {
-        throw ConfigError("Fast DDS could not load XML profile file " + file.string() +
-                          " (malformed XML or an invalid element; Fast DDS logs the details)");
-    }
-    loaded = key;
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(key.string()) !=
+      ReturnCode::RETCODE_OK) {
+    throw ConfigError("Fast DDS could not load XML profile file " + file.string() +
+                      " (malformed XML or an invalid element; Fast DDS logs the details)");
+  }
+  loaded = key;
 }
 
 }  // namespace
 
 std::filesystem::path default_profile_file() {
-    return self_exe().parent_path().parent_path() / "share" / "covernet" / "fastdds" /
-           "covernet-localhost.xml";
+  return self_exe().parent_path().parent_path() / "share" / "covernet" / "fastdds" / "covernet-localhost.xml";
 }
 
 std::filesystem::path resolve_profile_file(const std::optional<std::filesystem::path>& explicit_path) {
-    std::filesystem::path path;
-    std::string origin;
-    if (explicit_path) {
-        path = *explicit_path;
-        origin = "given explicitly";
-    } else if (const char* env = std::getenv(kProfileEnv); env != nullptr && *env != '\0') {
-        path = env;
-        origin = std::string("from $") + kProfileEnv;
-    } else {
-        path = default_profile_file();
-        origin = std::string("default; set $") + kProfileEnv + " to use another";
-    }
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        throw ConfigError("Fast DDS profile file not found: " + path.string() + " (" + origin + ")");
-    }
-    return path;
+  std::filesystem::path path;
+  std::string origin;
+  if (explicit_path) {
+    path = *explicit_path;
+    origin = "given explicitly";
+  } else if (const char* env = std::getenv(kProfileEnv); env != nullptr && *env != '\0') {
+    path = env;
+    origin = std::string("from $") + kProfileEnv;
+  } else {
+    path = default_profile_file();
+    origin = std::string("default; set $") + kProfileEnv + " to use another";
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ConfigError("Fast DDS profile file not found: " + path.string() + " (" + origin + ")");
+  }
+  return path;
 }
 
 std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id) {
-    if (explicit_id) {
-        if (*explicit_id > kMaxDomainId) {
-            throw ConfigError("DDS domain id " + std::to_string(*explicit_id) + " out of range [0, " +
-                              std::to_string(kMaxDomainId) + "]");
-        }
-        return *explicit_id;
+  if (explicit_id) {
+    if (*explicit_id > kMaxDomainId) {
+      throw ConfigError("DDS domain id " + std::to_string(*explicit_id) + " out of range [0, " +
+                        std::to_string(kMaxDomainId) + "]");
     }
-    const char* env = std::getenv(kDomainEnv);
-    if (env == nullptr || *env == '\0') return 0;
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(env, &end, 10);
-    if (errno != 0 || end == env || *end != '\0' || value < 0 || value > static_cast<long>(kMaxDomainId)) {
-        throw ConfigError(std::string("$") + kDomainEnv + "='" + env + "' is not a domain id in [0, " +
-                          std::to_string(kMaxDomainId) + "]");
-    }
-    return static_cast<std::uint32_t>(value);
+    return *explicit_id;
+  }
+  const char* env = std::getenv(kDomainEnv);
+  if (env == nullptr || *env == '\0') return 0;
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(env, &end, 10);
+  if (errno != 0 || end == env || *end != '\0' || value < 0 || value > static_cast<long>(kMaxDomainId)) {
+    throw ConfigError(std::string("$") + kDomainEnv + "='" + env + "' is not a domain id in [0, " +
+                      std::to_string(kMaxDomainId) + "]");
+  }
+  return static_cast<std::uint32_t>(value);
 }
 
 std::optional<std::uint32_t> resolve_participant_id() {
-    const char* env = std::getenv(kParticipantIdEnv);
-    if (env == nullptr || *env == '\0') return std::nullopt;
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(env, &end, 10);
-    if (errno != 0 || end == env || *end != '\0' || value < 0 || value > 119) {
-        throw ConfigError(std::string("$") + kParticipantIdEnv + "='" + env + "' is not a participant id in [0, 119]");
-    }
-    return static_cast<std::uint32_t>(value);
+  const char* env = std::getenv(kParticipantIdEnv);
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(env, &end, 10);
+  if (errno != 0 || end == env || *end != '\0' || value < 0 || value > 119) {
+    throw ConfigError(std::string("$") + kParticipantIdEnv + "='" + env +
+                      "' is not a participant id in [0, 119]");
+  }
+  return static_cast<std::uint32_t>(value);
 }
 
 namespace detail {
@@ -137,90 +138,89 @@ namespace detail {
 ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id,
                                  std::string name)
     : profile_file_(std::move(profile_file)), domain_id_(domain_id), name_(std::move(name)) {
-    load_profile_file_once(profile_file_);
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos qos;
-    if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode::RETCODE_OK) {
-        throw ConfigError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
-                          profile_file_.string());
-    }
-    qos.name(name_);
-    if (const std::optional<std::uint32_t> id = resolve_participant_id()) {
-        qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
-    }
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
-    if (participant_ == nullptr) {
-        throw DdsError("could not create DDS participant '" + name_ + "' in domain " +
-                       std::to_string(domain_id_) + " from " + profile_file_.string() +
-                       " (transport setup failed? Fast DDS logs the details)");
-    }
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher_ == nullptr || subscriber_ == nullptr) {
-        participant_->delete_contained_entities();
-        factory->delete_participant(participant_);
-        throw DdsError("could not create publisher/subscriber for participant '" + name_ + "'");
-    }
+  load_profile_file_once(profile_file_);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) != ReturnCode::RETCODE_OK) {
+    throw ConfigError(std::string("participant profile '") + kParticipantProfile + "' not found in " +
+                      profile_file_.string());
+  }
+  qos.name(name_);
+  if (const std::optional<std::uint32_t> id = resolve_participant_id()) {
+    qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
+  }
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
+  if (participant_ == nullptr) {
+    throw DdsError("could not create DDS participant '" + name_ + "' in domain " +
+                   std::to_string(domain_id_) + " from " + profile_file_.string() +
+                   " (transport setup failed? Fast DDS logs the details)");
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("could not create publisher/subscriber for participant '" + name_ + "'");
+  }
 }
 
 ParticipantCore::~ParticipantCore() {
-    // Endpoints hold a shared_ptr to us, so they are gone; topics released by them are
-    // deleted already. delete_contained_entities is the safety net for anything left.
-    if (participant_->delete_contained_entities() != ReturnCode::RETCODE_OK) {
-        spdlog::warn("dds: participant '{}': could not delete contained entities", name_);
-    }
-    if (fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_) !=
-        ReturnCode::RETCODE_OK) {
-        spdlog::warn("dds: participant '{}' could not be deleted", name_);
-    }
+  // Endpoints hold a shared_ptr to us, so they are gone; topics released by them are
+  // deleted already. delete_contained_entities is the safety net for anything left.
+  if (participant_->delete_contained_entities() != ReturnCode::RETCODE_OK) {
+    spdlog::warn("dds: participant '{}': could not delete contained entities", name_);
+  }
+  if (fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_) !=
+      ReturnCode::RETCODE_OK) {
+    spdlog::warn("dds: participant '{}' could not be deleted", name_);
+  }
 }
 
 fdds::Topic& ParticipantCore::acquire_topic(const std::string& topic_name,
                                             std::unique_ptr<fdds::TopicDataType> type) {
-    const std::string type_name = type->getName();
-    std::lock_guard lock(topics_mutex_);
-    if (auto it = topics_.find(topic_name); it != topics_.end()) {
-        if (it->second.topic->get_type_name() != type_name) {
-            throw DdsError("topic " + topic_name + " already carries type " +
-                           it->second.topic->get_type_name() + ", not " + type_name);
-        }
-        ++it->second.users;
-        return *it->second.topic;
+  const std::string type_name = type->getName();
+  std::lock_guard lock(topics_mutex_);
+  if (auto it = topics_.find(topic_name); it != topics_.end()) {
+    if (it->second.topic->get_type_name() != type_name) {
+      throw DdsError("topic " + topic_name + " already carries type " + it->second.topic->get_type_name() +
+                     ", not " + type_name);
     }
-    // Register a type only once: registering a second TypeSupport instance under the
-    // same name is rejected by Fast DDS even though the types are identical.
-    if (participant_->find_type(type_name).empty()) {
-        fdds::TypeSupport support(type.release());
-        if (support.register_type(participant_) != ReturnCode::RETCODE_OK) {
-            throw DdsError("could not register type " + type_name);
-        }
+    ++it->second.users;
+    return *it->second.topic;
+  }
+  // Register a type only once: registering a second TypeSupport instance under the
+  // same name is rejected by Fast DDS even though the types are identical.
+  if (participant_->find_type(type_name).empty()) {
+    fdds::TypeSupport support(type.release());
+    if (support.register_type(participant_) != ReturnCode::RETCODE_OK) {
+      throw DdsError("could not register type " + type_name);
     }
-    fdds::Topic* created = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
-    if (created == nullptr) {
-        throw DdsError("could not create topic " + topic_name + " (type " + type_name + ")");
-    }
-    topics_.emplace(topic_name, TopicEntry{created, 1});
-    return *created;
+  }
+  fdds::Topic* created = participant_->create_topic(topic_name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (created == nullptr) {
+    throw DdsError("could not create topic " + topic_name + " (type " + type_name + ")");
+  }
+  topics_.emplace(topic_name, TopicEntry{created, 1});
+  return *created;
 }
 
 void ParticipantCore::release_topic(const std::string& topic_name) {
-    std::lock_guard lock(topics_mutex_);
-    auto it = topics_.find(topic_name);
-    if (it == topics_.end()) return;
-    if (--it->second.users == 0) {
-        if (participant_->delete_topic(it->second.topic) != ReturnCode::RETCODE_OK) {
-            spdlog::warn("dds: could not delete topic {}", topic_name);
-        }
-        topics_.erase(it);
+  std::lock_guard lock(topics_mutex_);
+  auto it = topics_.find(topic_name);
+  if (it == topics_.end()) return;
+  if (--it->second.users == 0) {
+    if (participant_->delete_topic(it->second.topic) != ReturnCode::RETCODE_OK) {
+      spdlog::warn("dds: could not delete topic {}", topic_name);
     }
+    topics_.erase(it);
+  }
 }
 
 }  // namespace detail
 
 Participant::Participant(const ParticipantOptions& options)
     : core_(std::make_shared<detail::ParticipantCore>(resolve_profile_file(options.profile_file),
-                                                      resolve_domain_id(options.domain_id),
-                                                      options.name)) {}
+                                                      resolve_domain_id(options.domain_id), options.name)) {}
 
 Participant::~Participant() = default;
 

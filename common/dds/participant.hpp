@@ -50,36 +50,36 @@ std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id = std::
 std::optional<std::uint32_t> resolve_participant_id();
 
 struct ParticipantOptions {
-    std::optional<std::filesystem::path> profile_file{};  ///< see resolve_profile_file
-    std::optional<std::uint32_t> domain_id{};             ///< see resolve_domain_id
-    std::string name = "covernet";                      ///< shown by discovery tools
+  std::optional<std::filesystem::path> profile_file{};  ///< see resolve_profile_file
+  std::optional<std::uint32_t> domain_id{};             ///< see resolve_domain_id
+  std::string name = "covernet";                        ///< shown by discovery tools
 };
 
 /// Owns one DomainParticipant plus the publisher/subscriber our endpoints hang off.
 class Participant {
-public:
-    /// Loads the profile (once per file per process) and joins the domain.
-    /// Throws ConfigError for profile/domain problems, DdsError if Fast DDS refuses.
-    explicit Participant(const ParticipantOptions& options = {});
-    ~Participant();
+ public:
+  /// Loads the profile (once per file per process) and joins the domain.
+  /// Throws ConfigError for profile/domain problems, DdsError if Fast DDS refuses.
+  explicit Participant(const ParticipantOptions& options = {});
+  ~Participant();
 
-    Participant(const Participant&) = delete;
-    Participant& operator=(const Participant&) = delete;
-    Participant(Participant&&) noexcept = default;
-    Participant& operator=(Participant&&) noexcept = default;
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+  Participant(Participant&&) noexcept = default;
+  Participant& operator=(Participant&&) noexcept = default;
 
-    std::uint32_t domain_id() const;
-    const std::filesystem::path& profile_file() const;
-    const std::string& name() const;
+  std::uint32_t domain_id() const;
+  const std::filesystem::path& profile_file() const;
+  const std::string& name() const;
 
-    /// Escape hatch for code inside common/dds that needs an entity we do not wrap.
-    eprosima::fastdds::dds::DomainParticipant& native() const;
+  /// Escape hatch for code inside common/dds that needs an entity we do not wrap.
+  eprosima::fastdds::dds::DomainParticipant& native() const;
 
-    /// Shared with endpoints so the participant outlives them (internal use).
-    const std::shared_ptr<detail::ParticipantCore>& core() const { return core_; }
+  /// Shared with endpoints so the participant outlives them (internal use).
+  const std::shared_ptr<detail::ParticipantCore>& core() const { return core_; }
 
-private:
-    std::shared_ptr<detail::ParticipantCore> core_;
+ private:
+  std::shared_ptr<detail::ParticipantCore> core_;
 };
 
 }  // namespace covernet::dds

@@ -16,9 +16,9 @@ namespace covernet::dds {
 
 /// A named pair of matching writer and reader QoS for one traffic class.
 struct QosProfile {
-    std::string_view name;
-    eprosima::fastdds::dds::DataWriterQos writer;
-    eprosima::fastdds::dds::DataReaderQos reader;
+  std::string_view name;
+  eprosima::fastdds::dds::DataWriterQos writer;
+  eprosima::fastdds::dds::DataReaderQos reader;
 };
 
 namespace qos {

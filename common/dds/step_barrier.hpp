@@ -18,11 +18,11 @@ namespace covernet::dds {
 class StepBarrier {
  public:
   enum class Report {
-    unknown,      // from no agent of the mission
-    restarted,    // a ready report mid-mission: its sender restarted
-    other_step,   // lockstep: a report of another step (a restarted agent's re-report)
-    counters,     // carries counters, but the barrier owes nothing to it
-    awaited,      // one the barrier waited for: the agent's step is done
+    unknown,     // from no agent of the mission
+    restarted,   // a ready report mid-mission: its sender restarted
+    other_step,  // lockstep: a report of another step (a restarted agent's re-report)
+    counters,    // carries counters, but the barrier owes nothing to it
+    awaited,     // one the barrier waited for: the agent's step is done
   };
 
   // lockstep: only the current step's reports count; otherwise (real time)

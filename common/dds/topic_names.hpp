@@ -30,7 +30,7 @@ inline constexpr std::string_view probe = "covernet/probe";
 
 /// True if `name` is a legal covernet topic name (prefix plus a non-empty rest).
 constexpr bool is_covernet_topic(std::string_view name) noexcept {
-    return name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix;
+  return name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix;
 }
 
 }  // namespace covernet::dds::topic

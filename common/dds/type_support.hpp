@@ -12,14 +12,14 @@ namespace covernet::dds {
 
 template <class T>
 struct PubSubTypeOf {
-    static_assert(!std::is_same_v<T, T>, "no PubSubType mapping for this type: add it in dds/type_support.hpp");
+  static_assert(!std::is_same_v<T, T>, "no PubSubType mapping for this type: add it in dds/type_support.hpp");
 };
 
-#define COVERNET_DDS_PUBSUB(T)                  \
-    template <>                                 \
-    struct PubSubTypeOf<covernet::msg::T> {     \
-        using type = covernet::msg::T##PubSubType; \
-    }
+#define COVERNET_DDS_PUBSUB(T)                 \
+  template <>                                  \
+  struct PubSubTypeOf<covernet::msg::T> {      \
+    using type = covernet::msg::T##PubSubType; \
+  }
 
 COVERNET_DDS_PUBSUB(Header);
 COVERNET_DDS_PUBSUB(Telemetry);

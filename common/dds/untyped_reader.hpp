@@ -22,32 +22,32 @@ class ParticipantCore;
 }
 
 class UntypedReader {
-public:
-    /// Creates (or reuses) the topic and a DataReader with `profile.reader`. Throws
-    /// DdsError if the name lacks the covernet/ prefix or Fast DDS refuses.
-    UntypedReader(const Participant& participant, std::string topic_name,
-                  std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type, const QosProfile& profile);
-    ~UntypedReader();
+ public:
+  /// Creates (or reuses) the topic and a DataReader with `profile.reader`. Throws
+  /// DdsError if the name lacks the covernet/ prefix or Fast DDS refuses.
+  UntypedReader(const Participant& participant, std::string topic_name,
+                std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type, const QosProfile& profile);
+  ~UntypedReader();
 
-    UntypedReader(const UntypedReader&) = delete;
-    UntypedReader& operator=(const UntypedReader&) = delete;
+  UntypedReader(const UntypedReader&) = delete;
+  UntypedReader& operator=(const UntypedReader&) = delete;
 
-    /// Deserialises the next valid sample into `*sample` (an instance of the topic type);
-    /// false when none is left. Lifecycle-only notifications are skipped.
-    bool take_next(void* sample);
-    /// True as soon as an untaken sample is available (immediately if one already is).
-    bool wait_for_data(std::chrono::nanoseconds timeout);
-    std::size_t matched_count() const;
-    /// True once at least `writers` writers are matched.
-    bool wait_for_matched(std::size_t writers, std::chrono::nanoseconds timeout);
-    /// Samples the middleware reported as lost; non-zero on a reliable stream is a bug.
-    std::size_t lost_count() const;
-    const std::string& topic_name() const { return topic_name_; }
+  /// Deserialises the next valid sample into `*sample` (an instance of the topic type);
+  /// false when none is left. Lifecycle-only notifications are skipped.
+  bool take_next(void* sample);
+  /// True as soon as an untaken sample is available (immediately if one already is).
+  bool wait_for_data(std::chrono::nanoseconds timeout);
+  std::size_t matched_count() const;
+  /// True once at least `writers` writers are matched.
+  bool wait_for_matched(std::size_t writers, std::chrono::nanoseconds timeout);
+  /// Samples the middleware reported as lost; non-zero on a reliable stream is a bug.
+  std::size_t lost_count() const;
+  const std::string& topic_name() const { return topic_name_; }
 
-private:
-    std::shared_ptr<detail::ParticipantCore> core_;
-    std::string topic_name_;
-    eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+ private:
+  std::shared_ptr<detail::ParticipantCore> core_;
+  std::string topic_name_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 
 }  // namespace covernet::dds

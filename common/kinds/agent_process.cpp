@@ -2,20 +2,21 @@
 
 #include <spdlog/spdlog.h>
 
+#include "area/process/area_agent_process.hpp"
 #include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "process/agent_process_options.hpp"
-#include "area/process/area_agent_process.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/stop_signal.hpp"
 #include "ropeway/process/ropeway_agent_process.hpp"
 #include "scatter/process/scatter_agent_process.hpp"
-#include "process/stop_signal.hpp"
 
 namespace covernet::process {
 
 int run_agent_process(int argc, char** argv, const char* role) {
   AgentProcessOptions options;
-  if (const std::optional<int> exit_now = parse_agent_process_options(argc, argv, role, options)) return *exit_now;
+  if (const std::optional<int> exit_now = parse_agent_process_options(argc, argv, role, options))
+    return *exit_now;
   spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
   const std::atomic<bool>& stop = install_stop_signal();
   try {

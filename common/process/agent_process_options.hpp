@@ -19,7 +19,7 @@ struct AgentProcessOptions {
   std::string id;
   std::string run_dir;
   dds::ClockMode clock_mode = dds::ClockMode::lockstep;
-  double rate = 1.0;  // real time: sim seconds per wall second, as the clock ticks
+  double rate = 1.0;                      // real time: sim seconds per wall second, as the clock ticks
   std::optional<core::HttpAddress> http;  // ground station only
   double linger_s = 0.0;                  // ground station only
   // Model the links' packet_loss and bandwidth as delivery delays (the
@@ -34,6 +34,7 @@ struct AgentProcessOptions {
 
 // Fills `out` from argv. Returns an exit code when the process must end now
 // (--help: 0; a bad flag: 2, with the reason printed), else nullopt.
-std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role, AgentProcessOptions& out);
+std::optional<int> parse_agent_process_options(int argc, char** argv, const char* role,
+                                               AgentProcessOptions& out);
 
 }  // namespace covernet::process

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/lockstep/published_steps_log.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/dtn/sqlite_bundle_store.hpp"
+#include "core/lockstep/published_steps_log.hpp"
 #include "core/mission/agent_spec.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
 #include "dds/participant.hpp"
 #include "process/agent_process_options.hpp"
 

@@ -60,7 +60,8 @@ void StationDashboard::finish(double linger_s, const std::atomic<bool>* stop) {
   if (server_) {
     // Open pages get the end event before the streams close; a late page can
     // still load the final state while we linger.
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(linger_s, 0.3));
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(linger_s, 0.3));
     while (std::chrono::steady_clock::now() < until && !(stop && stop->load())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

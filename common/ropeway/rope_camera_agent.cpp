@@ -127,15 +127,16 @@ std::uint64_t RopeCameraAgent::next_event(std::uint64_t step) const {
 }
 
 std::string RopeCameraAgent::saved_state(std::uint64_t step) const {
-  return nlohmann::json{{"step", step},
-                        {"leg", state_json::segment(leg_.motion)},
-                        {"hover", leg_.hover},
-                        {"end", leg_.end},
-                        {"dwell", {state_json::number(schedule_.dwell(0)), state_json::number(schedule_.dwell(1))}},
-                        {"closed", closed_},
-                        {"guarding", guarding_},
-                        {"next_seq", next_seq_},
-                        {"rejected", rejected_}}
+  return nlohmann::json{
+      {"step", step},
+      {"leg", state_json::segment(leg_.motion)},
+      {"hover", leg_.hover},
+      {"end", leg_.end},
+      {"dwell", {state_json::number(schedule_.dwell(0)), state_json::number(schedule_.dwell(1))}},
+      {"closed", closed_},
+      {"guarding", guarding_},
+      {"next_seq", next_seq_},
+      {"rejected", rejected_}}
       .dump();
 }
 
@@ -143,7 +144,8 @@ void RopeCameraAgent::restore(const std::string& text) {
   const nlohmann::json j = state_json::parse(config_.id, text);
   try {
     resumed_after_ = j.at("step").get<std::uint64_t>();
-    leg_ = RopeLeg{state_json::segment(j.at("leg")), j.at("hover").get<bool>(), j.at("end").get<std::size_t>()};
+    leg_ =
+        RopeLeg{state_json::segment(j.at("leg")), j.at("hover").get<bool>(), j.at("end").get<std::size_t>()};
     schedule_.set_dwell(0, state_json::number(j.at("dwell").at(0)));
     schedule_.set_dwell(1, state_json::number(j.at("dwell").at(1)));
     closed_ = j.at("closed").get<bool>();
@@ -152,7 +154,8 @@ void RopeCameraAgent::restore(const std::string& text) {
     rejected_ = j.at("rejected").get<std::uint64_t>();
     telemetry_dirty_ = false;
   } catch (const std::exception& e) {
-    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() + ")");
+    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() +
+                             ")");
   }
 }
 

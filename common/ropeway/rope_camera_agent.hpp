@@ -17,11 +17,11 @@
 #include <set>
 #include <string>
 
-#include "core/step/agent.hpp"
-#include "core/step/outbox.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
+#include "core/step/outbox.hpp"
 #include "ropeway/planner/rope_schedule.hpp"
 
 namespace covernet::core {
@@ -31,9 +31,9 @@ struct RopeCameraConfig {
   std::array<std::size_t, 2> merged{0, 0};  // the merged points at the rope's ends
   std::array<Vec3, 2> ends;
   double speed = 1.0;
-  double range = 10.0;                      // r_d
-  std::array<double, 2> dwell{0.0, 0.0};    // hover at each end on arrival, s
-  double recovery_dwell = 0.0;              // at a merged point a dead camera left, s
+  double range = 10.0;                    // r_d
+  std::array<double, 2> dwell{0.0, 0.0};  // hover at each end on arrival, s
+  double recovery_dwell = 0.0;            // at a merged point a dead camera left, s
   // Every camera's rope ends (merged-point ids), to know what a loss orphans.
   std::map<std::string, std::array<std::size_t, 2>> ropes;
   std::string gateway = kGatewayId;

@@ -10,8 +10,9 @@ nlohmann::json scores_json(const CoverageScores& s) {
       {s.h1_mean, s.h2_quota_achieved, s.h3_deviation, s.h4_uncovered_reduction, s.h5_quota_shortfall});
 }
 bool same(const CoverageScores& a, const CoverageScores& b) {
-  return a.h1_mean == b.h1_mean && a.h2_quota_achieved == b.h2_quota_achieved && a.h3_deviation == b.h3_deviation &&
-         a.h4_uncovered_reduction == b.h4_uncovered_reduction && a.h5_quota_shortfall == b.h5_quota_shortfall;
+  return a.h1_mean == b.h1_mean && a.h2_quota_achieved == b.h2_quota_achieved &&
+         a.h3_deviation == b.h3_deviation && a.h4_uncovered_reduction == b.h4_uncovered_reduction &&
+         a.h5_quota_shortfall == b.h5_quota_shortfall;
 }
 }  // namespace
 

@@ -11,11 +11,11 @@
 #include <optional>
 #include <vector>
 
-#include "ropeway/ropeway_station_agent.hpp"
 #include "core/coverage/coverage_functions.hpp"
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/mission_dashboard_feed.hpp"
 #include "ropeway/ropeway_mission.hpp"
+#include "ropeway/ropeway_station_agent.hpp"
 
 namespace covernet::core {
 

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/step/agent_roles.hpp"
 #include "core/relay/field_gateway.hpp"
 #include "core/step/agent_roles.hpp"
 
@@ -12,7 +11,8 @@ namespace covernet::core {
 
 RopewayMission::RopewayMission(RopewayScenario scenario)
     : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
-  for (std::size_t e = 0; e < scenario_.camera_count(); ++e) agents_.push_back({rope_camera_id(e), kRopeCameraRole});
+  for (std::size_t e = 0; e < scenario_.camera_count(); ++e)
+    agents_.push_back({rope_camera_id(e), kRopeCameraRole});
   agents_.push_back({kGatewayId, kGatewayRole});
   agents_.push_back({kGroundStationId, kGroundStationRole});
 }
@@ -70,7 +70,8 @@ std::unique_ptr<Agent> RopewayMission::make_agent(const std::string& id, BundleS
     if (id == rope_camera_id(e)) return std::make_unique<RopeCameraAgent>(camera_config(e), store, contacts_);
   }
   if (id == kGatewayId) return std::make_unique<GatewayAgent>(gateway_config(), store, contacts_);
-  if (id == kGroundStationId) return std::make_unique<RopewayStationAgent>(station_config(), store, contacts_);
+  if (id == kGroundStationId)
+    return std::make_unique<RopewayStationAgent>(station_config(), store, contacts_);
   throw std::invalid_argument("no agent '" + id + "' in this mission");
 }
 

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/relay/gateway_agent.hpp"
-#include "ropeway/rope_camera_agent.hpp"
-#include "ropeway/ropeway_station_agent.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/mission/agent_spec.hpp"
+#include "core/relay/gateway_agent.hpp"
+#include "core/step/agent.hpp"
+#include "ropeway/rope_camera_agent.hpp"
 #include "ropeway/ropeway_scenario.hpp"
+#include "ropeway/ropeway_station_agent.hpp"
 
 namespace covernet::core {
 

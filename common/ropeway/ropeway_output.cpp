@@ -64,7 +64,8 @@ nlohmann::json coverage_json(const RopewayScenario& scenario, const RopewayStati
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t u = 0; u < c.size(); ++u) {
     const Vec3& p = scenario.points[u];
-    points.push_back({{"point", u}, {"position", {p.x, p.y, p.z}}, {"quota", scenario.quotas[u]}, {"coverage", c[u]}});
+    points.push_back(
+        {{"point", u}, {"position", {p.x, p.y, p.z}}, {"quota", scenario.quotas[u]}, {"coverage", c[u]}});
   }
   nlohmann::json lost = nlohmann::json::array();
   for (const CameraLoss& l : station.lost()) lost.push_back({{"camera", l.camera}, {"t", l.t}});
@@ -91,31 +92,35 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
   std::uint64_t generated = 0;
   std::uint64_t retransmissions = 0;
   for (const auto& [id, c] : run.agents) {
-    agents[id] = {{"generated", c.generated},       {"held", c.held},
-                  {"peak_held", c.peak_held},       {"transmissions", c.transmissions},
-                  {"retransmissions", c.retransmissions}, {"lost_transmissions", c.lost_transmissions},
-                  {"duplicates_dropped", c.duplicates_dropped}, {"delivered", c.delivered},
+    agents[id] = {{"generated", c.generated},
+                  {"held", c.held},
+                  {"peak_held", c.peak_held},
+                  {"transmissions", c.transmissions},
+                  {"retransmissions", c.retransmissions},
+                  {"lost_transmissions", c.lost_transmissions},
+                  {"duplicates_dropped", c.duplicates_dropped},
+                  {"delivered", c.delivered},
                   {"rejected", c.rejected}};
     if (id.rfind("cam", 0) == 0) generated += c.generated;
     retransmissions += c.retransmissions;
   }
   nlohmann::json j{{"scenario", scenario.name},
-          {"kind", "ropeway"},
-          {"mode", run.mode},
-          {"processes", run.processes},
-          {"method", scenario.method},
-          {"schedule", scenario.schedule == RopeScheduleKind::dwell ? "dwell" : "patrol"},
-          {"cameras", scenario.camera_count()},
-          {"monitoring_points", scenario.points.size()},
-          {"observations_made", generated},
-          {"observations_delivered", coverage.at("observations")},
-          {"retransmissions", retransmissions},
-          {"sim_end", run.sim_end},
-          {"steps_executed", run.steps_executed},
-          {"reached_time_limit", run.reached_time_limit},
-          {"wall_s", run.wall_s},
-          {"coverage", coverage},
-          {"agents", agents}};
+                   {"kind", "ropeway"},
+                   {"mode", run.mode},
+                   {"processes", run.processes},
+                   {"method", scenario.method},
+                   {"schedule", scenario.schedule == RopeScheduleKind::dwell ? "dwell" : "patrol"},
+                   {"cameras", scenario.camera_count()},
+                   {"monitoring_points", scenario.points.size()},
+                   {"observations_made", generated},
+                   {"observations_delivered", coverage.at("observations")},
+                   {"retransmissions", retransmissions},
+                   {"sim_end", run.sim_end},
+                   {"steps_executed", run.steps_executed},
+                   {"reached_time_limit", run.reached_time_limit},
+                   {"wall_s", run.wall_s},
+                   {"coverage", coverage},
+                   {"agents", agents}};
   if (run.schedule_lag) j["schedule_lag"] = to_json(*run.schedule_lag);
   return j;
 }

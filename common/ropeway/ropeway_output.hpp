@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent.hpp"
-#include "ropeway/ropeway_station_agent.hpp"
-#include "ropeway/ropeway_scenario.hpp"
 #include "core/mission/run_end.hpp"
+#include "core/step/agent.hpp"
+#include "ropeway/ropeway_scenario.hpp"
+#include "ropeway/ropeway_station_agent.hpp"
 
 namespace covernet::core {
 

@@ -7,12 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent_roles.hpp"
 #include "core/mission/link_spec_reader.hpp"
+#include "core/scenario/file_readability.hpp"
+#include "core/step/agent_roles.hpp"
 #include "ropeway/planner/monitoring_points_csv.hpp"
 #include "ropeway/planner/plan_checker.hpp"
 #include "ropeway/planner/plan_json.hpp"
-#include "core/scenario/file_readability.hpp"
 
 namespace covernet::core {
 
@@ -81,8 +81,8 @@ void read_plan(RopewayScenario& s, YamlReader plan, const std::filesystem::path&
   }
   const std::vector<std::string> violations = check_plan(s.points, s.params, s.plan);
   if (!violations.empty()) {
-    plan.fail("the rope plan breaks " + std::to_string(violations.size()) + " constraint(s), first: " +
-              violations.front());
+    plan.fail("the rope plan breaks " + std::to_string(violations.size()) +
+              " constraint(s), first: " + violations.front());
   }
   if (s.plan.ropes.empty()) plan.fail("the rope plan has no ropes (no camera to run)");
   for (const Rope& r : s.plan.ropes) {
@@ -121,7 +121,8 @@ RopewayScenario load_ropeway_scenario(YamlReader root, const std::filesystem::pa
                      ? RopeScheduleKind::dwell
                      : RopeScheduleKind::patrol;
     s.dwell = cameras->optional<double>("dwell", s.dwell, ValueRange::closed(0.0, 1e5));
-    s.recovery_dwell = cameras->optional<double>("recovery_dwell", s.recovery_dwell, ValueRange::closed(0.0, 1e5));
+    s.recovery_dwell =
+        cameras->optional<double>("recovery_dwell", s.recovery_dwell, ValueRange::closed(0.0, 1e5));
   }
 
   if (auto time = root.optional_child("time")) {
@@ -143,14 +144,16 @@ RopewayScenario load_ropeway_scenario(YamlReader root, const std::filesystem::pa
   }
 
   const std::vector<std::string> ids = s.agent_ids();
-  const std::vector<std::string> cameras(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(s.camera_count()));
+  const std::vector<std::string> cameras(ids.begin(),
+                                         ids.begin() + static_cast<std::ptrdiff_t>(s.camera_count()));
   s.faults = read_faults(root, ids, s.time_limit, cameras);
   std::vector<YamlReader> fault_nodes = root.optional_list("faults");
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     if (s.faults[i].target == kGroundStationId && s.faults[i].action == FaultAction::kill) {
       // The station's coverage lives in memory (docs/ropeway.md).
-      throw ScenarioError("faults", "faults: a ropeway ground station cannot be killed (its coverage is not "
-                                    "restored from its store); kill a camera or the gateway");
+      throw ScenarioError("faults",
+                          "faults: a ropeway ground station cannot be killed (its coverage is not "
+                          "restored from its store); kill a camera or the gateway");
     }
   }
   std::size_t permanent = 0;

@@ -8,17 +8,17 @@
 // the plan with the independent plan checker.
 
 #include <cstdint>
-#include <optional>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/mission/fault.hpp"
+#include "core/scenario/yaml_reader.hpp"
 #include "ropeway/planner/rope_parameters.hpp"
 #include "ropeway/planner/rope_plan.hpp"
-#include "core/scenario/yaml_reader.hpp"
 
 namespace covernet::core {
 
@@ -29,7 +29,7 @@ struct RopewayScenario {
   std::string description;
   std::uint64_t seed = 1;
 
-  std::string map;   // the monitoring points' CSV, as written (resolved against the scenario's folder)
+  std::string map;        // the monitoring points' CSV, as written (resolved against the scenario's folder)
   std::string plan_file;  // "" : planned with `method`
   std::string method = "proposed";
   RopeParameters params;
@@ -43,8 +43,8 @@ struct RopewayScenario {
   double recovery_dwell = 20.0;  // s at a merged point a dead camera left
 
   double dt = 0.5;
-  double horizon = 600.0;     // T
-  double time_limit = 0.0;    // horizon + a drain allowance unless set
+  double horizon = 600.0;   // T
+  double time_limit = 0.0;  // horizon + a drain allowance unless set
 
   LinkSpec camera_gateway;
   LinkSpec gateway_ground;

@@ -1,10 +1,10 @@
 #include "ropeway/ropeway_simulation.hpp"
 
-#include "core/step/agent_roles.hpp"  // kGroundStationId
 #include "core/mission/fault_schedule.hpp"
+#include "core/mission/simulated_agents.hpp"
+#include "core/step/agent_roles.hpp"  // kGroundStationId
 #include "ropeway/ropeway_mission.hpp"
 #include "ropeway/ropeway_output.hpp"
-#include "core/mission/simulated_agents.hpp"
 
 namespace covernet::core {
 

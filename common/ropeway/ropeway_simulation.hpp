@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ropeway/ropeway_station_agent.hpp"
 #include "core/lockstep/in_process_runner.hpp"
 #include "core/mission/simulation_options.hpp"
 #include "ropeway/ropeway_scenario.hpp"
+#include "ropeway/ropeway_station_agent.hpp"
 
 namespace covernet::core {
 

@@ -22,9 +22,10 @@ RopewayStationAgent::RopewayStationAgent(RopewayStationConfig config, BundleStor
       outbox_(config_.id),
       coverage_(config_.points, config_.quotas) {
   if (dtn_.agent_state()) {
-    throw std::runtime_error(config_.id +
-                             ": a ropeway ground station keeps its coverage in memory and cannot resume from its "
-                             "store; start the run afresh");
+    throw std::runtime_error(
+        config_.id +
+        ": a ropeway ground station keeps its coverage in memory and cannot resume from its "
+        "store; start the run afresh");
   }
 }
 

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/step/outbox.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/coverage/quota_coverage.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
+#include "core/step/outbox.hpp"
 
 namespace covernet::core {
 
@@ -49,7 +49,7 @@ struct CameraLoss {
 // What the ground station knows now, for the dashboard and the run's outputs.
 struct RopewayState {
   double t = 0.0;
-  std::vector<double> coverage;        // C_u over [0, min(t, T)] (all 0 at t = 0)
+  std::vector<double> coverage;  // C_u over [0, min(t, T)] (all 0 at t = 0)
   const std::vector<double>* quotas = nullptr;
   std::map<std::string, Telemetry> cameras;  // latest motion of each camera
   std::vector<CameraLoss> lost;

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/step/messages.hpp"
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/mission_dashboard_feed.hpp"
-#include "scatter/scatter_mission.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/messages.hpp"
 #include "scatter/planner/scatter_drop.hpp"
+#include "scatter/scatter_mission.hpp"
 
 namespace covernet::core {
 

@@ -18,9 +18,12 @@ std::uint64_t step_at_or_after(double t, double dt) {
 
 const char* phase_name(ScatterDroneAgent::Phase p) {
   switch (p) {
-    case ScatterDroneAgent::Phase::waiting: return "waiting";
-    case ScatterDroneAgent::Phase::outbound: return "outbound";
-    case ScatterDroneAgent::Phase::returning: return "returning";
+    case ScatterDroneAgent::Phase::waiting:
+      return "waiting";
+    case ScatterDroneAgent::Phase::outbound:
+      return "outbound";
+    case ScatterDroneAgent::Phase::returning:
+      return "returning";
   }
   return "?";
 }
@@ -124,13 +127,14 @@ void ScatterDroneAgent::restore(const std::string& text) {
     rejected_ = j.at("rejected").get<std::uint64_t>();
     if (j.contains("command")) {
       const auto& c = j.at("command");
-      command_ = ScatterCommand{c.at("sensor").get<std::uint64_t>(), c.at("target_index").get<std::uint64_t>(),
-                                state_json::point(c.at("target"))};
+      command_ = ScatterCommand{c.at("sensor").get<std::uint64_t>(),
+                                c.at("target_index").get<std::uint64_t>(), state_json::point(c.at("target"))};
     }
     if (phase_ == Phase::outbound && !command_) throw std::runtime_error("outbound without a command");
     announced_ = true;
   } catch (const std::exception& e) {
-    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() + ")");
+    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() +
+                             ")");
   }
 }
 

@@ -11,11 +11,11 @@
 #include <optional>
 #include <string>
 
-#include "core/step/agent.hpp"
-#include "core/step/outbox.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/geometry/motion_segment.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
+#include "core/step/outbox.hpp"
 #include "scatter/planner/landing_model.hpp"
 
 namespace covernet::core {

@@ -23,10 +23,15 @@ std::string num(double v) {
 
 }  // namespace
 
-std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates, const std::vector<ScatterPoint>& homes,
-                            const std::vector<ScatterDrop>& drops, const std::string& title) {
-  Frame f{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1.0, 50.0};
+std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates,
+                            const std::vector<ScatterPoint>& homes, const std::vector<ScatterDrop>& drops,
+                            const std::string& title) {
+  Frame f{std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity(),
+          1.0,
+          50.0};
   auto include = [&](double x, double y) {
     f.min_x = std::min(f.min_x, x);
     f.max_x = std::max(f.max_x, x);
@@ -74,7 +79,8 @@ std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates, const s
            "</text>\n";
   }
   svg += "</g>\n<text x=\"" + num(f.margin) + "\" y=\"" + num(height - 12) +
-         "\">grey dots: candidates; squares: homes; crosses: targets; numbered discs: landings (sensor)</text>\n";
+         "\">grey dots: candidates; squares: homes; crosses: targets; numbered discs: landings "
+         "(sensor)</text>\n";
   svg += "</svg>\n";
   return svg;
 }

@@ -11,7 +11,8 @@
 
 namespace covernet::core {
 
-std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates, const std::vector<ScatterPoint>& homes,
-                            const std::vector<ScatterDrop>& drops, const std::string& title);
+std::string scatter_map_svg(const std::vector<ScatterPoint>& candidates,
+                            const std::vector<ScatterPoint>& homes, const std::vector<ScatterDrop>& drops,
+                            const std::string& title);
 
 }  // namespace covernet::core

@@ -4,12 +4,12 @@
 #include <utility>
 
 #include "core/step/agent_roles.hpp"
-#include "core/step/agent_roles.hpp"
 
 namespace covernet::core {
 
 ScatterMission::ScatterMission(ScatterScenario scenario) : scenario_(std::move(scenario)) {
-  for (int i = 0; i < scenario_.drone_count(); ++i) agents_.push_back({scatter_drone_id(i), kScatterDroneRole});
+  for (int i = 0; i < scenario_.drone_count(); ++i)
+    agents_.push_back({scatter_drone_id(i), kScatterDroneRole});
   agents_.push_back({kGroundStationId, kGroundStationRole});
 }
 

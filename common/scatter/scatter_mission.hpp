@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "core/dtn/bundle_store.hpp"
+#include "core/mission/agent_spec.hpp"
 #include "core/step/agent.hpp"
 #include "scatter/scatter_drone_agent.hpp"
 #include "scatter/scatter_planner_agent.hpp"
-#include "core/dtn/bundle_store.hpp"
-#include "core/mission/agent_spec.hpp"
 #include "scatter/scatter_scenario.hpp"
 
 namespace covernet::core {

@@ -95,8 +95,11 @@ StepOutput ScatterPlannerAgent::step(const StepInput& input) {
 std::string ScatterPlannerAgent::saved_state(std::uint64_t step) const {
   nlohmann::json drops = nlohmann::json::array();
   for (const ScatterDrop& d : drops_) {
-    drops.push_back({{"sensor", d.sensor}, {"drone", d.drone}, {"target_index", d.target_index},
-                     {"landed", state_json::point(d.landed)}, {"t", state_json::number(d.t)}});
+    drops.push_back({{"sensor", d.sensor},
+                     {"drone", d.drone},
+                     {"target_index", d.target_index},
+                     {"landed", state_json::point(d.landed)},
+                     {"t", state_json::number(d.t)}});
   }
   nlohmann::json assigned = nlohmann::json::object();
   for (const auto& [drone, a] : assigned_) assigned[drone] = {{"sensor", a.sensor}, {"target", a.target}};
@@ -120,10 +123,12 @@ void ScatterPlannerAgent::restore(const std::string& text) {
     // Replaying the drops in order rebuilds the GP and every delta exactly.
     for (const auto& d : j.at("drops")) {
       const std::string drone = d.at("drone").get<std::string>();
-      assigned_[drone] = Assignment{d.at("sensor").get<std::uint64_t>(), d.at("target_index").get<std::size_t>()};
+      assigned_[drone] =
+          Assignment{d.at("sensor").get<std::uint64_t>(), d.at("target_index").get<std::size_t>()};
       Envelope e;
       e.from = drone;
-      receive_drop(e, DropReport{d.at("sensor").get<std::uint64_t>(), 0, {}, state_json::point(d.at("landed"))},
+      receive_drop(e,
+                   DropReport{d.at("sensor").get<std::uint64_t>(), 0, {}, state_json::point(d.at("landed"))},
                    state_json::number(d.at("t")));
     }
     if (drops_.size() != j.at("drops").size()) throw std::runtime_error("a saved drop does not replay");
@@ -132,7 +137,8 @@ void ScatterPlannerAgent::restore(const std::string& text) {
     }
     rejected_ = j.at("rejected").get<std::uint64_t>();
   } catch (const std::exception& e) {
-    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() + ")");
+    throw std::runtime_error(config_.id + ": saved agent state in its store is unreadable (" + e.what() +
+                             ")");
   }
 }
 

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
-#include "core/step/outbox.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/dtn/bundle_store.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
+#include "core/step/outbox.hpp"
 #include "scatter/planner/scatter_drop.hpp"
 #include "scatter/planner/scatter_gp.hpp"
 #include "scatter/planner/scatter_target_chooser.hpp"
@@ -26,8 +26,8 @@ namespace covernet::core {
 
 struct ScatterPlannerConfig {
   std::string id = kGroundStationId;
-  std::vector<std::string> drones;      // in assignment order
-  std::vector<LandingModel> landing;    // one per drone
+  std::vector<std::string> drones;    // in assignment order
+  std::vector<LandingModel> landing;  // one per drone
   std::vector<ScatterPoint> candidates;
   RbfKernel kernel;
   ScatterMethod method = ScatterMethod::smi;

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "core/step/agent_roles.hpp"  // kGroundStationId
-#include "scatter/planner/scatter_gp.hpp"
 #include "core/step/agent_roles.hpp"
+#include "scatter/planner/scatter_gp.hpp"
 
 namespace covernet::core {
 
@@ -64,10 +64,13 @@ ScatterScenario load_scatter_scenario(YamlReader root) {
   const int candidates = s.grid * s.grid;
   if (auto planner = root.optional_child("planner")) {
     const std::string method = planner->optional_choice("method", {"smi", "mi", "random"}, "smi");
-    s.method = method == "smi" ? ScatterMethod::smi : method == "mi" ? ScatterMethod::mi : ScatterMethod::random;
-    s.sensors = planner->optional<int>("sensors", std::min(s.sensors, candidates),
-                                       ValueRange::closed(1, candidates));
-    s.quadrature_order = planner->optional<int>("quadrature_order", s.quadrature_order, ValueRange::closed(1, 16));
+    s.method = method == "smi"  ? ScatterMethod::smi
+               : method == "mi" ? ScatterMethod::mi
+                                : ScatterMethod::random;
+    s.sensors =
+        planner->optional<int>("sensors", std::min(s.sensors, candidates), ValueRange::closed(1, candidates));
+    s.quadrature_order =
+        planner->optional<int>("quadrature_order", s.quadrature_order, ValueRange::closed(1, 16));
   }
   if (s.sensors > candidates) s.sensors = candidates;  // the default on a grid smaller than 4 x 4
 

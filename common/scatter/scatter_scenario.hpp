@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "core/mission/fault.hpp"
+#include "core/scenario/yaml_reader.hpp"
 #include "scatter/planner/landing_model.hpp"
 #include "scatter/planner/rbf_kernel.hpp"
 #include "scatter/planner/scatter_experiment.hpp"
-#include "core/scenario/yaml_reader.hpp"
 
 namespace covernet::core {
 

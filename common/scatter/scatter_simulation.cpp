@@ -2,10 +2,10 @@
 
 #include <chrono>
 
-#include "core/step/agent_roles.hpp"  // kGroundStationId
-#include "scatter/scatter_mission.hpp"
 #include "core/mission/run_end.hpp"
 #include "core/mission/simulated_agents.hpp"
+#include "core/step/agent_roles.hpp"  // kGroundStationId
+#include "scatter/scatter_mission.hpp"
 
 namespace covernet::core {
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "core/lockstep/in_process_runner.hpp"
+#include "core/mission/simulation_options.hpp"
 #include "scatter/scatter_scenario.hpp"
 #include "scatter/scatter_summary.hpp"
-#include "core/mission/simulation_options.hpp"
 
 namespace covernet::core {
 

@@ -5,7 +5,8 @@
 
 namespace covernet::core {
 
-ScatterSummary summarize_scatter(const ScatterScenario& scenario, const std::map<std::string, AgentCounters>& agents,
+ScatterSummary summarize_scatter(const ScatterScenario& scenario,
+                                 const std::map<std::string, AgentCounters>& agents,
                                  const std::vector<ScatterDrop>& drops) {
   ScatterSummary s;
   s.scenario = scenario.name;
@@ -28,27 +29,28 @@ nlohmann::json to_json(const ScatterSummary& s) {
     agents[id] = {{"drops_made", c.generated}, {"drops_recorded", c.delivered}, {"rejected", c.rejected}};
   }
   nlohmann::json j{{"scenario", s.scenario},
-          {"kind", "scatter"},
-          {"mode", s.mode},
-          {"processes", s.processes},
-          {"method", s.method},
-          {"drones", s.drones},
-          {"sensors", s.sensors},
-          {"drops_made", s.drops_made},
-          {"drops_recorded", s.drops_recorded},
-          {"rejected", s.rejected},
-          {"cumulative_delta", s.cumulative_delta},
-          {"sim_end", s.sim_end},
-          {"wall_s", s.wall_s},
-          {"steps_executed", s.steps_executed},
-          {"reached_time_limit", s.reached_time_limit},
-          {"agents", agents}};
+                   {"kind", "scatter"},
+                   {"mode", s.mode},
+                   {"processes", s.processes},
+                   {"method", s.method},
+                   {"drones", s.drones},
+                   {"sensors", s.sensors},
+                   {"drops_made", s.drops_made},
+                   {"drops_recorded", s.drops_recorded},
+                   {"rejected", s.rejected},
+                   {"cumulative_delta", s.cumulative_delta},
+                   {"sim_end", s.sim_end},
+                   {"wall_s", s.wall_s},
+                   {"steps_executed", s.steps_executed},
+                   {"reached_time_limit", s.reached_time_limit},
+                   {"agents", agents}};
   if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
   return j;
 }
 
-void write_scatter_run_folder(const std::string& dir, const ScatterScenario& scenario, const ScatterSummary& summary,
-                              const std::vector<ScatterDrop>& drops, bool write_csv) {
+void write_scatter_run_folder(const std::string& dir, const ScatterScenario& scenario,
+                              const ScatterSummary& summary, const std::vector<ScatterDrop>& drops,
+                              bool write_csv) {
   const std::filesystem::path root(dir);
   std::filesystem::create_directories(root);
   write_text_file(root / "summary.json", to_json(summary).dump(2) + "\n");

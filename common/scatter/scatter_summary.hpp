@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent.hpp"
-#include "scatter/scatter_scenario.hpp"
-#include "scatter/planner/scatter_drop.hpp"
 #include "core/lockstep/schedule_lag.hpp"
+#include "core/step/agent.hpp"
+#include "scatter/planner/scatter_drop.hpp"
+#include "scatter/scatter_scenario.hpp"
 
 namespace covernet::core {
 
@@ -39,13 +39,15 @@ struct ScatterSummary {
   std::map<std::string, AgentCounters> agents;
 };
 
-ScatterSummary summarize_scatter(const ScatterScenario& scenario, const std::map<std::string, AgentCounters>& agents,
+ScatterSummary summarize_scatter(const ScatterScenario& scenario,
+                                 const std::map<std::string, AgentCounters>& agents,
                                  const std::vector<ScatterDrop>& drops);
 nlohmann::json to_json(const ScatterSummary& summary);
 
 // Writes summary.json, scatter_map.svg and (unless the ground station already
 // wrote it during the run) scatter_run.csv into dir.
-void write_scatter_run_folder(const std::string& dir, const ScatterScenario& scenario, const ScatterSummary& summary,
-                              const std::vector<ScatterDrop>& drops, bool write_csv = true);
+void write_scatter_run_folder(const std::string& dir, const ScatterScenario& scenario,
+                              const ScatterSummary& summary, const std::vector<ScatterDrop>& drops,
+                              bool write_csv = true);
 
 }  // namespace covernet::core

@@ -51,7 +51,8 @@ DashboardServer::DashboardServer(core::DashboardHub& hub, std::optional<std::str
     no_cache(res);
     if (!replay_log_) {
       res.status = 404;
-      res.set_content("the recorded stream is served by `covernet replay`; live pages use /events\n", "text/plain");
+      res.set_content("the recorded stream is served by `covernet replay`; live pages use /events\n",
+                      "text/plain");
       return;
     }
     res.set_content(*replay_log_, "application/json");
@@ -118,7 +119,9 @@ core::HttpAddress DashboardServer::start(const core::HttpAddress& address, bool 
       bound.port = static_cast<std::uint16_t>(port);
     }
   }
-  if (!ok) throw std::runtime_error("dashboard: cannot listen on " + address.host + ":" + std::to_string(address.port));
+  if (!ok)
+    throw std::runtime_error("dashboard: cannot listen on " + address.host + ":" +
+                             std::to_string(address.port));
   auto ended = std::make_shared<std::atomic<bool>>(false);
   thread_ = std::thread([this, ended] {
     server_->listen_after_bind();

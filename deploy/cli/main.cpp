@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "commands/coverage_command.hpp"
-#include "exit_codes.hpp"
 #include "commands/experiment_command.hpp"
 #include "commands/figure_command.hpp"
 #include "commands/plan_ropes_command.hpp"
@@ -14,6 +13,7 @@
 #include "commands/replay_command.hpp"
 #include "commands/run_command.hpp"
 #include "commands/sim_command.hpp"
+#include "exit_codes.hpp"
 
 int main(int argc, char** argv) {
   using namespace covernet::cli;

@@ -5,15 +5,16 @@
 #include <gtest/gtest.h>
 
 #include "area/area_dashboard_feed.hpp"
-#include "core/dashboard/dashboard_hub.hpp"
 #include "area/area_mission.hpp"
+#include "core/dashboard/dashboard_hub.hpp"
 
 using namespace covernet::core;
 using nlohmann::json;
 
 namespace {
 AreaMission small_mission() {
-  return AreaMission(load_area_scenario_file(COVERNET_SOURCE_DIR "/tests/integration/scenarios/small-bfs-mobile.yaml"));
+  return AreaMission(
+      load_area_scenario_file(COVERNET_SOURCE_DIR "/tests/integration/scenarios/small-bfs-mobile.yaml"));
 }
 Telemetry hover(const std::string& role, double x, double y) {
   return Telemetry{role, MotionSegment{0.0, 1e9, Vec3{x, y, 0}, Vec3{x, y, 0}}, "hover"};

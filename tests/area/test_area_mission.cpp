@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "area/ground_station_agent.hpp"
-#include "core/lockstep/in_process_runner.hpp"
-#include "core/dtn/memory_bundle_store.hpp"
 #include "area/mission_summary.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
+#include "core/lockstep/in_process_runner.hpp"
 
 using namespace covernet::core;
 
@@ -44,8 +44,7 @@ SimRun run_sim(const AreaScenario& scenario, bool skip_idle = true) {
 }
 
 AreaScenario scenario_file(const std::string& name) {
-  return load_area_scenario_file(std::string(COVERNET_SOURCE_DIR) + "/deploy/scenarios/" + name +
-                                 ".yaml");
+  return load_area_scenario_file(std::string(COVERNET_SOURCE_DIR) + "/deploy/scenarios/" + name + ".yaml");
 }
 
 AreaScenario small(SensingPolicy policy, ConnectionMode mode) {

@@ -145,8 +145,10 @@ TEST_F(AreaReproduction, ShapeCheckCatchesAPolicySwap) {
   std::vector<AreaFigureRun> swapped = runs();
   for (AreaFigureRun& run : swapped) {
     if (run.which.mode != kFull) continue;
-    if (run.which.policy == kBfs) run.which.policy = kXy;
-    else if (run.which.policy == kXy) run.which.policy = kBfs;
+    if (run.which.policy == kBfs)
+      run.which.policy = kXy;
+    else if (run.which.policy == kXy)
+      run.which.policy = kBfs;
   }
   std::vector<std::string> failed;
   for (const AreaShapeFinding& f : check_area_shape(swapped)) {
@@ -197,8 +199,7 @@ TEST(AreaFigureHelpers, ThresholdCellsAndStepComparison) {
   AreaThresholdRow never{{kFixed, kXy}, 10.0, std::nullopt, std::nullopt, 5, 3};
   EXPECT_EQ(area_thresholds_csv({never}).substr(area_thresholds_csv({}).size()),
             "fixed_intermittent,xy_sweep,10.0,,,5,3\n");
-  EXPECT_NE(area_thresholds_markdown({never}).find("| 10.0 | never | never | 5 | 3 |"),
-            std::string::npos);
+  EXPECT_NE(area_thresholds_markdown({never}).find("| 10.0 | never | never | 5 | 3 |"), std::string::npos);
 
   MscrTimeline a(1);
   a.append({1.0, 0.5, {0.5}, 1});
@@ -220,8 +221,7 @@ TEST(AreaFigureHelpers, MissingScenarioFolderNamesTheFile) {
     (void)load_area_figure_scenarios("/nonexistent/covernet");
     FAIL() << "expected AreaFigureError";
   } catch (const AreaFigureError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/covernet/area-xy-full.yaml"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/covernet/area-xy-full.yaml"), std::string::npos)
         << e.what();
   }
 }

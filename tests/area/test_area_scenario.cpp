@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/dtn/memory_bundle_store.hpp"
 #include "area/area_mission.hpp"
+#include "core/dtn/memory_bundle_store.hpp"
 #include "scenario_error_from.hpp"
 
 using namespace covernet::core;
@@ -92,8 +92,8 @@ TEST(AreaScenario, DefaultsFollowTheConnectionMode) {
     EXPECT_EQ(s.gateway_ground.range, std::numeric_limits<double>::infinity());
   }
   // A links section does not reset the mode's range.
-  const AreaScenario s = parse(with("side: 1024", "policy: bfs", "mode: mobile_intermittent",
-                                    "links:\n  sn_gn: {loss: 0.25}\n"));
+  const AreaScenario s = parse(
+      with("side: 1024", "policy: bfs", "mode: mobile_intermittent", "links:\n  sn_gn: {loss: 0.25}\n"));
   EXPECT_EQ(s.sn_gn.range, 362.0);
   EXPECT_EQ(s.sn_gn.loss, 0.25);
   // An explicit range wins.
@@ -174,8 +174,7 @@ TEST(AreaScenario, UnknownKeyIsNamed) {
   const ScenarioError top = error_from(std::string(kMinimal) + "colour: red\n");
   EXPECT_EQ(top.key_path(), "colour");
   // The SN-GN range belongs to gn.range, not to the link.
-  const ScenarioError link =
-      error_from(std::string(kMinimal) + "links:\n  sn_gn: {range: 50}\n");
+  const ScenarioError link = error_from(std::string(kMinimal) + "links:\n  sn_gn: {range: 50}\n");
   EXPECT_EQ(link.key_path(), "links.sn_gn.range");
   EXPECT_EQ(error_from(std::string(kMinimal) + "links:\n  bogus: {loss: 0}\n").key_path(), "links.bogus");
 }
@@ -211,15 +210,15 @@ TEST(AreaScenario, LevelWeightsMustMatchDepthAndSumToOne) {
       with("side: 1024, depth: 3, level_weights: [0.5, 0.25, 0.2]", "policy: bfs", "mode: full_fixed"));
   EXPECT_EQ(sum.key_path(), "area.level_weights");
   EXPECT_THAT(sum.what(), HasSubstr("must sum to 1"));
-  const ScenarioError negative = error_from(
-      with("side: 1024, depth: 2, level_weights: [1.5, -0.5]", "policy: bfs", "mode: full_fixed"));
+  const ScenarioError negative =
+      error_from(with("side: 1024, depth: 2, level_weights: [1.5, -0.5]", "policy: bfs", "mode: full_fixed"));
   EXPECT_EQ(negative.key_path(), "area.level_weights[1]");
 }
 
 TEST(AreaScenario, OutageMustEndAfterItStarts) {
   for (const char* outage : {"{start: 10, end: 5}", "{start: 10, end: 10}"}) {
-    const ScenarioError e = error_from(std::string(kMinimal) + "links:\n  gn_gateway:\n    outages: [{start: 1, end: 2}, " +
-                                       outage + "]\n");
+    const ScenarioError e = error_from(
+        std::string(kMinimal) + "links:\n  gn_gateway:\n    outages: [{start: 1, end: 2}, " + outage + "]\n");
     EXPECT_EQ(e.key_path(), "links.gn_gateway.outages[1]") << outage;
     EXPECT_THAT(e.what(), HasSubstr("links.gn_gateway.outages[1]"));
     EXPECT_THAT(e.what(), HasSubstr("end must be greater than start"));

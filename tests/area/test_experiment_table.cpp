@@ -40,10 +40,11 @@ TEST(ExperimentTable, MeansOverRepeatsAndDelayAgainstTheBaseline) {
   EXPECT_DOUBLE_EQ(*rows[1].delay_10, 120.0);
   EXPECT_DOUBLE_EQ(*rows[0].delay_10, 0.0);
   const std::string csv = experiment_csv(rows);
-  EXPECT_THAT(csv, HasSubstr("setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions,"
-                             "peak_held_sn,peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,"
-                             "delay_1.0,wall_s,sn_gn_packet_loss,sn_gn_retransmissions,sn_gn_duplicates,"
-                             "sn_gn_delay_p95,gn_gateway_packet_loss,"));
+  EXPECT_THAT(csv,
+              HasSubstr("setting,loss_kind,repeats,generated,delivered,duplicates_dropped,retransmissions,"
+                        "peak_held_sn,peak_held_gn,peak_held_gateway,t_mscr_0.5,t_mscr_1.0,delay_0.5,"
+                        "delay_1.0,wall_s,sn_gn_packet_loss,sn_gn_retransmissions,sn_gn_duplicates,"
+                        "sn_gn_delay_p95,gn_gateway_packet_loss,"));
   EXPECT_THAT(csv, HasSubstr("\"loss=0.5\",emulated,2,10,10,2,4,7,8,1,160,320,60,120,1.5,,,,,,,,,,,,\n"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| `loss=0.5` | emulated | 2 |"));
   EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| 60 | 120 | 1.50 |\n"));  // wall to 1/100 s
@@ -61,8 +62,14 @@ TEST(ExperimentTable, ANeverReachedThresholdHasNoTimeNorDelay) {
 
 nlohmann::json measured_link(const std::string& kind, const std::string& a, double sent, double dropped,
                              double retransmissions, double p95) {
-  return {{"link", kind}, {"a", a}, {"b", "x"}, {"packets_sent", sent}, {"packets_dropped", dropped},
-          {"retransmissions", retransmissions}, {"duplicates", 1}, {"delay_p95", p95}};
+  return {{"link", kind},
+          {"a", a},
+          {"b", "x"},
+          {"packets_sent", sent},
+          {"packets_dropped", dropped},
+          {"retransmissions", retransmissions},
+          {"duplicates", 1},
+          {"delay_p95", p95}};
 }
 
 TEST(ExperimentTable, LinkFiguresPerKindFromTheMeasuredLinks) {
@@ -80,7 +87,8 @@ TEST(ExperimentTable, LinkFiguresPerKindFromTheMeasuredLinks) {
   EXPECT_DOUBLE_EQ(*rows[0].links.at("gn_gateway").packet_loss, 0.0);
   EXPECT_FALSE(rows[0].links.at("gateway_ground").retransmissions.has_value());  // no such link measured
   EXPECT_THAT(experiment_csv(rows), HasSubstr(",1.5,0.175,6,2,50,0,0,1,5,,,,\n"));
-  EXPECT_THAT(experiment_markdown(rows, "tiny"), HasSubstr("| `s` | 0.175 | 6 | 2 | 50 | 0 | 0 | 1 | 5 | – |"));
+  EXPECT_THAT(experiment_markdown(rows, "tiny"),
+              HasSubstr("| `s` | 0.175 | 6 | 2 | 50 | 0 | 0 | 1 | 5 | – |"));
 
   // A repeat without packet counts (no --netns) leaves the mean unset.
   b["links"][0].erase("packets_sent");
@@ -90,14 +98,14 @@ TEST(ExperimentTable, LinkFiguresPerKindFromTheMeasuredLinks) {
 TEST(ExperimentTable, ASettingThatLostReportsSaysSoInTheChart) {
   nlohmann::json lossy = summary(10, 150, 300, 6);
   lossy["delivered"] = 9;
-  const std::vector<SettingResult> rows =
-      tabulate_experiment({"loss=0", "loss=0.5"}, {{summary(10, 100, 200, 4)}, {summary(10, 150, 300, 6), lossy}},
-                          "netns");
+  const std::vector<SettingResult> rows = tabulate_experiment(
+      {"loss=0", "loss=0.5"}, {{summary(10, 100, 200, 4)}, {summary(10, 150, 300, 6), lossy}}, "netns");
   EXPECT_TRUE(rows[0].all_delivered);
   EXPECT_FALSE(rows[1].all_delivered);
   MscrTimeline curve(2);
   curve.append(MscrRow{50.0, 0.6, {0.5, 0.7}, 3});
-  const std::string svg = experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
+  const std::string svg =
+      experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
   EXPECT_THAT(svg, HasSubstr("loss=0: all 10 reports delivered"));
   EXPECT_THAT(svg, HasSubstr("loss=0.5: 9.5 of 10.0 reports delivered"));
 }
@@ -113,11 +121,12 @@ TEST(ExperimentChart, NumericSweepGivesTheDelayAxis) {
   const ExperimentAxis policy = experiment_axis({"sn.policy"}, {{"bfs"}, {"xy_sweep"}});
   EXPECT_EQ(policy.x, (std::vector<double>{0.0, 1.0}));
   EXPECT_THAT(policy.label, HasSubstr("setting"));
-  const std::vector<SettingResult> rows =
-      tabulate_experiment({"loss=0", "loss=0.5"}, {{summary(10, 100, 200, 4)}, {summary(10, 150, 300, 6)}}, "emulated");
+  const std::vector<SettingResult> rows = tabulate_experiment(
+      {"loss=0", "loss=0.5"}, {{summary(10, 100, 200, 4)}, {summary(10, 150, 300, 6)}}, "emulated");
   MscrTimeline curve(2);
   curve.append(MscrRow{50.0, 0.6, {0.5, 0.7}, 3});
-  const std::string svg = experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
+  const std::string svg =
+      experiment_svg(rows, {curve, curve}, experiment_axis({"loss"}, {{"0"}, {"0.5"}}), "tiny");
   EXPECT_THAT(svg, HasSubstr("MSCR per setting"));
   EXPECT_THAT(svg, HasSubstr("loss=0.5: all 10 reports delivered"));
   EXPECT_THAT(svg, HasSubstr("covernet-plot-area-mscr"));

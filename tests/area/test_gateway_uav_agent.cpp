@@ -114,11 +114,11 @@ TEST(GatewayUavAgent, PatrolsTheSubAreaCentres) {
     return probe.position_at(static_cast<double>(k) * c.dt);
   };
   EXPECT_NEAR(distance(at(0), {256, 256, 0}), 0.0, 1e-9);
-  EXPECT_NEAR(distance(at(103), {513.5, 256, 0}), 0.0, 1e-9);    // t = 51.5 on leg 0
-  EXPECT_NEAR(distance(at(205), {768, 256.5, 0}), 0.0, 1e-9);    // t = 102.5 on leg 1
+  EXPECT_NEAR(distance(at(103), {513.5, 256, 0}), 0.0, 1e-9);          // t = 51.5 on leg 0
+  EXPECT_NEAR(distance(at(205), {768, 256.5, 0}), 0.0, 1e-9);          // t = 102.5 on leg 1
   EXPECT_NEAR(distance(at(615), {256, 768 - 0.3 * 5, 0}), 0.0, 1e-6);  // t = 307.5 on leg 3
   EXPECT_NEAR(distance(at(820), {256 + 0.4 * 5, 256, 0}), 0.0, 1e-6);  // t = 410: lap 2
-  EXPECT_NEAR(distance(at(1024), {768, 256, 0}), 0.0, 1e-6);     // t = 512: five legs
+  EXPECT_NEAR(distance(at(1024), {768, 256, 0}), 0.0, 1e-6);           // t = 512: five legs
   // Every leg is published once, to every SN, at the step whose look-ahead enters it.
   ASSERT_GE(published.size(), 9u);
   for (std::size_t i = 0; i < published.size(); ++i) {
@@ -189,8 +189,7 @@ TEST(GatewayUavAgent, RelaysAtOnceAndAcksTheSnInRange) {
   EXPECT_TRUE(of_type<BundleTransfer>(run_step(gn, 2, 0.5).outbox).empty());
   EXPECT_EQ(of_type<BundleTransfer>(run_step(gn, 3, 0.5).outbox).size(), 1u);
   // The gateway's ack releases it.
-  const StepOutput done =
-      run_step(gn, 4, 0.5, {Envelope{"gateway", "gn0", 0, 2.0, CustodyAck{{b.id}}}});
+  const StepOutput done = run_step(gn, 4, 0.5, {Envelope{"gateway", "gn0", 0, 2.0, CustodyAck{{b.id}}}});
   EXPECT_TRUE(done.finished);
   EXPECT_EQ(done.counters.held, 0u);
   EXPECT_EQ(done.counters.retransmissions, 1u);
@@ -204,8 +203,9 @@ TEST(GatewayUavAgent, NoAckToAnSnOutOfRangeOrUnknown) {
   c.sn_link.range = 100.0;
   GatewayUavAgent gn(c, store, contacts);
   run_step(gn, 0, 0.5, {sn_hover("sn0", {100, 100, 0})});  // 582 m away
-  const StepOutput out = run_step(gn, 1, 0.5, {transfer("sn0", report("sn0", 0)),
-                                               transfer("sn1", report("sn1", 0))});  // sn1 never heard of
+  const StepOutput out =
+      run_step(gn, 1, 0.5,
+               {transfer("sn0", report("sn0", 0)), transfer("sn1", report("sn1", 0))});  // sn1 never heard of
   EXPECT_TRUE(of_type<CustodyAck>(out.outbox).empty());
   // Custody was taken all the same and the bundles move on.
   EXPECT_EQ(of_type<BundleTransfer>(out.outbox).size(), 2u);

@@ -54,7 +54,8 @@ std::vector<BundleId> acked(const StepOutput& out) {
   std::vector<BundleId> ids;
   for (const Envelope& e : out.outbox) {
     EXPECT_EQ(e.to, "gateway");
-    if (const auto* a = std::get_if<CustodyAck>(&e.payload)) ids.insert(ids.end(), a->ids.begin(), a->ids.end());
+    if (const auto* a = std::get_if<CustodyAck>(&e.payload))
+      ids.insert(ids.end(), a->ids.begin(), a->ids.end());
   }
   return ids;
 }
@@ -71,8 +72,9 @@ struct Station {
 
 TEST(GroundStationAgent, CountsEachOriginSeqOnce) {
   Station s;
-  const StepOutput a = run_step(s.gs, 1, {report("sn0", 0, 0.5, 0.5), report("sn0", 0, 0.5, 0.5),
-                                          report("sn0", 1, 1.5, 0.5), report("sn1", 0, 3.5, 3.5)});
+  const StepOutput a = run_step(s.gs, 1,
+                                {report("sn0", 0, 0.5, 0.5), report("sn0", 0, 0.5, 0.5),
+                                 report("sn0", 1, 1.5, 0.5), report("sn1", 0, 3.5, 3.5)});
   EXPECT_EQ(s.gs.delivered(), 3u);
   EXPECT_EQ(a.counters.delivered, 3u);
   EXPECT_EQ(a.counters.duplicates_dropped, 1u);
@@ -122,7 +124,7 @@ TEST(GroundStationAgent, TimelineRowOnlyWhenMscrChanges) {
   run_step(s.gs, 2, {report("sn0", 1, 0.6, 0.7)});  // same finest block: no change
   run_step(s.gs, 3, {});
   run_step(s.gs, 4, {report("sn0", 2, 1.5, 0.5), report("sn1", 0, 1.25, 0.25)});  // sibling block
-  run_step(s.gs, 5, {report("sn1", 1, 3.0, 3.0)});  // another level-1 block
+  run_step(s.gs, 5, {report("sn1", 1, 3.0, 3.0)});                                // another level-1 block
   const std::vector<MscrRow>& rows = s.gs.timeline().rows();
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_DOUBLE_EQ(rows[0].t, 0.5);
@@ -177,8 +179,7 @@ TEST(GroundStationAgent, RestoresMscrAndTimelineFromItsLog) {
     Station s(&log);
     run_step(s.gs, 1, {report("sn0", 0, 0.5, 0.5)});
     run_step(s.gs, 2, {report("sn0", 1, 0.6, 0.7)});  // no change: no row
-    run_step(s.gs, 4, {report("sn0", 2, 1.5, 0.5), report("sn1", 0, 3.5, 3.5),
-                       report("bad", 0, 1.0, 1.0)});
+    run_step(s.gs, 4, {report("sn0", 2, 1.5, 0.5), report("sn1", 0, 3.5, 3.5), report("bad", 0, 1.0, 1.0)});
     run_step(s.gs, 9, {report("sn1", 1, 2.5, 0.5)});
     ASSERT_EQ(s.gs.timeline().rows().size(), 3u);
     EXPECT_EQ(log.size(), 5u);
@@ -234,8 +235,8 @@ TEST(GroundStationAgent, RejectedCountSurvivesARestart) {
     SqliteBundleStore store(dir.file("ground_station.db"));
     ReportLog log(dir.file("ground_station-reports.db"));
     GroundStationAgent gs(small_config(), store, contacts, &log);
-    run_step(gs, 1, {report("intruder", 0, 1.0, 1.0), report("sn0", 0, 0.5, 0.5),
-                     report("sn0", 1, -1.0, 0.5)});
+    run_step(gs, 1,
+             {report("intruder", 0, 1.0, 1.0), report("sn0", 0, 0.5, 0.5), report("sn0", 1, -1.0, 0.5)});
     ASSERT_EQ(gs.rejected(), 2u);
   }
   SqliteBundleStore store(dir.file("ground_station.db"));

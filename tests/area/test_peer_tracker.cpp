@@ -29,7 +29,7 @@ TEST(PeerTracker, InterpolatesTheLatestSegmentAndClampsOutsideIt) {
   ASSERT_TRUE(peers.knows("gn0"));
   EXPECT_EQ(*peers.position_at("gn0", 15.0), (Vec3{50, 25, 0}));
   EXPECT_EQ(*peers.position_at("gn0", 20.0), (Vec3{100, 50, 0}));
-  EXPECT_EQ(*peers.position_at("gn0", 5.0), (Vec3{0, 0, 0}));     // before: its start
+  EXPECT_EQ(*peers.position_at("gn0", 5.0), (Vec3{0, 0, 0}));      // before: its start
   EXPECT_EQ(*peers.position_at("gn0", 99.0), (Vec3{100, 50, 0}));  // after: its end
   EXPECT_EQ(peers.known_until("gn0"), 20.0);
 }

@@ -88,11 +88,22 @@ TEST(SensingPlan, DispatchMatchesPolicyFunctions) {
 TEST(SensingPlan, XySweepSmallGridsByHand) {
   EXPECT_EQ(xy_sweep_points(kOrigin, 8.0, 1), centres(8.0, {{0, 0}}));
   EXPECT_EQ(xy_sweep_points(kOrigin, 8.0, 2), centres(4.0, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
-  EXPECT_EQ(xy_sweep_points(kOrigin, 8.0, 4),
-            centres(2.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0},
-                          {3, 1}, {2, 1}, {1, 1}, {0, 1},
-                          {0, 2}, {1, 2}, {2, 2}, {3, 2},
-                          {3, 3}, {2, 3}, {1, 3}, {0, 3}}));
+  EXPECT_EQ(xy_sweep_points(kOrigin, 8.0, 4), centres(2.0, {{0, 0},
+                                                            {1, 0},
+                                                            {2, 0},
+                                                            {3, 0},
+                                                            {3, 1},
+                                                            {2, 1},
+                                                            {1, 1},
+                                                            {0, 1},
+                                                            {0, 2},
+                                                            {1, 2},
+                                                            {2, 2},
+                                                            {3, 2},
+                                                            {3, 3},
+                                                            {2, 3},
+                                                            {1, 3},
+                                                            {0, 3}}));
   EXPECT_EQ(xy_sweep_points(kOrigin, 9.0, 3),
             centres(3.0, {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 2}, {1, 2}, {2, 2}}));
 }
@@ -101,17 +112,27 @@ TEST(SensingPlan, EddySweepSmallGridsByHand) {
   EXPECT_EQ(eddy_sweep_points(kOrigin, 8.0, 1), centres(8.0, {{0, 0}}));
   EXPECT_EQ(eddy_sweep_points(kOrigin, 8.0, 2), centres(4.0, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
   EXPECT_EQ(eddy_sweep_points(kOrigin, 9.0, 3),
-            centres(3.0, {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1},
-                          {1, 1}}));
-  EXPECT_EQ(eddy_sweep_points(kOrigin, 8.0, 4),
-            centres(2.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}, {3, 3}, {2, 3},
-                          {1, 3}, {0, 3}, {0, 2}, {0, 1},
-                          {1, 1}, {2, 1}, {2, 2}, {1, 2}}));
+            centres(3.0, {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}, {1, 1}}));
+  EXPECT_EQ(eddy_sweep_points(kOrigin, 8.0, 4), centres(2.0, {{0, 0},
+                                                              {1, 0},
+                                                              {2, 0},
+                                                              {3, 0},
+                                                              {3, 1},
+                                                              {3, 2},
+                                                              {3, 3},
+                                                              {2, 3},
+                                                              {1, 3},
+                                                              {0, 3},
+                                                              {0, 2},
+                                                              {0, 1},
+                                                              {1, 1},
+                                                              {2, 1},
+                                                              {2, 2},
+                                                              {1, 2}}));
   EXPECT_EQ(eddy_sweep_points(kOrigin, 10.0, 5),
-            centres(2.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {4, 2}, {4, 3},
-                          {4, 4}, {3, 4}, {2, 4}, {1, 4}, {0, 4}, {0, 3}, {0, 2}, {0, 1},
-                          {1, 1}, {2, 1}, {3, 1}, {3, 2}, {3, 3}, {2, 3}, {1, 3}, {1, 2},
-                          {2, 2}}));
+            centres(2.0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {4, 2}, {4, 3}, {4, 4},
+                          {3, 4}, {2, 4}, {1, 4}, {0, 4}, {0, 3}, {0, 2}, {0, 1}, {1, 1}, {2, 1},
+                          {3, 1}, {3, 2}, {3, 3}, {2, 3}, {1, 3}, {1, 2}, {2, 2}}));
 }
 
 TEST(SensingPlan, SweepsVisitEveryBlockOnceThroughAdjacentBlocks) {
@@ -163,12 +184,12 @@ TEST(SensingPlan, BfsSmallGridsByHand) {
   EXPECT_EQ(bfs_points(kOrigin, 8.0, 2),
             (std::vector<Vec3>{{4, 4, 0}, {2, 2, 0}, {6, 2, 0}, {6, 6, 0}, {2, 6, 0}}));
   const std::vector<Vec3> m4 = {
-      {4, 4, 0},                                                   // depth 1
-      {2, 2, 0}, {6, 2, 0}, {6, 6, 0}, {2, 6, 0},                  // depth 2
-      {1, 1, 0}, {3, 1, 0}, {3, 3, 0}, {1, 3, 0},                  // depth 3, quadrant (0,0)
-      {5, 1, 0}, {7, 1, 0}, {7, 3, 0}, {5, 3, 0},                  //          quadrant (W/2,0)
-      {5, 5, 0}, {7, 5, 0}, {7, 7, 0}, {5, 7, 0},                  //          quadrant (W/2,H/2)
-      {1, 5, 0}, {3, 5, 0}, {3, 7, 0}, {1, 7, 0},                  //          quadrant (0,H/2)
+      {4, 4, 0},                                   // depth 1
+      {2, 2, 0}, {6, 2, 0}, {6, 6, 0}, {2, 6, 0},  // depth 2
+      {1, 1, 0}, {3, 1, 0}, {3, 3, 0}, {1, 3, 0},  // depth 3, quadrant (0,0)
+      {5, 1, 0}, {7, 1, 0}, {7, 3, 0}, {5, 3, 0},  //          quadrant (W/2,0)
+      {5, 5, 0}, {7, 5, 0}, {7, 7, 0}, {5, 7, 0},  //          quadrant (W/2,H/2)
+      {1, 5, 0}, {3, 5, 0}, {3, 7, 0}, {1, 7, 0},  //          quadrant (0,H/2)
   };
   EXPECT_EQ(bfs_points(kOrigin, 8.0, 4), m4);
 }

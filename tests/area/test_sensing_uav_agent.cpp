@@ -106,8 +106,7 @@ Drive drive(const SensingUavConfig& config, Vec3 gn, std::uint64_t max_steps, bo
         d.transfers.push_back(
             {k, t->bundle, exact_position ? std::optional<Vec3>(d.position[k]) : std::nullopt});
         if (ack) {
-          mail[k + 2].push_back(
-              Envelope{"gn0", config.id, ack_seq++, 0.0, CustodyAck{{t->bundle.id}}});
+          mail[k + 2].push_back(Envelope{"gn0", config.id, ack_seq++, 0.0, CustodyAck{{t->bundle.id}}});
         }
       } else if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
         d.telemetry.emplace_back(k, *tel);
@@ -270,8 +269,8 @@ TEST(SensingUavAgent, FixedIntermittentFliesToTheGnWithABatchAndBack) {
   auto has_segment = [&](Vec3 from, Vec3 to, double t0, double t1, const std::string& activity) {
     for (const auto& [k, tel] : d.telemetry) {
       const MotionSegment& m = tel.motion;
-      if (distance(m.from, from) < 1e-9 && distance(m.to, to) < 1e-9 &&
-          std::abs(m.t_begin - t0) < 1e-9 && (t1 == kInf ? m.t_end == kInf : std::abs(m.t_end - t1) < 1e-9)) {
+      if (distance(m.from, from) < 1e-9 && distance(m.to, to) < 1e-9 && std::abs(m.t_begin - t0) < 1e-9 &&
+          (t1 == kInf ? m.t_end == kInf : std::abs(m.t_end - t1) < 1e-9)) {
         EXPECT_EQ(tel.activity, activity);
         EXPECT_EQ(tel.role, "sn");
         return true;

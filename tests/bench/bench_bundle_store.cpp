@@ -24,8 +24,7 @@ using covernet::core::SqliteBundleStore;
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "covernet-bench-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / "covernet-bench-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
     path_ = pattern;
   }

@@ -39,8 +39,8 @@ std::vector<MotionSegment> random_walk(std::size_t n) {
   double t = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double a = angle(rng);
-    Vec3 q{std::clamp(p.x + 5.0 * std::cos(a), 0.0, kField),
-           std::clamp(p.y + 5.0 * std::sin(a), 0.0, kField), 0.0};
+    Vec3 q{std::clamp(p.x + 5.0 * std::cos(a), 0.0, kField), std::clamp(p.y + 5.0 * std::sin(a), 0.0, kField),
+           0.0};
     out.push_back({t, t + 5.0, p, q});
     p = q;
     t += 5.0;

@@ -80,6 +80,10 @@ void BM_RopesKmeans(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points.size());
   state.counters["ropes"] = static_cast<double>(ropes);
 }
-BENCHMARK(BM_RopesKmeans)->Args({98, 75})->Args({98, 25})->ArgNames({"points", "q_percent"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RopesKmeans)
+    ->Args({98, 75})
+    ->Args({98, 25})
+    ->ArgNames({"points", "q_percent"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -63,8 +63,8 @@ void BM_ScatterNaive(benchmark::State& state) {
       std::vector<ScatterPoint> rest;
       for (const std::size_t o : gp.unselected())
         if (o != c) rest.push_back(v[o]);
-      sum += 0.5 * std::log(naive_conditional_variance(k, p, placed) /
-                            naive_conditional_variance(k, p, rest));
+      sum +=
+          0.5 * std::log(naive_conditional_variance(k, p, placed) / naive_conditional_variance(k, p, rest));
     }
     benchmark::DoNotOptimize(sum);
   }

@@ -72,16 +72,36 @@ void BM_MiGreedy(benchmark::State& state, bool lazy) {
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_SmiGreedy, lazy, true)
-    ->Args({5, 12})->Args({10, 12})->Args({10, 50})->Args({20, 12})->Args({20, 50})
-    ->ArgNames({"grid", "sensors"})->Unit(benchmark::kMillisecond);
+    ->Args({5, 12})
+    ->Args({10, 12})
+    ->Args({10, 50})
+    ->Args({20, 12})
+    ->Args({20, 50})
+    ->ArgNames({"grid", "sensors"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
-    ->Args({5, 12})->Args({10, 12})->Args({10, 50})
-    ->ArgNames({"grid", "sensors"})->Unit(benchmark::kMillisecond);
+    ->Args({5, 12})
+    ->Args({10, 12})
+    ->Args({10, 50})
+    ->ArgNames({"grid", "sensors"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
-    ->Args({20, 12})->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
+    ->Args({20, 12})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_MiGreedy, lazy, true)
-    ->Args({5, 12})->Args({20, 50})->Args({50, 12})->Args({50, 200})
-    ->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
+    ->Args({5, 12})
+    ->Args({20, 50})
+    ->Args({50, 12})
+    ->Args({50, 200})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
-    ->Args({5, 12})->Args({20, 50})->Args({50, 12})
-    ->ArgNames({"grid", "sensors"})->Iterations(1)->Unit(benchmark::kMillisecond);
+    ->Args({5, 12})
+    ->Args({20, 50})
+    ->Args({50, 12})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);

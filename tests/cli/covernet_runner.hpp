@@ -38,8 +38,8 @@ class ScratchCleanup : public ::testing::Environment {
 
 // A scratch folder for one test binary run, named after `tag` and the pid.
 inline std::filesystem::path scratch_dir(const std::string& tag) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("covernet-" + tag + "-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("covernet-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -270,8 +270,7 @@ TYPED_TEST_P(BundleStoreContract, ManySmallBatchesInARow) {
     }
   }
   ASSERT_EQ(held.size(), 4u * 8);  // steps 2, 9, 16, 23, 30, 37, 44 and 49
-  this->expect_state_durable(held, {{"sn0", 0}, {"sn0", 4 * 48}},
-                             {{"sn0", 4 * 45}, {"sn0", 4 * 45 + 3}});
+  this->expect_state_durable(held, {{"sn0", 0}, {"sn0", 4 * 48}}, {{"sn0", 4 * 45}, {"sn0", 4 * 45 + 3}});
 }
 
 // Random operations, batches, rollbacks and reopens against a plain model.
@@ -295,8 +294,7 @@ TYPED_TEST_P(BundleStoreContract, MatchesAModelUnderRandomOperations) {
     const int r = pick(100);
     if (r < 45) {
       const auto id = random_id();
-      const double lifetime =
-          pick(4) == 0 ? std::numeric_limits<double>::infinity() : 1.0 + pick(30);
+      const double lifetime = pick(4) == 0 ? std::numeric_limits<double>::infinity() : 1.0 + pick(30);
       const auto b = make_bundle(id.origin, id.seq, now, lifetime);
       const bool expected = !model.seen.contains(id);
       if (expected) {
@@ -372,8 +370,8 @@ TYPED_TEST_P(BundleStoreContract, AgentStateCommitsWithTheBatch) {
   EXPECT_EQ(this->store->agent_state(), std::optional<std::string>("{\"step\":1}"));
 }
 
-REGISTER_TYPED_TEST_SUITE_P(BundleStoreContract, AgentStateCommitsWithTheBatch, StartsEmpty, PutTakesCustody, PutRefusesAHeldId,
-                            ReleaseKeepsTheIdSeen, RefusesADuplicateAfterRelease,
+REGISTER_TYPED_TEST_SUITE_P(BundleStoreContract, AgentStateCommitsWithTheBatch, StartsEmpty, PutTakesCustody,
+                            PutRefusesAHeldId, ReleaseKeepsTheIdSeen, RefusesADuplicateAfterRelease,
                             ReleaseOfAnUnknownIdIsANoOp, HeldIsOrderedByOriginThenSeq,
                             KeepsEveryFieldBitForBit, ExpireDropsOnlyBundlesPastTheirLifetime,
                             PeakCountsTheLargestHeldSize, CommittedBatchKeepsAllItsChanges,

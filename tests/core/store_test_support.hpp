@@ -30,8 +30,7 @@ namespace covernet::test {
 class TempDir {
  public:
   TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "covernet-test-XXXXXX").string();
+    std::string pattern = (std::filesystem::temp_directory_path() / "covernet-test-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) {
       throw std::system_error(errno, std::generic_category(), "mkdtemp " + pattern);
     }
@@ -74,8 +73,7 @@ inline void run_child_then_sigkill(const std::function<void()>& body) {
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
-      << "child did not die of SIGKILL; exit status "
-      << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+      << "child did not die of SIGKILL; exit status " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
 }
 
 inline bool same_bits(double a, double b) {
@@ -96,8 +94,7 @@ inline bool same_bits(const core::Bundle& a, const core::Bundle& b) {
 inline ::testing::AssertionResult same_bundles(const std::vector<core::Bundle>& actual,
                                                const std::vector<core::Bundle>& expected) {
   if (actual.size() != expected.size()) {
-    return ::testing::AssertionFailure()
-           << actual.size() << " bundles, expected " << expected.size();
+    return ::testing::AssertionFailure() << actual.size() << " bundles, expected " << expected.size();
   }
   for (std::size_t i = 0; i < actual.size(); ++i) {
     if (!same_bits(actual[i], expected[i])) {

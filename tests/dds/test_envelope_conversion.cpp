@@ -12,7 +12,8 @@
 using namespace covernet;
 
 TEST(EnvelopeConversion, ScatterCommandRoundTrips) {
-  const core::Envelope e{"ground_station", "uav1", 4, 9.5, core::ScatterCommand{7, 12, core::Vec3{2.0, 2.0, 0.0}}};
+  const core::Envelope e{"ground_station", "uav1", 4, 9.5,
+                         core::ScatterCommand{7, 12, core::Vec3{2.0, 2.0, 0.0}}};
   const msg::Envelope wire = dds::to_idl(e, 19);
   EXPECT_EQ(wire.body()._d(), msg::SCATTER_COMMAND_MSG);
   EXPECT_EQ(wire.body().scatter_command().drone(), "uav1");

@@ -16,7 +16,8 @@ namespace msg = covernet::msg;
 
 namespace {
 
-msg::Envelope envelope(const std::string& from, const std::string& to, std::uint64_t step, std::uint64_t seq) {
+msg::Envelope envelope(const std::string& from, const std::string& to, std::uint64_t step,
+                       std::uint64_t seq) {
   msg::Envelope e;
   e.from(from);
   e.to(to);

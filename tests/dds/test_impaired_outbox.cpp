@@ -37,7 +37,8 @@ msg::Envelope envelope(const std::string& to, std::uint64_t seq) {
   return dds::to_idl(core::Envelope{"gateway", to, seq, 1.0, core::CustodyAck{{{"sn0", seq}}}}, 2);
 }
 
-std::vector<std::uint64_t> take_seqs(dds::Reader<msg::Envelope>& reader, std::size_t n, std::chrono::seconds timeout) {
+std::vector<std::uint64_t> take_seqs(dds::Reader<msg::Envelope>& reader, std::size_t n,
+                                     std::chrono::seconds timeout) {
   std::vector<std::uint64_t> seqs;
   const auto deadline = Clock::now() + timeout;
   while (seqs.size() < n && Clock::now() < deadline) {
@@ -65,7 +66,8 @@ struct Bus {
   dds::Reader<msg::Envelope> reader;
   explicit Bus(const std::string& topic)
       : writer(sender, topic, dds::reliable_stream()), reader(receiver, topic, dds::reliable_stream()) {
-    if (!writer.wait_for_matched(1, 20s) || !reader.wait_for_matched(1, 20s)) throw std::runtime_error("no match");
+    if (!writer.wait_for_matched(1, 20s) || !reader.wait_for_matched(1, 20s))
+      throw std::runtime_error("no match");
   }
 };
 
@@ -85,7 +87,11 @@ TEST(ImpairedOutbox, ABandwidthCapHoldsAnEnvelopeForSizeOverRateInLinkOrder) {
   Bus bus(topic_for_test());
   dds::ImpairedOutbox out(bus.writer);
   // 1000 bytes/s towards gn0 only: 600 bytes take 0.6 s, the next 600 queue behind them.
-  out.impair([](const std::string& to) { return core::TransportImpairment{0.0, to == "gn0" ? 1000.0 : 0.0}; }, 1);
+  out.impair(
+      [](const std::string& to) {
+        return core::TransportImpairment{0.0, to == "gn0" ? 1000.0 : 0.0};
+      },
+      1);
   const auto planned = Clock::now();
   EXPECT_TRUE(out.plan(envelope("gn0", 0), 600));
   EXPECT_TRUE(out.plan(envelope("gn0", 1), 600));
@@ -109,7 +115,8 @@ TEST(ImpairedOutbox, PacketLossDelaysAreTheSameForTheSameSeed) {
     out.impair(lossy, seed);
     std::vector<bool> held;
     // One envelope per link: a link's envelopes queue behind its first held one.
-    for (std::uint64_t i = 0; i < 200; ++i) held.push_back(out.plan(envelope("gn" + std::to_string(i), i), 100));
+    for (std::uint64_t i = 0; i < 200; ++i)
+      held.push_back(out.plan(envelope("gn" + std::to_string(i), i), 100));
     return held;
   };
   const std::vector<bool> a = decisions(42);

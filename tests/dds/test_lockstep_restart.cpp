@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
+#include "core/lockstep/published_steps_log.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/outbox.hpp"
-#include "core/lockstep/published_steps_log.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
@@ -76,7 +76,8 @@ class ScriptedAgent final : public core::Agent {
 // One agent "process": participant, host and its thread.
 class Incarnation {
  public:
-  Incarnation(const std::string& id, std::optional<std::uint64_t> resumed, Observed* seen, core::PublishedStepsLog* log)
+  Incarnation(const std::string& id, std::optional<std::uint64_t> resumed, Observed* seen,
+              core::PublishedStepsLog* log)
       : participant_(std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = id})),
         agent_(id, resumed, seen),
         host_(*participant_, agent_, dds::ClockMode::lockstep) {

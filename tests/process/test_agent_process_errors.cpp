@@ -29,8 +29,8 @@ std::string area_scenario() { return std::string(COVERNET_TEST_SCENARIO_DIR) + "
 TEST(AgentProcessErrors, AnIdThatIsNotOfThisRoleExitsTwo) {
   const auto run_dir = scratch() / "wrong-id";
   const CommandResult r = run_program(
-      COVERNET_SN_BIN, "--scenario " + quoted(area_scenario()) + " --id gn0 --run-dir " + quoted(run_dir.string()),
-      scratch());
+      COVERNET_SN_BIN,
+      "--scenario " + quoted(area_scenario()) + " --id gn0 --run-dir " + quoted(run_dir.string()), scratch());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.out + r.err, HasSubstr("'gn0' is not a sn of this mission"));
   EXPECT_FALSE(std::filesystem::exists(run_dir / "stores" / "gn0.db")) << "no store is opened for a wrong id";
@@ -47,8 +47,8 @@ TEST(AgentProcessErrors, ABadScenarioExitsTwoNamingTheKey) {
   yaml.replace(yaml.find(speed), speed.size(), "sn: {policy: bfs, speed: -3");
   std::ofstream(bad) << yaml;
   const CommandResult r = run_program(
-      COVERNET_SN_BIN, "--scenario " + quoted(bad.string()) + " --id sn0 --run-dir " + quoted(scratch().string()),
-      scratch());
+      COVERNET_SN_BIN,
+      "--scenario " + quoted(bad.string()) + " --id sn0 --run-dir " + quoted(scratch().string()), scratch());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.out + r.err, HasSubstr("speed"));
 }
@@ -63,10 +63,10 @@ TEST(AgentProcessErrors, AScenarioOfAnotherKindIsRefusedByTheRole) {
 }
 
 TEST(AgentProcessErrors, AMissingScenarioFileExitsTwo) {
-  const CommandResult r = run_program(COVERNET_GROUND_STATION_BIN,
-                                      "--scenario /nonexistent/x.yaml --id ground_station --run-dir " +
-                                          quoted(scratch().string()),
-                                      scratch());
+  const CommandResult r = run_program(
+      COVERNET_GROUND_STATION_BIN,
+      "--scenario /nonexistent/x.yaml --id ground_station --run-dir " + quoted(scratch().string()),
+      scratch());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.out + r.err, HasSubstr("/nonexistent/x.yaml"));
 }

@@ -25,8 +25,8 @@ std::optional<int> parse(std::vector<std::string> args, const char* role, AgentP
 // --scenario must name a readable file (the options check it before anything starts).
 std::string scenario_file() {
   static const std::string path = [] {
-    const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                    ("covernet-options-" + std::to_string(::getpid()) + ".yaml");
+    const std::filesystem::path p =
+        std::filesystem::temp_directory_path() / ("covernet-options-" + std::to_string(::getpid()) + ".yaml");
     std::ofstream(p) << "name: x\n";
     return p.string();
   }();
@@ -35,7 +35,8 @@ std::string scenario_file() {
 
 TEST(AgentProcessOptions, ReadsTheCommonFlags) {
   AgentProcessOptions o;
-  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "sn1", "--run-dir", "/tmp/r", "--mode", "realtime"}, "sn", o),
+  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "sn1", "--run-dir", "/tmp/r", "--mode", "realtime"},
+                  "sn", o),
             std::nullopt);
   EXPECT_EQ(o.role, "sn");
   EXPECT_EQ(o.scenario_path, scenario_file());
@@ -47,8 +48,8 @@ TEST(AgentProcessOptions, ReadsTheCommonFlags) {
 
 TEST(AgentProcessOptions, TheGroundStationTakesADashboardAddress) {
   AgentProcessOptions o;
-  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "ground_station", "--run-dir", "r", "--http", "127.0.0.1:0",
-                   "--linger", "3"},
+  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "ground_station", "--run-dir", "r", "--http",
+                   "127.0.0.1:0", "--linger", "3"},
                   "ground_station", o),
             std::nullopt);
   ASSERT_TRUE(o.http.has_value());
@@ -60,12 +61,16 @@ TEST(AgentProcessOptions, TheGroundStationTakesADashboardAddress) {
 TEST(AgentProcessOptions, BadFlagsExitTwo) {
   AgentProcessOptions o;
   EXPECT_EQ(parse({"--id", "sn0", "--run-dir", "r"}, "sn", o), 2);  // no --scenario
-  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "sn0", "--run-dir", "r", "--mode", "fast"}, "sn", o), 2);
-  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "sn0", "--run-dir", "r", "--http", "1.2.3.4:80"}, "sn", o), 2)
+  EXPECT_EQ(
+      parse({"--scenario", scenario_file(), "--id", "sn0", "--run-dir", "r", "--mode", "fast"}, "sn", o), 2);
+  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "sn0", "--run-dir", "r", "--http", "1.2.3.4:80"},
+                  "sn", o),
+            2)
       << "only the ground station serves a dashboard";
-  EXPECT_EQ(parse({"--scenario", scenario_file(), "--id", "ground_station", "--run-dir", "r", "--http", "nonsense"},
-                  "ground_station", o),
-            2);
+  EXPECT_EQ(
+      parse({"--scenario", scenario_file(), "--id", "ground_station", "--run-dir", "r", "--http", "nonsense"},
+            "ground_station", o),
+      2);
   EXPECT_EQ(parse({"--help"}, "gn", o), 0);
 }
 

@@ -33,7 +33,8 @@ struct Harness {
     std::vector<Envelope> inbox;
     for (; step <= last; ++step) {
       StepInput in{step, 0.5 * static_cast<double>(step), inbox};
-      if (step == lose_cam1_at) in.inbox.push_back(Envelope{kClockSender, "cam0", 0, in.time, AgentLost{"cam1"}});
+      if (step == lose_cam1_at)
+        in.inbox.push_back(Envelope{kClockSender, "cam0", 0, in.time, AgentLost{"cam1"}});
       out = agent.step(in);
       inbox.clear();
       CustodyAck ack;
@@ -117,9 +118,10 @@ TEST(RopeCameraAgent, ALossElsewhereChangesNothing) {
   MemoryBundleStore store;
   ContactModel contacts(1);
   RopeCameraAgent agent(config(), store, contacts);
-  const StepOutput out =
-      agent.step(StepInput{0, 0.0, {Envelope{kClockSender, "cam0", 0, 0.0, AgentLost{"cam2"}},
-                                    Envelope{"gateway", "cam0", 0, 0.0, AgentLost{"cam1"}}}});
+  const StepOutput out = agent.step(StepInput{0,
+                                              0.0,
+                                              {Envelope{kClockSender, "cam0", 0, 0.0, AgentLost{"cam2"}},
+                                               Envelope{"gateway", "cam0", 0, 0.0, AgentLost{"cam1"}}}});
   EXPECT_TRUE(agent.guarding().empty());  // cam2's rope misses ours; only the clock declares losses
   EXPECT_EQ(out.counters.rejected, 1u);
 }

@@ -31,7 +31,8 @@ CoverageRow row(double t, double h1, std::uint64_t observations) {
   return r;
 }
 // A station state with `rows` so far and C_u = `c` for every point.
-RopewayState station_state(const RopewayScenario& s, const std::vector<CoverageRow>& rows, double t, double c) {
+RopewayState station_state(const RopewayScenario& s, const std::vector<CoverageRow>& rows, double t,
+                           double c) {
   RopewayState st;
   st.t = t;
   st.coverage.assign(s.points.size(), c);
@@ -127,7 +128,8 @@ TEST_F(RopewayDashboardFeedTest, AFinalStateBeyondTheLastRowIsOneMoreCoverageEve
   const json j = state(hub);
   ASSERT_EQ(j["coverage_history"].size(), 2u);
   EXPECT_DOUBLE_EQ(j["coverage"]["t"].get<double>(), 60.0);
-  const CoverageScores expect = evaluate_coverage_functions(std::vector<double>(s.points.size(), 0.5), s.quotas);
+  const CoverageScores expect =
+      evaluate_coverage_functions(std::vector<double>(s.points.size(), 0.5), s.quotas);
   EXPECT_DOUBLE_EQ(j["coverage"]["h"][0].get<double>(), expect.h1_mean);
   EXPECT_DOUBLE_EQ(j["coverage"]["h"][4].get<double>(), expect.h5_quota_shortfall);
   EXPECT_DOUBLE_EQ(j["point_coverage"]["c"][3].get<double>(), 0.5);

@@ -11,9 +11,9 @@
 
 #include "core/coverage/quota_coverage.hpp"
 #include "core/mission/mission_kind.hpp"
+#include "core/scenario/scenario_error.hpp"
 #include "ropeway/ropeway_output.hpp"
 #include "ropeway/ropeway_simulation.hpp"
-#include "core/scenario/scenario_error.hpp"
 #include "scenario_error_from.hpp"
 
 using namespace covernet::core;
@@ -31,8 +31,8 @@ std::string error_of(const std::string& text) {
 }
 
 std::string scenario(const std::string& extra = "", double horizon = 120.0) {
-  return "kind: ropeway\nplan:\n  map: map1-grid.csv\n  q: 0.75\ntime:\n  horizon: " + std::to_string(horizon) +
-         "\n" + extra;
+  return "kind: ropeway\nplan:\n  map: map1-grid.csv\n  q: 0.75\ntime:\n  horizon: " +
+         std::to_string(horizon) + "\n" + extra;
 }
 
 RopewaySimulationResult simulate(const RopewayScenario& s, bool skip_idle = true) {
@@ -67,10 +67,12 @@ TEST(RopewayScenario, BadInputNamesTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(scenario("coverage:\n  quota: 1.5\n")).find("coverage.quota"), std::string::npos);
   EXPECT_NE(error_of("kind: ropeway\nplan:\n  map: nowhere.csv\n").find("plan.map"), std::string::npos);
-  EXPECT_NE(error_of("kind: ropeway\nplan:\n  map: map1-grid.csv\n  q: 2\n").find("plan.q"), std::string::npos);
-  EXPECT_NE(error_of(scenario("faults:\n  - {action: kill, target: ground_station, at: 5, restart_after: 1}\n"))
-                .find("ground station cannot be killed"),
+  EXPECT_NE(error_of("kind: ropeway\nplan:\n  map: map1-grid.csv\n  q: 2\n").find("plan.q"),
             std::string::npos);
+  EXPECT_NE(
+      error_of(scenario("faults:\n  - {action: kill, target: ground_station, at: 5, restart_after: 1}\n"))
+          .find("ground station cannot be killed"),
+      std::string::npos);
   // Only a camera may stay dead; the gateway must come back.
   EXPECT_NE(error_of(scenario("faults:\n  - {action: kill, target: gateway, at: 5}\n")).find("restart_after"),
             std::string::npos);
@@ -129,7 +131,8 @@ TEST(RopewayMission, SkippingIdleStepsChangesNothing) {
   const RopewaySimulationResult every = simulate(s, false);
   EXPECT_EQ(skip.coverage, every.coverage);
   ASSERT_EQ(skip.rows.size(), every.rows.size());
-  for (std::size_t i = 0; i < skip.rows.size(); ++i) EXPECT_EQ(coverage_csv_row(skip.rows[i]), coverage_csv_row(every.rows[i]));
+  for (std::size_t i = 0; i < skip.rows.size(); ++i)
+    EXPECT_EQ(coverage_csv_row(skip.rows[i]), coverage_csv_row(every.rows[i]));
   EXPECT_LT(skip.run.steps_executed, every.run.steps_executed);
 }
 

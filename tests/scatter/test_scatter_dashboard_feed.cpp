@@ -14,7 +14,8 @@ using nlohmann::json;
 
 namespace {
 ScatterScenario small_scenario() {
-  return load_scatter_scenario_file(COVERNET_SOURCE_DIR "/tests/integration/scenarios/small-scatter-two-drones.yaml");
+  return load_scatter_scenario_file(COVERNET_SOURCE_DIR
+                                    "/tests/integration/scenarios/small-scatter-two-drones.yaml");
 }
 json state(DashboardHub& hub) {
   hub.flush();

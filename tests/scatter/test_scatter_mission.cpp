@@ -9,8 +9,8 @@
 #include <set>
 
 #include "core/mission/mission_kind.hpp"
-#include "scatter/scatter_simulation.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "scatter/scatter_simulation.hpp"
 #include "scenario_error_from.hpp"
 
 using namespace covernet::core;
@@ -42,7 +42,8 @@ TEST(ScatterScenario, DefaultsAreThePaperSetting) {
 }
 
 TEST(ScatterScenario, ShippedScenariosLoad) {
-  const ScatterScenario paper = load_scatter_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml");
+  const ScatterScenario paper =
+      load_scatter_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml");
   EXPECT_EQ(paper.sensors, 12);
   EXPECT_EQ(paper.drone_count(), 1);
   const ScatterScenario two =
@@ -50,24 +51,30 @@ TEST(ScatterScenario, ShippedScenariosLoad) {
   EXPECT_EQ(two.drone_count(), 2);
   EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml"),
             MissionKind::scatter);
-  EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/area-bfs-mobile.yaml"), MissionKind::area);
+  EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/area-bfs-mobile.yaml"),
+            MissionKind::area);
 }
 
 TEST(ScatterScenario, BadKeysAndValuesNameTheKeyAndRange) {
-  EXPECT_NE(error_of("kind: scatter\nplaner: {method: smi}\n").find("unknown key 'planer'"), std::string::npos);
-  EXPECT_NE(error_of("kind: scatter\ngrid: {size: 0}\n").find("grid.size: must be in [1, 30]"), std::string::npos);
+  EXPECT_NE(error_of("kind: scatter\nplaner: {method: smi}\n").find("unknown key 'planer'"),
+            std::string::npos);
+  EXPECT_NE(error_of("kind: scatter\ngrid: {size: 0}\n").find("grid.size: must be in [1, 30]"),
+            std::string::npos);
   EXPECT_NE(error_of("kind: scatter\nplanner: {sensors: 26}\n").find("planner.sensors: must be in [1, 25]"),
             std::string::npos);
   EXPECT_NE(error_of("kind: scatter\nplanner: {method: best}\n").find("planner.method: must be one of"),
             std::string::npos);
   EXPECT_NE(error_of("kind: scatter\nlanding: {alpha_x: -1}\n").find("landing.alpha_x"), std::string::npos);
-  EXPECT_NE(error_of("kind: scatter\ndrones: {count: 2, homes: [[0, -2]]}\n").find("drones.homes: needs one home per drone"),
+  EXPECT_NE(error_of("kind: scatter\ndrones: {count: 2, homes: [[0, -2]]}\n")
+                .find("drones.homes: needs one home per drone"),
             std::string::npos);
-  EXPECT_NE(error_of("kind: scatter\ndrones: {homes: [[0, -2, 1]]}\n").find("drones.homes[0]: must be a point"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("kind: scatter\ndrones: {homes: [[0, -2, 1]]}\n").find("drones.homes[0]: must be a point"),
+      std::string::npos);
   EXPECT_NE(error_of("kind: scatter\ndrones: {speed: 0}\n").find("drones.speed"), std::string::npos);
   EXPECT_NE(error_of("kind: area\n").find("kind"), std::string::npos);
-  EXPECT_NE(error_of("kind: scatter\ngp: {epsilon: 0.01}\ngrid: {size: 10}\n").find("gp.epsilon"), std::string::npos);
+  EXPECT_NE(error_of("kind: scatter\ngp: {epsilon: 0.01}\ngrid: {size: 10}\n").find("gp.epsilon"),
+            std::string::npos);
 }
 
 TEST(ScatterScenario, FaultsTargetTheDronesAndTheGroundStation) {
@@ -83,10 +90,12 @@ TEST(ScatterScenario, FaultsTargetTheDronesAndTheGroundStation) {
   std::vector<std::string> started;
   for (const AgentSpec& a : mission.agents()) started.push_back(a.id);
   EXPECT_EQ(s.agent_ids(), started);
-  const std::string unknown = error_of("kind: scatter\nfaults: [{action: kill, target: gn0, at: 1, restart_after: 1}]\n");
+  const std::string unknown =
+      error_of("kind: scatter\nfaults: [{action: kill, target: gn0, at: 1, restart_after: 1}]\n");
   EXPECT_NE(unknown.find("faults[0].target"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("uav0"), std::string::npos) << unknown;
-  EXPECT_NE(error_of("kind: scatter\ntime: {limit: 10}\nfaults: [{action: kill, target: uav0, at: 11, restart_after: 1}]\n")
+  EXPECT_NE(error_of("kind: scatter\ntime: {limit: 10}\nfaults: [{action: kill, target: uav0, at: 11, "
+                     "restart_after: 1}]\n")
                 .find("faults[0].at"),
             std::string::npos);
 }
@@ -178,11 +187,13 @@ TEST(ScatterMission, StopsAtTheTimeLimit) {
 }
 
 TEST(ScatterDropCsv, RoundTripsExactly) {
-  ScatterDrop d{3, "uav1", 7, Vec3{1.0, 2.0, 0.0}, Vec3{0.1 + 0.2, -1.0 / 3.0, 0.0}, 0.123456789012345678,
-                1.0 / 7.0, 12.5};
+  ScatterDrop d{
+      3,         "uav1", 7, Vec3{1.0, 2.0, 0.0}, Vec3{0.1 + 0.2, -1.0 / 3.0, 0.0}, 0.123456789012345678,
+      1.0 / 7.0, 12.5};
   const auto back = scatter_drops_from_csv(scatter_drops_csv({d, d}));
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0], d);
   EXPECT_THROW(scatter_drops_from_csv("t,mscr\n"), std::runtime_error);
-  EXPECT_THROW(scatter_drops_from_csv(scatter_drop_csv_header() + "1,uav0,x,0,0,0,0,0,0,0\n"), std::runtime_error);
+  EXPECT_THROW(scatter_drops_from_csv(scatter_drop_csv_header() + "1,uav0,x,0,0,0,0,0,0,0\n"),
+               std::runtime_error);
 }

@@ -7,9 +7,9 @@
 
 #include <variant>
 
-#include "scatter/scatter_drone_agent.hpp"
 #include "core/dtn/memory_bundle_store.hpp"
 #include "scatter/planner/mi_greedy.hpp"
+#include "scatter/scatter_drone_agent.hpp"
 
 using namespace covernet::core;
 
@@ -101,8 +101,8 @@ TEST(ScatterPlannerAgent, RejectsDropsItDidNotCommandAndStrangers) {
   MemoryBundleStore store;
   ScatterPlannerAgent planner(config(2), store);
   planner.step(at(1, {waiting("uav0")}));
-  const StepOutput out = planner.step(at(3, {drop("uav0", 7, Vec3{}), drop("uav1", 0, Vec3{}, 1),
-                                             waiting("intruder")}));
+  const StepOutput out =
+      planner.step(at(3, {drop("uav0", 7, Vec3{}), drop("uav1", 0, Vec3{}, 1), waiting("intruder")}));
   EXPECT_EQ(out.counters.rejected, 3u);
   EXPECT_TRUE(planner.drops().empty());
 }
@@ -134,9 +134,12 @@ TEST(ScatterPlannerAgent, AssignsIdleDronesInOrderToDistinctTargets) {
 TEST(ScatterPlannerAgent, ResumesWithTheSameGpAndAssignments) {
   const auto run = [](ScatterPlannerAgent& p, std::uint64_t from) {
     std::vector<ScatterCommand> out;
-    if (from <= 1) for (auto& c : commands(p.step(at(1, {waiting("uav0"), waiting("uav1")})))) out.push_back(c);
-    if (from <= 5) for (auto& c : commands(p.step(at(5, {drop("uav0", 0, Vec3{1.8, 2.3, 0.0})})))) out.push_back(c);
-    if (from <= 9) for (auto& c : commands(p.step(at(9, {waiting("uav0", 2)})))) out.push_back(c);
+    if (from <= 1)
+      for (auto& c : commands(p.step(at(1, {waiting("uav0"), waiting("uav1")})))) out.push_back(c);
+    if (from <= 5)
+      for (auto& c : commands(p.step(at(5, {drop("uav0", 0, Vec3{1.8, 2.3, 0.0})})))) out.push_back(c);
+    if (from <= 9)
+      for (auto& c : commands(p.step(at(9, {waiting("uav0", 2)})))) out.push_back(c);
     return out;
   };
   for (ScatterMethod method : kScatterMethods) {

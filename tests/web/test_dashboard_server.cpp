@@ -103,7 +103,8 @@ TEST(DashboardServer, AReconnectingClientGetsAFreshSnapshot) {
   DashboardServer server(hub);
   const HttpAddress bound = server.start(any_port());
   auto has_snapshot = [](const std::string& s) {
-    return s.find("event: snapshot") != std::string::npos && s.find("\n\n", s.find("event: snapshot")) != std::string::npos;
+    return s.find("event: snapshot") != std::string::npos &&
+           s.find("\n\n", s.find("event: snapshot")) != std::string::npos;
   };
   const std::string first = read_stream(bound.port, has_snapshot);
   EXPECT_THAT(first, HasSubstr("event: snapshot\nid: 0\n"));

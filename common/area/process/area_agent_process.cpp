@@ -10,12 +10,12 @@
 
 #include "area/area_mission.hpp"
 #include "area/ground_station_agent.hpp"
+#include "area/process/ground_station_dashboard.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/report_log.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/mscr_status_publisher.hpp"
 #include "dds/participant.hpp"
-#include "area/process/ground_station_dashboard.hpp"
 #include "process/hosted_agent.hpp"
 
 namespace covernet::process {
@@ -53,11 +53,13 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
     host.impair_transport(
         [&mission, id = o.id](const std::string& to) {
           const core::LinkSpec* link = mission.link_between(id, to);
-          return link ? core::TransportImpairment{link->packet_loss, link->bandwidth} : core::TransportImpairment{};
+          return link ? core::TransportImpairment{link->packet_loss, link->bandwidth}
+                      : core::TransportImpairment{};
         },
         core::mix64(mission.scenario().seed ^ core::stable_hash(o.id)));
   };
-  std::optional<GroundStationResources> station_resources = host_unless_ground_station(mission, o, stop, configure);
+  std::optional<GroundStationResources> station_resources =
+      host_unless_ground_station(mission, o, stop, configure);
   if (!station_resources) return;
   core::SqliteBundleStore& store = *station_resources->store;
   const dds::Participant& participant = *station_resources->participant;
@@ -81,8 +83,8 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   host.stop_when(&stop);
   host.run();
   dashboard.finish(o.linger_s, &stop);
-  spdlog::info("{}: delivered {}, rejected {}, final MSCR {:.6f}", o.id, station.delivered(), station.rejected(),
-               station.mscr().mscr());
+  spdlog::info("{}: delivered {}, rejected {}, final MSCR {:.6f}", o.id, station.delivered(),
+               station.rejected(), station.mscr().mscr());
 }
 
 }  // namespace covernet::process

@@ -8,7 +8,8 @@
 
 namespace covernet::process {
 
-GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission, const dds::Participant& participant,
+GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission,
+                                               const dds::Participant& participant,
                                                const core::GroundStationAgent& station,
                                                const std::filesystem::path& run_dir,
                                                const std::optional<core::HttpAddress>& http)
@@ -31,7 +32,8 @@ GroundStationDashboard::~GroundStationDashboard() {
 void GroundStationDashboard::after_step(const std::vector<core::MscrRow>& new_rows) {
   const auto& accepted = station_.accepted();
   if (accepted.size() > reports_seen_) {
-    feed_.on_reports(std::vector<core::LoggedReport>(accepted.begin() + static_cast<std::ptrdiff_t>(reports_seen_), accepted.end()));
+    feed_.on_reports(std::vector<core::LoggedReport>(
+        accepted.begin() + static_cast<std::ptrdiff_t>(reports_seen_), accepted.end()));
     reports_seen_ = accepted.size();
   }
   feed_.on_mscr_rows(new_rows);

@@ -11,10 +11,10 @@
 #include <memory>
 #include <optional>
 
-#include "area/ground_station_agent.hpp"
 #include "area/area_dashboard_feed.hpp"
-#include "core/dashboard/http_address.hpp"
 #include "area/area_mission.hpp"
+#include "area/ground_station_agent.hpp"
+#include "core/dashboard/http_address.hpp"
 #include "process/link_packets_watcher.hpp"
 #include "process/station_dashboard.hpp"
 

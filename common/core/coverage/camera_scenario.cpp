@@ -34,8 +34,7 @@ struct Position {
 Position read_position(const YamlReader& r) {
   const auto xyz = r.as<std::vector<double>>();
   if (xyz.size() != 2 && xyz.size() != 3) {
-    r.fail("expected a position [x, y] or [x, y, z], got " + std::to_string(xyz.size()) +
-           " numbers");
+    r.fail("expected a position [x, y] or [x, y, z], got " + std::to_string(xyz.size()) + " numbers");
   }
   return {{xyz[0], xyz[1], xyz.size() == 3 ? xyz[2] : 0.0}, xyz.size() == 3};
 }
@@ -71,8 +70,7 @@ ScenarioCamera read_camera(YamlReader& r, std::size_t index, std::map<std::strin
   std::string id = read_id(r, index, ids);
   const double range = r.require<double>("range", ValueRange::positive());
   r.allow("speed");  // read below, once the waypoints tell whether it is needed
-  const std::string repeat_text =
-      r.optional_choice("repeat", {"none", "loop", "back_and_forth"}, "none");
+  const std::string repeat_text = r.optional_choice("repeat", {"none", "loop", "back_and_forth"}, "none");
   const RepeatMode repeat = *parse_repeat_mode(repeat_text);
   const double start = r.optional<double>("start", 0.0, ValueRange::non_negative());
 
@@ -102,8 +100,7 @@ CameraScenario read_camera_scenario(YamlReader root) {
   if (auto kind = root.optional_child("kind")) {
     const auto value = kind->as<std::string>();
     if (value != kCameraScenarioKind) {
-      kind->fail(std::string("this reader takes kind '") + kCameraScenarioKind + "', got '" +
-                 value + "'");
+      kind->fail(std::string("this reader takes kind '") + kCameraScenarioKind + "', got '" + value + "'");
     }
   }
   s.name = root.optional<std::string>("name", "");
@@ -128,10 +125,9 @@ CameraScenario read_camera_scenario(YamlReader root) {
     } else if (p.has("quota")) {
       point.quota = p.require<double>("quota", ValueRange::unit());
     } else {
-      throw ScenarioError(p.path() + ".quota",
-                          "missing required key 'quota' in " + p.path() +
-                              " (or set 'default_quota' at top level)",
-                          p.line());
+      throw ScenarioError(
+          p.path() + ".quota",
+          "missing required key 'quota' in " + p.path() + " (or set 'default_quota' at top level)", p.line());
     }
     s.points.push_back(std::move(point));
   }

@@ -70,8 +70,7 @@ CameraTrajectory::CameraTrajectory(std::vector<Waypoint> waypoints, double speed
     }
     // back_and_forth walks each leg back too; it keeps the speed of the leg's
     // lower-index end. A loop's closing leg belongs to the last waypoint.
-    const bool backwards =
-        repeat_ == RepeatMode::back_and_forth && visits[k + 1] + 1 == visits[k];
+    const bool backwards = repeat_ == RepeatMode::back_and_forth && visits[k + 1] + 1 == visits[k];
     const Waypoint& leg_owner = backwards ? next : here;
     const double v = leg_owner.leg_speed.value_or(speed_);
     const double length = distance(here.position, next.position);

@@ -37,8 +37,8 @@ class CameraTrajectory {
   // Before `start_time` the camera waits at the first waypoint. Throws
   // std::invalid_argument for no waypoints, speeds <= 0, negative dwell or
   // start, or non-finite values.
-  CameraTrajectory(std::vector<Waypoint> waypoints, double speed,
-                   RepeatMode repeat = RepeatMode::none, double start_time = 0.0);
+  CameraTrajectory(std::vector<Waypoint> waypoints, double speed, RepeatMode repeat = RepeatMode::none,
+                   double start_time = 0.0);
 
   // Contiguous segments from t = 0 to `horizon` (the last one cut at the
   // horizon); hovers are stationary segments. Throws std::length_error beyond

@@ -70,8 +70,8 @@ std::vector<double> CoverageEvaluator::coverage(double horizon) const {
   return out;
 }
 
-std::vector<double> coverage_ratios(const std::vector<Vec3>& points,
-                                    const std::vector<CameraPath>& cameras, double horizon) {
+std::vector<double> coverage_ratios(const std::vector<Vec3>& points, const std::vector<CameraPath>& cameras,
+                                    double horizon) {
   CoverageEvaluator evaluator(points);
   for (const CameraPath& camera : cameras) evaluator.add_segments(camera.segments, camera.range);
   return evaluator.coverage(horizon);

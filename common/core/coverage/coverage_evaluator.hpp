@@ -51,7 +51,7 @@ struct CameraPath {
 };
 
 // C_u over [0, horizon] for every point, in input order.
-std::vector<double> coverage_ratios(const std::vector<Vec3>& points,
-                                    const std::vector<CameraPath>& cameras, double horizon);
+std::vector<double> coverage_ratios(const std::vector<Vec3>& points, const std::vector<CameraPath>& cameras,
+                                    double horizon);
 
 }  // namespace covernet::core

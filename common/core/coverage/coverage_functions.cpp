@@ -13,9 +13,8 @@ void check_unit_values(const std::vector<double>& values, const char* what) {
   if (values.empty()) throw std::invalid_argument("coverage functions: no monitoring points");
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!(values[i] >= 0.0 && values[i] <= 1.0)) {
-      throw std::invalid_argument(std::string("coverage functions: ") + what + "[" +
-                                  std::to_string(i) + "] must be in [0, 1], got " +
-                                  std::to_string(values[i]));
+      throw std::invalid_argument(std::string("coverage functions: ") + what + "[" + std::to_string(i) +
+                                  "] must be in [0, 1], got " + std::to_string(values[i]));
     }
   }
 }
@@ -25,8 +24,7 @@ void check(const std::vector<double>& coverage, const std::vector<double>& quota
   check_unit_values(quota, "quota");
   if (coverage.size() != quota.size()) {
     throw std::invalid_argument("coverage functions: " + std::to_string(coverage.size()) +
-                                " coverage ratios but " + std::to_string(quota.size()) +
-                                " quotas");
+                                " coverage ratios but " + std::to_string(quota.size()) + " quotas");
   }
 }
 
@@ -42,8 +40,7 @@ double mean_coverage(const std::vector<double>& coverage) {
   return mean(sum, coverage.size());
 }
 
-double quota_achieved_coverage(const std::vector<double>& coverage,
-                               const std::vector<double>& quota) {
+double quota_achieved_coverage(const std::vector<double>& coverage, const std::vector<double>& quota) {
   check(coverage, quota);
   double sum = 0.0;
   for (std::size_t i = 0; i < coverage.size(); ++i) {
@@ -86,9 +83,8 @@ double quota_shortfall(const std::vector<double>& coverage, const std::vector<do
 
 CoverageScores evaluate_coverage_functions(const std::vector<double>& coverage,
                                            const std::vector<double>& quota) {
-  return {mean_coverage(coverage), quota_achieved_coverage(coverage, quota),
-          quota_deviation(coverage, quota), uncovered_reduction(coverage, quota),
-          quota_shortfall(coverage, quota)};
+  return {mean_coverage(coverage), quota_achieved_coverage(coverage, quota), quota_deviation(coverage, quota),
+          uncovered_reduction(coverage, quota), quota_shortfall(coverage, quota)};
 }
 
 std::array<double, 5> score_values(const CoverageScores& s) {

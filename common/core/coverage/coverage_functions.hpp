@@ -21,8 +21,7 @@ bool quota_achieved(double coverage, double quota);
 // H1: Σ C_u / n.
 double mean_coverage(const std::vector<double>& coverage);
 // H2: Σ C'_u / n, C' = C if C ≥ α else 0.
-double quota_achieved_coverage(const std::vector<double>& coverage,
-                               const std::vector<double>& quota);
+double quota_achieved_coverage(const std::vector<double>& coverage, const std::vector<double>& quota);
 // H3: sqrt(Σ (C_u − α_u)² / n).
 double quota_deviation(const std::vector<double>& coverage, const std::vector<double>& quota);
 // H4: Σ C''_u / n, C'' = (C − α)/(1 − α) if C ≥ α else 0; for α = 1, C'' = 1 if C ≥ 1.

@@ -20,7 +20,8 @@ DashboardEvent event_from_json_line(const std::string& line) {
     throw std::invalid_argument(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("not a JSON object");
-  if (!j.contains("seq") || !j["seq"].is_number_unsigned()) throw std::invalid_argument("'seq' missing or not a count");
+  if (!j.contains("seq") || !j["seq"].is_number_unsigned())
+    throw std::invalid_argument("'seq' missing or not a count");
   if (!j.contains("kind") || !j["kind"].is_string() || j["kind"].get<std::string>().empty()) {
     throw std::invalid_argument("'kind' missing or not a name");
   }

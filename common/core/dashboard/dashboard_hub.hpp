@@ -26,9 +26,9 @@
 namespace covernet::core {
 
 struct DashboardHubOptions {
-  std::string mode = "live";              // "live" or "replay", shown by the page
-  std::size_t client_capacity = 4096;     // frames a client may fall behind
-  std::filesystem::path log_path;         // events.jsonl to write; empty: none
+  std::string mode = "live";           // "live" or "replay", shown by the page
+  std::size_t client_capacity = 4096;  // frames a client may fall behind
+  std::filesystem::path log_path;      // events.jsonl to write; empty: none
 };
 
 class DashboardHub {

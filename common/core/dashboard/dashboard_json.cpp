@@ -6,18 +6,26 @@ namespace covernet::core {
 
 nlohmann::json xyz_json(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},         {"held", c.held},
-          {"peak_held", c.peak_held},         {"transmissions", c.transmissions},
-          {"retransmissions", c.retransmissions}, {"lost_transmissions", c.lost_transmissions},
-          {"duplicates_dropped", c.duplicates_dropped}, {"expired", c.expired},
-          {"delivered", c.delivered},         {"rejected", c.rejected}};
+  return {{"generated", c.generated},
+          {"held", c.held},
+          {"peak_held", c.peak_held},
+          {"transmissions", c.transmissions},
+          {"retransmissions", c.retransmissions},
+          {"lost_transmissions", c.lost_transmissions},
+          {"duplicates_dropped", c.duplicates_dropped},
+          {"expired", c.expired},
+          {"delivered", c.delivered},
+          {"rejected", c.rejected}};
 }
 
 nlohmann::json segment_json(const MotionSegment& m) {
-  return {{"t0", m.t_begin}, {"t1", finite_or_null(m.t_end)}, {"from", xyz_json(m.from)}, {"to", xyz_json(m.to)}};
+  return {
+      {"t0", m.t_begin}, {"t1", finite_or_null(m.t_end)}, {"from", xyz_json(m.from)}, {"to", xyz_json(m.to)}};
 }
 
 }  // namespace covernet::core

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent.hpp"
 #include "core/geometry/motion_segment.hpp"
 #include "core/geometry/vec3.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 

@@ -2,11 +2,10 @@
 // What the dashboard page shows, folded from the event stream: the mission
 // description, each agent's current motion segment and recent track, its
 // counters, the MSCR now and its history, the finest blocks sensed (with
-// when), the links' up/down state and measured figures (with a short history); for a scatter mission its recorded drops;
-// for a ropeway mission H1..H5 now and their history, the points' C_u and the
-// cameras lost. snapshot() is what a (re)connecting page
-// starts from; the page's script applies later events with the same rules
-// (common/web/assets/dashboard.js, applyEvent).
+// when), the links' up/down state and measured figures (with a short history); for a scatter mission its
+// recorded drops; for a ropeway mission H1..H5 now and their history, the points' C_u and the cameras lost.
+// snapshot() is what a (re)connecting page starts from; the page's script applies later events with the same
+// rules (common/web/assets/dashboard.js, applyEvent).
 
 #include <cstddef>
 #include <cstdint>

@@ -22,7 +22,8 @@ std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path) {
       events.push_back(event_from_json_line(line));
     } catch (const std::invalid_argument& e) {
       if (in.eof()) break;  // the last line, cut short by a kill
-      throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": not a dashboard event: " + e.what());
+      throw std::runtime_error(path.string() + ":" + std::to_string(number) +
+                               ": not a dashboard event: " + e.what());
     }
   }
   return events;

@@ -17,7 +17,8 @@ HttpAddress parse_http_address(const std::string& text) {
   std::string host = text.substr(0, colon);
   if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
   const std::string port = text.substr(colon + 1);
-  if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 || std::stoul(port) > 65535) {
+  if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5 ||
+      std::stoul(port) > 65535) {
     throw std::invalid_argument("'" + text + "': port must be a number in 0..65535");
   }
   return HttpAddress{host, static_cast<std::uint16_t>(std::stoul(port))};

@@ -9,7 +9,8 @@ namespace covernet::core {
 nlohmann::json to_json(const std::vector<LinkPackets>& links) {
   nlohmann::json out = nlohmann::json::array();
   for (const LinkPackets& l : links) {
-    out.push_back({{"link", l.link}, {"a", l.a}, {"b", l.b}, {"packets_sent", l.sent}, {"packets_dropped", l.dropped}});
+    out.push_back(
+        {{"link", l.link}, {"a", l.a}, {"b", l.b}, {"packets_sent", l.sent}, {"packets_dropped", l.dropped}});
   }
   return out;
 }
@@ -19,8 +20,9 @@ std::vector<LinkPackets> link_packets_from_json(const nlohmann::json& j) {
   std::vector<LinkPackets> links;
   try {
     for (const nlohmann::json& l : j) {
-      links.push_back({l.at("link").get<std::string>(), l.at("a").get<std::string>(), l.at("b").get<std::string>(),
-                       l.at("packets_sent").get<std::uint64_t>(), l.at("packets_dropped").get<std::uint64_t>()});
+      links.push_back({l.at("link").get<std::string>(), l.at("a").get<std::string>(),
+                       l.at("b").get<std::string>(), l.at("packets_sent").get<std::uint64_t>(),
+                       l.at("packets_dropped").get<std::uint64_t>()});
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("link packets: ") + e.what());
@@ -62,7 +64,9 @@ nlohmann::json with_packets(nlohmann::json links, const std::vector<LinkPackets>
       l["link"] = p.link;
       l["packets_sent"] = p.sent;
       l["packets_dropped"] = p.dropped;
-      l["packet_loss"] = p.sent == 0 ? nlohmann::json() : nlohmann::json(static_cast<double>(p.dropped) / static_cast<double>(p.sent));
+      l["packet_loss"] = p.sent == 0
+                             ? nlohmann::json()
+                             : nlohmann::json(static_cast<double>(p.dropped) / static_cast<double>(p.sent));
     }
   }
   return links;

@@ -7,7 +7,9 @@ namespace covernet::core {
 
 namespace {
 
-nlohmann::json number_or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+nlohmann::json number_or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
 
 // Nearest-rank percentile of a non-empty sorted list.
 double percentile(const std::vector<double>& sorted, double p) {
@@ -69,8 +71,8 @@ void LinkQualityTracker::on_transfer(const std::string& from, const std::string&
   if (from == bundle.id.origin) note_custody(from, bundle.id, bundle.created);
 }
 
-void LinkQualityTracker::on_ack(const std::string& from, const std::string& to, const std::vector<BundleId>& ids,
-                                double t) {
+void LinkQualityTracker::on_ack(const std::string& from, const std::string& to,
+                                const std::vector<BundleId>& ids, double t) {
   const auto link = link_of(to, from);
   if (!link) return;
   for (const BundleId& id : ids) {

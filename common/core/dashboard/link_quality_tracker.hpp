@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/step/agent.hpp"
 #include "core/dashboard/link_packets.hpp"
+#include "core/step/agent.hpp"
 #include "core/step/bundle.hpp"
 
 namespace covernet::core {
@@ -36,8 +36,8 @@ struct LinkQuality {
   std::uint64_t duplicates = 0;       // copies b received of a bundle it already had
   std::uint64_t held = 0;             // bundles a holds now
   std::uint64_t peak_held = 0;
-  std::uint64_t custody_passed = 0;   // bundles b took custody of
-  std::optional<double> delay_p50;    // sim seconds from a having a bundle to b's custody ack
+  std::uint64_t custody_passed = 0;  // bundles b took custody of
+  std::optional<double> delay_p50;   // sim seconds from a having a bundle to b's custody ack
   std::optional<double> delay_p95;
   std::optional<LinkPackets> packets;  // --netns only
   // dropped / sent of the real packets, if any were sent.

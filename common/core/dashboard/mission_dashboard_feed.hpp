@@ -11,9 +11,9 @@
 #include <mutex>
 #include <string>
 
+#include "core/dashboard/dashboard_hub.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/messages.hpp"
-#include "core/dashboard/dashboard_hub.hpp"
 
 namespace covernet::core {
 

@@ -40,6 +40,8 @@ std::string sse_comment(std::string_view text) {
   return out;
 }
 
-std::string sse_retry(std::uint32_t milliseconds) { return "retry: " + std::to_string(milliseconds) + "\n\n"; }
+std::string sse_retry(std::uint32_t milliseconds) {
+  return "retry: " + std::to_string(milliseconds) + "\n\n";
+}
 
 }  // namespace covernet::core

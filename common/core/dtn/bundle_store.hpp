@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/step/bundle.hpp"
 #include "core/dtn/store_batch.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

@@ -22,7 +22,7 @@ struct Outage {
 
 struct LinkSpec {
   double range = std::numeric_limits<double>::infinity();  // up iff distance <= range
-  double loss = 0.0;                                        // P(transmission lost)
+  double loss = 0.0;                                       // P(transmission lost)
   std::vector<Outage> outages;
   // Transport-level impairments: applied to real packets by `covernet run`
   // (DDS retransmits underneath), never by this model.
@@ -43,8 +43,8 @@ class ContactModel {
 
   // `message_key` identifies what is sent (e.g. a bundle id hash); `step`
   // separates retransmissions of the same message.
-  bool lost(const LinkSpec& link, const std::string& from, const std::string& to,
-            std::uint64_t message_key, std::uint64_t step) const;
+  bool lost(const LinkSpec& link, const std::string& from, const std::string& to, std::uint64_t message_key,
+            std::uint64_t step) const;
 
   std::uint64_t seed() const { return seed_; }
 

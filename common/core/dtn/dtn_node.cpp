@@ -27,12 +27,12 @@ DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, AckTimeout ac
 // only with measured ack timeouts, so a fixed timer's state is as it always was.
 void DtnNode::save_agent_state(const std::string& state) {
   nlohmann::json dtn{{"in_flight", timer_.save_flights()},
-                           {"transmissions", transmissions_},
-                           {"retransmissions", retransmissions_},
-                           {"lost", lost_},
-                           {"duplicates", duplicates_},
-                           {"expired", expired_},
-                           {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
+                     {"transmissions", transmissions_},
+                     {"retransmissions", retransmissions_},
+                     {"lost", lost_},
+                     {"duplicates", duplicates_},
+                     {"expired", expired_},
+                     {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
   if (!timer_.links().empty()) dtn["round_trips"] = timer_.save_links();
   store_.save_agent_state("{\"agent\":" + state + ",\"dtn\":" + dtn.dump() + "}");
   agent_state_ = state;
@@ -106,8 +106,8 @@ void DtnNode::send_acks(Outbox& out, std::uint64_t step, double t, const LinkLoo
   acks_owed_.clear();
 }
 
-void DtnNode::forward(Outbox& out, const std::string& next_hop, const LinkSpec& link,
-                      std::uint64_t step, double t) {
+void DtnNode::forward(Outbox& out, const std::string& next_hop, const LinkSpec& link, std::uint64_t step,
+                      double t) {
   for (const auto& [id, bundle] : held_) {
     if (timer_.in_flight(id) && !timer_.due(id, step)) continue;
     if (timer_.transmit(id, next_hop, step)) ++retransmissions_;
@@ -140,9 +140,7 @@ std::uint64_t DtnNode::next_forwarding_step(const LinkSpec& link, double dt, std
   return next;
 }
 
-std::uint64_t DtnNode::next_timeout_step() const {
-  return timer_.next_due_step();
-}
+std::uint64_t DtnNode::next_timeout_step() const { return timer_.next_due_step(); }
 
 void DtnNode::add_counters(AgentCounters& c) const {
   c.held = held_.size();

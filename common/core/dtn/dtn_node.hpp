@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
+#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
-#include "core/step/outbox.hpp"
-#include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/retransmission_timer.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/outbox.hpp"
 
 namespace covernet::core {
 
@@ -39,8 +39,7 @@ class DtnNode {
   void send_acks(Outbox& out, std::uint64_t step, double t, const LinkLookup& link_to);
 
   // Transmits every held bundle not awaiting an ack over an up link.
-  void forward(Outbox& out, const std::string& next_hop, const LinkSpec& link, std::uint64_t step,
-               double t);
+  void forward(Outbox& out, const std::string& next_hop, const LinkSpec& link, std::uint64_t step, double t);
 
   // Releases a bundle without forwarding (the ground station consumes them).
   void consume(const BundleId& id);

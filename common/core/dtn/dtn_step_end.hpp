@@ -4,9 +4,9 @@
 // then its envelopes and its node's counters go out. The agent adds when it
 // acts next, whether it is finished and its own counters.
 
+#include "core/dtn/dtn_node.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/outbox.hpp"
-#include "core/dtn/dtn_node.hpp"
 
 namespace covernet::core {
 

@@ -5,8 +5,7 @@
 
 namespace covernet::core {
 
-MemoryBundleStore::MemoryBundleStore(const std::vector<Bundle>& held,
-                                     const std::vector<BundleId>& seen)
+MemoryBundleStore::MemoryBundleStore(const std::vector<Bundle>& held, const std::vector<BundleId>& seen)
     : seen_(seen.begin(), seen.end()) {
   for (const Bundle& b : held) {
     held_.emplace(b.id, b);

@@ -40,8 +40,7 @@ struct ReportLog::Impl {
         select_all(db,
                    "SELECT origin, seq, x_bits, y_bits, z_bits, sensed_at_bits, arrived_bits "
                    "FROM report ORDER BY arrival"),
-        count(static_cast<std::size_t>(
-            SqliteStatement(db, "SELECT count(*) FROM report").query_int64())) {}
+        count(static_cast<std::size_t>(SqliteStatement(db, "SELECT count(*) FROM report").query_int64())) {}
 
   SqliteDatabase db;
   SqliteStatement insert;
@@ -53,8 +52,7 @@ struct ReportLog::Impl {
 
   void check_usable() const {
     if (broken) {
-      throw std::runtime_error(db.path().string() +
-                               ": report log unusable: SQLite could not roll back");
+      throw std::runtime_error(db.path().string() + ": report log unusable: SQLite could not roll back");
     }
   }
 };
@@ -90,8 +88,7 @@ std::vector<LoggedReport> ReportLog::records() const {
   impl_->select_all.each_row([&](const SqliteStatement& row) {
     LoggedReport& r = out.emplace_back();
     r.id = {row.column_text(0), row.column_uint64(1)};
-    r.report.position = {row.column_double_bits(2), row.column_double_bits(3),
-                         row.column_double_bits(4)};
+    r.report.position = {row.column_double_bits(2), row.column_double_bits(3), row.column_double_bits(4)};
     r.report.sensed_at = row.column_double_bits(5);
     r.arrived = row.column_double_bits(6);
   });

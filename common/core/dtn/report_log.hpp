@@ -12,8 +12,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/step/bundle.hpp"
 #include "core/dtn/store_batch.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

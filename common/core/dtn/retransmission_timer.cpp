@@ -17,7 +17,8 @@ RttEstimator& RetransmissionTimer::link(const std::string& peer) {
 std::uint64_t RetransmissionTimer::timeout_steps(const std::string& peer) const {
   if (!timeout_.measured) return timeout_.fixed_steps;
   const auto it = links_.find(peer);
-  if (it == links_.end()) return RttEstimator(timeout_.measured->initial_steps).timeout_steps(timeout_.fixed_steps);
+  if (it == links_.end())
+    return RttEstimator(timeout_.measured->initial_steps).timeout_steps(timeout_.fixed_steps);
   return it->second.timeout_steps(timeout_.fixed_steps);
 }
 
@@ -53,7 +54,8 @@ bool RetransmissionTimer::due(const BundleId& id, std::uint64_t step) const {
 }
 
 bool RetransmissionTimer::any_due(std::uint64_t step) const {
-  return std::any_of(flights_.begin(), flights_.end(), [&](const auto& f) { return step >= deadline(f.second); });
+  return std::any_of(flights_.begin(), flights_.end(),
+                     [&](const auto& f) { return step >= deadline(f.second); });
 }
 
 std::uint64_t RetransmissionTimer::next_due_step() const {

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/dtn/ack_timeout.hpp"
-#include "core/step/bundle.hpp"
 #include "core/dtn/rtt_estimator.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

@@ -51,14 +51,16 @@ constexpr SqliteSchema kSchema{SqliteBundleStore::kApplicationId, SqliteBundleSt
 // (t_begin t_end from.xyz to.xyz range): exact, like the *_bits columns.
 std::string observation_text(const std::optional<CameraObservation>& o) {
   if (!o) return "";
-  const double values[9] = {o->motion.t_begin, o->motion.t_end, o->motion.from.x, o->motion.from.y, o->motion.from.z,
-                            o->motion.to.x,    o->motion.to.y,  o->motion.to.z,   o->range};
+  const double values[9] = {o->motion.t_begin, o->motion.t_end,  o->motion.from.x,
+                            o->motion.from.y,  o->motion.from.z, o->motion.to.x,
+                            o->motion.to.y,    o->motion.to.z,   o->range};
   std::string out;
   char buf[20];
   for (double v : values) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
-    std::snprintf(buf, sizeof buf, "%s%016llx", out.empty() ? "" : " ", static_cast<unsigned long long>(bits));
+    std::snprintf(buf, sizeof buf, "%s%016llx", out.empty() ? "" : " ",
+                  static_cast<unsigned long long>(bits));
     out += buf;
   }
   return out;
@@ -74,9 +76,10 @@ std::optional<CameraObservation> parse_observation(const std::string& text) {
     const std::uint64_t bits = std::stoull(word, nullptr, 16);
     std::memcpy(&v, &bits, sizeof v);
   }
-  return CameraObservation{MotionSegment{values[0], values[1], {values[2], values[3], values[4]},
-                                         {values[5], values[6], values[7]}},
-                           values[8]};
+  return CameraObservation{
+      MotionSegment{
+          values[0], values[1], {values[2], values[3], values[4]}, {values[5], values[6], values[7]}},
+      values[8]};
 }
 
 std::vector<Bundle> load_held(SqliteDatabase& db) {
@@ -90,8 +93,7 @@ std::vector<Bundle> load_held(SqliteDatabase& db) {
     b.destination = row.column_text(2);
     b.created = row.column_double_bits(3);
     b.lifetime = row.column_double_bits(4);
-    b.report.position = {row.column_double_bits(5), row.column_double_bits(6),
-                         row.column_double_bits(7)};
+    b.report.position = {row.column_double_bits(5), row.column_double_bits(6), row.column_double_bits(7)};
     b.report.sensed_at = row.column_double_bits(8);
     b.observation = parse_observation(row.column_text(9));
   });
@@ -143,14 +145,11 @@ struct SqliteBundleStore::Impl {
     insert_seen.bind_text(1, b.id.origin).bind_uint64(2, b.id.seq).run();
   }
 
-  void erase(const BundleId& id) {
-    delete_held.bind_text(1, id.origin).bind_uint64(2, id.seq).run();
-  }
+  void erase(const BundleId& id) { delete_held.bind_text(1, id.origin).bind_uint64(2, id.seq).run(); }
 
   void check_usable() const {
     if (broken) {
-      throw std::runtime_error(db.path().string() +
-                               ": bundle store unusable: SQLite could not roll back");
+      throw std::runtime_error(db.path().string() + ": bundle store unusable: SQLite could not roll back");
     }
   }
 
@@ -207,8 +206,7 @@ SqliteBundleStore::SqliteBundleStore(const std::filesystem::path& path)
 SqliteBundleStore::~SqliteBundleStore() = default;
 
 bool SqliteBundleStore::put(const Bundle& bundle) {
-  return impl_->change([&] { return impl_->cache.put(bundle); },
-                       [&](bool) { impl_->insert(bundle); });
+  return impl_->change([&] { return impl_->cache.put(bundle); }, [&](bool) { impl_->insert(bundle); });
 }
 
 bool SqliteBundleStore::release(const BundleId& id) {

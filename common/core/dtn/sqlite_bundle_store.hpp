@@ -18,7 +18,7 @@ namespace covernet::core {
 class SqliteBundleStore final : public BundleStore {
  public:
   static constexpr std::int32_t kApplicationId = 0x434e4253;  // "CNBS"
-  static constexpr std::int32_t kSchemaVersion = 3;  // 3: camera observations
+  static constexpr std::int32_t kSchemaVersion = 3;           // 3: camera observations
 
   // Opens the store at `path`, creating the file if absent (not its directory).
   // Throws std::runtime_error, naming the path and quoting SQLite, if it cannot

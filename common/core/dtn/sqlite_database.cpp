@@ -28,8 +28,7 @@ std::string message_for(sqlite3* db, std::string_view path, std::string_view wha
   message += db != nullptr ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
   const int primary = rc & 0xff;
   if (primary == SQLITE_BUSY) message += " (is another process using this file?)";
-  if (db != nullptr &&
-      (primary == SQLITE_CANTOPEN || primary == SQLITE_IOERR || primary == SQLITE_FULL)) {
+  if (db != nullptr && (primary == SQLITE_CANTOPEN || primary == SQLITE_IOERR || primary == SQLITE_FULL)) {
     if (const int error = sqlite3_system_errno(db); error != 0) {
       message += " (";
       message += std::strerror(error);
@@ -45,8 +44,7 @@ std::string message_for(sqlite3* db, std::string_view path, std::string_view wha
 
 SqliteDatabase::SqliteDatabase(std::filesystem::path path, const SqliteSchema& schema)
     : path_(std::move(path)) {
-  const int flags =
-      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
+  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
   const int rc = sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = message_for(db_, path_.string(), "cannot open", rc);
@@ -89,8 +87,7 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
       sqlite3_finalize(stmt);
       return value;
     }
-    const std::string message =
-        message_for(db_, path_.string(), "cannot read it as a covernet " + kind, rc);
+    const std::string message = message_for(db_, path_.string(), "cannot read it as a covernet " + kind, rc);
     sqlite3_finalize(stmt);
     throw std::runtime_error(message);
   };
@@ -100,9 +97,8 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
   const bool fresh = application_id == 0 && version == 0 && objects == 0;
   if (!fresh) {
     if (application_id != schema.application_id) {
-      throw std::runtime_error(path_.string() + ": not a covernet " + kind +
-                               " (SQLite application_id " + hex32(application_id) + ", expected " +
-                               hex32(schema.application_id) + ")");
+      throw std::runtime_error(path_.string() + ": not a covernet " + kind + " (SQLite application_id " +
+                               hex32(application_id) + ", expected " + hex32(schema.application_id) + ")");
     }
     if (version != schema.version) {
       throw std::runtime_error(path_.string() + ": covernet " + kind + " has schema version " +
@@ -116,8 +112,7 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
     std::string mode;
     wal.each_row([&](const SqliteStatement& row) { mode = row.column_text(0); });
     if (mode != "wal") {
-      throw std::runtime_error(path_.string() + ": cannot use WAL journal mode (SQLite kept '" +
-                               mode + "')");
+      throw std::runtime_error(path_.string() + ": cannot use WAL journal mode (SQLite kept '" + mode + "')");
     }
   }
   exec("PRAGMA synchronous=NORMAL");
@@ -182,8 +177,7 @@ SqliteStatement::~SqliteStatement() { sqlite3_finalize(stmt_); }
 
 void SqliteStatement::check_bind(int rc, int index) {
   if (rc != SQLITE_OK) {
-    db_->fail("binding parameter " + std::to_string(index) + " of \"" + sqlite3_sql(stmt_) + "\"",
-              rc);
+    db_->fail("binding parameter " + std::to_string(index) + " of \"" + sqlite3_sql(stmt_) + "\"", rc);
   }
 }
 
@@ -203,8 +197,7 @@ SqliteStatement& SqliteStatement::bind_double_bits(int index, double value) {
 SqliteStatement& SqliteStatement::bind_text(int index, std::string_view text) {
   // A null pointer would bind SQL NULL, so an empty view gets a real (empty) string.
   const char* data = text.data() != nullptr ? text.data() : "";
-  check_bind(sqlite3_bind_text(stmt_, index, data, static_cast<int>(text.size()), SQLITE_TRANSIENT),
-             index);
+  check_bind(sqlite3_bind_text(stmt_, index, data, static_cast<int>(text.size()), SQLITE_TRANSIENT), index);
   return *this;
 }
 
@@ -212,9 +205,8 @@ bool SqliteStatement::step_row() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  const std::string message =
-      message_for(db_->handle(), db_->path().string(),
-                  "running \"" + std::string(sqlite3_sql(stmt_)) + "\"", rc);
+  const std::string message = message_for(db_->handle(), db_->path().string(),
+                                          "running \"" + std::string(sqlite3_sql(stmt_)) + "\"", rc);
   reset();
   throw std::runtime_error(message);
 }
@@ -233,17 +225,14 @@ bool SqliteStatement::has_row() {
 std::int64_t SqliteStatement::query_int64() {
   const ResetOnExit guard{this};
   if (!step_row()) {
-    throw std::runtime_error(db_->path().string() + ": \"" + sqlite3_sql(stmt_) +
-                             "\" returned no row");
+    throw std::runtime_error(db_->path().string() + ": \"" + sqlite3_sql(stmt_) + "\" returned no row");
   }
   return column_int64(0);
 }
 
 void SqliteStatement::reset() noexcept { sqlite3_reset(stmt_); }
 
-std::int64_t SqliteStatement::column_int64(int index) const {
-  return sqlite3_column_int64(stmt_, index);
-}
+std::int64_t SqliteStatement::column_int64(int index) const { return sqlite3_column_int64(stmt_, index); }
 
 std::uint64_t SqliteStatement::column_uint64(int index) const {
   return static_cast<std::uint64_t>(column_int64(index));

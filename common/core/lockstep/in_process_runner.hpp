@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
 #include "core/lockstep/lockstep_scheduler.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 

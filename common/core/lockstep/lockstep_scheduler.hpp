@@ -43,10 +43,10 @@ class LockstepScheduler {
   struct AgentState {
     std::uint64_t next_event = 0;
     bool finished = false;
-    std::uint64_t inbox = 0;      // for the step being decided
-    std::uint64_t pending = 0;    // collected during the current step
+    std::uint64_t inbox = 0;    // for the step being decided
+    std::uint64_t pending = 0;  // collected during the current step
     bool lost = false;
-    bool woken = false;           // for the current step only
+    bool woken = false;  // for the current step only
   };
   std::vector<AgentState> state_;
   std::uint64_t limit_step_;

@@ -2,8 +2,9 @@
 
 namespace covernet::core {
 
-std::vector<Envelope> LossAnnouncer::announce(LockstepScheduler& scheduler, const std::vector<std::string>& agents,
-                                              const std::string& lost, double t) {
+std::vector<Envelope> LossAnnouncer::announce(LockstepScheduler& scheduler,
+                                              const std::vector<std::string>& agents, const std::string& lost,
+                                              double t) {
   std::vector<Envelope> out;
   std::size_t index = agents.size();
   for (std::size_t i = 0; i < agents.size(); ++i) {

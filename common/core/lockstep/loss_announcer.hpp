@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/step/messages.hpp"
 #include "core/lockstep/lockstep_scheduler.hpp"
+#include "core/step/messages.hpp"
 
 namespace covernet::core {
 

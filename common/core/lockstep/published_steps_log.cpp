@@ -22,8 +22,8 @@ CREATE TABLE logged (
 );
 )sql";
 
-constexpr SqliteSchema kSchema{PublishedStepsLog::kApplicationId, PublishedStepsLog::kSchemaVersion, "published-steps log",
-                               kCreateSql};
+constexpr SqliteSchema kSchema{PublishedStepsLog::kApplicationId, PublishedStepsLog::kSchemaVersion,
+                               "published-steps log", kCreateSql};
 
 std::string to_hex(const std::string& bytes) {
   static constexpr char digits[] = "0123456789abcdef";
@@ -79,7 +79,8 @@ struct PublishedStepsLog::Impl {
   }
 };
 
-PublishedStepsLog::PublishedStepsLog(const std::filesystem::path& path) : impl_(std::make_unique<Impl>(path)) {}
+PublishedStepsLog::PublishedStepsLog(const std::filesystem::path& path)
+    : impl_(std::make_unique<Impl>(path)) {}
 
 PublishedStepsLog::~PublishedStepsLog() = default;
 

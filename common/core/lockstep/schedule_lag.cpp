@@ -48,18 +48,16 @@ void ScheduleLag::close_steps_through(std::uint64_t step, double now_s) {
 }
 
 nlohmann::json to_json(const ScheduleLagSummary& lag) {
-  return {{"steps", lag.steps},
-          {"step_wall_ms", lag.step_wall_s * 1e3},
-          {"p50_ms", lag.p50_s * 1e3},
-          {"p99_ms", lag.p99_s * 1e3},
-          {"max_ms", lag.max_s * 1e3},
-          {"p99_steps", lag.p99_steps()},
+  return {{"steps", lag.steps},        {"step_wall_ms", lag.step_wall_s * 1e3},
+          {"p50_ms", lag.p50_s * 1e3}, {"p99_ms", lag.p99_s * 1e3},
+          {"max_ms", lag.max_s * 1e3}, {"p99_steps", lag.p99_steps()},
           {"kept_up", lag.kept_up()}};
 }
 
 std::string pace_line(const ScheduleLagSummary& lag) {
   char text[200];
-  std::snprintf(text, sizeof text, "pace     step lag p50 %.1f ms, p99 %.1f ms, max %.1f ms (a step is %.1f ms): %s\n",
+  std::snprintf(text, sizeof text,
+                "pace     step lag p50 %.1f ms, p99 %.1f ms, max %.1f ms (a step is %.1f ms): %s\n",
                 lag.p50_s * 1e3, lag.p99_s * 1e3, lag.max_s * 1e3, lag.step_wall_s * 1e3,
                 lag.kept_up() ? "kept up" : "fell behind (p99 over one step)");
   return text;

@@ -23,7 +23,7 @@ struct TransportImpairment {
 };
 
 struct TransportDelay {
-  double seconds = 0.0;     // from the send to delivery
+  double seconds = 0.0;       // from the send to delivery
   std::uint32_t repairs = 0;  // lost attempts before the one that arrived
 };
 
@@ -36,8 +36,8 @@ class TransportDelayModel {
   // The delay of an envelope of `bytes` sent at wall time `now_s` over
   // `link` (any stable name of the directed link), identified by
   // `message_key`. Calls must come in sending order per link (the cap queues).
-  TransportDelay delay(const std::string& link, const TransportImpairment& impairment, std::uint64_t message_key,
-                       std::size_t bytes, double now_s);
+  TransportDelay delay(const std::string& link, const TransportImpairment& impairment,
+                       std::uint64_t message_key, std::size_t bytes, double now_s);
 
   // Give up at this many rounds: a loss of 0.999 would otherwise take forever.
   static constexpr std::uint32_t kMaxRepairs = 64;

@@ -15,14 +15,14 @@ std::string joined(const std::vector<std::string>& items) {
 }
 }  // namespace
 
-std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& agents,
-                               double time_limit, const std::vector<std::string>& permanent_targets) {
+std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& agents, double time_limit,
+                               const std::vector<std::string>& permanent_targets) {
   std::vector<Fault> faults;
   std::vector<YamlReader> nodes = root.optional_list("faults");
   for (YamlReader node : nodes) {
     Fault f;
-    f.action = node.require_choice("action", {"kill", "freeze"}) == "kill" ? FaultAction::kill
-                                                                          : FaultAction::freeze;
+    f.action =
+        node.require_choice("action", {"kill", "freeze"}) == "kill" ? FaultAction::kill : FaultAction::freeze;
     YamlReader target = node.child("target");
     f.target = target.as<std::string>();
     if (std::find(agents.begin(), agents.end(), f.target) == agents.end()) {
@@ -51,8 +51,8 @@ std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& 
       const bool overlap = b.at < std::max(a.end(), a.at + 1e-9) && a.at < std::max(b.end(), b.at + 1e-9);
       if (overlap) {
         nodes[i].fail("overlaps faults[" + std::to_string(j) + "] on '" + b.target + "' ([" +
-                      format_number(a.at) + ", " + format_number(a.end()) + ") and [" +
-                      format_number(b.at) + ", " + format_number(b.end()) + ") s)");
+                      format_number(a.at) + ", " + format_number(a.end()) + ") and [" + format_number(b.at) +
+                      ", " + format_number(b.end()) + ") s)");
       }
     }
   }

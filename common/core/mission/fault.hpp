@@ -31,7 +31,7 @@ const char* to_string(FaultAction action);
 // on one target whose windows [at, at + duration) overlap are ScenarioErrors.
 // `permanent_targets`: agents a kill may omit `restart_after` for (killed for
 // good); for any other agent `restart_after` is required.
-std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& agents,
-                               double time_limit, const std::vector<std::string>& permanent_targets = {});
+std::vector<Fault> read_faults(YamlReader root, const std::vector<std::string>& agents, double time_limit,
+                               const std::vector<std::string>& permanent_targets = {});
 
 }  // namespace covernet::core

@@ -8,10 +8,14 @@ namespace covernet::core {
 
 const char* to_string(FaultEvent event) {
   switch (event) {
-    case FaultEvent::kill: return "kill";
-    case FaultEvent::restart: return "restart";
-    case FaultEvent::freeze: return "freeze";
-    case FaultEvent::thaw: return "thaw";
+    case FaultEvent::kill:
+      return "kill";
+    case FaultEvent::restart:
+      return "restart";
+    case FaultEvent::freeze:
+      return "freeze";
+    case FaultEvent::thaw:
+      return "thaw";
   }
   return "?";
 }

@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "core/step/agent.hpp"
 #include "core/lockstep/in_process_runner.hpp"
 #include "core/lockstep/schedule_lag.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 

@@ -29,7 +29,8 @@ Agent& SimulatedAgents::agent(const std::string& id) const {
   throw std::invalid_argument("no agent '" + id + "' in this simulation");
 }
 
-RunResult SimulatedAgents::run(double dt, std::uint64_t limit_step, const InProcessRunner::LossFn& losses) const {
+RunResult SimulatedAgents::run(double dt, std::uint64_t limit_step,
+                               const InProcessRunner::LossFn& losses) const {
   std::vector<Agent*> order;
   for (const auto& a : agents_) order.push_back(a.get());
   InProcessRunner runner(order, dt, limit_step, options_.skip_idle);

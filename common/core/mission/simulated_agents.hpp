@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/step/agent.hpp"
 #include "core/dtn/bundle_store.hpp"
-#include "core/mission/agent_spec.hpp"
 #include "core/lockstep/in_process_runner.hpp"
+#include "core/mission/agent_spec.hpp"
 #include "core/mission/simulation_options.hpp"
+#include "core/step/agent.hpp"
 
 namespace covernet::core {
 

@@ -12,8 +12,8 @@ BlockGrid::BlockGrid(double side, int depth) : side_(side), depth_(depth) {
                                 std::to_string(side));
   }
   if (depth < 1 || depth > kMaxDepth) {
-    throw std::invalid_argument("block grid: depth must be in [1, " + std::to_string(kMaxDepth) +
-                                "], got " + std::to_string(depth));
+    throw std::invalid_argument("block grid: depth must be in [1, " + std::to_string(kMaxDepth) + "], got " +
+                                std::to_string(depth));
   }
   block_size_ = side / static_cast<double>(blocks_per_edge(depth));
 }

@@ -13,17 +13,16 @@ namespace covernet::core {
 namespace {
 std::vector<double> uniform_weights(int depth) {
   if (depth < 1 || depth > BlockGrid::kMaxDepth) {
-    throw std::invalid_argument("mscr: depth must be in [1, " +
-                                std::to_string(BlockGrid::kMaxDepth) + "], got " +
-                                std::to_string(depth));
+    throw std::invalid_argument("mscr: depth must be in [1, " + std::to_string(BlockGrid::kMaxDepth) +
+                                "], got " + std::to_string(depth));
   }
   return std::vector<double>(static_cast<std::size_t>(depth), 1.0 / depth);
 }
 
 void check_weights(int depth, const std::vector<double>& weights) {
   if (weights.size() != static_cast<std::size_t>(depth)) {
-    throw std::invalid_argument("mscr: need one weight per level (" + std::to_string(depth) +
-                                "), got " + std::to_string(weights.size()));
+    throw std::invalid_argument("mscr: need one weight per level (" + std::to_string(depth) + "), got " +
+                                std::to_string(weights.size()));
   }
   for (double w : weights) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
@@ -43,8 +42,7 @@ MscrAccumulator::MscrAccumulator(int depth, std::vector<double> weights)
     : depth_(depth), weights_(std::move(weights)) {
   if (depth < 1 || depth > BlockGrid::kMaxDepth) uniform_weights(depth);  // throws
   check_weights(depth_, weights_);
-  uniform_ = std::all_of(weights_.begin(), weights_.end(),
-                         [&](double w) { return w == weights_.front(); });
+  uniform_ = std::all_of(weights_.begin(), weights_.end(), [&](double w) { return w == weights_.front(); });
   sensed_.resize(static_cast<std::size_t>(depth_) + 1);
   sensed_count_.assign(static_cast<std::size_t>(depth_) + 1, 0);
   for (int level = 1; level <= depth_; ++level) {
@@ -83,8 +81,7 @@ double MscrAccumulator::recompute_from_counts() const {
 
 double MscrAccumulator::level_ratio(int level) const {
   if (level < 1 || level > depth_) throw std::out_of_range("mscr: level out of range");
-  return static_cast<double>(sensed_count_[level]) /
-         static_cast<double>(BlockGrid::blocks_at(level));
+  return static_cast<double>(sensed_count_[level]) / static_cast<double>(BlockGrid::blocks_at(level));
 }
 
 std::vector<double> MscrAccumulator::level_ratios() const {

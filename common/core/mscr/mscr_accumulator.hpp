@@ -33,9 +33,9 @@ class MscrAccumulator {
 
  private:
   int depth_;
-  std::vector<double> weights_;                      // index level-1
-  std::vector<std::vector<std::uint8_t>> sensed_;    // index level, then linear block
-  std::vector<std::uint64_t> sensed_count_;          // index level
+  std::vector<double> weights_;                    // index level-1
+  std::vector<std::vector<std::uint8_t>> sensed_;  // index level, then linear block
+  std::vector<std::uint64_t> sensed_count_;        // index level
   double recompute_from_counts() const;
 
   double mscr_ = 0.0;

@@ -13,8 +13,7 @@ namespace covernet::core {
 
 namespace {
 
-constexpr const char* kFont =
-    "system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif";
+constexpr const char* kFont = "system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif";
 constexpr double kTickFont = 11.0;
 constexpr double kLegendFont = 12.0;
 // Pixel coordinates are rounded to hundredths and clamped so that the exact
@@ -89,7 +88,8 @@ std::string tick_label(double v, TickStep step) {
 // Centipixels to "12.3": exact, locale-free, no trailing zeros.
 std::string centi(long long c) {
   std::string out = c < 0 ? "-" : "";
-  const unsigned long long a = c < 0 ? static_cast<unsigned long long>(-c) : static_cast<unsigned long long>(c);
+  const unsigned long long a =
+      c < 0 ? static_cast<unsigned long long>(-c) : static_cast<unsigned long long>(c);
   out += std::to_string(a / 100);
   const unsigned long long frac = a % 100;
   if (frac != 0) {
@@ -195,13 +195,11 @@ std::string series_colour(const Series& s, std::size_t index) {
 
 void check_series(const Series& s) {
   if (s.x.size() != s.y.size()) {
-    throw std::invalid_argument("svg chart: series '" + s.name + "' has " +
-                                std::to_string(s.x.size()) + " x values but " +
-                                std::to_string(s.y.size()) + " y values");
+    throw std::invalid_argument("svg chart: series '" + s.name + "' has " + std::to_string(s.x.size()) +
+                                " x values but " + std::to_string(s.y.size()) + " y values");
   }
   if (!s.errors.empty() && s.errors.size() != s.y.size()) {
-    throw std::invalid_argument("svg chart: series '" + s.name +
-                                "' needs no error bars or one per point");
+    throw std::invalid_argument("svg chart: series '" + s.name + "' needs no error bars or one per point");
   }
 }
 
@@ -244,9 +242,8 @@ std::string line_path(const PixelPoints& p, Interpolation interpolation) {
 }  // namespace
 
 const std::vector<std::string>& chart_palette() {
-  static const std::vector<std::string> palette = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2",
-                                                   "#59a14f", "#edc948", "#b07aa1", "#ff9da7",
-                                                   "#9c755f", "#bab0ac"};
+  static const std::vector<std::string> palette = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
+                                                   "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
   return palette;
 }
 
@@ -256,8 +253,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks_with(lo, hi, choose_step(lo, hi, target));
 }
 
-std::vector<std::size_t> essential_points(const std::vector<double>& x,
-                                          const std::vector<double>& y,
+std::vector<std::size_t> essential_points(const std::vector<double>& x, const std::vector<double>& y,
                                           Interpolation interpolation) {
   if (x.size() != y.size()) throw std::invalid_argument("essential_points: x and y differ in length");
   const std::size_t n = x.size();
@@ -290,12 +286,23 @@ std::string xml_escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -360,13 +367,12 @@ std::string LineChart::to_svg() const {
   std::string o;
   o.reserve(8192);
   o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
-       "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " + std::to_string(width) + " " +
-       std::to_string(height) + "\"" + attr("font-family", kFont) + " font-size=\"12\">\n";
+  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) + "\" height=\"" +
+       std::to_string(height) + "\" viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) +
+       "\"" + attr("font-family", kFont) + " font-size=\"12\">\n";
   o += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  o += "<defs><clipPath id=\"covernet-plot-area\"><rect x=\"" + num(f.left - 2) + "\" y=\"" +
-       num(f.top - 2) + "\" width=\"" + num(f.width + 4) + "\" height=\"" + num(f.height + 4) +
-       "\"/></clipPath></defs>\n";
+  o += "<defs><clipPath id=\"covernet-plot-area\"><rect x=\"" + num(f.left - 2) + "\" y=\"" + num(f.top - 2) +
+       "\" width=\"" + num(f.width + 4) + "\" height=\"" + num(f.height + 4) + "\"/></clipPath></defs>\n";
   if (!title.empty()) {
     o += "<text x=\"" + num(f.left + f.width / 2) +
          "\" y=\"28\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"600\" fill=\"#222222\">" +
@@ -376,60 +382,61 @@ std::string LineChart::to_svg() const {
   // Grid and tick labels.
   o += "<g stroke=\"#e6e6e6\" stroke-width=\"1\" shape-rendering=\"crispEdges\">\n";
   for (double t : f.x.ticks) {
-    o += "<line x1=\"" + num(f.px(t)) + "\" y1=\"" + num(f.top) + "\" x2=\"" + num(f.px(t)) +
-         "\" y2=\"" + num(plot_bottom) + "\"/>\n";
+    o += "<line x1=\"" + num(f.px(t)) + "\" y1=\"" + num(f.top) + "\" x2=\"" + num(f.px(t)) + "\" y2=\"" +
+         num(plot_bottom) + "\"/>\n";
   }
   for (double t : f.y.ticks) {
-    o += "<line x1=\"" + num(f.left) + "\" y1=\"" + num(f.py(t)) + "\" x2=\"" + num(plot_right) +
-         "\" y2=\"" + num(f.py(t)) + "\"/>\n";
+    o += "<line x1=\"" + num(f.left) + "\" y1=\"" + num(f.py(t)) + "\" x2=\"" + num(plot_right) + "\" y2=\"" +
+         num(f.py(t)) + "\"/>\n";
   }
   o += "</g>\n";
   o += "<g stroke=\"#555555\" stroke-width=\"1\" shape-rendering=\"crispEdges\">\n";
   o += "<line x1=\"" + num(f.left) + "\" y1=\"" + num(plot_bottom) + "\" x2=\"" + num(plot_right) +
        "\" y2=\"" + num(plot_bottom) + "\"/>\n";
-  o += "<line x1=\"" + num(f.left) + "\" y1=\"" + num(f.top) + "\" x2=\"" + num(f.left) +
-       "\" y2=\"" + num(plot_bottom) + "\"/>\n";
+  o += "<line x1=\"" + num(f.left) + "\" y1=\"" + num(f.top) + "\" x2=\"" + num(f.left) + "\" y2=\"" +
+       num(plot_bottom) + "\"/>\n";
   for (double t : f.x.ticks) {
     o += "<line x1=\"" + num(f.px(t)) + "\" y1=\"" + num(plot_bottom) + "\" x2=\"" + num(f.px(t)) +
          "\" y2=\"" + num(plot_bottom + 4) + "\"/>\n";
   }
   for (double t : f.y.ticks) {
-    o += "<line x1=\"" + num(f.left - 4) + "\" y1=\"" + num(f.py(t)) + "\" x2=\"" + num(f.left) +
-         "\" y2=\"" + num(f.py(t)) + "\"/>\n";
+    o += "<line x1=\"" + num(f.left - 4) + "\" y1=\"" + num(f.py(t)) + "\" x2=\"" + num(f.left) + "\" y2=\"" +
+         num(f.py(t)) + "\"/>\n";
   }
   o += "</g>\n";
   o += "<g fill=\"#444444\" font-size=\"11\">\n";
   for (double t : f.x.ticks) {
-    o += "<text x=\"" + num(f.px(t)) + "\" y=\"" + num(plot_bottom + 18) +
-         "\" text-anchor=\"middle\">" + tick_label(t, f.x.step) + "</text>\n";
+    o += "<text x=\"" + num(f.px(t)) + "\" y=\"" + num(plot_bottom + 18) + "\" text-anchor=\"middle\">" +
+         tick_label(t, f.x.step) + "</text>\n";
   }
   for (double t : f.y.ticks) {
-    o += "<text x=\"" + num(f.left - 8) + "\" y=\"" + num(f.py(t)) +
-         "\" dy=\"0.35em\" text-anchor=\"end\">" + tick_label(t, f.y.step) + "</text>\n";
+    o += "<text x=\"" + num(f.left - 8) + "\" y=\"" + num(f.py(t)) + "\" dy=\"0.35em\" text-anchor=\"end\">" +
+         tick_label(t, f.y.step) + "</text>\n";
   }
   o += "</g>\n";
   if (!x_label.empty()) {
     o += "<text x=\"" + num(f.left + f.width / 2) + "\" y=\"" + num(plot_bottom + 42) +
-         "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#333333\">" + xml_escape(x_label) +
-         "</text>\n";
+         "\" text-anchor=\"middle\" font-size=\"13\" fill=\"#333333\">" + xml_escape(x_label) + "</text>\n";
   }
   if (!y_label.empty()) {
     const std::string cy = num(f.top + f.height / 2);
-    o += "<text transform=\"translate(18," + cy + ") rotate(-90)\" text-anchor=\"middle\" "
-         "font-size=\"13\" fill=\"#333333\">" + xml_escape(y_label) + "</text>\n";
+    o += "<text transform=\"translate(18," + cy +
+         ") rotate(-90)\" text-anchor=\"middle\" "
+         "font-size=\"13\" fill=\"#333333\">" +
+         xml_escape(y_label) + "</text>\n";
   }
 
   // Reference lines sit under the data.
   for (const ReferenceLine& r : reference_lines) {
     if (!std::isfinite(r.y) || r.y < f.y.lo || r.y > f.y.hi) continue;
     const std::string y = num(f.py(r.y));
-    o += "<line x1=\"" + num(f.left) + "\" y1=\"" + y + "\" x2=\"" + num(plot_right) + "\" y2=\"" +
-         y + "\"" + attr("stroke", r.colour) + " stroke-width=\"1\"" +
+    o += "<line x1=\"" + num(f.left) + "\" y1=\"" + y + "\" x2=\"" + num(plot_right) + "\" y2=\"" + y + "\"" +
+         attr("stroke", r.colour) + " stroke-width=\"1\"" +
          (r.dash.empty() ? std::string() : attr("stroke-dasharray", r.dash)) + "/>\n";
     if (!r.label.empty()) {
       o += "<text x=\"" + num(plot_right - 6) + "\" y=\"" + num(f.py(r.y) - 4) +
-           "\" text-anchor=\"end\" font-size=\"11\"" + attr("fill", r.colour) + ">" +
-           xml_escape(r.label) + "</text>\n";
+           "\" text-anchor=\"end\" font-size=\"11\"" + attr("fill", r.colour) + ">" + xml_escape(r.label) +
+           "</text>\n";
     }
   }
 
@@ -439,8 +446,8 @@ std::string LineChart::to_svg() const {
     const std::string colour = series_colour(s, si);
     const PixelPoints p = to_pixels(s, f);
     if (s.line && !p.x.empty()) {
-      o += "<path" + attr("d", line_path(p, s.interpolation)) + " fill=\"none\"" +
-           attr("stroke", colour) + " stroke-width=\"2\" stroke-linejoin=\"round\"" +
+      o += "<path" + attr("d", line_path(p, s.interpolation)) + " fill=\"none\"" + attr("stroke", colour) +
+           " stroke-width=\"2\" stroke-linejoin=\"round\"" +
            (s.dash.empty() ? std::string() : attr("stroke-dasharray", s.dash)) + "/>\n";
     }
     if (!s.errors.empty() && !p.x.empty()) {
@@ -451,10 +458,11 @@ std::string LineChart::to_svg() const {
         const long long x = static_cast<long long>(p.x[k]);
         const long long lo = to_centi(f.py(e.low));
         const long long hi = to_centi(f.py(e.high));
-        d += "M" + centi(x) + "," + centi(lo) + "V" + centi(hi) + "M" + centi(x - 300) + "," +
-             centi(lo) + "h6M" + centi(x - 300) + "," + centi(hi) + "h6";
+        d += "M" + centi(x) + "," + centi(lo) + "V" + centi(hi) + "M" + centi(x - 300) + "," + centi(lo) +
+             "h6M" + centi(x - 300) + "," + centi(hi) + "h6";
       }
-      if (!d.empty()) o += "<path" + attr("d", d) + " fill=\"none\"" + attr("stroke", colour) + " stroke-width=\"1.2\"/>\n";
+      if (!d.empty())
+        o += "<path" + attr("d", d) + " fill=\"none\"" + attr("stroke", colour) + " stroke-width=\"1.2\"/>\n";
     }
     if (s.markers && !p.x.empty()) {
       o += "<g" + attr("fill", colour) + " stroke=\"#ffffff\" stroke-width=\"1\">\n";
@@ -491,8 +499,8 @@ std::string LineChart::to_svg() const {
       const double cy = by + pad + row * static_cast<double>(k) + 7;
       const double x0 = bx + pad;
       if (s.line) {
-        o += "<line x1=\"" + num(x0) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(x0 + swatch) +
-             "\" y2=\"" + num(cy) + "\"" + attr("stroke", colour) + " stroke-width=\"2\"" +
+        o += "<line x1=\"" + num(x0) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(x0 + swatch) + "\" y2=\"" +
+             num(cy) + "\"" + attr("stroke", colour) + " stroke-width=\"2\"" +
              (s.dash.empty() ? std::string() : attr("stroke-dasharray", s.dash)) + "/>\n";
       }
       if (s.markers || !s.line) {

@@ -89,8 +89,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 5);
 // previous point's; for straight, every point not exactly collinear with (and
 // between) its kept predecessor and its successor, which among other things
 // collapses runs of equal y. Exact comparisons: callers round first.
-std::vector<std::size_t> essential_points(const std::vector<double>& x,
-                                          const std::vector<double>& y,
+std::vector<std::size_t> essential_points(const std::vector<double>& x, const std::vector<double>& y,
                                           Interpolation interpolation);
 
 // Text with &, <, >, " and ' replaced by XML entities.

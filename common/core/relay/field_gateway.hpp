@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "core/relay/gateway_agent.hpp"
 #include "core/dtn/contact_model.hpp"
+#include "core/relay/gateway_agent.hpp"
 
 namespace covernet::core {
 

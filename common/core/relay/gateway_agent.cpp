@@ -1,7 +1,7 @@
 #include "core/relay/gateway_agent.hpp"
 
-#include "core/step/agent_state_json.hpp"
 #include "core/dtn/dtn_step_end.hpp"
+#include "core/step/agent_state_json.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -28,8 +28,8 @@ StepOutput GatewayAgent::step(const StepInput& input) {
   }
   dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
   StepOutput out = end_dtn_step(dtn_, outbox_);
-  out.next_event_step = dtn_.next_forwarding_step(config_.ground_link, config_.dt, input.step,
-                                                   config_.contact_scan_steps);
+  out.next_event_step =
+      dtn_.next_forwarding_step(config_.ground_link, config_.dt, input.step, config_.contact_scan_steps);
   out.finished = dtn_.held() == 0;
   return out;
 }

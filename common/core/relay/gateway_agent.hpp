@@ -6,19 +6,19 @@
 #include <optional>
 #include <string>
 
-#include "core/step/agent.hpp"
-#include "core/step/agent_roles.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
+#include "core/step/agent.hpp"
+#include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
 
 namespace covernet::core {
 
 struct GatewayConfig {
   std::string id = kGatewayId;
-  LinkSpec gn_link;            // GN -> gateway (range-less: outages and loss)
+  LinkSpec gn_link;  // GN -> gateway (range-less: outages and loss)
   std::string ground_station = kGroundStationId;
-  LinkSpec ground_link;        // gateway -> ground station
+  LinkSpec ground_link;  // gateway -> ground station
   double dt = 0.5;
   AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;

@@ -34,7 +34,8 @@ std::vector<PathStep> parse_path(const std::string& key) {
     std::vector<std::size_t> indices;
     while (!name.empty() && name.back() == ']') {
       const auto open = name.rfind('[');
-      const std::string digits = open == std::string::npos ? "" : name.substr(open + 1, name.size() - open - 2);
+      const std::string digits =
+          open == std::string::npos ? "" : name.substr(open + 1, name.size() - open - 2);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
         throw std::invalid_argument("bad list index in key '" + key + "'");
       }
@@ -53,7 +54,8 @@ std::vector<PathStep> parse_path(const std::string& key) {
 SweepAxis parse_sweep_axis(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw std::invalid_argument("--sweep '" + text + "': expected KEY=V1,V2,... (e.g. links.sn_gn.loss=0,0.1)");
+    throw std::invalid_argument("--sweep '" + text +
+                                "': expected KEY=V1,V2,... (e.g. links.sn_gn.loss=0,0.1)");
   }
   SweepAxis axis{text.substr(0, eq), split(text.substr(eq + 1), ',')};
   parse_path(axis.key);  // reject a malformed path now
@@ -104,7 +106,8 @@ void apply_override(YAML::Node root, const std::string& key, const std::string& 
     const bool last = i + 1 == steps.size();
     if (step.is_index) {
       if (!node.IsSequence() || step.index >= node.size()) {
-        throw ScenarioError(path, path + ": no list item [" + std::to_string(step.index) + "] to set (from --sweep " + key + ")");
+        throw ScenarioError(path, path + ": no list item [" + std::to_string(step.index) +
+                                      "] to set (from --sweep " + key + ")");
       }
       path += "[" + std::to_string(step.index) + "]";
       if (last) {
@@ -116,7 +119,8 @@ void apply_override(YAML::Node root, const std::string& key, const std::string& 
       if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
       if (!node.IsMap()) {
         throw ScenarioError(path, (path.empty() ? std::string("the document") : path) +
-                                      ": is not a map, cannot set '" + step.key + "' (from --sweep " + key + ")");
+                                      ": is not a map, cannot set '" + step.key + "' (from --sweep " + key +
+                                      ")");
       }
       path += (path.empty() ? "" : ".") + step.key;
       if (last) {

@@ -75,8 +75,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 // The declared key a typo most likely meant, if any is close enough.
-std::optional<std::string> closest_key(const std::string& key,
-                                       const std::vector<std::string>& declared) {
+std::optional<std::string> closest_key(const std::string& key, const std::vector<std::string>& declared) {
   std::optional<std::string> best;
   std::size_t best_distance = std::min<std::size_t>(2, key.size() / 2) + 1;
   for (const auto& candidate : declared) {
@@ -211,17 +210,14 @@ std::vector<YamlReader> YamlReader::items() const {
   return out;
 }
 
-std::vector<YamlReader> YamlReader::require_list(const std::string& key) {
-  return child(key).items();
-}
+std::vector<YamlReader> YamlReader::require_list(const std::string& key) { return child(key).items(); }
 
 std::vector<YamlReader> YamlReader::optional_list(const std::string& key) {
   auto c = optional_child(key);
   return c ? c->items() : std::vector<YamlReader>{};
 }
 
-std::string YamlReader::require_choice(const std::string& key,
-                                       const std::vector<std::string>& allowed) {
+std::string YamlReader::require_choice(const std::string& key, const std::vector<std::string>& allowed) {
   YamlReader c = child(key);
   std::string value = c.as<std::string>();
   if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
@@ -230,8 +226,7 @@ std::string YamlReader::require_choice(const std::string& key,
   return value;
 }
 
-std::string YamlReader::optional_choice(const std::string& key,
-                                        const std::vector<std::string>& allowed,
+std::string YamlReader::optional_choice(const std::string& key, const std::vector<std::string>& allowed,
                                         std::string fallback) {
   if (!optional_child(key)) return fallback;
   return require_choice(key, allowed);
@@ -255,8 +250,7 @@ long long YamlReader::as_integer(long long low, long long high) const {
     fail_type("an integer");
   }
   if (value < low || value > high) {
-    fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], got " +
-         node().Scalar());
+    fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], got " + node().Scalar());
   }
   return value;
 }
@@ -300,8 +294,8 @@ void YamlReader::finish() const {
       if (std::find(entry.declared.begin(), entry.declared.end(), key) != entry.declared.end()) {
         continue;
       }
-      std::string message = "unknown key '" + key + "' " + where(entry.path) +
-                            " (allowed: " + join_list(entry.declared) + ")";
+      std::string message =
+          "unknown key '" + key + "' " + where(entry.path) + " (allowed: " + join_list(entry.declared) + ")";
       if (auto guess = closest_key(key, entry.declared)) message += "; did you mean '" + *guess + "'?";
       throw ScenarioError(join_key(entry.path, key), message, line_of(kv.first));
     }

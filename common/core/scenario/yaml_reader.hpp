@@ -156,12 +156,10 @@ template <class T>
 T YamlReader::as(const ValueRange& range) const {
   if constexpr (detail::is_vector<T>) {
     T out;
-    for (const YamlReader& item : items())
-      out.push_back(item.template as<typename T::value_type>(range));
+    for (const YamlReader& item : items()) out.push_back(item.template as<typename T::value_type>(range));
     return out;
   } else {
-    static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>,
-                  "a range applies to numbers only");
+    static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, "a range applies to numbers only");
     const T value = as<T>();
     check_range(static_cast<double>(value), range);
     return value;

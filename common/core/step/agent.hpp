@@ -17,22 +17,22 @@ inline constexpr std::uint64_t kNoEvent = std::numeric_limits<std::uint64_t>::ma
 
 struct StepInput {
   std::uint64_t step = 0;
-  double time = 0.0;               // step * dt
-  std::vector<Envelope> inbox;     // sorted by inbox_order
+  double time = 0.0;            // step * dt
+  std::vector<Envelope> inbox;  // sorted by inbox_order
 };
 
 // Running totals an agent reports with every step (progress display, summaries).
 struct AgentCounters {
-  std::uint64_t generated = 0;           // reports this agent created
-  std::uint64_t held = 0;                // bundles in its store now
+  std::uint64_t generated = 0;  // reports this agent created
+  std::uint64_t held = 0;       // bundles in its store now
   std::uint64_t peak_held = 0;
-  std::uint64_t transmissions = 0;       // bundle transmissions, first tries and retries
+  std::uint64_t transmissions = 0;  // bundle transmissions, first tries and retries
   std::uint64_t retransmissions = 0;
   std::uint64_t lost_transmissions = 0;  // dropped by the emulated link
   std::uint64_t duplicates_dropped = 0;
-  std::uint64_t expired = 0;             // bundles dropped at the end of their lifetime
-  std::uint64_t delivered = 0;           // ground station: unique reports accepted
-  std::uint64_t rejected = 0;            // malformed or unknown-source bundles
+  std::uint64_t expired = 0;    // bundles dropped at the end of their lifetime
+  std::uint64_t delivered = 0;  // ground station: unique reports accepted
+  std::uint64_t rejected = 0;   // malformed or unknown-source bundles
   // Process hosts only: envelopes the application-level transport model held
   // back (links' packet_loss / bandwidth without --netns); 0 in `covernet sim`.
   std::uint64_t transport_delayed = 0;

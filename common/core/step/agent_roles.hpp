@@ -7,11 +7,11 @@
 
 namespace covernet::core {
 
-inline const std::string kSnRole = "sn";                        // sensing UAV
-inline const std::string kGnRole = "gn";                        // gateway UAV
-inline const std::string kGatewayRole = "gateway";              // the field's exit to the ground station
+inline const std::string kSnRole = "sn";            // sensing UAV
+inline const std::string kGnRole = "gn";            // gateway UAV
+inline const std::string kGatewayRole = "gateway";  // the field's exit to the ground station
 inline const std::string kGroundStationRole = "ground_station";
-inline const std::string kScatterDroneRole = "uav";             // scatter drone
+inline const std::string kScatterDroneRole = "uav";  // scatter drone
 inline const std::string kRopeCameraRole = "rope_camera";
 
 // Ids of the agents a mission has exactly one of.

@@ -22,7 +22,10 @@ inline nlohmann::json point(Vec3 v) { return {number(v.x), number(v.y), number(v
 inline Vec3 point(const nlohmann::json& j) { return {number(j.at(0)), number(j.at(1)), number(j.at(2))}; }
 
 inline nlohmann::json segment(const MotionSegment& s) {
-  return {{"t_begin", number(s.t_begin)}, {"t_end", number(s.t_end)}, {"from", point(s.from)}, {"to", point(s.to)}};
+  return {{"t_begin", number(s.t_begin)},
+          {"t_end", number(s.t_end)},
+          {"from", point(s.from)},
+          {"to", point(s.to)}};
 }
 inline MotionSegment segment(const nlohmann::json& j) {
   return {number(j.at("t_begin")), number(j.at("t_end")), point(j.at("from")), point(j.at("to"))};

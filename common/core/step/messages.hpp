@@ -8,8 +8,8 @@
 #include <variant>
 #include <vector>
 
-#include "core/step/bundle.hpp"
 #include "core/geometry/motion_segment.hpp"
+#include "core/step/bundle.hpp"
 
 namespace covernet::core {
 

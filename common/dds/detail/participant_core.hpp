@@ -22,41 +22,41 @@ class TopicDataType;
 namespace covernet::dds::detail {
 
 class ParticipantCore {
-public:
-    ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name);
-    ~ParticipantCore();
+ public:
+  ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name);
+  ~ParticipantCore();
 
-    ParticipantCore(const ParticipantCore&) = delete;
-    ParticipantCore& operator=(const ParticipantCore&) = delete;
+  ParticipantCore(const ParticipantCore&) = delete;
+  ParticipantCore& operator=(const ParticipantCore&) = delete;
 
-    /// The topic `name` carrying `type`, created (and the type registered) on first use.
-    /// Topics are reference-counted because a participant may both write and read one.
-    eprosima::fastdds::dds::Topic& acquire_topic(
-        const std::string& name, std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type);
-    void release_topic(const std::string& name);
+  /// The topic `name` carrying `type`, created (and the type registered) on first use.
+  /// Topics are reference-counted because a participant may both write and read one.
+  eprosima::fastdds::dds::Topic& acquire_topic(const std::string& name,
+                                               std::unique_ptr<eprosima::fastdds::dds::TopicDataType> type);
+  void release_topic(const std::string& name);
 
-    eprosima::fastdds::dds::DomainParticipant& participant() const { return *participant_; }
-    eprosima::fastdds::dds::Publisher& publisher() const { return *publisher_; }
-    eprosima::fastdds::dds::Subscriber& subscriber() const { return *subscriber_; }
+  eprosima::fastdds::dds::DomainParticipant& participant() const { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() const { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() const { return *subscriber_; }
 
-    std::uint32_t domain_id() const { return domain_id_; }
-    const std::filesystem::path& profile_file() const { return profile_file_; }
-    const std::string& name() const { return name_; }
+  std::uint32_t domain_id() const { return domain_id_; }
+  const std::filesystem::path& profile_file() const { return profile_file_; }
+  const std::string& name() const { return name_; }
 
-private:
-    struct TopicEntry {
-        eprosima::fastdds::dds::Topic* topic = nullptr;
-        std::size_t users = 0;
-    };
+ private:
+  struct TopicEntry {
+    eprosima::fastdds::dds::Topic* topic = nullptr;
+    std::size_t users = 0;
+  };
 
-    std::filesystem::path profile_file_;
-    std::uint32_t domain_id_;
-    std::string name_;
-    eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-    eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
-    eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-    std::mutex topics_mutex_;  // never held while calling into an entity that has a listener
-    std::map<std::string, TopicEntry, std::less<>> topics_;
+  std::filesystem::path profile_file_;
+  std::uint32_t domain_id_;
+  std::string name_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;  // never held while calling into an entity that has a listener
+  std::map<std::string, TopicEntry, std::less<>> topics_;
 };
 
 }  // namespace covernet::dds::detail

@@ -20,19 +20,19 @@ namespace covernet::dds::detail {
 template <class Current>
 bool wait_for_count(eprosima::fastdds::dds::Entity& entity, const eprosima::fastdds::dds::StatusMask& mask,
                     std::size_t target, std::chrono::nanoseconds timeout, Current current) {
-    using clock = std::chrono::steady_clock;
-    const auto deadline = clock::now() + timeout;
-    auto& condition = entity.get_statuscondition();
-    condition.set_enabled_statuses(mask);
-    eprosima::fastdds::dds::WaitSet waitset;
-    waitset.attach_condition(condition);
-    eprosima::fastdds::dds::ConditionSeq active;
-    for (;;) {
-        if (current() >= target) return true;
-        const auto now = clock::now();
-        if (now >= deadline) return false;
-        waitset.wait(active, to_duration(deadline - now));
-    }
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + timeout;
+  auto& condition = entity.get_statuscondition();
+  condition.set_enabled_statuses(mask);
+  eprosima::fastdds::dds::WaitSet waitset;
+  waitset.attach_condition(condition);
+  eprosima::fastdds::dds::ConditionSeq active;
+  for (;;) {
+    if (current() >= target) return true;
+    const auto now = clock::now();
+    if (now >= deadline) return false;
+    waitset.wait(active, to_duration(deadline - now));
+  }
 }
 
 }  // namespace covernet::dds::detail

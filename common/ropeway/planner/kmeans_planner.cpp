@@ -42,7 +42,8 @@ std::size_t nearest_centre(Vec3 p, const std::vector<Vec3>& centres) {
 std::vector<Vec3> plus_plus_seeds(const std::vector<Vec3>& points, std::size_t k, SplitMix64& rng) {
   const std::size_t n = points.size();
   std::vector<Vec3> centres;
-  centres.push_back(points[std::min(n - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)))]);
+  centres.push_back(
+      points[std::min(n - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)))]);
   std::vector<double> nearest(n);
   for (std::size_t i = 0; i < n; ++i) nearest[i] = d2(points[i], centres[0]);
   while (centres.size() < k) {
@@ -131,8 +132,8 @@ std::uint64_t restart_seed(std::uint64_t seed, std::size_t k, int restart) {
 }
 }  // namespace
 
-std::vector<std::size_t> kmeans_clusters(const std::vector<Vec3>& points, std::size_t k,
-                                         std::uint64_t seed, int max_iterations) {
+std::vector<std::size_t> kmeans_clusters(const std::vector<Vec3>& points, std::size_t k, std::uint64_t seed,
+                                         int max_iterations) {
   return lloyd(points, k, seed, max_iterations).cluster;
 }
 

@@ -29,8 +29,8 @@ struct KmeansPlan {
 
 // One k-means run (k-means++ seeding from `seed`, Lloyd to convergence):
 // the cluster of each point, clusters numbered 0..k-1 (some may be empty).
-std::vector<std::size_t> kmeans_clusters(const std::vector<Vec3>& points, std::size_t k,
-                                         std::uint64_t seed, int max_iterations);
+std::vector<std::size_t> kmeans_clusters(const std::vector<Vec3>& points, std::size_t k, std::uint64_t seed,
+                                         int max_iterations);
 
 // points must not be empty.
 KmeansPlan plan_kmeans(const std::vector<Vec3>& points, const RopeParameters& params,

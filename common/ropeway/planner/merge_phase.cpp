@@ -11,8 +11,8 @@ Vec3 clamp_to_ball(Vec3 p, Vec3 centre, double reach) {
   return centre + ((reach / d) * (1.0 - 1e-12)) * (p - centre);
 }
 
-MergeOutcome merge_around(Vec3 start, const PointGrid& grid, const std::vector<Vec3>& points,
-                          double radius, const std::optional<MergeAnchor>& anchor) {
+MergeOutcome merge_around(Vec3 start, const PointGrid& grid, const std::vector<Vec3>& points, double radius,
+                          const std::optional<MergeAnchor>& anchor) {
   constexpr int kMaxIterations = 100;
   const auto members_at = [&](Vec3 pos) {
     std::vector<std::size_t> m;

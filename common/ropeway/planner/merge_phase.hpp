@@ -29,8 +29,8 @@ struct MergeAnchor {
 // if the iteration cycles (then the visited state with the most members is
 // returned, the earliest on ties). Members may be empty only if no point in
 // play lies within radius of start.
-MergeOutcome merge_around(Vec3 start, const PointGrid& grid, const std::vector<Vec3>& points,
-                          double radius, const std::optional<MergeAnchor>& anchor);
+MergeOutcome merge_around(Vec3 start, const PointGrid& grid, const std::vector<Vec3>& points, double radius,
+                          const std::optional<MergeAnchor>& anchor);
 
 // p moved onto the ball of radius reach around centre if outside it.
 Vec3 clamp_to_ball(Vec3 p, Vec3 centre, double reach);

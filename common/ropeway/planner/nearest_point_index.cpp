@@ -9,7 +9,8 @@ namespace covernet::core {
 NearestPointIndex::NearestPointIndex(double cell) : cell_(cell > 0.0 ? cell : 1.0) {}
 
 NearestPointIndex::Cell NearestPointIndex::cell_of(Vec3 p) const {
-  return {static_cast<std::int64_t>(std::floor(p.x / cell_)), static_cast<std::int64_t>(std::floor(p.y / cell_)),
+  return {static_cast<std::int64_t>(std::floor(p.x / cell_)),
+          static_cast<std::int64_t>(std::floor(p.y / cell_)),
           static_cast<std::int64_t>(std::floor(p.z / cell_))};
 }
 
@@ -37,7 +38,8 @@ double NearestPointIndex::unseen_distance(Vec3 at, Cell c, std::int64_t ring) co
     return std::min(v - lo, hi - v);
   };
   // Rounding in floor() can put `at` a hair outside its cell: never below ring · cell.
-  return std::max(static_cast<double>(ring) * cell_, std::min({gap(at.x, c.x), gap(at.y, c.y), gap(at.z, c.z)}));
+  return std::max(static_cast<double>(ring) * cell_,
+                  std::min({gap(at.x, c.x), gap(at.y, c.y), gap(at.z, c.z)}));
 }
 
 std::size_t NearestPointIndex::nearest(Vec3 at, std::size_t except) const {

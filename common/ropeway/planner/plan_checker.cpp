@@ -66,7 +66,8 @@ std::vector<std::string> check_plan(const std::vector<Vec3>& points, const RopeP
       continue;
     }
     const double len = distance(plan.merged_points[r.a].position, plan.merged_points[r.b].position);
-    if (len > params.lmax + kPlanTolerance) say("rope ", e, " is ", len, " m long, over l_max = ", params.lmax);
+    if (len > params.lmax + kPlanTolerance)
+      say("rope ", e, " is ", len, " m long, over l_max = ", params.lmax);
     ropes_at[r.a].push_back(e);
     ropes_at[r.b].push_back(e);
   }
@@ -86,7 +87,8 @@ std::vector<std::string> check_plan(const std::vector<Vec3>& points, const RopeP
     }
   }
   for (std::size_t s = 0; s < points.size(); ++s) {
-    if (owner_count[s] != 1) say("monitoring point ", s, " belongs to ", owner_count[s], " merged points, not 1");
+    if (owner_count[s] != 1)
+      say("monitoring point ", s, " belongs to ", owner_count[s], " merged points, not 1");
   }
   std::vector<bool> non_empty(m, false);
   std::size_t needing = 0;

@@ -31,7 +31,8 @@ Vec3 pendant_direction(const RopePlan& plan, std::size_t v, const std::vector<st
 void add_pendant(RopePlan& plan, std::size_t v, std::vector<std::vector<std::size_t>>& through,
                  double l_max) {
   const Vec3 dir = pendant_direction(plan, v, through[v]);
-  const std::size_t end = add_merged_point(plan, plan.merged_points[v].position + (l_max * (1.0 - 1e-12)) * dir);
+  const std::size_t end =
+      add_merged_point(plan, plan.merged_points[v].position + (l_max * (1.0 - 1e-12)) * dir);
   plan.ropes.push_back({v, end});
   through.resize(plan.merged_points.size());
   through[v].push_back(plan.ropes.size() - 1);

@@ -39,9 +39,8 @@ nlohmann::json plan_json(const PlanReport& report) {
   json merged = json::array();
   for (std::size_t v = 0; v < report.plan.merged_points.size(); ++v) {
     const MergedPoint& mp = report.plan.merged_points[v];
-    merged.push_back({{"id", v},
-                      {"position", {mp.position.x, mp.position.y, mp.position.z}},
-                      {"members", mp.members}});
+    merged.push_back(
+        {{"id", v}, {"position", {mp.position.x, mp.position.y, mp.position.z}}, {"members", mp.members}});
   }
   json ropes = json::array();
   for (std::size_t e = 0; e < report.plan.ropes.size(); ++e) {
@@ -85,10 +84,14 @@ LoadedPlan plan_from_json(const nlohmann::json& j) {
     const nlohmann::json& merged = j.at("merged_points");
     for (std::size_t v = 0; v < merged.size(); ++v) {
       const nlohmann::json& m = merged.at(v);
-      if (m.at("id").get<std::size_t>() != v) throw std::invalid_argument("merged_points[" + std::to_string(v) + "].id is not " + std::to_string(v));
+      if (m.at("id").get<std::size_t>() != v)
+        throw std::invalid_argument("merged_points[" + std::to_string(v) + "].id is not " +
+                                    std::to_string(v));
       const auto xyz = m.at("position").get<std::vector<double>>();
-      if (xyz.size() != 3) throw std::invalid_argument("merged_points[" + std::to_string(v) + "].position needs 3 numbers");
-      out.plan.merged_points.push_back({Vec3{xyz[0], xyz[1], xyz[2]}, m.at("members").get<std::vector<std::size_t>>()});
+      if (xyz.size() != 3)
+        throw std::invalid_argument("merged_points[" + std::to_string(v) + "].position needs 3 numbers");
+      out.plan.merged_points.push_back(
+          {Vec3{xyz[0], xyz[1], xyz[2]}, m.at("members").get<std::vector<std::size_t>>()});
     }
     for (const nlohmann::json& r : j.at("ropes")) {
       const auto ends = r.at("endpoints").get<std::vector<std::size_t>>();

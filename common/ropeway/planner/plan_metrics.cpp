@@ -6,8 +6,7 @@
 
 namespace covernet::core {
 
-double movable_distance(const std::vector<Vec3>& points, const MergedPoint& v, Vec3 direction,
-                        double rd) {
+double movable_distance(const std::vector<Vec3>& points, const MergedPoint& v, Vec3 direction, double rd) {
   // |v + t·u − s|² <= r_d² holds for t in [0, b + sqrt(b² − |w|² + r_d²)], w = s − v, b = u·w.
   double limit = std::numeric_limits<double>::infinity();
   for (std::size_t s : v.members) {

@@ -28,10 +28,8 @@ struct PlanMetrics {
 };
 
 // c_v for one merged point along one unit direction from it.
-double movable_distance(const std::vector<Vec3>& points, const MergedPoint& v, Vec3 direction,
-                        double rd);
+double movable_distance(const std::vector<Vec3>& points, const MergedPoint& v, Vec3 direction, double rd);
 
-PlanMetrics plan_metrics(const std::vector<Vec3>& points, const RopeParameters& params,
-                         const RopePlan& plan);
+PlanMetrics plan_metrics(const std::vector<Vec3>& points, const RopeParameters& params, const RopePlan& plan);
 
 }  // namespace covernet::core

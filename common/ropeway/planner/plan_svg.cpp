@@ -53,8 +53,8 @@ std::string plan_svg(const std::vector<Vec3>& points, const RopePlan& plan, cons
   out += "</g>\n<g stroke=\"#1f5fa8\" stroke-width=\"2.2\">\n";
   for (const Rope& r : plan.ropes) {
     const Vec3 a = plan.merged_points[r.a].position, b = plan.merged_points[r.b].position;
-    std::snprintf(buf, sizeof buf, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n",
-                  sx(a.x), sy(a.y), sx(b.x), sy(b.y));
+    std::snprintf(buf, sizeof buf, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"/>\n", sx(a.x),
+                  sy(a.y), sx(b.x), sy(b.y));
     out += buf;
   }
   out += "</g>\n<g fill=\"black\">\n";

@@ -59,11 +59,11 @@ class PointGrid {
   double cell_ = 1.0;
   Vec3 origin_;
   std::int64_t nx_ = 1, ny_ = 1, nz_ = 1;
-  std::vector<std::size_t> cell_start_;        // per cell, first slot in items_
-  std::vector<std::size_t> in_play_in_cell_;   // per cell, how many of its slots are in play
-  std::vector<std::size_t> items_;             // point indices grouped by cell
-  std::vector<std::size_t> slot_;              // per point, its position in items_
-  std::vector<std::size_t> cell_of_;           // per point, its cell
+  std::vector<std::size_t> cell_start_;       // per cell, first slot in items_
+  std::vector<std::size_t> in_play_in_cell_;  // per cell, how many of its slots are in play
+  std::vector<std::size_t> items_;            // point indices grouped by cell
+  std::vector<std::size_t> slot_;             // per point, its position in items_
+  std::vector<std::size_t> cell_of_;          // per point, its cell
   std::vector<std::uint8_t> in_play_;
   std::size_t in_play_count_ = 0;
 };

@@ -108,7 +108,8 @@ std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParamete
     const std::size_t before = plan.merged_points.size();
     index.add(plan.merged_points[v].position);
     join_within_rope_limit(plan, v, index.nearest(plan.merged_points[v].position, v), p.lmax);
-    for (std::size_t e = before; e < plan.merged_points.size(); ++e) index.add(plan.merged_points[e].position);
+    for (std::size_t e = before; e < plan.merged_points.size(); ++e)
+      index.add(plan.merged_points[e].position);
   }
   complete_plan(plan, p);
   if (stop(plan.ropes.size())) return std::nullopt;
@@ -180,8 +181,7 @@ ProposedPlan plan_proposed_exhaustive(const std::vector<Vec3>& points, const Rop
   return {plan_proposed_from(points, params, winner), winner};
 }
 
-ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params,
-                           unsigned threads) {
+ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params, unsigned threads) {
   if (points.empty()) throw std::invalid_argument("plan_proposed: no monitoring points");
   if (points.size() >= (std::size_t{1} << 32)) throw std::invalid_argument("plan_proposed: too many points");
   const PointGrid base(points, grid_cell(params));

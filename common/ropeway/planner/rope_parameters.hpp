@@ -9,10 +9,10 @@
 namespace covernet::core {
 
 struct RopeParameters {
-  double rd = 10.0;                        // camera range [m], > 0
-  double lmax = 10.0;                      // longest rope [m], > 0
-  double theta = std::numbers::pi / 2.0;   // wanted angle between ropes [rad], in (0, pi]
-  double q = 0.75;                         // merging coefficient, in [0, 1]
+  double rd = 10.0;                       // camera range [m], > 0
+  double lmax = 10.0;                     // longest rope [m], > 0
+  double theta = std::numbers::pi / 2.0;  // wanted angle between ropes [rad], in (0, pi]
+  double q = 0.75;                        // merging coefficient, in [0, 1]
 
   double merge_radius() const { return q * rd; }
 };

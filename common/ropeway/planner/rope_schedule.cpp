@@ -8,7 +8,8 @@ namespace covernet::core {
 
 RopeSchedule::RopeSchedule(std::array<Vec3, 2> ends, double speed, std::array<double, 2> dwell)
     : ends_(ends), speed_(speed), dwell_(dwell) {
-  if (!(speed_ > 0.0) || !std::isfinite(speed_)) throw std::invalid_argument("rope camera speed must be positive");
+  if (!(speed_ > 0.0) || !std::isfinite(speed_))
+    throw std::invalid_argument("rope camera speed must be positive");
   for (double d : dwell_) {
     if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("rope camera dwell must be >= 0");
   }
@@ -34,13 +35,16 @@ RopeLeg RopeSchedule::after(const RopeLeg& leg) const {
 }
 
 RopeLeg RopeSchedule::continued(const RopeLeg& leg, double t) const {
-  if (!leg.hover) return RopeLeg{MotionSegment{t, leg.motion.t_end, leg.motion.position_at(t), leg.motion.to}, false, leg.end};
+  if (!leg.hover)
+    return RopeLeg{MotionSegment{t, leg.motion.t_end, leg.motion.position_at(t), leg.motion.to}, false,
+                   leg.end};
   const double end = std::max(t, leg.motion.t_begin + dwell_[leg.end]);
   return RopeLeg{MotionSegment{t, end, ends_[leg.end], ends_[leg.end]}, true, leg.end};
 }
 
 void RopeSchedule::set_dwell(std::size_t end, double seconds) {
-  if (!(seconds >= 0.0) || !std::isfinite(seconds)) throw std::invalid_argument("rope camera dwell must be >= 0");
+  if (!(seconds >= 0.0) || !std::isfinite(seconds))
+    throw std::invalid_argument("rope camera dwell must be >= 0");
   dwell_.at(end) = seconds;
 }
 

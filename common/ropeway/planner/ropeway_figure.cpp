@@ -40,7 +40,9 @@ std::string q_label(double q) {
   return buf;
 }
 
-std::string plan_stem(const RopewayFigureRow& r) { return "ropes-" + r.map + "-" + r.method + "-q" + q_label(r.q); }
+std::string plan_stem(const RopewayFigureRow& r) {
+  return "ropes-" + r.map + "-" + r.method + "-q" + q_label(r.q);
+}
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
@@ -57,8 +59,8 @@ std::vector<RopewayFigureRow> run_ropeway_figure(unsigned threads) {
       for (const std::string method : {"proposed", "kmeans"}) {
         RopeParameters p;
         p.q = kQs[qi];
-        rows.push_back({map, method, kQs[qi], make_plan_report(method, points, p, threads),
-                        paper_row(map, method, qi)});
+        rows.push_back(
+            {map, method, kQs[qi], make_plan_report(method, points, p, threads), paper_row(map, method, qi)});
       }
     }
   }
@@ -72,11 +74,10 @@ std::string ropeway_figure_csv(const std::vector<RopewayFigureRow>& rows) {
   char buf[256];
   for (const auto& r : rows) {
     const PlanMetrics& m = r.report.metrics;
-    std::snprintf(buf, sizeof buf, "%s,%s,%g,%zu,%zu,%zu,%.4f,%.3f,%.3f,%s,%d,%d,%.3f,%.1f\n",
-                  r.map.c_str(), r.method.c_str(), r.q, m.n_merged, m.n_ropes, m.n_cameras,
-                  m.angle_rate, m.movable_mean, m.movable_min,
-                  r.report.violations.empty() ? "true" : "false", r.paper.merged, r.paper.ropes,
-                  r.paper.angle_rate, r.paper.movable_mean);
+    std::snprintf(buf, sizeof buf, "%s,%s,%g,%zu,%zu,%zu,%.4f,%.3f,%.3f,%s,%d,%d,%.3f,%.1f\n", r.map.c_str(),
+                  r.method.c_str(), r.q, m.n_merged, m.n_ropes, m.n_cameras, m.angle_rate, m.movable_mean,
+                  m.movable_min, r.report.violations.empty() ? "true" : "false", r.paper.merged,
+                  r.paper.ropes, r.paper.angle_rate, r.paper.movable_mean);
     out += buf;
   }
   return out;
@@ -96,10 +97,11 @@ std::string ropeway_figure_markdown(const std::vector<RopewayFigureRow>& rows) {
              "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
     }
     const PlanMetrics& m = r.report.metrics;
-    std::snprintf(buf, sizeof buf, "| %g | %s | %zu (%d) | %zu (%d) | %.1f %% (%.1f %%) | %.2f (%.1f) | %.2f | %.2f | %s |\n",
+    std::snprintf(buf, sizeof buf,
+                  "| %g | %s | %zu (%d) | %zu (%d) | %.1f %% (%.1f %%) | %.2f (%.1f) | %.2f | %.2f | %s |\n",
                   r.q, r.method.c_str(), m.n_merged, r.paper.merged, m.n_ropes, r.paper.ropes,
-                  100.0 * m.angle_rate, 100.0 * r.paper.angle_rate, m.movable_mean,
-                  r.paper.movable_mean, m.movable_min, (1.0 - r.q) * r.report.params.rd,
+                  100.0 * m.angle_rate, 100.0 * r.paper.angle_rate, m.movable_mean, r.paper.movable_mean,
+                  m.movable_min, (1.0 - r.q) * r.report.params.rd,
                   r.report.violations.empty() ? "ok" : "VIOLATED");
     out += buf;
   }

@@ -9,12 +9,12 @@
 #include <utility>
 
 #include "core/mission/run_folder.hpp"
-#include "ropeway/ropeway_mission.hpp"
-#include "ropeway/ropeway_output.hpp"
 #include "dds/coverage_status_publisher.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "process/hosted_agent.hpp"
 #include "ropeway/process/ropeway_station_dashboard.hpp"
+#include "ropeway/ropeway_mission.hpp"
+#include "ropeway/ropeway_output.hpp"
 
 namespace covernet::process {
 

@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <optional>
 
-#include "ropeway/ropeway_station_agent.hpp"
 #include "core/dashboard/http_address.hpp"
+#include "process/station_dashboard.hpp"
 #include "ropeway/ropeway_dashboard_feed.hpp"
 #include "ropeway/ropeway_mission.hpp"
-#include "process/station_dashboard.hpp"
+#include "ropeway/ropeway_station_agent.hpp"
 
 namespace covernet::process {
 

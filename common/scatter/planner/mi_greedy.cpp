@@ -7,9 +7,7 @@
 
 namespace covernet::core {
 
-bool scatter_tie_or_better(double a, double b) {
-  return a >= b - 1e-12 * std::max(1.0, std::abs(b));
-}
+bool scatter_tie_or_better(double a, double b) { return a >= b - 1e-12 * std::max(1.0, std::abs(b)); }
 
 std::size_t argmax_lowest_id(const std::vector<std::size_t>& ids, const std::vector<double>& values) {
   if (ids.empty() || ids.size() != values.size()) {

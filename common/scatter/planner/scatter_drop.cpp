@@ -8,7 +8,8 @@
 namespace covernet::core {
 
 namespace {
-const char* const kHeader = "sensor,drone,target_index,target_x,target_y,landed_x,landed_y,delta,cumulative_delta,t";
+const char* const kHeader =
+    "sensor,drone,target_index,target_x,target_y,landed_x,landed_y,delta,cumulative_delta,t";
 
 double parse_real(const std::string& s) {
   std::size_t used = 0;

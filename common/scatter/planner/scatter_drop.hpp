@@ -12,14 +12,14 @@
 namespace covernet::core {
 
 struct ScatterDrop {
-  std::uint64_t sensor = 0;        // 0-based, in command order
+  std::uint64_t sensor = 0;  // 0-based, in command order
   std::string drone;
   std::uint64_t target_index = 0;  // candidate aimed at
   Vec3 target;
-  Vec3 landed;                     // true position
-  double delta = 0.0;              // realised delta of this drop
-  double cumulative_delta = 0.0;   // sum over this and earlier reported drops
-  double t = 0.0;                  // sim time the station recorded it
+  Vec3 landed;                    // true position
+  double delta = 0.0;             // realised delta of this drop
+  double cumulative_delta = 0.0;  // sum over this and earlier reported drops
+  double t = 0.0;                 // sim time the station recorded it
   friend bool operator==(const ScatterDrop&, const ScatterDrop&) = default;
 };
 

@@ -76,9 +76,12 @@ ScatterTrial run_trial(const ScatterConfig& config, ScatterMethod method, int tr
 
 std::string to_string(ScatterMethod method) {
   switch (method) {
-    case ScatterMethod::smi: return "smi";
-    case ScatterMethod::mi: return "mi";
-    case ScatterMethod::random: return "random";
+    case ScatterMethod::smi:
+      return "smi";
+    case ScatterMethod::mi:
+      return "mi";
+    case ScatterMethod::random:
+      return "random";
   }
   return "?";
 }
@@ -98,15 +101,14 @@ ScatterPoint default_scatter_start(int grid, double spacing, double outside) {
 std::optional<std::string> validate(const ScatterConfig& c) {
   if (c.grid < 1) return "grid must be at least 1";
   if (!(c.spacing > 0.0)) return "spacing must be positive";
-  if (!(c.alpha_x >= 0.0) || !(c.alpha_y >= 0.0) || !std::isfinite(c.alpha_x) ||
-      !std::isfinite(c.alpha_y)) {
+  if (!(c.alpha_x >= 0.0) || !(c.alpha_y >= 0.0) || !std::isfinite(c.alpha_x) || !std::isfinite(c.alpha_y)) {
     return "alpha must be two finite numbers >= 0";
   }
   if (!(c.beta >= 0.0) || !std::isfinite(c.beta)) return "beta must be finite and >= 0";
   if (c.sensors < 1) return "sensors must be at least 1";
   if (c.sensors > c.grid * c.grid) {
-    return "sensors (" + std::to_string(c.sensors) + ") exceeds the " +
-           std::to_string(c.grid * c.grid) + " candidates";
+    return "sensors (" + std::to_string(c.sensors) + ") exceeds the " + std::to_string(c.grid * c.grid) +
+           " candidates";
   }
   if (c.trials < 1) return "trials must be at least 1";
   if (c.quadrature_order < 1 || c.quadrature_order > 64) return "quadrature order must be in 1..64";
@@ -125,8 +127,8 @@ std::vector<QuadratureNode> smi_rule(const ScatterConfig& c) {
 ScatterTrial run_scatter_trial(const ScatterConfig& config, ScatterMethod method, int trial) {
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
-  const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
-                                                      smi_rule(config));
+  const auto nodes =
+      std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config), smi_rule(config));
   return run_trial(config, method, trial, candidates, nodes);
 }
 
@@ -141,8 +143,8 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
                                      const std::function<void(int, int)>& progress) {
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
-  const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
-                                                      smi_rule(config));
+  const auto nodes =
+      std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config), smi_rule(config));
   const auto s = static_cast<std::size_t>(config.sensors);
   const auto trials = static_cast<std::size_t>(config.trials);
   constexpr std::size_t kMethods = std::size(kScatterMethods);
@@ -200,8 +202,8 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
       row.method = kScatterMethods[m];
       row.sensors = static_cast<int>(k + 1);
       std::tie(row.mean, row.sem) = mean_sem([&](std::size_t t) { return cumulative[m][t * s + k]; });
-      std::tie(row.paired_diff_vs_mi, row.paired_sem_vs_mi) = mean_sem(
-          [&](std::size_t t) { return cumulative[m][t * s + k] - cumulative[mi_index][t * s + k]; });
+      std::tie(row.paired_diff_vs_mi, row.paired_sem_vs_mi) =
+          mean_sem([&](std::size_t t) { return cumulative[m][t * s + k] - cumulative[mi_index][t * s + k]; });
       result.rows.push_back(row);
     }
   }

@@ -58,9 +58,9 @@ std::vector<QuadratureNode> smi_rule(const ScatterConfig& config);
 
 // One method's drops in one trial.
 struct ScatterTrial {
-  std::vector<std::size_t> targets;       // candidate index aimed at, per drop
-  std::vector<ScatterPoint> landings;     // true position, per drop
-  std::vector<double> realised_delta;     // per drop (not cumulative)
+  std::vector<std::size_t> targets;    // candidate index aimed at, per drop
+  std::vector<ScatterPoint> landings;  // true position, per drop
+  std::vector<double> realised_delta;  // per drop (not cumulative)
 };
 
 // Trial `trial` of `method`. Drop k of every method uses the same pair of

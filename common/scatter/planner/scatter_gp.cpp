@@ -32,8 +32,8 @@ ScatterGp::ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel)
   Eigen::MatrixXd k(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j <= i; ++j) {
-      k(i, j) = k(j, i) = kernel_(candidates_[static_cast<std::size_t>(i)],
-                                  candidates_[static_cast<std::size_t>(j)]);
+      k(i, j) = k(j, i) =
+          kernel_(candidates_[static_cast<std::size_t>(i)], candidates_[static_cast<std::size_t>(j)]);
     }
   }
   others_chol_ = IncrementalCholesky(k);

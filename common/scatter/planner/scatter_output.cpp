@@ -17,8 +17,8 @@ std::string fixed(double v) {
 std::string scatter_csv(const ScatterResult& result) {
   std::string out = "method,sensors,mean_cumulative_delta,sem,paired_diff_vs_mi,paired_sem_vs_mi\n";
   for (const auto& r : result.rows) {
-    out += to_string(r.method) + "," + std::to_string(r.sensors) + "," + fixed(r.mean) + "," +
-           fixed(r.sem) + "," + fixed(r.paired_diff_vs_mi) + "," + fixed(r.paired_sem_vs_mi) + "\n";
+    out += to_string(r.method) + "," + std::to_string(r.sensors) + "," + fixed(r.mean) + "," + fixed(r.sem) +
+           "," + fixed(r.paired_diff_vs_mi) + "," + fixed(r.paired_sem_vs_mi) + "\n";
   }
   return out;
 }

@@ -23,8 +23,8 @@ Eigen::Vector2d standard_normal_pair(std::mt19937_64& rng) {
 
 std::size_t uniform_index(std::mt19937_64& rng, std::size_t n) {
   const std::uint64_t bound = static_cast<std::uint64_t>(n);
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % bound;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % bound;
   for (;;) {
     const std::uint64_t x = rng();
     if (x < limit) return static_cast<std::size_t>(x % bound);

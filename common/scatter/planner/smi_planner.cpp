@@ -53,7 +53,8 @@ void SmiPlanner::sync_placed(const ScatterGp& gp) {
   k_an_.conservativeResize(want, n);
   for (Eigen::Index i = have; i < want; ++i) {
     const ScatterPoint& a = gp.placed()[static_cast<std::size_t>(i)];
-    for (Eigen::Index j = 0; j < n; ++j) k_an_(i, j) = gp.kernel()(a, nodes_->points()[static_cast<std::size_t>(j)]);
+    for (Eigen::Index j = 0; j < n; ++j)
+      k_an_(i, j) = gp.kernel()(a, nodes_->points()[static_cast<std::size_t>(j)]);
   }
 }
 
@@ -72,7 +73,8 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
   return expected_gains_of(gp, gp.unselected());
 }
 
-std::vector<double> SmiPlanner::expected_gains_of(const ScatterGp& gp, const std::vector<std::size_t>& targets) {
+std::vector<double> SmiPlanner::expected_gains_of(const ScatterGp& gp,
+                                                  const std::vector<std::size_t>& targets) {
   sync_placed(gp);
   const auto& ids = gp.unselected();
   const auto n = static_cast<Eigen::Index>(ids.size());
@@ -110,8 +112,8 @@ std::vector<double> SmiPlanner::expected_gains_of(const ScatterGp& gp, const std
       const Eigen::Index col = t * q + j;
       const ScatterPoint& p = nodes_->point(target, static_cast<std::size_t>(j));
       const Eigen::Index s = gp.slot(gp.nearest_unselected(p));
-      const double var_others =
-          std::max(var_all_(col) + s_u(s, col) * s_u(s, col) / precision_diagonal(gp, s), kMinConditionalVariance);
+      const double var_others = std::max(
+          var_all_(col) + s_u(s, col) * s_u(s, col) / precision_diagonal(gp, s), kMinConditionalVariance);
       sum += nodes_->weight(static_cast<std::size_t>(j)) * gain_of(var_placed_(col), var_others, objective_);
     }
     gains[static_cast<std::size_t>(t)] = sum;

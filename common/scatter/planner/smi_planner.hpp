@@ -26,11 +26,11 @@ enum class SmiObjective { expected_delta, expected_ratio };
 // once and shared (read-only) by all runs and threads.
 class SmiNodes {
  public:
-  SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
-           const LandingModel& landing, int quadrature_order);
+  SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel, const LandingModel& landing,
+           int quadrature_order);
   // Any rule for N(0, I_2) (e.g. fibonacci_lattice_normal_2d), mapped through Sigma's factor.
-  SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
-           const LandingModel& landing, const std::vector<QuadratureNode>& rule);
+  SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel, const LandingModel& landing,
+           const std::vector<QuadratureNode>& rule);
 
   std::size_t nodes_per_target() const { return weights_.size(); }
   // Landing point of node j of target t.
@@ -81,7 +81,7 @@ class SmiPlanner {
 
   std::shared_ptr<const SmiNodes> nodes_;
   SmiObjective objective_;
-  Eigen::MatrixXd k_an_;  // K(placed sensor i, node), rows as sensors landed
+  Eigen::MatrixXd k_an_;       // K(placed sensor i, node), rows as sensors landed
   std::vector<double> bound_;  // per candidate, its last expected gain (an upper bound)
   std::size_t evaluations_ = 0;
   // (K_UU^-1)_ss by slot for the current U, computed on first use: all n of

@@ -7,12 +7,12 @@
 #include <memory>
 #include <vector>
 
-#include "scatter/scatter_planner_agent.hpp"
-#include "scatter/scatter_mission.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
 #include "process/hosted_agent.hpp"
 #include "scatter/process/scatter_station_dashboard.hpp"
+#include "scatter/scatter_mission.hpp"
+#include "scatter/scatter_planner_agent.hpp"
 
 namespace covernet::process {
 
@@ -45,8 +45,8 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {
     const std::vector<core::ScatterDrop> drops = planner.take_new_drops();
     for (const core::ScatterDrop& d : drops) {
-      spdlog::info("{}: sensor {} from {} landed at ({:.3f}, {:.3f}), delta {:.4f}", o.id, d.sensor + 1, d.drone,
-                   d.landed.x, d.landed.y, d.delta);
+      spdlog::info("{}: sensor {} from {} landed at ({:.3f}, {:.3f}), delta {:.4f}", o.id, d.sensor + 1,
+                   d.drone, d.landed.x, d.landed.y, d.delta);
     }
     append(out, drops);
     dashboard.after_step();

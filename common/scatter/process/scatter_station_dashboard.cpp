@@ -21,7 +21,8 @@ ScatterStationDashboard::~ScatterStationDashboard() { service_.finish_in_destruc
 void ScatterStationDashboard::after_step() {
   const auto& drops = planner_.drops();
   if (drops.size() <= drops_seen_) return;
-  feed_.on_drops(std::vector<core::ScatterDrop>(drops.begin() + static_cast<std::ptrdiff_t>(drops_seen_), drops.end()));
+  feed_.on_drops(
+      std::vector<core::ScatterDrop>(drops.begin() + static_cast<std::ptrdiff_t>(drops_seen_), drops.end()));
   drops_seen_ = drops.size();
 }
 

@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <optional>
 
-#include "scatter/scatter_planner_agent.hpp"
 #include "core/dashboard/http_address.hpp"
+#include "process/station_dashboard.hpp"
 #include "scatter/scatter_dashboard_feed.hpp"
 #include "scatter/scatter_mission.hpp"
-#include "process/station_dashboard.hpp"
+#include "scatter/scatter_planner_agent.hpp"
 
 namespace covernet::process {
 

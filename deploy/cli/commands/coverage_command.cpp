@@ -68,12 +68,8 @@ void print_json(const std::string& file, const CameraScenario& s, const Coverage
                        {"cycle_duration", c.trajectory.cycle_duration()}});
   }
   nlohmann::ordered_json doc = {
-      {"file", file},
-      {"name", s.name},
-      {"horizon", s.horizon},
-      {"points", points},
-      {"cameras", cameras},
-      {"coverage", r.coverage},
+      {"file", file},     {"name", s.name},     {"horizon", s.horizon},
+      {"points", points}, {"cameras", cameras}, {"coverage", r.coverage},
   };
   const std::array<double, 5> scores = core::score_values(r.scores);
   for (std::size_t i = 0; i < scores.size(); ++i) doc[core::kCoverageScoreNames[i]] = scores[i];
@@ -89,8 +85,7 @@ void print_table(const CameraScenario& s, const CoverageResult& r, std::ostream&
   std::vector<std::vector<std::string>> rows = {{"id", "position", "quota", "C_u", "achieved"}};
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     const auto& p = s.points[i];
-    rows.push_back({p.id, format_position(s, p.position), format_number(p.quota),
-                    fixed(r.coverage[i], 6),
+    rows.push_back({p.id, format_position(s, p.position), format_number(p.quota), fixed(r.coverage[i], 6),
                     core::quota_achieved(r.coverage[i], p.quota) ? "yes" : "no"});
   }
   std::vector<std::size_t> width(rows[0].size(), 0);

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "area/area_scenario.hpp"
 #include "area/experiment_chart.hpp"
@@ -17,8 +17,8 @@
 #include "area/mission_summary.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_sweep.hpp"
-#include "launch/child_process.hpp"
 #include "exit_codes.hpp"
+#include "launch/child_process.hpp"
 #include "launch/readable_file_check.hpp"
 
 namespace covernet::cli {
@@ -107,7 +107,8 @@ int run_experiment(const ExperimentOptions& o) {
           scenario = core::load_area_scenario(core::YamlReader(doc));
         }
       } catch (const core::ScenarioError& e) {
-        std::cerr << me << ": " << o.scenario << " with --sweep " << grid[s].label() << ": " << e.what() << "\n";
+        std::cerr << me << ": " << o.scenario << " with --sweep " << grid[s].label() << ": " << e.what()
+                  << "\n";
         return kExitBadInput;
       }
       if (scenario_name.empty()) {
@@ -137,8 +138,8 @@ int run_experiment(const ExperimentOptions& o) {
       if (o.netns) argv.push_back("--netns");
     }
     if (!o.quiet) {
-      std::fprintf(stderr, "[%zu/%zu] %s, repeat %d ... ", i + 1, runs.size(), grid[run.setting].label().c_str(),
-                   run.repeat);
+      std::fprintf(stderr, "[%zu/%zu] %s, repeat %d ... ", i + 1, runs.size(),
+                   grid[run.setting].label().c_str(), run.repeat);
       std::fflush(stderr);
     }
     const fs::path log = run.dir / "experiment.log";
@@ -203,7 +204,8 @@ void register_experiment_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--sweep", o->sweeps,
                   "KEY=V1,V2,...: any scenario key path (e.g. links.sn_gn.loss=0,0.1,0.3); repeat the flag "
                   "for a grid. The first value of each is the baseline");
-  cmd->add_option("--repeat", o->repeat, "Runs per setting (repeat r uses seed + r)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--repeat", o->repeat, "Runs per setting (repeat r uses seed + r)")
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--engine", o->engine, "run (one process per agent over DDS) or sim (in one process, fast)")
       ->check(CLI::IsMember({"run", "sim"}));
   cmd->add_option("--mode", o->mode, "--engine run: lockstep or realtime")

@@ -12,8 +12,8 @@
 #include "area/area_figure_output.hpp"
 #include "area/area_shape.hpp"
 #include "area/area_thresholds.hpp"
-#include "exit_codes.hpp"
 #include "commands/figure_ropes_command.hpp"
+#include "exit_codes.hpp"
 
 namespace covernet::cli {
 
@@ -37,8 +37,7 @@ int run_figure_area(const FigureOptions& o) {
   const std::filesystem::path dir = scenarios_dir(o.scenarios_dir);
   if (!std::filesystem::is_directory(dir)) {
     std::cerr << "covernet figure area: scenario folder not found: " << dir.string()
-              << (o.scenarios_dir.empty() ? " (looked next to the executable; pass --scenarios-dir)"
-                                          : "")
+              << (o.scenarios_dir.empty() ? " (looked next to the executable; pass --scenarios-dir)" : "")
               << "\n";
     return kExitBadInput;
   }
@@ -53,10 +52,8 @@ int run_figure_area(const FigureOptions& o) {
   std::size_t done = 0;
   const auto runs = core::run_area_figure(scenarios, [&](const core::AreaFigureRun& run) {
     const core::MissionSummary& s = run.result.summary;
-    std::printf("[%zu/%zu] %-17s t_1.0 %10s  wall %.2f s\n", ++done, scenarios.size(),
-                run.name.c_str(),
-                s.t_mscr_10 ? (core::format_seconds(*s.t_mscr_10) + " s").c_str() : "never",
-                s.wall_s);
+    std::printf("[%zu/%zu] %-17s t_1.0 %10s  wall %.2f s\n", ++done, scenarios.size(), run.name.c_str(),
+                s.t_mscr_10 ? (core::format_seconds(*s.t_mscr_10) + " s").c_str() : "never", s.wall_s);
     std::fflush(stdout);
   });
 
@@ -82,10 +79,9 @@ void register_figure_command(CLI::App& app, int& exit_code) {
   figure->require_subcommand(1);
 
   auto options = std::make_shared<FigureOptions>();
-  CLI::App* area = figure->add_subcommand(
-      "area", "Figs. 9-11: MSCR of XY, Eddy and BFS under the three connection modes");
-  area->add_option("--out", options->out, "Folder to write the figures and run folders to")
-      ->required();
+  CLI::App* area =
+      figure->add_subcommand("area", "Figs. 9-11: MSCR of XY, Eddy and BFS under the three connection modes");
+  area->add_option("--out", options->out, "Folder to write the figures and run folders to")->required();
   area->add_option("--scenarios-dir", options->scenarios_dir,
                    "Folder with area-<policy>-<mode>.yaml (default: "
                    "<folder of this binary>/../../deploy/scenarios, right for build/bin)");

@@ -10,11 +10,11 @@
 #include <sstream>
 #include <string>
 
+#include "exit_codes.hpp"
+#include "launch/readable_file_check.hpp"
 #include "ropeway/planner/monitoring_points_csv.hpp"
 #include "ropeway/planner/plan_json.hpp"
 #include "ropeway/planner/plan_svg.hpp"
-#include "exit_codes.hpp"
-#include "launch/readable_file_check.hpp"
 
 namespace covernet::cli {
 
@@ -81,10 +81,11 @@ int run_plan_ropes(const PlanRopesOptions& o) {
     std::cout << "wrote    " << o.svg << "\n";
   }
   const core::PlanMetrics& m = report.metrics;
-  std::printf("%s: %zu monitoring points -> %zu merged points, %zu ropes (= cameras), angle rate "
-              "%.1f %%, movable mean %.2f m, min %.2f m\n",
-              o.method.c_str(), points.size(), m.n_merged, m.n_ropes, 100.0 * m.angle_rate,
-              m.movable_mean, m.movable_min);
+  std::printf(
+      "%s: %zu monitoring points -> %zu merged points, %zu ropes (= cameras), angle rate "
+      "%.1f %%, movable mean %.2f m, min %.2f m\n",
+      o.method.c_str(), points.size(), m.n_merged, m.n_ropes, 100.0 * m.angle_rate, m.movable_mean,
+      m.movable_min);
   if (!report.violations.empty()) {
     std::cerr << "covernet plan-ropes: the plan breaks " << report.violations.size()
               << " rope-placement constraint(s) (docs/model.md#rope-placement):\n";
@@ -98,9 +99,11 @@ int run_plan_ropes(const PlanRopesOptions& o) {
 
 void register_plan_ropes_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanRopesOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plan-ropes", "Seed 001: where to hang ropes for rope cameras over monitoring points");
-  cmd->add_option("points", options->points, "Monitoring points CSV: x,y[,z] per row")->required()->check(readable_file());
+  CLI::App* cmd = app.add_subcommand("plan-ropes",
+                                     "Seed 001: where to hang ropes for rope cameras over monitoring points");
+  cmd->add_option("points", options->points, "Monitoring points CSV: x,y[,z] per row")
+      ->required()
+      ->check(readable_file());
   cmd->add_option("--rd", options->rd, "Camera range r_d [m] (> 0)")->capture_default_str();
   cmd->add_option("--lmax", options->lmax, "Longest rope l_max [m] (> 0)")->capture_default_str();
   cmd->add_option("--theta-deg", options->theta_deg, "Wanted angle between ropes [deg] (0, 180]")
@@ -111,7 +114,8 @@ void register_plan_ropes_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", options->out, "plan.json to write")->required();
   cmd->add_option("--svg", options->svg, "Also draw the plan (plan view) to this SVG");
-  cmd->add_option("--threads", options->threads, "Worker threads for the proposed method's restarts (0: one per core)")
+  cmd->add_option("--threads", options->threads,
+                  "Worker threads for the proposed method's restarts (0: one per core)")
       ->capture_default_str();
   cmd->callback([options, &exit_code] {
     try {

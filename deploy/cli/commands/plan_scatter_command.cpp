@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_output.hpp"
-#include "exit_codes.hpp"
 
 namespace covernet::cli {
 
@@ -31,8 +31,7 @@ struct PlanScatterOptions {
 
 int run_plan_scatter(const PlanScatterOptions& o) {
   if (o.alpha.size() != 2) {
-    std::cerr << "covernet plan-scatter: --alpha needs two numbers AX,AY, got " << o.alpha.size()
-              << "\n";
+    std::cerr << "covernet plan-scatter: --alpha needs two numbers AX,AY, got " << o.alpha.size() << "\n";
     return kExitBadInput;
   }
   core::ScatterConfig config;
@@ -46,8 +45,8 @@ int run_plan_scatter(const PlanScatterOptions& o) {
   config.lattice_points = o.lattice;
   config.lattice_shift = o.lattice_shift;
   config.threads = o.threads;
-  config.objective = o.objective == "ratio" ? core::SmiObjective::expected_ratio
-                                            : core::SmiObjective::expected_delta;
+  config.objective =
+      o.objective == "ratio" ? core::SmiObjective::expected_ratio : core::SmiObjective::expected_delta;
   if (const auto problem = core::validate(config)) {
     std::cerr << "covernet plan-scatter: " << *problem << "\n";
     return kExitBadInput;
@@ -62,16 +61,15 @@ int run_plan_scatter(const PlanScatterOptions& o) {
       std::fflush(stdout);
     }
   });
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   std::printf("\n(alpha_x, alpha_y) = (%g, %g), %d trials, seed %llu, %.2f s\n", config.alpha_x,
               config.alpha_y, config.trials, static_cast<unsigned long long>(config.seed), wall);
-  std::printf("%-7s %7s %11s %9s %12s %10s\n", "method", "sensors", "mean_cum_d", "sem",
-              "diff_vs_mi", "paired_sem");
+  std::printf("%-7s %7s %11s %9s %12s %10s\n", "method", "sensors", "mean_cum_d", "sem", "diff_vs_mi",
+              "paired_sem");
   for (const auto& r : result.rows) {
-    std::printf("%-7s %7d %11.4f %9.4f %+12.4f %10.4f\n", core::to_string(r.method).c_str(),
-                r.sensors, r.mean, r.sem, r.paired_diff_vs_mi, r.paired_sem_vs_mi);
+    std::printf("%-7s %7d %11.4f %9.4f %+12.4f %10.4f\n", core::to_string(r.method).c_str(), r.sensors,
+                r.mean, r.sem, r.paired_diff_vs_mi, r.paired_sem_vs_mi);
   }
   for (const auto& path : core::write_scatter_outputs(o.out, result)) {
     std::cout << "wrote    " << path.string() << "\n";
@@ -83,8 +81,7 @@ int run_plan_scatter(const PlanScatterOptions& o) {
 void register_plan_scatter_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanScatterOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "plan-scatter",
-      "Seed 002, Fig. 5: SMI vs MI greedy vs random sensor scattering by drone");
+      "plan-scatter", "Seed 002, Fig. 5: SMI vs MI greedy vs random sensor scattering by drone");
   cmd->add_option("--alpha", options->alpha, "Scatter growth per metre flown, AX,AY (>= 0)")
       ->delimiter(',')
       ->capture_default_str();
@@ -94,8 +91,7 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", options->seed, "Seed of the landing draws")->capture_default_str();
   cmd->add_option("--grid", options->grid, "Candidate grid edge (grid x grid, 1 m apart)")
       ->capture_default_str();
-  cmd->add_option("--quadrature", options->quadrature,
-                  "Gauss-Hermite nodes per axis for SMI's expectation")
+  cmd->add_option("--quadrature", options->quadrature, "Gauss-Hermite nodes per axis for SMI's expectation")
       ->capture_default_str();
   cmd->add_option("--lattice", options->lattice,
                   "SMI's expectation by a shifted Fibonacci lattice of N points (e.g. 4181) instead of "
@@ -107,8 +103,7 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
                   "SMI objective: delta = E[1/2 log ratio], ratio = eq. (6) literally, E[ratio]")
       ->check(CLI::IsMember({"delta", "ratio"}))
       ->capture_default_str();
-  cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")
-      ->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")->capture_default_str();
   cmd->add_option("--out", options->out, "Folder to write scatter.csv, trials.csv and scatter.svg to")
       ->required();
   cmd->callback([options, &exit_code] {

@@ -20,21 +20,21 @@
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
-#include "process/stop_signal.hpp"
+#include "exit_codes.hpp"
 #include "launch/area_run_output.hpp"
 #include "launch/dashboard_options.hpp"
 #include "launch/dashboard_relay.hpp"
-#include "exit_codes.hpp"
 #include "launch/fault_injector.hpp"
 #include "launch/launch_plan.hpp"
-#include "netns/link_heartbeat.hpp"
-#include "netns/netns_session.hpp"
 #include "launch/process_group.hpp"
+#include "launch/readable_file_check.hpp"
 #include "launch/ropeway_run_output.hpp"
+#include "launch/run_supervisor.hpp"
 #include "launch/scatter_run_output.hpp"
 #include "launch/shm_janitor.hpp"
-#include "launch/readable_file_check.hpp"
-#include "launch/run_supervisor.hpp"
+#include "netns/link_heartbeat.hpp"
+#include "netns/netns_session.hpp"
+#include "process/stop_signal.hpp"
 
 namespace covernet::cli {
 
@@ -120,7 +120,8 @@ void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& 
   const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
   if (ms == dds::kDefaultHeartbeatMs) return;
   setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
-  if (!o.quiet) std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
+  if (!o.quiet)
+    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
 }
 
 // Without real links the agents model the transport's loss and bandwidth
@@ -183,18 +184,18 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const char* end = tty_ ? "" : "\n";
   switch (kind_) {
     case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s", start,
-                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
+      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s",
+                   start, s.time, delivered, generated, rate, lag_note(s).c_str(), end);
       return;
     case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start, s.time,
-                   delivered, generated, rate, lag_note(s).c_str(), end);
+      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start,
+                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
       return;
     case core::MissionKind::area:
       break;
   }
-  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start, s.time,
-               s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
+  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start,
+               s.time, s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
@@ -287,9 +288,17 @@ int Launch::spawn_agents() {
   if (o.no_spawn) return 0;
   try {
     for (const core::AgentSpec& spec : plan.agents) {
-      std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(), "--scenario", o.scenario,
-                                    "--id", spec.id, "--run-dir", out.string(), "--mode", o.mode};
-      if (spec.role == core::kGroundStationRole) argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
+      std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(),
+                                    "--scenario",
+                                    o.scenario,
+                                    "--id",
+                                    spec.id,
+                                    "--run-dir",
+                                    out.string(),
+                                    "--mode",
+                                    o.mode};
+      if (spec.role == core::kGroundStationRole)
+        argv.insert(argv.end(), dashboard_args.begin(), dashboard_args.end());
       if (model_transport) argv.push_back("--model-transport");
       if (o.mode == "realtime") argv.insert(argv.end(), {"--rate", exact_number(o.rate)});
       if (netns) argv = netns->command_for(spec.id, argv);
@@ -392,9 +401,12 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.agents = result.status.counters;
   end.schedule_lag = result.schedule_lag;
   switch (plan.kind) {
-    case core::MissionKind::scatter: return finish_scatter_run(*plan.scatter, out.string(), end);
-    case core::MissionKind::ropeway: return finish_ropeway_run(*plan.ropeway, out.string(), end);
-    case core::MissionKind::area: break;
+    case core::MissionKind::scatter:
+      return finish_scatter_run(*plan.scatter, out.string(), end);
+    case core::MissionKind::ropeway:
+      return finish_ropeway_run(*plan.ropeway, out.string(), end);
+    case core::MissionKind::area:
+      break;
   }
   return finish_area_run(*plan.area, out.string(), end);
 }
@@ -414,8 +426,8 @@ int Launch::run() {
   wall_start = std::chrono::steady_clock::now();
   if (const int failed = spawn_agents(); failed != 0) return failed;
   if (!o.quiet) {
-    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n", children.size(), domain,
-                 (out / "logs").c_str());
+    std::fprintf(stderr, "covernet run: %zu processes on DDS domain %d, logs in %s\n", children.size(),
+                 domain, (out / "logs").c_str());
   }
   return run_clock();
 }
@@ -425,14 +437,18 @@ int run_mission(const RunOptions& o) { return Launch(o).run(); }
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(readable_file());
+  CLI::App* run =
+      app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")
+      ->required()
+      ->check(readable_file());
   run->add_option("--out", o->out, "Run folder to write")->required();
   run->add_option("--mode", o->mode, "lockstep (deterministic, = sim) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   run->add_option("--rate", o->rate, "Real-time mode: sim seconds per wall second")
       ->check(CLI::Range(1e-3, 1e6));
-  run->add_option("--domain", o->domain, "DDS domain id (default: $COVERNET_DOMAIN, else derived from the launcher's pid)")
+  run->add_option("--domain", o->domain,
+                  "DDS domain id (default: $COVERNET_DOMAIN, else derived from the launcher's pid)")
       ->check(CLI::Range(0, 232));
   run->add_option("--restart", o->restarts,
                   "Restart a process that dies, up to N times in all; it resumes from its store "
@@ -442,13 +458,15 @@ void register_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--netns", o->netns,
                 "Every process in its own network namespace, joined by veths to a bridge (needs root); "
                 "applies the links' packet_loss, bandwidth and outages to real packets");
-  run->add_option("--discovery", o->discovery, "With --netns: DDS discovery by initial peers or a Discovery "
-                                               "Server in the ground station's namespace")
+  run->add_option("--discovery", o->discovery,
+                  "With --netns: DDS discovery by initial peers or a Discovery "
+                  "Server in the ground station's namespace")
       ->check(CLI::IsMember({"peers", "server"}));
   run->add_flag("--no-spawn", o->no_spawn,
                 "Start no agent processes, only the clock: the agents run elsewhere (other machines, "
                 "systemd units; see docs/deploy.md). --out must be the ground station's --run-dir")
-      ->excludes("--netns")->excludes("--restart");
+      ->excludes("--netns")
+      ->excludes("--restart");
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });

@@ -3,14 +3,14 @@
 #include <iostream>
 #include <memory>
 
-#include "launch/area_run_output.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "exit_codes.hpp"
+#include "launch/area_run_output.hpp"
 #include "launch/launch_plan.hpp"
+#include "launch/readable_file_check.hpp"
 #include "launch/ropeway_run_output.hpp"
 #include "launch/scatter_run_output.hpp"
 #include "launch/sim_options.hpp"
-#include "launch/readable_file_check.hpp"
 
 namespace covernet::cli {
 
@@ -24,9 +24,12 @@ int run_sim(const SimOptions& o) {
     return kExitBadInput;
   }
   switch (plan.kind) {
-    case core::MissionKind::scatter: return run_scatter_sim(*plan.scatter, o);
-    case core::MissionKind::ropeway: return run_ropeway_sim(*plan.ropeway, o);
-    case core::MissionKind::area: break;
+    case core::MissionKind::scatter:
+      return run_scatter_sim(*plan.scatter, o);
+    case core::MissionKind::ropeway:
+      return run_ropeway_sim(*plan.ropeway, o);
+    case core::MissionKind::area:
+      break;
   }
   return run_area_sim(*plan.area, o);
 }
@@ -34,8 +37,12 @@ int run_sim(const SimOptions& o) {
 
 void register_sim_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SimOptions>();
-  CLI::App* sim = app.add_subcommand("sim", "Run a mission (area, scatter or ropeway) in one process (the reference)");
-  sim->add_option("scenario", options->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")->required()->check(readable_file());
+  CLI::App* sim =
+      app.add_subcommand("sim", "Run a mission (area, scatter or ropeway) in one process (the reference)");
+  sim->add_option("scenario", options->scenario,
+                  "Scenario file (YAML; its kind says area, scatter or ropeway)")
+      ->required()
+      ->check(readable_file());
   sim->add_option("--out", options->out, "Run folder to write")->required();
   sim->add_flag("--every-step", options->every_step,
                 "Execute every step instead of skipping idle stretches (same result, slower)");

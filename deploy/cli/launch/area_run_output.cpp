@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/dashboard/link_packets.hpp"
-#include "core/dashboard/link_quality_tracker.hpp"
 #include "area/area_simulation.hpp"
 #include "area/mission_summary.hpp"
+#include "core/dashboard/link_packets.hpp"
+#include "core/dashboard/link_quality_tracker.hpp"
 #include "exit_codes.hpp"
 #include "launch/summary_printer.hpp"
 

@@ -11,10 +11,10 @@
 namespace covernet::cli {
 
 struct ChildSetup {
-  int stdin_fd = -1;              // becomes the child's stdin if >= 0
-  int output_fd = -1;             // becomes its stdout and stderr if >= 0
-  bool own_process_group = false; // a terminal's Ctrl-C then reaches only the launcher
-  char* const* envp = nullptr;    // nullptr: the launcher's environment
+  int stdin_fd = -1;               // becomes the child's stdin if >= 0
+  int output_fd = -1;              // becomes its stdout and stderr if >= 0
+  bool own_process_group = false;  // a terminal's Ctrl-C then reaches only the launcher
+  char* const* envp = nullptr;     // nullptr: the launcher's environment
 };
 
 // Starts `argv[0]` (a path, no PATH lookup, no shell). Returns the child's

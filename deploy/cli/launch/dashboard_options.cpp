@@ -10,10 +10,12 @@ void add_dashboard_options(CLI::App& command, DashboardOptions& options) {
   command.add_option("--http", options.http,
                      "Serve the live dashboard at ADDR:PORT (default 127.0.0.1:8470; a taken port "
                      "falls back to a free one, the address is printed)");
-  command.add_option("--dashboard-linger", options.linger_s,
-                     "Keep the dashboard up this many seconds after the mission ends (default 0)")
+  command
+      .add_option("--dashboard-linger", options.linger_s,
+                  "Keep the dashboard up this many seconds after the mission ends (default 0)")
       ->check(CLI::Range(0.0, 86400.0));
-  command.add_flag("--no-dashboard", options.off, "Do not serve the dashboard (its event log is still recorded)");
+  command.add_flag("--no-dashboard", options.off,
+                   "Do not serve the dashboard (its event log is still recorded)");
 }
 
 std::vector<std::string> ground_station_dashboard_args(const DashboardOptions& options) {
@@ -30,7 +32,9 @@ DashboardOptions behind_relay(DashboardOptions options) {
 }
 
 DashboardAnnouncer::DashboardAnnouncer(std::filesystem::path run_dir, bool enabled, std::string shown_url)
-    : address_file_(std::move(run_dir) / "dashboard" / "address"), done_(!enabled), shown_url_(std::move(shown_url)) {}
+    : address_file_(std::move(run_dir) / "dashboard" / "address"),
+      done_(!enabled),
+      shown_url_(std::move(shown_url)) {}
 
 bool DashboardAnnouncer::poll(std::ostream& out) {
   if (done_) return true;

@@ -67,7 +67,8 @@ bool pump(int from, int to) {
 
 std::unique_ptr<DashboardRelay> relay_into_station(const std::string& http,
                                                    const std::vector<core::AgentSpec>& agents,
-                                                   const NetnsPlan& plan, const std::filesystem::path& run_dir) {
+                                                   const NetnsPlan& plan,
+                                                   const std::filesystem::path& run_dir) {
   std::string station;
   for (const core::AgentSpec& a : agents) {
     if (a.role == "ground_station") station = a.id;
@@ -87,17 +88,21 @@ std::uint16_t port_of_url(const std::string& url) {
   if (colon == std::string::npos) return 0;
   unsigned long port = 0;
   std::size_t i = colon + 1;
-  for (; i < url.size() && url[i] >= '0' && url[i] <= '9'; ++i) port = port * 10 + static_cast<unsigned long>(url[i] - '0');
+  for (; i < url.size() && url[i] >= '0' && url[i] <= '9'; ++i)
+    port = port * 10 + static_cast<unsigned long>(url[i] - '0');
   return i == colon + 1 || port > 65535 ? 0 : static_cast<std::uint16_t>(port);
 }
 
 DashboardRelay::DashboardRelay(const core::HttpAddress& address, std::filesystem::path station_netns,
                                std::filesystem::path station_address_file)
-    : bound_(address), station_netns_(std::move(station_netns)), station_address_file_(std::move(station_address_file)) {
+    : bound_(address),
+      station_netns_(std::move(station_netns)),
+      station_address_file_(std::move(station_address_file)) {
   listener_ = listen_on(address, address.port);
   if (listener_ < 0 && address.port != 0) listener_ = listen_on(address, 0);
   if (listener_ < 0) {
-    throw std::runtime_error("dashboard relay: cannot listen on " + address.host + ": " + std::strerror(errno));
+    throw std::runtime_error("dashboard relay: cannot listen on " + address.host + ": " +
+                             std::strerror(errno));
   }
   bound_.port = bound_port(listener_);
   acceptor_ = std::thread([this] { accept_loop(); });
@@ -137,8 +142,8 @@ int DashboardRelay::connect_to_station() {
     return -1;
   }
   // Already there (the namespace is the launcher's own): no privilege needed.
-  struct stat target{};
-  struct stat own{};
+  struct stat target {};
+  struct stat own {};
   const bool same = fstat(ns, &target) == 0 && stat("/proc/thread-self/ns/net", &own) == 0 &&
                     target.st_dev == own.st_dev && target.st_ino == own.st_ino;
   const int entered = same ? 0 : setns(ns, CLONE_NEWNET);

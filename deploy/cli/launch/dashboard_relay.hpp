@@ -53,7 +53,8 @@ class DashboardRelay {
 // namespace of `plan`; the station writes its address into <run_dir>/dashboard/address.
 std::unique_ptr<DashboardRelay> relay_into_station(const std::string& http,
                                                    const std::vector<core::AgentSpec>& agents,
-                                                   const NetnsPlan& plan, const std::filesystem::path& run_dir);
+                                                   const NetnsPlan& plan,
+                                                   const std::filesystem::path& run_dir);
 
 // The station's port in a URL "http://host:port/", or 0 if it has none.
 std::uint16_t port_of_url(const std::string& url);

@@ -14,7 +14,8 @@ std::string FaultInjector::unsupported(const std::vector<core::Fault>& faults, b
   if (lockstep) return {};
   for (const core::Fault& f : faults) {
     if (f.permanent()) {
-      return "the kill fault on '" + f.target + "' without restart_after needs --mode lockstep (in real time "
+      return "the kill fault on '" + f.target +
+             "' without restart_after needs --mode lockstep (in real time "
              "a process may be killed and restarted, or frozen: the clock would have to stop until DDS "
              "liveliness confirms the loss)";
     }
@@ -25,7 +26,8 @@ std::string FaultInjector::unsupported(const std::vector<core::Fault>& faults, b
 std::vector<std::string> FaultInjector::before_step(std::uint64_t step,
                                                     const std::vector<std::string>& active) {
   // Real time never waits for anybody: a fault lasts its full time there.
-  const std::vector<core::FaultStep> due = schedule_.due(step, lockstep_ ? active : std::vector<std::string>{});
+  const std::vector<core::FaultStep> due =
+      schedule_.due(step, lockstep_ ? active : std::vector<std::string>{});
   std::vector<std::string> restarted;
   for (const core::FaultStep& f : due) {
     const double t = static_cast<double>(step) * dt_;
@@ -56,7 +58,8 @@ std::vector<std::string> FaultInjector::before_step(std::uint64_t step,
 bool FaultInjector::retry_restart(const std::string& agent) {
   if (retries_left_ == 0) return false;
   --retries_left_;
-  std::fprintf(stderr, "covernet run: %s did not rejoin after its restart; starting it again\n", agent.c_str());
+  std::fprintf(stderr, "covernet run: %s did not rejoin after its restart; starting it again\n",
+               agent.c_str());
   children_.kill_on_purpose(agent);
   children_.restart(agent);
   return true;
@@ -72,7 +75,8 @@ void FaultInjector::finish() {
   }
   for (std::size_t i : schedule_.never_started()) {
     const core::Fault& f = schedule_.faults()[i];
-    std::fprintf(stderr, "covernet run: fault %zu (%s %s at %.1f s) never came due: the mission ended first\n", i,
+    std::fprintf(stderr,
+                 "covernet run: fault %zu (%s %s at %.1f s) never came due: the mission ended first\n", i,
                  core::to_string(f.action), f.target.c_str(), f.at);
   }
 }

@@ -13,7 +13,8 @@ namespace {
 // What every kind shares, taken from its scenario, which the plan then keeps
 // in `slot`. A scenario without a name is named after its file.
 template <class Mission, class Scenario>
-void plan_mission(LaunchPlan& plan, Scenario scenario, const std::string& path, std::optional<Scenario>& slot) {
+void plan_mission(LaunchPlan& plan, Scenario scenario, const std::string& path,
+                  std::optional<Scenario>& slot) {
   if (scenario.name.empty()) scenario.name = std::filesystem::path(path).stem().string();
   plan.name = scenario.name;
   plan.dt = scenario.dt;

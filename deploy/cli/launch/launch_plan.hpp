@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mission/agent_spec.hpp"
 #include "area/area_scenario.hpp"
+#include "core/mission/agent_spec.hpp"
 #include "core/mission/fault.hpp"
 #include "core/mission/mission_kind.hpp"
 #include "ropeway/ropeway_scenario.hpp"

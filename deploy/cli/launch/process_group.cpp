@@ -32,7 +32,8 @@ pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::strin
   if (log < 0) throw std::runtime_error("cannot open log " + log_path + ": " + std::strerror(errno));
   // Its own process group: a Ctrl-C at the terminal reaches the launcher,
   // which then stops the children in order instead of all dying at once.
-  const pid_t pid = start_child(argv, ChildSetup{.output_fd = log, .own_process_group = true, .envp = env.data()});
+  const pid_t pid =
+      start_child(argv, ChildSetup{.output_fd = log, .own_process_group = true, .envp = env.data()});
   if (pid < 0) {
     const int error = errno;
     close(log);

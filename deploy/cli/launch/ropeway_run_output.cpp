@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "core/mission/run_folder.hpp"
-#include "ropeway/ropeway_simulation.hpp"
 #include "exit_codes.hpp"
+#include "ropeway/ropeway_simulation.hpp"
 
 namespace covernet::cli {
 
@@ -44,7 +44,8 @@ int run_ropeway_sim(const core::RopewayScenario& scenario, const SimOptions& o) 
   return kExitOk;
 }
 
-int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RunEnd& run) {
+int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out,
+                       const core::RunEnd& run) {
   nlohmann::json coverage;
   try {
     coverage = nlohmann::json::parse(core::read_text_file(std::filesystem::path(out) / "coverage.json"));
@@ -60,16 +61,18 @@ int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string&
 
 void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std::string& dir) {
   const nlohmann::json& c = s.at("coverage");
-  out << "mission  " << s.at("scenario").get<std::string>() << " (ropeway, " << s.at("method").get<std::string>()
-      << " plan, " << s.at("cameras").get<std::size_t>() << " cameras, " << s.at("schedule").get<std::string>()
-      << "; " << s.at("mode").get<std::string>() << ", " << s.at("processes").get<std::uint64_t>() << " process"
+  out << "mission  " << s.at("scenario").get<std::string>() << " (ropeway, "
+      << s.at("method").get<std::string>() << " plan, " << s.at("cameras").get<std::size_t>() << " cameras, "
+      << s.at("schedule").get<std::string>() << "; " << s.at("mode").get<std::string>() << ", "
+      << s.at("processes").get<std::uint64_t>() << " process"
       << (s.at("processes").get<std::uint64_t>() == 1 ? "" : "es") << ")\n";
   out << "points   " << s.at("monitoring_points").get<std::size_t>() << ", observations "
       << s.at("observations_delivered").get<std::uint64_t>() << " delivered of "
       << s.at("observations_made").get<std::uint64_t>() << " made\n";
   out << "coverage [0, " << c.at("horizon").get<double>() << " s]  " << scores_line(c.at("scores")) << "\n";
   for (const nlohmann::json& l : c.at("lost")) {
-    out << "lost     " << l.at("camera").get<std::string>() << " at t = " << l.at("t").get<double>() << " s\n";
+    out << "lost     " << l.at("camera").get<std::string>() << " at t = " << l.at("t").get<double>()
+        << " s\n";
   }
   if (c.contains("failure")) {
     const nlohmann::json& f = c.at("failure");
@@ -77,21 +80,26 @@ void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std
       if (f.at(when).is_null()) continue;
       const nlohmann::json& w = f.at(when);
       char buf[120];
-      std::snprintf(buf, sizeof buf, "%-6s   [%g, %g s]  ", when, w.at("from").get<double>(), w.at("to").get<double>());
+      std::snprintf(buf, sizeof buf, "%-6s   [%g, %g s]  ", when, w.at("from").get<double>(),
+                    w.at("to").get<double>());
       out << buf << scores_line(w.at("scores"));
-      std::snprintf(buf, sizeof buf, "  dead camera's points: min C_u %.4f\n", w.at("dead_camera_points_min").get<double>());
+      std::snprintf(buf, sizeof buf, "  dead camera's points: min C_u %.4f\n",
+                    w.at("dead_camera_points_min").get<double>());
       out << buf;
     }
   }
   char buf[200];
   std::snprintf(buf, sizeof buf, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n",
-                s.at("sim_end").get<double>(), static_cast<unsigned long long>(s.at("steps_executed").get<std::uint64_t>()),
-                s.at("wall_s").get<double>(), s.at("reached_time_limit").get<bool>() ? " (stopped at time.limit)" : "");
+                s.at("sim_end").get<double>(),
+                static_cast<unsigned long long>(s.at("steps_executed").get<std::uint64_t>()),
+                s.at("wall_s").get<double>(),
+                s.at("reached_time_limit").get<bool>() ? " (stopped at time.limit)" : "");
   out << buf;
   if (const auto lag = s.find("schedule_lag"); lag != s.end()) {
-    std::snprintf(buf, sizeof buf, "pace     step lag p50 %.1f ms, p99 %.1f ms, max %.1f ms (a step is %.1f ms): %s\n",
-                  lag->at("p50_ms").get<double>(), lag->at("p99_ms").get<double>(), lag->at("max_ms").get<double>(),
-                  lag->at("step_wall_ms").get<double>(),
+    std::snprintf(buf, sizeof buf,
+                  "pace     step lag p50 %.1f ms, p99 %.1f ms, max %.1f ms (a step is %.1f ms): %s\n",
+                  lag->at("p50_ms").get<double>(), lag->at("p99_ms").get<double>(),
+                  lag->at("max_ms").get<double>(), lag->at("step_wall_ms").get<double>(),
                   lag->at("kept_up").get<bool>() ? "kept up" : "fell behind (p99 over one step)");
     out << buf;
   }

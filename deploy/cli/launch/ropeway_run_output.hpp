@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ropeway/ropeway_output.hpp"
 #include "launch/sim_options.hpp"
+#include "ropeway/ropeway_output.hpp"
 
 namespace covernet::cli {
 
@@ -19,7 +19,8 @@ namespace covernet::cli {
 int run_ropeway_sim(const core::RopewayScenario& scenario, const SimOptions& options);
 
 // After `covernet run`: reads <out>/coverage.json, writes summary.json, prints; returns the exit code.
-int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out, const core::RunEnd& end);
+int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out,
+                       const core::RunEnd& end);
 
 void print_ropeway_summary(std::ostream& out, const nlohmann::json& summary, const std::string& dir);
 

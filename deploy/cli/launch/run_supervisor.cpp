@@ -36,11 +36,12 @@ std::string RunSupervisor::restart_late_rejoiners() {
   for (auto& [agent, deadline] : rejoining_) {
     if (Clock::now() < deadline) continue;
     if (rejoin_retries_left_ == 0) {
-      return agent + " did not rejoin within " + std::to_string(rejoin_timeout_.count()) + " s after its restart";
+      return agent + " did not rejoin within " + std::to_string(rejoin_timeout_.count()) +
+             " s after its restart";
     }
     --rejoin_retries_left_;
-    std::fprintf(stderr, "%scovernet run: %s did not rejoin after its restart; starting it again\n", tty_ ? "\n" : "",
-                 agent.c_str());
+    std::fprintf(stderr, "%scovernet run: %s did not rejoin after its restart; starting it again\n",
+                 tty_ ? "\n" : "", agent.c_str());
     children_.kill_on_purpose(agent);
     children_.restart(agent);
     deadline = Clock::now() + rejoin_timeout_;

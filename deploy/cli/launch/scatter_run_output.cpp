@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "core/mission/run_folder.hpp"
-#include "scatter/scatter_simulation.hpp"
 #include "exit_codes.hpp"
+#include "scatter/scatter_simulation.hpp"
 
 namespace covernet::cli {
 
@@ -19,10 +19,12 @@ int run_scatter_sim(const core::ScatterScenario& scenario, const SimOptions& o) 
   return kExitOk;
 }
 
-int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const core::RunEnd& end) {
+int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out,
+                       const core::RunEnd& end) {
   std::vector<core::ScatterDrop> drops;
   try {
-    drops = core::scatter_drops_from_csv(core::read_text_file(std::filesystem::path(out) / "scatter_run.csv"));
+    drops =
+        core::scatter_drops_from_csv(core::read_text_file(std::filesystem::path(out) / "scatter_run.csv"));
   } catch (const std::exception& e) {
     std::cerr << "covernet run: cannot read the ground station's drops: " << e.what() << "\n";
     return kExitFailure;

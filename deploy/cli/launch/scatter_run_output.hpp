@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/mission/run_end.hpp"
-#include "scatter/scatter_summary.hpp"
 #include "launch/sim_options.hpp"
+#include "scatter/scatter_summary.hpp"
 
 namespace covernet::cli {
 
@@ -19,7 +19,8 @@ int run_scatter_sim(const core::ScatterScenario& scenario, const SimOptions& opt
 
 // After `covernet run` of a scatter scenario: reads <out>/scatter_run.csv,
 // writes summary.json and scatter_map.svg, prints the table; returns the exit code.
-int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out, const core::RunEnd& end);
+int finish_scatter_run(const core::ScatterScenario& scenario, const std::string& out,
+                       const core::RunEnd& end);
 
 // One line per drop (sensor, drone, target, landed, delta, cumulative) and the totals.
 void print_scatter_summary(std::ostream& out, const core::ScatterSummary& summary,

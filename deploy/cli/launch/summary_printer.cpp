@@ -17,10 +17,10 @@ void print_summary(std::ostream& out, const core::MissionSummary& s, const std::
   char buf[160];
   out << "mission  " << s.scenario << " (" << s.mode << ", " << s.processes << " process"
       << (s.processes == 1 ? "" : "es") << ")\n";
-  std::snprintf(buf, sizeof buf, "reports  generated %llu, delivered %llu, duplicates dropped %llu, "
+  std::snprintf(buf, sizeof buf,
+                "reports  generated %llu, delivered %llu, duplicates dropped %llu, "
                 "retransmissions %llu\n",
-                static_cast<unsigned long long>(s.generated),
-                static_cast<unsigned long long>(s.delivered),
+                static_cast<unsigned long long>(s.generated), static_cast<unsigned long long>(s.delivered),
                 static_cast<unsigned long long>(s.duplicates_dropped),
                 static_cast<unsigned long long>(s.retransmissions));
   out << buf;
@@ -28,8 +28,8 @@ void print_summary(std::ostream& out, const core::MissionSummary& s, const std::
                 s.final_mscr, seconds(s.t_mscr_05).c_str(), seconds(s.t_mscr_085).c_str(),
                 seconds(s.t_mscr_10).c_str());
   out << buf;
-  std::snprintf(buf, sizeof buf, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n",
-                s.sim_end, static_cast<unsigned long long>(s.steps_executed), s.wall_s,
+  std::snprintf(buf, sizeof buf, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n", s.sim_end,
+                static_cast<unsigned long long>(s.steps_executed), s.wall_s,
                 s.reached_time_limit ? " (stopped at time.limit)" : "");
   out << buf;
   if (s.schedule_lag) out << core::pace_line(*s.schedule_lag);

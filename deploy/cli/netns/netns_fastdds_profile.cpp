@@ -33,7 +33,8 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
     << "      <transport_descriptor>\n"
     << "        <transport_id>covernet_udp_host</transport_id>\n"
     << "        <type>UDPv4</type>\n"
-    << "        <interfaceWhiteList><address>" << o.own_address << "</address></interfaceWhiteList>\n"
+    << "        <interfaceWhiteList><address>" << o.own_address
+    << "</address></interfaceWhiteList>\n"
     // One participant per host; a restarted process may get id 1 while the
     // old one's ports linger.
     << "        <maxInitialPeersRange>4</maxInitialPeersRange>\n"
@@ -50,8 +51,8 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
     x << "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
       << "            <discoveryServersList>\n"
       << "              <RemoteServer prefix=\"" << kDiscoveryServerPrefix << "\">\n"
-      << "                <metatrafficUnicastLocatorList>" << udp_locator(o.server_address, kDiscoveryServerPort)
-      << "</metatrafficUnicastLocatorList>\n"
+      << "                <metatrafficUnicastLocatorList>"
+      << udp_locator(o.server_address, kDiscoveryServerPort) << "</metatrafficUnicastLocatorList>\n"
       << "              </RemoteServer>\n"
       << "            </discoveryServersList>\n";
   }

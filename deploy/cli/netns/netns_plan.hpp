@@ -20,10 +20,10 @@ inline constexpr const char* kNetnsPrefix = "covernet-";
 inline constexpr const char* kClockHost = "clock";
 
 struct NetnsHost {
-  std::string name;    // agent id, or kClockHost
-  std::string netns;   // e.g. covernet-4242-gn0
-  std::string veth;    // the bridge-side end, in the switch namespace (<= 15 chars)
-  std::string address; // e.g. 10.77.0.3
+  std::string name;     // agent id, or kClockHost
+  std::string netns;    // e.g. covernet-4242-gn0
+  std::string veth;     // the bridge-side end, in the switch namespace (<= 15 chars)
+  std::string address;  // e.g. 10.77.0.3
 };
 
 struct NetnsPlan {

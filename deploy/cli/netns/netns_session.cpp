@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "launch/system_tool.hpp"
 #include "core/step/agent_roles.hpp"
+#include "launch/system_tool.hpp"
 
 namespace covernet::cli {
 
@@ -27,7 +27,8 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
     : options_(options), run_dir_(run_dir), links_(std::move(links)) {
   if (const std::string why = netns_unavailable_reason(); !why.empty()) throw NetnsError(why);
   if (options_.discovery == NetnsDiscovery::server && find_tool("fast-discovery-server").empty()) {
-    throw NetnsError("--discovery server needs /usr/bin/fast-discovery-server (Debian package fastdds-tools)");
+    throw NetnsError(
+        "--discovery server needs /usr/bin/fast-discovery-server (Debian package fastdds-tools)");
   }
   remove_netns_leftovers();
   std::vector<std::string> agents;
@@ -115,7 +116,8 @@ void NetnsSession::apply(const std::vector<bool>& down) {
       for (const auto& [peer, p] : peer_packets(listing)) packets_before_reloads_[host][peer] += p;
     }
     const auto counted = counted_.find(host);
-    topology_->load_rules(host, nft_ruleset(r, counted == counted_.end() ? std::vector<std::string>{} : counted->second));
+    topology_->load_rules(
+        host, nft_ruleset(r, counted == counted_.end() ? std::vector<std::string>{} : counted->second));
     loaded_[host] = r;
   }
   down_ = down;
@@ -132,7 +134,8 @@ void NetnsSession::at_sim_time(double t) {
       down_since_[i] = now;
       capped_[i] = false;
     }
-    if (o >= 0 && options_.lockstep && now - down_since_[i] >= options_.lockstep_outage_cap) capped_[i] = true;
+    if (o >= 0 && options_.lockstep && now - down_since_[i] >= options_.lockstep_outage_cap)
+      capped_[i] = true;
     down[i] = o >= 0 && !capped_[i];
   }
   if (down != down_) apply(down);

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "core/mission/agent_spec.hpp"
 #include "core/dashboard/link_packets.hpp"
+#include "core/mission/agent_spec.hpp"
+#include "launch/process_group.hpp"
 #include "netns/netns_fastdds_profile.hpp"
 #include "netns/netns_topology.hpp"
 #include "netns/packet_loss_rules.hpp"
-#include "launch/process_group.hpp"
 
 namespace covernet::cli {
 
@@ -71,7 +71,7 @@ class NetnsSession {
   std::vector<bool> down_;                // per link, as loaded
   std::vector<int> outage_index_;         // the outage each link is in, or -1
   std::vector<std::chrono::steady_clock::time_point> down_since_;
-  std::vector<bool> capped_;              // the current outage reached its wall-time cap
+  std::vector<bool> capped_;  // the current outage reached its wall-time cap
   std::map<std::string, std::vector<PeerRule>> loaded_;
   double last_time_ = 0.0;
   std::uint64_t dropped_before_reloads_ = 0;

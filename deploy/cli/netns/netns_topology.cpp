@@ -110,7 +110,8 @@ NetnsTopology::NetnsTopology(NetnsPlan plan) : plan_(std::move(plan)) {
     for (const NetnsHost& h : plan_.hosts) {
       run({"ip", "netns", "add", h.netns});
       created_.push_back(h.netns);
-      in_switch({"link", "add", h.veth, "type", "veth", "peer", "name", plan_.host_interface, "netns", h.netns});
+      in_switch(
+          {"link", "add", h.veth, "type", "veth", "peer", "name", plan_.host_interface, "netns", h.netns});
       in_switch({"link", "set", h.veth, "master", plan_.bridge, "up"});
       run({"ip", "-n", h.netns, "addr", "add", plan_.cidr(h), "dev", plan_.host_interface});
       run({"ip", "-n", h.netns, "link", "set", plan_.host_interface, "up"});
@@ -154,7 +155,8 @@ void NetnsTopology::load_rules(const std::string& host, const std::string& scrip
 }
 
 std::string NetnsTopology::list_rules(const std::string& host) {
-  const ToolResult r = run_tool({"ip", "netns", "exec", plan_.host(host).netns, "nft", "list", "table", "inet", "covernet"});
+  const ToolResult r =
+      run_tool({"ip", "netns", "exec", plan_.host(host).netns, "nft", "list", "table", "inet", "covernet"});
   return r.ok() ? r.output : "";
 }
 

@@ -53,7 +53,8 @@ std::string nft_ruleset(const std::vector<PeerRule>& rules, const std::vector<st
     // Permille: numgen's modulus must be an integer.
     const long permille = std::lround(r.loss * 1000.0);
     if (permille > 0) s << to << " numgen random mod 1000 < " << permille << " counter drop\n";
-    if (r.bytes_per_second > 0) s << to << " limit rate over " << r.bytes_per_second << " bytes/second counter drop\n";
+    if (r.bytes_per_second > 0)
+      s << to << " limit rate over " << r.bytes_per_second << " bytes/second counter drop\n";
   }
   s << "  }\n}\n";
   return s.str();
@@ -75,9 +76,8 @@ std::map<std::string, std::vector<PeerRule>> host_rules(const std::vector<HostLi
   return rules;
 }
 
-
-std::map<std::string, std::vector<std::string>> counted_peers(const std::vector<HostLink>& links,
-                                                               const std::map<std::string, std::string>& address_of) {
+std::map<std::string, std::vector<std::string>> counted_peers(
+    const std::vector<HostLink>& links, const std::map<std::string, std::string>& address_of) {
   std::map<std::string, std::vector<std::string>> peers;
   for (const HostLink& l : links) {
     peers[l.a].push_back(address_of.at(l.b));

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/dtn/contact_model.hpp"
 #include "area/area_mission.hpp"
+#include "core/dtn/contact_model.hpp"
 
 namespace covernet::cli {
 
@@ -29,9 +29,9 @@ std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& age
 // What one host does to the packets it sends to one peer.
 struct PeerRule {
   std::string peer_address;
-  double loss = 0.0;                // drop this fraction at random
+  double loss = 0.0;                   // drop this fraction at random
   std::uint64_t bytes_per_second = 0;  // 0: no cap; above it, packets are dropped
-  bool down = false;                // drop everything (a real outage)
+  bool down = false;                   // drop everything (a real outage)
   bool operator==(const PeerRule&) const = default;
 };
 
@@ -43,11 +43,12 @@ inline constexpr const char* kNftTable = "covernet";
 // loss p loses p of the packets in each direction. Every address in
 // `counted_peers` first gets a rule that only counts (what was sent to it,
 // before any drop). Throws std::invalid_argument for a loss outside [0, 1).
-std::string nft_ruleset(const std::vector<PeerRule>& rules, const std::vector<std::string>& counted_peers = {});
+std::string nft_ruleset(const std::vector<PeerRule>& rules,
+                        const std::vector<std::string>& counted_peers = {});
 
 // The peers each host counts its packets to: both ends of every link.
-std::map<std::string, std::vector<std::string>> counted_peers(const std::vector<HostLink>& links,
-                                                               const std::map<std::string, std::string>& address_of);
+std::map<std::string, std::vector<std::string>> counted_peers(
+    const std::vector<HostLink>& links, const std::map<std::string, std::string>& address_of);
 
 // Packets one host sent towards one peer, and how many of them its rules dropped.
 struct PeerPackets {

@@ -2,9 +2,10 @@
 // numbers, and bad input exits 2 with a message naming the file and the key.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,7 +13,6 @@
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #include "covernet_runner.hpp"
 
@@ -29,9 +29,7 @@ CommandResult run_cli(const std::string& args) {
   return covernet::testing::run_covernet(args, scratch_dir());
 }
 
-std::string scenario(const std::string& name) {
-  return std::string(COVERNET_SCENARIO_DIR) + "/" + name;
-}
+std::string scenario(const std::string& name) { return std::string(COVERNET_SCENARIO_DIR) + "/" + name; }
 
 // Writes the shipped Fig. 1 scenario with one substring replaced to a scratch file.
 std::string fig1_variant(const std::string& name, const std::string& from, const std::string& to) {
@@ -103,8 +101,7 @@ TEST(CoverageCommand, TablePrintsEveryPointAndScore) {
 }
 
 TEST(CoverageCommand, UnknownKeyExitsTwoNamingFileAndKey) {
-  const auto file =
-      fig1_variant("unknown-key.yaml", "    repeat: back_and_forth", "    repaet: loop");
+  const auto file = fig1_variant("unknown-key.yaml", "    repeat: back_and_forth", "    repaet: loop");
   const CommandResult run = run_cli("coverage " + quoted(file) + " --json");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty());
@@ -136,7 +133,8 @@ TEST(CoverageCommand, WrongTypeExitsTwo) {
 TEST(CoverageCommand, MissingFileExitsTwo) {
   const CommandResult run = run_cli("coverage /nonexistent/covernet/missing.yaml");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_THAT(run.err, HasSubstr("cannot read /nonexistent/covernet/missing.yaml: no such file or directory"));
+  EXPECT_THAT(run.err,
+              HasSubstr("cannot read /nonexistent/covernet/missing.yaml: no such file or directory"));
 }
 
 TEST(CoverageCommand, MalformedYamlExitsTwo) {

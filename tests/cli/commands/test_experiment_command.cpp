@@ -20,7 +20,9 @@ using covernet::testing::CommandResult;
 
 std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("experiment-tests"); }
 
-CommandResult run_cli(const std::string& args) { return covernet::testing::run_covernet(args, scratch_dir()); }
+CommandResult run_cli(const std::string& args) {
+  return covernet::testing::run_covernet(args, scratch_dir());
+}
 
 const std::string kScenario = std::string(COVERNET_TEST_SCENARIO_DIR) + "/small-bfs-mobile.yaml";
 
@@ -47,8 +49,9 @@ std::string text_of(const std::filesystem::path& p) {
 
 TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
   const auto out = scratch_dir() / "loss";
-  const auto r = run_cli("experiment '" + kScenario +
-                         "' --engine sim --sweep links.sn_gn.loss=0,0.4 --repeat 2 --out '" + out.string() + "'");
+  const auto r =
+      run_cli("experiment '" + kScenario +
+              "' --engine sim --sweep links.sn_gn.loss=0,0.4 --repeat 2 --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("[4/4] links.sn_gn.loss=0.4, repeat 1"));
   for (const char* setting : {"links.sn_gn.loss=0", "links.sn_gn.loss=0.4"}) {
@@ -81,10 +84,10 @@ TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
   // columns and 12 empty link columns, of which getline drops the trailing one.
   ASSERT_EQ(lossy.size(), 26u);
   EXPECT_THAT(csv[2], ::testing::EndsWith(",,,,,,,,,,,,"));
-  EXPECT_EQ(lossy[3], lossy[4]);                   // generated == delivered
-  EXPECT_EQ(base[6], "0");                         // no retransmissions without loss
+  EXPECT_EQ(lossy[3], lossy[4]);  // generated == delivered
+  EXPECT_EQ(base[6], "0");        // no retransmissions without loss
   EXPECT_GT(std::stod(lossy[6]), 0.0);
-  EXPECT_GE(std::stod(lossy[13]), 0.0);            // delay_1.0
+  EXPECT_GE(std::stod(lossy[13]), 0.0);  // delay_1.0
   EXPECT_DOUBLE_EQ(std::stod(lossy[11]) - std::stod(base[11]), std::stod(lossy[13]));
   EXPECT_THAT(text_of(out / "experiment.md"), HasSubstr("| `links.sn_gn.loss=0.4` | emulated | 2 |"));
   const std::string svg = text_of(out / "experiment.svg");
@@ -95,19 +98,19 @@ TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
 
 TEST(ExperimentCommand, BadSweepKeyFailsWithTheScenarioMessage) {
   const auto out = scratch_dir() / "bad";
-  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep links.sn_gn.loos=0,0.1 --out '" +
-                         out.string() + "'");
+  const auto r = run_cli("experiment '" + kScenario +
+                         "' --engine sim --sweep links.sn_gn.loos=0,0.1 --out '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("unknown key 'loos'"));
   EXPECT_FALSE(std::filesystem::exists(out / "experiment.csv"));
-  const auto value = run_cli("experiment '" + kScenario + "' --engine sim --sweep links.sn_gn.loss=0,2 --out '" +
-                             out.string() + "'");
+  const auto value = run_cli("experiment '" + kScenario +
+                             "' --engine sim --sweep links.sn_gn.loss=0,2 --out '" + out.string() + "'");
   EXPECT_EQ(value.exit_code, 2);
   EXPECT_THAT(value.err, HasSubstr("links.sn_gn.loss"));
   EXPECT_THAT(value.err, HasSubstr("links.sn_gn.loss=2"));  // which setting
-  const auto syntax = run_cli("experiment '" + kScenario + "' --engine sim --sweep loss --out '" + out.string() + "'");
+  const auto syntax =
+      run_cli("experiment '" + kScenario + "' --engine sim --sweep loss --out '" + out.string() + "'");
   EXPECT_EQ(syntax.exit_code, 2);
   EXPECT_THAT(syntax.err, HasSubstr("expected KEY=V1,V2"));
   std::filesystem::remove_all(scratch_dir());
 }
-

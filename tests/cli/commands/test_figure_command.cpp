@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 #include <vector>
 
 #include "covernet_runner.hpp"
@@ -49,8 +49,8 @@ TEST(FigureCommand, AreaWritesFiguresTableAndRunFolders) {
   EXPECT_THAT(run.out, HasSubstr("[9/9] area-bfs-fixed"));
   EXPECT_THAT(run.out, HasSubstr("shape    21 of 21 claims"));
 
-  for (const char* file : {"area-full.svg", "area-mobile.svg", "area-fixed.svg",
-                           "area-thresholds.csv", "area-thresholds.md"}) {
+  for (const char* file :
+       {"area-full.svg", "area-mobile.svg", "area-fixed.svg", "area-thresholds.csv", "area-thresholds.md"}) {
     EXPECT_TRUE(std::filesystem::is_regular_file(out / file)) << file;
   }
   const auto svg = lines(out / "area-full.svg");
@@ -78,15 +78,15 @@ TEST(FigureCommand, AreaWritesFiguresTableAndRunFolders) {
 
 TEST(FigureCommand, ExplicitScenariosDirIsUsed) {
   const auto out = scratch_dir() / "explicit";
-  const CommandResult run = run_cli("figure area --out " + quoted(out.string()) +
-                                     " --scenarios-dir " + quoted(COVERNET_SCENARIO_DIR));
+  const CommandResult run = run_cli("figure area --out " + quoted(out.string()) + " --scenarios-dir " +
+                                    quoted(COVERNET_SCENARIO_DIR));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(lines(out / "area-thresholds.csv").size(), 10u);
 }
 
 TEST(FigureCommand, MissingScenarioFolderExitsTwoNamingIt) {
   const CommandResult run = run_cli("figure area --out " + quoted((scratch_dir() / "x").string()) +
-                                     " --scenarios-dir /nonexistent/covernet/scenarios");
+                                    " --scenarios-dir /nonexistent/covernet/scenarios");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("scenario folder not found: /nonexistent/covernet/scenarios"));
 }
@@ -95,7 +95,7 @@ TEST(FigureCommand, FolderWithoutTheNineExitsTwoNamingTheFile) {
   const auto empty = scratch_dir() / "empty-scenarios";
   std::filesystem::create_directories(empty);
   const CommandResult run = run_cli("figure area --out " + quoted((scratch_dir() / "y").string()) +
-                                     " --scenarios-dir " + quoted(empty.string()));
+                                    " --scenarios-dir " + quoted(empty.string()));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr((empty / "area-xy-full.yaml").string()));
 }

@@ -79,7 +79,8 @@ TEST(PlanRopesCommand, ABadRowIsNamedByItsLine) {
   EXPECT_THAT(r.err, HasSubstr("'zero'"));
   const auto missing = run_cli("plan-ropes '" + (scratch() / "none.csv").string() + "' --out x.json");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_THAT(missing.err, HasSubstr("cannot read " + (scratch() / "none.csv").string() + ": no such file or directory"));
+  EXPECT_THAT(missing.err,
+              HasSubstr("cannot read " + (scratch() / "none.csv").string() + ": no such file or directory"));
 }
 
 TEST(PlanRopesCommand, BadFlagsNameTheFlagAndItsRange) {
@@ -88,14 +89,12 @@ TEST(PlanRopesCommand, BadFlagsNameTheFlagAndItsRange) {
   struct Case {
     std::string flags, says;
   };
-  for (const Case& c : {Case{"--q 1.5", "--q must be in [0, 1], got 1.5"},
-                        Case{"--q -0.1", "--q must be in [0, 1]"},
-                        Case{"--rd -1", "--rd must be > 0"},
-                        Case{"--lmax 0", "--lmax must be > 0"},
-                        Case{"--theta-deg 0", "--theta-deg must be in (0, 180]"},
-                        Case{"--theta-deg 181", "--theta-deg must be in (0, 180]"},
-                        Case{"--method greedy", "--method"},
-                        Case{"--q abc", "--q"}}) {
+  for (const Case& c :
+       {Case{"--q 1.5", "--q must be in [0, 1], got 1.5"}, Case{"--q -0.1", "--q must be in [0, 1]"},
+        Case{"--rd -1", "--rd must be > 0"}, Case{"--lmax 0", "--lmax must be > 0"},
+        Case{"--theta-deg 0", "--theta-deg must be in (0, 180]"},
+        Case{"--theta-deg 181", "--theta-deg must be in (0, 180]"}, Case{"--method greedy", "--method"},
+        Case{"--q abc", "--q"}}) {
     const auto r = run_cli("plan-ropes '" + csv + "' " + c.flags + tail);
     EXPECT_EQ(r.exit_code, 2) << c.flags;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << c.flags << ": " << r.err;
@@ -114,8 +113,8 @@ TEST(FigureRopesCommand, WritesBothTablesPlansAndMaps) {
   ASSERT_EQ(lines.size(), 1u + 2u * 4u * 2u);
   EXPECT_THAT(lines[0], ::testing::StartsWith("map,method,q,n_merged,n_ropes"));
   for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_THAT(lines[i], HasSubstr(",true,")) << lines[i];
-  for (const char* f : {"ropes-tables.md", "map1-grid.csv", "map2-trail.csv", "ropes-map1-grid-proposed-q0.75.svg",
-                        "ropes-map2-trail-kmeans-q0.25.json"}) {
+  for (const char* f : {"ropes-tables.md", "map1-grid.csv", "map2-trail.csv",
+                        "ropes-map1-grid-proposed-q0.75.svg", "ropes-map2-trail-kmeans-q0.25.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
 }

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "covernet_runner.hpp"
@@ -28,8 +28,8 @@ CommandResult run_cli(const std::string& args) {
 
 TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {
   const auto out = scratch_dir() / "run";
-  const auto r = run_cli("plan-scatter --alpha 0.3,0.2 --sensors 4 --trials 6 --seed 2 --out '" +
-                          out.string() + "'");
+  const auto r =
+      run_cli("plan-scatter --alpha 0.3,0.2 --sensors 4 --trials 6 --seed 2 --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("trials 6/6"));
   EXPECT_THAT(r.out, HasSubstr("random"));
@@ -62,12 +62,9 @@ TEST(PlanScatterCommand, BadFlagsExitTwoWithAReason) {
     std::string args;
     std::string says;
   };
-  for (const Case& c : {Case{"--alpha 0.3" + out, "two numbers"},
-                        Case{"--alpha 0.3,-1" + out, "alpha"},
-                        Case{"--sensors 26" + out, "candidates"},
-                        Case{"--trials 0" + out, "trials"},
-                        Case{"--alpha x,y" + out, "alpha"},
-                        Case{"--lattice 1000" + out, "Fibonacci"}}) {
+  for (const Case& c : {Case{"--alpha 0.3" + out, "two numbers"}, Case{"--alpha 0.3,-1" + out, "alpha"},
+                        Case{"--sensors 26" + out, "candidates"}, Case{"--trials 0" + out, "trials"},
+                        Case{"--alpha x,y" + out, "alpha"}, Case{"--lattice 1000" + out, "Fibonacci"}}) {
     const auto r = run_cli("plan-scatter " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;

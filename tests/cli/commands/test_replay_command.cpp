@@ -31,7 +31,8 @@ TEST(ReplayCommand, AFolderWithoutAnEventLogIsBadInput) {
 }
 
 TEST(ReplayCommand, ACorruptEventLogNamesTheLine) {
-  const auto dir = run_folder("corrupt", "{\"seq\":1,\"kind\":\"end\",\"t\":0}\n{\"seq\":2}\n{\"seq\":3,\"kind\":\"end\",\"t\":1}\n");
+  const auto dir = run_folder(
+      "corrupt", "{\"seq\":1,\"kind\":\"end\",\"t\":0}\n{\"seq\":2}\n{\"seq\":3,\"kind\":\"end\",\"t\":1}\n");
   const auto r = run_cli("replay '" + dir.string() + "' --http 127.0.0.1:0 --for 0.1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("events.jsonl:2: not a dashboard event: 'kind' missing"));
@@ -48,6 +49,7 @@ TEST(ReplayCommand, ServesAGoodLogAndStopsWhenTold) {
   const auto dir = run_folder("serves", "{\"seq\":1,\"kind\":\"end\",\"t\":0}\n");
   const auto r = run_cli("replay '" + dir.string() + "' --http 127.0.0.1:0 --for 0.2");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, ::testing::MatchesRegex("covernet replay: dashboard at http://127\\.0\\.0\\.1:[0-9]+/\n"));
+  EXPECT_THAT(r.out,
+              ::testing::MatchesRegex("covernet replay: dashboard at http://127\\.0\\.0\\.1:[0-9]+/\n"));
   EXPECT_THAT(r.err, HasSubstr("1 events from"));
 }

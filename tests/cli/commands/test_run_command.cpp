@@ -18,7 +18,8 @@ const std::string kScenario = std::string(COVERNET_TEST_SCENARIO_DIR) + "/small-
 // `covernet run` with `env_assignment` (NAME=VALUE) in its environment.
 covernet::testing::CommandResult run_with_env(const std::string& env_assignment, const std::string& args) {
   return covernet::testing::run_program(
-      "/usr/bin/env", env_assignment + " " + covernet::testing::quoted(COVERNET_BIN) + " run " + args, scratch());
+      "/usr/bin/env", env_assignment + " " + covernet::testing::quoted(COVERNET_BIN) + " run " + args,
+      scratch());
 }
 }  // namespace
 
@@ -32,8 +33,9 @@ TEST(RunCommand, ADomainFromTheEnvironmentOutOfRangeIsBadInputAndStartsNothing) 
 }
 
 TEST(RunCommand, ADomainFlagOutOfRangeIsBadInput) {
-  const auto r = run_with_env("COVERNET_DOMAIN=3", covernet::testing::quoted(kScenario) + " --domain 300 --out " +
-                                                       covernet::testing::quoted((scratch() / "x").string()));
+  const auto r =
+      run_with_env("COVERNET_DOMAIN=3", covernet::testing::quoted(kScenario) + " --domain 300 --out " +
+                                            covernet::testing::quoted((scratch() / "x").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--domain"));
 }

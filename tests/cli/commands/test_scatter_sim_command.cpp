@@ -21,7 +21,9 @@ using covernet::testing::CommandResult;
 
 std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("scatter-sim-tests"); }
 
-CommandResult run_cli(const std::string& args) { return covernet::testing::run_covernet(args, scratch_dir()); }
+CommandResult run_cli(const std::string& args) {
+  return covernet::testing::run_covernet(args, scratch_dir());
+}
 
 std::vector<std::string> lines_of(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -94,4 +96,3 @@ TEST(ScatterSimCommand, BadScatterScenarioExitsTwoNamingTheKey) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("drones.homes: needs one home per drone"));
 }
-

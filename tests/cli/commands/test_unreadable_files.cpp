@@ -13,9 +13,9 @@
 
 #include "covernet_runner.hpp"
 
-using ::testing::HasSubstr;
 using covernet::testing::CommandResult;
 using covernet::testing::quoted;
+using ::testing::HasSubstr;
 
 namespace {
 namespace fs = std::filesystem;
@@ -81,8 +81,8 @@ TEST(UnreadableFiles, AFileInAFolderThatCannotBeSearchedIsNotMissing) {
   const fs::path scenario = folder / "area.yaml";
   fs::copy_file(kTestScenarios / "small-bfs-mobile.yaml", scenario, fs::copy_options::overwrite_existing);
   fs::permissions(folder, fs::perms::none);
-  const CommandResult r = run_cli("sim " + quoted(scenario.string()) + " --out " +
-                                  quoted((scratch() / "out").string()));
+  const CommandResult r =
+      run_cli("sim " + quoted(scenario.string()) + " --out " + quoted((scratch() / "out").string()));
   fs::permissions(folder, fs::perms::owner_all);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr(denied(scenario)));
@@ -90,8 +90,8 @@ TEST(UnreadableFiles, AFileInAFolderThatCannotBeSearchedIsNotMissing) {
 
 TEST(UnreadableFiles, PlanRopesPointsSayPermissionDenied) {
   const fs::path points = unreadable_copy(kTestScenarios / "small-ropeway-points.csv", "points.csv");
-  const CommandResult r =
-      run_cli("plan-ropes " + quoted(points.string()) + " --out " + quoted((scratch() / "plan.json").string()));
+  const CommandResult r = run_cli("plan-ropes " + quoted(points.string()) + " --out " +
+                                  quoted((scratch() / "plan.json").string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr(denied(points)));
 }
@@ -126,8 +126,9 @@ TEST(UnreadableFiles, ReplaySaysPermissionDeniedForTheEventLog) {
 TEST(UnreadableFiles, AnAgentProcessSaysPermissionDenied) {
   const fs::path area = unreadable_copy(kTestScenarios / "small-bfs-mobile.yaml", "agent.yaml");
   const fs::path sn = fs::path(COVERNET_BIN).parent_path() / "covernet-sn";
-  const CommandResult r = run_unprivileged(
-      sn, "--scenario " + quoted(area.string()) + " --id sn0 --run-dir " + quoted((scratch() / "agent").string()));
+  const CommandResult r =
+      run_unprivileged(sn, "--scenario " + quoted(area.string()) + " --id sn0 --run-dir " +
+                               quoted((scratch() / "agent").string()));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr(denied(area)));
 }

@@ -59,7 +59,9 @@ std::string read_n(int fd, std::size_t n) {
   return out;
 }
 
-void send_text(int fd, const std::string& s) { ASSERT_EQ(write(fd, s.data(), s.size()), static_cast<ssize_t>(s.size())); }
+void send_text(int fd, const std::string& s) {
+  ASSERT_EQ(write(fd, s.data(), s.size()), static_cast<ssize_t>(s.size()));
+}
 
 struct Folder {
   fs::path path = fs::temp_directory_path() / ("covernet-relay-" + std::to_string(getpid()));
@@ -113,7 +115,8 @@ TEST(DashboardRelay, ATakenPortFallsBackToAFreeOneAndABadAddressIsRefused) {
   EXPECT_NE(port_of_url(relay.url()), taken);
   EXPECT_NE(port_of_url(relay.url()), 0);
   close(holder);
-  EXPECT_THROW(DashboardRelay({"not-an-address", 0}, "/proc/self/ns/net", dir.path / "address"), std::runtime_error);
+  EXPECT_THROW(DashboardRelay({"not-an-address", 0}, "/proc/self/ns/net", dir.path / "address"),
+               std::runtime_error);
 }
 
 TEST(DashboardRelay, PortOfUrl) {

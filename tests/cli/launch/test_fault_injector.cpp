@@ -162,7 +162,8 @@ TEST(FaultInjector, RealTimeRefusesOnlyAKillForGood) {
   const std::vector<core::Fault> restarted = {fault(core::FaultAction::freeze, "sn0", 1.0, 2.0),
                                               fault(core::FaultAction::kill, "gn0", 5.0, 2.0)};
   const std::vector<core::Fault> for_good = {fault(core::FaultAction::kill, "gn0", 5.0, kForever)};
-  EXPECT_EQ(FaultInjector::unsupported(restarted, false), "");  // kill and restart, freeze: real time takes them
+  EXPECT_EQ(FaultInjector::unsupported(restarted, false),
+            "");  // kill and restart, freeze: real time takes them
   EXPECT_EQ(FaultInjector::unsupported(for_good, true), "");
   const std::string why = FaultInjector::unsupported(for_good, false);
   EXPECT_NE(why.find("'gn0'"), std::string::npos) << why;

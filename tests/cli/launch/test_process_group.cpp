@@ -37,7 +37,8 @@ TEST(ProcessGroup, ARestartTakesAFreshParticipantIdEachTime) {
   fs::create_directories(dir);
   const fs::path log = dir / "child.log";
   ProcessGroup group;
-  group.start("child", {"/bin/sh", "-c", "echo \"id=${COVERNET_PARTICIPANT_ID:-none}\"; exit 3"}, log.string());
+  group.start("child", {"/bin/sh", "-c", "echo \"id=${COVERNET_PARTICIPANT_ID:-none}\"; exit 3"},
+              log.string());
   ASSERT_TRUE(await_failure(group).has_value());
   group.fresh_participant_ids_on_restart(20, 21);
   for (int life = 0; life < 3; ++life) {

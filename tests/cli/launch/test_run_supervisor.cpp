@@ -19,7 +19,8 @@ using namespace std::chrono_literals;
 struct DiesOnce {
   DiesOnce() {
     fs::create_directories(dir);
-    group.start("gn", {"/bin/sh", "-c", "test -e \"$0\" && exec sleep 60; touch \"$0\"; exit 3", flag.string()},
+    group.start("gn",
+                {"/bin/sh", "-c", "test -e \"$0\" && exec sleep 60; touch \"$0\"; exit 3", flag.string()},
                 (dir / "gn.log").string());
   }
   ~DiesOnce() {

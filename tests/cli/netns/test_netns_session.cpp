@@ -59,7 +59,8 @@ std::string netns_list() { return run_tool({"ip", "netns", "list"}).output; }
 
 // The host's covernet nftables table, as nft lists it.
 std::string rules_in(const NetnsSession& s, const std::string& host) {
-  return run_tool({"ip", "netns", "exec", s.plan().host(host).netns, "nft", "list", "table", "inet", "covernet"})
+  return run_tool(
+             {"ip", "netns", "exec", s.plan().host(host).netns, "nft", "list", "table", "inet", "covernet"})
       .output;
 }
 
@@ -67,7 +68,8 @@ std::string rules_in(const NetnsSession& s, const std::string& host) {
 bool drops_to(const std::string& rules, const std::string& peer) {
   std::istringstream lines(rules);
   for (std::string line; std::getline(lines, line);) {
-    if (line.find("ip daddr " + peer + " ") != std::string::npos && line.find(" drop") != std::string::npos) return true;
+    if (line.find("ip daddr " + peer + " ") != std::string::npos && line.find(" drop") != std::string::npos)
+      return true;
   }
   return false;
 }
@@ -101,7 +103,8 @@ TEST(NetnsSession, GivesEveryHostANamespaceAnAddressAndAProfile) {
     ASSERT_FALSE(env_tool.empty());
     const ToolResult env = run_tool(s.command_for("gn0", {env_tool}));
     ASSERT_TRUE(env.ok()) << env.output;
-    EXPECT_NE(env.output.find("COVERNET_FASTDDS_PROFILE=" + fs::absolute(dir.path() / "netns" / "gn0.xml").string()),
+    EXPECT_NE(env.output.find("COVERNET_FASTDDS_PROFILE=" +
+                              fs::absolute(dir.path() / "netns" / "gn0.xml").string()),
               std::string::npos)
         << env.output;
     const ToolResult addr = run_tool(s.command_for("gn0", {find_tool("ip"), "-4", "-o", "addr", "show"}));
@@ -112,7 +115,8 @@ TEST(NetnsSession, GivesEveryHostANamespaceAnAddressAndAProfile) {
   }
   // Destroyed: every namespace is gone.
   const std::string listed = netns_list();
-  for (const std::string& ns : namespaces) EXPECT_EQ(listed.find(ns), std::string::npos) << ns << " left behind";
+  for (const std::string& ns : namespaces)
+    EXPECT_EQ(listed.find(ns), std::string::npos) << ns << " left behind";
 }
 
 TEST(NetnsSession, LoadsTheLossRulesBothWaysAndFollowsOutagesInSimTime) {

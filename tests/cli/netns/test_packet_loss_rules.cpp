@@ -11,7 +11,9 @@
 namespace covernet::cli {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 TEST(NftRuleset, ReplacesTheTableAtomicallyAndDropsAtRandomPerPeer) {
   const std::string s = nft_ruleset({PeerRule{"10.77.0.3", 0.3, 0, false}});
@@ -23,7 +25,8 @@ TEST(NftRuleset, ReplacesTheTableAtomicallyAndDropsAtRandomPerPeer) {
 }
 
 TEST(NftRuleset, OutageDropsEverythingAndBandwidthCapsBytes) {
-  const std::string s = nft_ruleset({PeerRule{"10.77.0.4", 0.3, 0, true}, PeerRule{"10.77.0.5", 0.0, 125000, false}});
+  const std::string s =
+      nft_ruleset({PeerRule{"10.77.0.4", 0.3, 0, true}, PeerRule{"10.77.0.5", 0.0, 125000, false}});
   EXPECT_TRUE(contains(s, "ip daddr 10.77.0.4 counter drop\n")) << s;
   EXPECT_FALSE(contains(s, "10.77.0.4 numgen")) << s;
   EXPECT_TRUE(contains(s, "ip daddr 10.77.0.5 limit rate over 125000 bytes/second counter drop")) << s;
@@ -39,9 +42,10 @@ TEST(NftRuleset, EmptyRulesLeaveAnEmptyChainAndBadLossIsRefused) {
 }
 
 TEST(NftRuleset, DroppedPacketsSumTheCounters) {
-  EXPECT_EQ(dropped_packets("ip daddr 10.77.0.3 numgen random mod 1000 < 300 counter packets 12 bytes 3400 drop\n"
-                            "ip daddr 10.77.0.4 counter packets 5 bytes 1 drop\n"),
-            17u);
+  EXPECT_EQ(
+      dropped_packets("ip daddr 10.77.0.3 numgen random mod 1000 < 300 counter packets 12 bytes 3400 drop\n"
+                      "ip daddr 10.77.0.4 counter packets 5 bytes 1 drop\n"),
+      17u);
   EXPECT_EQ(dropped_packets("table inet covernet {}"), 0u);
 }
 
@@ -76,7 +80,8 @@ TEST(NftRuleset, PeerPacketsSplitSentFromDropped) {
 
 TEST(HostLinks, BothEndsOfEveryLinkCountTheirPackets) {
   const std::vector<HostLink> links{{"sn_gn", "sn0", "gn0", {}}, {"sn_gn", "sn1", "gn0", {}}};
-  const std::map<std::string, std::string> address{{"sn0", "10.0.0.2"}, {"sn1", "10.0.0.3"}, {"gn0", "10.0.0.4"}};
+  const std::map<std::string, std::string> address{
+      {"sn0", "10.0.0.2"}, {"sn1", "10.0.0.3"}, {"gn0", "10.0.0.4"}};
   const auto peers = counted_peers(links, address);
   EXPECT_EQ(peers.at("sn0"), (std::vector<std::string>{"10.0.0.4"}));
   EXPECT_EQ(peers.at("gn0"), (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
@@ -84,11 +89,11 @@ TEST(HostLinks, BothEndsOfEveryLinkCountTheirPackets) {
 
 // A small valid mission plus `links` (the YAML after the base).
 core::AreaScenario scenario_from(const std::string& links) {
-  return core::load_area_scenario(core::YamlReader::parse(
-      "area: {side: 256, depth: 3, split: 2}\n"
-      "sn: {policy: xy_sweep}\n"
-      "gn: {mode: mobile_intermittent, range: 90.5}\n" +
-      links));
+  return core::load_area_scenario(
+      core::YamlReader::parse("area: {side: 256, depth: 3, split: 2}\n"
+                              "sn: {policy: xy_sweep}\n"
+                              "gn: {mode: mobile_intermittent, range: 90.5}\n" +
+                              links));
 }
 
 TEST(HostLinks, EverySnPairsWithTheGnAndTheChainContinuesToTheGroundStation) {
@@ -133,7 +138,8 @@ TEST(ScenarioPacketLoss, IsValidatedWithItsRange) {
   } catch (const core::ScenarioError& e) {
     EXPECT_TRUE(contains(e.what(), "packet_loss")) << e.what();
   }
-  EXPECT_DOUBLE_EQ(scenario_from("links:\n  gateway_ground: {packet_loss: 0.9}\n").gateway_ground.packet_loss, 0.9);
+  EXPECT_DOUBLE_EQ(scenario_from("links:\n  gateway_ground: {packet_loss: 0.9}\n").gateway_ground.packet_loss,
+                   0.9);
 }
 
 TEST(NetnsFastddsProfile, UdpOnlyOnTheHostAddressWithPeersOrServer) {

@@ -200,8 +200,7 @@ TEST(CameraScenarioErrors, MissingKeyIsNamed) {
 
 TEST(CameraScenarioErrors, BadRepeatModeListsTheChoices) {
   const auto e = error_from(fig1_with("back_and_forth", "pingpong"));
-  EXPECT_STREQ(e.what(),
-               "cameras[0].repeat: must be one of none, loop, back_and_forth, got 'pingpong'");
+  EXPECT_STREQ(e.what(), "cameras[0].repeat: must be one of none, loop, back_and_forth, got 'pingpong'");
 }
 
 TEST(CameraScenarioErrors, PositionNeedsTwoOrThreeNumbers) {

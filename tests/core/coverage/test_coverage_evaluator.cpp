@@ -11,8 +11,8 @@
 
 using covernet::core::CameraPath;
 using covernet::core::CameraTrajectory;
-using covernet::core::CoverageEvaluator;
 using covernet::core::coverage_ratios;
+using covernet::core::CoverageEvaluator;
 using covernet::core::MotionSegment;
 using covernet::core::RepeatMode;
 using covernet::core::time_in_range;
@@ -29,8 +29,7 @@ std::vector<Vec3> fig1_points() {
 }
 
 CameraPath fig1_camera(double horizon) {
-  CameraTrajectory t({{{0, 0, 0}, 0.0, {}}, {{25, 0, 0}, 0.0, {}}}, 1.0,
-                     RepeatMode::back_and_forth);
+  CameraTrajectory t({{{0, 0, 0}, 0.0, {}}, {{25, 0, 0}, 0.0, {}}}, 1.0, RepeatMode::back_and_forth);
   return {8.0, t.segments(horizon)};
 }
 }  // namespace

@@ -47,11 +47,10 @@ TEST(CoverageFunctions, PaperFig1GradedQuota) {
   const double h5 = quota_shortfall(kFig1Coverage, kGradedQuota);
 
   // Exact: every point exceeds its quota by 0.02, 0.02, 0.04 (points 1/6, 2/5, 3/4).
-  EXPECT_NEAR(h3, std::sqrt(0.0008), 1e-9);  // 0.028284...
+  EXPECT_NEAR(h3, std::sqrt(0.0008), 1e-9);                             // 0.028284...
   EXPECT_NEAR(h4, (0.02 / 0.7 + 0.02 / 0.5 + 0.04 / 0.4) / 3.0, 1e-9);  // 0.056190...
   EXPECT_NEAR(h5, 0.0, 1e-12);
-  EXPECT_NEAR(quota_achieved_coverage(kFig1Coverage, kGradedQuota), mean_coverage(kFig1Coverage),
-              1e-12);
+  EXPECT_NEAR(quota_achieved_coverage(kFig1Coverage, kGradedQuota), mean_coverage(kFig1Coverage), 1e-12);
 
   // The paper prints H3 = 0.029 and H4 = 0.057, which the exact values do not
   // round to (0.02828 -> 0.028, 0.05619 -> 0.056); apparently they come from

@@ -52,7 +52,8 @@ TEST(QuotaCoverage, WindowsSplitTheHorizon) {
   const std::vector<double> whole = coverage.ratios(0.0, 300.0);
   const std::vector<double> before = coverage.ratios(0.0, 100.0);
   const std::vector<double> after = coverage.ratios(100.0, 300.0);
-  for (std::size_t u = 0; u < 2; ++u) EXPECT_NEAR(whole[u] * 300.0, before[u] * 100.0 + after[u] * 200.0, 1e-9);
+  for (std::size_t u = 0; u < 2; ++u)
+    EXPECT_NEAR(whole[u] * 300.0, before[u] * 100.0 + after[u] * 200.0, 1e-9);
   EXPECT_THROW(coverage.ratios(5.0, 5.0), std::invalid_argument);
   EXPECT_THROW(QuotaCoverage(points, {0.5}), std::invalid_argument);
   EXPECT_THROW(QuotaCoverage(points, {0.5, 1.5}), std::invalid_argument);
@@ -67,10 +68,9 @@ TEST(QuotaCoverage, ExactCoverageEqualsBruteForceSampling) {
   for (int i = 0; i < 25; ++i) points.push_back({xy(rng), xy(rng), 0.3 * xy(rng)});
   const double horizon = 200.0;
   const double range = 7.0;
-  const std::vector<RopeSchedule> cameras{
-      RopeSchedule({Vec3{0, 0, 0}, Vec3{30, 5, 4}}, 1.3, {0.0, 0.0}),
-      RopeSchedule({Vec3{5, 25, 2}, Vec3{25, 10, 8}}, 0.7, {6.0, 2.5}),
-      RopeSchedule({Vec3{15, 15, 0}, Vec3{15, 30, 9}}, 2.0, {0.0, 11.0})};
+  const std::vector<RopeSchedule> cameras{RopeSchedule({Vec3{0, 0, 0}, Vec3{30, 5, 4}}, 1.3, {0.0, 0.0}),
+                                          RopeSchedule({Vec3{5, 25, 2}, Vec3{25, 10, 8}}, 0.7, {6.0, 2.5}),
+                                          RopeSchedule({Vec3{15, 15, 0}, Vec3{15, 30, 9}}, 2.0, {0.0, 11.0})};
   QuotaCoverage coverage(points, std::vector<double>(points.size(), 0.5));
   std::vector<std::vector<MotionSegment>> paths;
   for (const RopeSchedule& c : cameras) {

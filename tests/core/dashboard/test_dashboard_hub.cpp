@@ -3,11 +3,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
-#include <unistd.h>
 
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/event_log.hpp"
@@ -97,11 +97,15 @@ TEST(DashboardEventLog, ATornLastLineIsIgnoredABadLineInTheMiddleIsNamed) {
   const auto dir = temp_dir("torn");
   std::filesystem::create_directories(dir);
   {
-    std::ofstream(dir / "events.jsonl") << R"({"seq":1,"kind":"end","t":0})" "\n" R"({"seq":2,"ki)";
+    std::ofstream(dir / "events.jsonl") << R"({"seq":1,"kind":"end","t":0})"
+                                           "\n"
+                                           R"({"seq":2,"ki)";
   }
   EXPECT_EQ(covernet::core::read_event_log(dir / "events.jsonl").size(), 1u);
   {
-    std::ofstream(dir / "events.jsonl") << "garbage\n" R"({"seq":1,"kind":"end","t":0})" "\n";
+    std::ofstream(dir / "events.jsonl") << "garbage\n"
+                                           R"({"seq":1,"kind":"end","t":0})"
+                                           "\n";
   }
   try {
     covernet::core::read_event_log(dir / "events.jsonl");

@@ -11,7 +11,9 @@ namespace {
 DashboardEvent ev(std::uint64_t seq, std::string kind, double t, json fields = json::object()) {
   return DashboardEvent{seq, std::move(kind), t, std::move(fields)};
 }
-json segment(double t0, double x) { return {{"t0", t0}, {"t1", t0 + 1}, {"from", {x, 0, 0}}, {"to", {x + 1, 0, 0}}}; }
+json segment(double t0, double x) {
+  return {{"t0", t0}, {"t1", t0 + 1}, {"from", {x, 0, 0}}, {"to", {x + 1, 0, 0}}};
+}
 }  // namespace
 
 TEST(DashboardState, StartsEmptyInItsMode) {
@@ -24,7 +26,8 @@ TEST(DashboardState, StartsEmptyInItsMode) {
 TEST(DashboardState, FoldsEachKind) {
   DashboardState s;
   s.apply(ev(1, "mission", 0, {{"mission", {{"kind", "area"}, {"side", 256}}}}));
-  s.apply(ev(2, "telemetry", 3, {{"agent", "sn0"}, {"role", "sn"}, {"activity", "flying"}, {"segment", segment(3, 10)}}));
+  s.apply(ev(2, "telemetry", 3,
+             {{"agent", "sn0"}, {"role", "sn"}, {"activity", "flying"}, {"segment", segment(3, 10)}}));
   s.apply(ev(3, "counters", 4, {{"agent", "gn0"}, {"counters", {{"held", 5}}}}));
   s.apply(ev(4, "mscr", 5, {{"mscr", 0.25}, {"r", {0.5, 0.25}}, {"delivered", 3}}));
   s.apply(ev(5, "block", 5, {{"col", 2}, {"row", 3}, {"sensed", 4.5}}));
@@ -70,7 +73,8 @@ TEST(DashboardState, TimeNeverGoesBackwards) {
 TEST(DashboardState, TrackKeepsOnlyTheRecentPoints) {
   DashboardState s;
   for (std::size_t i = 0; i < DashboardState::kTrackPoints + 10; ++i) {
-    s.apply(ev(i + 1, "telemetry", double(i), {{"agent", "gn0"}, {"role", "gn"}, {"segment", segment(double(i), double(i))}}));
+    s.apply(ev(i + 1, "telemetry", double(i),
+               {{"agent", "gn0"}, {"role", "gn"}, {"segment", segment(double(i), double(i))}}));
   }
   const json& track = s.snapshot()["agents"]["gn0"]["track"];
   ASSERT_EQ(track.size(), DashboardState::kTrackPoints);

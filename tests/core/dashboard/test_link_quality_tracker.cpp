@@ -36,9 +36,9 @@ Bundle bundle(const std::string& origin, std::uint64_t seq, double created) {
 TEST(LinkQualityTracker, DelayRunsFromHavingTheBundleToTheNextHopsCustody) {
   LinkQualityTracker t = chain();
   t.on_transfer("sn0", "gn0", bundle("sn0", 1, 10.0));
-  t.on_ack("gn0", "sn0", {{"sn0", 1}}, 25.0);       // 15 s at the SN
+  t.on_ack("gn0", "sn0", {{"sn0", 1}}, 25.0);  // 15 s at the SN
   t.on_transfer("gn0", "gateway", bundle("sn0", 1, 10.0));
-  t.on_ack("gateway", "gn0", {{"sn0", 1}}, 65.0);   // 40 s at the GN since its custody at 25
+  t.on_ack("gateway", "gn0", {{"sn0", 1}}, 65.0);  // 40 s at the GN since its custody at 25
   EXPECT_DOUBLE_EQ(*t.links()[0].delay_p50, 15.0);
   EXPECT_DOUBLE_EQ(*t.links()[1].delay_p95, 40.0);
   EXPECT_EQ(t.links()[0].custody_passed, 1u);
@@ -73,7 +73,7 @@ TEST(LinkQualityTracker, AgainReceivedCopiesAreDuplicatesAndCountersComeFromTheS
   t.on_transfer("sn0", "gn0", bundle("sn0", 1, 0.0));
   t.on_transfer("sn0", "gn0", bundle("sn0", 1, 0.0));
   t.on_ack("gn0", "sn0", {{"sn0", 1}}, 5.0);
-  t.on_ack("gn0", "sn0", {{"sn0", 1}}, 9.0);  // the second copy's ack changes nothing
+  t.on_ack("gn0", "sn0", {{"sn0", 1}}, 9.0);               // the second copy's ack changes nothing
   t.on_transfer("sn0", "gateway", bundle("sn0", 1, 0.0));  // no such link: ignored
   EXPECT_EQ(t.links()[0].duplicates, 1u);
   EXPECT_EQ(t.links()[0].custody_passed, 1u);
@@ -110,7 +110,8 @@ TEST(LinkQualityTracker, RealPacketsGiveTheLoss) {
 }
 
 TEST(LinkPackets, RoundTripThroughTheFileAndMergeIntoSummaryLinks) {
-  const auto dir = std::filesystem::temp_directory_path() / ("covernet-link-packets-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("covernet-link-packets-" + std::to_string(getpid()));
   const auto path = dir / "dashboard" / "link_packets.json";
   EXPECT_TRUE(read_link_packets(path).empty());  // no --netns: no file
   const std::vector<LinkPackets> p{{"sn_gn", "sn0", "gn0", 10, 3}};

@@ -22,8 +22,8 @@ LinkSpec ranged(double range, double loss = 0.0) {
 TEST(ContactModel, RangeTestIsInclusive) {
   const LinkSpec link = ranged(100.0);
   const Vec3 a{0.0, 0.0, 0.0};
-  EXPECT_TRUE(ContactModel::up(link, 0.0, a, Vec3{100.0, 0.0, 0.0}));   // d == range
-  EXPECT_TRUE(ContactModel::up(link, 0.0, a, Vec3{60.0, 80.0, 0.0}));   // 3-4-5: d == 100
+  EXPECT_TRUE(ContactModel::up(link, 0.0, a, Vec3{100.0, 0.0, 0.0}));  // d == range
+  EXPECT_TRUE(ContactModel::up(link, 0.0, a, Vec3{60.0, 80.0, 0.0}));  // 3-4-5: d == 100
   EXPECT_FALSE(ContactModel::up(link, 0.0, a, Vec3{100.001, 0.0, 0.0}));
   EXPECT_FALSE(ContactModel::up(link, 0.0, a, Vec3{0.0, 0.0, 100.5}));  // z counts too
   EXPECT_TRUE(ContactModel::up(link, 0.0, a, a));
@@ -40,14 +40,14 @@ TEST(ContactModel, OutageWindowsAreHalfOpen) {
   const Vec3 a{0, 0, 0};
   const Vec3 b{50, 0, 0};
   EXPECT_FALSE(ContactModel::in_outage(link, 9.999));
-  EXPECT_TRUE(ContactModel::in_outage(link, 10.0));   // start is inside
+  EXPECT_TRUE(ContactModel::in_outage(link, 10.0));  // start is inside
   EXPECT_TRUE(ContactModel::in_outage(link, 19.999));
   EXPECT_FALSE(ContactModel::in_outage(link, 20.0));  // end is outside
   EXPECT_TRUE(ContactModel::in_outage(link, 30.0));
   EXPECT_FALSE(ContactModel::in_outage(link, 30.5));
   EXPECT_TRUE(ContactModel::up(link, 9.5, a, b));
   EXPECT_FALSE(ContactModel::up(link, 10.0, a, b));
-  EXPECT_FALSE(ContactModel::up(link, 15.0, a, a));   // in range but in an outage
+  EXPECT_FALSE(ContactModel::up(link, 15.0, a, a));  // in range but in an outage
   EXPECT_TRUE(ContactModel::up(link, 20.0, a, b));
 }
 
@@ -56,11 +56,11 @@ TEST(ContactModel, FirstStepUp) {
   link.outages = {{10.0, 20.0}, {20.0, 21.0}};  // back to back: down over [10, 21)
   const double dt = 0.5;
   EXPECT_EQ(ContactModel::first_step_up(link, dt, 0, 1000), 0u);
-  EXPECT_EQ(ContactModel::first_step_up(link, dt, 19, 1000), 19u);   // t = 9.5
-  EXPECT_EQ(ContactModel::first_step_up(link, dt, 20, 1000), 42u);   // t = 10 -> 21
+  EXPECT_EQ(ContactModel::first_step_up(link, dt, 19, 1000), 19u);  // t = 9.5
+  EXPECT_EQ(ContactModel::first_step_up(link, dt, 20, 1000), 42u);  // t = 10 -> 21
   EXPECT_EQ(ContactModel::first_step_up(link, dt, 41, 1000), 42u);
   EXPECT_EQ(ContactModel::first_step_up(link, dt, 42, 1000), 42u);
-  EXPECT_EQ(ContactModel::first_step_up(link, dt, 20, 30), 30u);     // none before the limit
+  EXPECT_EQ(ContactModel::first_step_up(link, dt, 20, 30), 30u);  // none before the limit
   EXPECT_EQ(ContactModel::first_step_up(link, dt, 20, 20), 20u);
   link.outages = {{0.0, std::numeric_limits<double>::infinity()}};
   EXPECT_EQ(ContactModel::first_step_up(link, dt, 3, 77), 77u);
@@ -119,7 +119,9 @@ TEST(ContactModel, LossFrequencyMatchesProbability) {
     for (int i = 0; i < n; ++i) {
       // Keys vary over both the message and the step, like retransmissions do.
       lost += contacts.lost(link, "gn0", "gateway", static_cast<std::uint64_t>(i % 200),
-                            static_cast<std::uint64_t>(i / 200)) ? 1 : 0;
+                            static_cast<std::uint64_t>(i / 200))
+                  ? 1
+                  : 0;
     }
     EXPECT_NEAR(static_cast<double>(lost) / n, p, 0.02) << "p = " << p;
   }

@@ -24,8 +24,7 @@ Bundle make_bundle(const std::string& origin, std::uint64_t seq) {
   return b;
 }
 
-Envelope transfer(const std::string& from, const std::string& to, const Bundle& b,
-                  std::uint64_t seq = 0) {
+Envelope transfer(const std::string& from, const std::string& to, const Bundle& b, std::uint64_t seq = 0) {
   return Envelope{from, to, seq, 0.0, BundleTransfer{b}};
 }
 
@@ -88,8 +87,7 @@ TEST(DtnNode, AcksAreGroupedPerPreviousHop) {
   EXPECT_EQ(sent[0].to, "sn0");
   EXPECT_EQ(std::get<CustodyAck>(sent[0].payload).ids, (std::vector<BundleId>{{"sn0", 0}}));
   EXPECT_EQ(sent[1].to, "sn1");
-  EXPECT_EQ(std::get<CustodyAck>(sent[1].payload).ids,
-            (std::vector<BundleId>{{"sn1", 0}, {"sn1", 1}}));
+  EXPECT_EQ(std::get<CustodyAck>(sent[1].payload).ids, (std::vector<BundleId>{{"sn1", 0}, {"sn1", 1}}));
 }
 
 TEST(DtnNode, DuplicatesAreRefusedButStillAcked) {
@@ -158,7 +156,7 @@ TEST(DtnNode, RetransmitsOnlyAfterTheAckTimeout) {
   DtnNode node(store, contacts, 3);
   Outbox out("sn0");
   node.originate(make_bundle("sn0", 0));
-  EXPECT_TRUE(node.has_due(0));                  // held, never sent
+  EXPECT_TRUE(node.has_due(0));  // held, never sent
   EXPECT_EQ(node.next_timeout_step(), kNoEvent);
 
   node.forward(out, "gn0", LinkSpec{}, 10, 5.0);

@@ -34,16 +34,15 @@ bool append(ReportLog& log, const LoggedReport& r) { return log.append(r.id, r.r
 ::testing::AssertionResult same_records(const std::vector<LoggedReport>& actual,
                                         const std::vector<LoggedReport>& expected) {
   if (actual.size() != expected.size()) {
-    return ::testing::AssertionFailure()
-           << actual.size() << " records, expected " << expected.size();
+    return ::testing::AssertionFailure() << actual.size() << " records, expected " << expected.size();
   }
   for (std::size_t i = 0; i < actual.size(); ++i) {
     const auto& a = actual[i];
     const auto& e = expected[i];
     if (a.id != e.id || !same_bits(a.report, e.report) || !same_bits(a.arrived, e.arrived)) {
       return ::testing::AssertionFailure()
-             << "record " << i << " is " << core::to_string(a.id) << ", expected "
-             << core::to_string(e.id) << " (or a field differs)";
+             << "record " << i << " is " << core::to_string(a.id) << ", expected " << core::to_string(e.id)
+             << " (or a field differs)";
     }
   }
   return ::testing::AssertionSuccess();
@@ -77,8 +76,8 @@ TEST_F(ReportLogTest, StartsEmpty) {
 }
 
 TEST_F(ReportLogTest, KeepsArrivalOrderNotIdOrder) {
-  const std::vector<LoggedReport> in = {record("sn2", 5, 3.0), record("sn0", 9, 3.0),
-                                        record("sn1", 1, 3.5), record("sn0", 2, 4.0)};
+  const std::vector<LoggedReport> in = {record("sn2", 5, 3.0), record("sn0", 9, 3.0), record("sn1", 1, 3.5),
+                                        record("sn0", 2, 4.0)};
   for (const auto& r : in) ASSERT_TRUE(append(*log, r));
   EXPECT_EQ(log->size(), 4u);
   EXPECT_TRUE(same_records(log->records(), in));

@@ -29,7 +29,7 @@ TEST(RetransmissionTimer, FixedTimeoutFallsDueAfterItsSteps) {
   EXPECT_TRUE(timer.due(a, 12));
   EXPECT_EQ(timer.next_due_step(), 12u);
   EXPECT_TRUE(timer.transmit(a, "gn0", 12));  // a retransmission
-  EXPECT_EQ(timer.next_due_step(), 14u);       // no back-off for fixed timers
+  EXPECT_EQ(timer.next_due_step(), 14u);      // no back-off for fixed timers
   timer.acknowledge(a, 13);
   EXPECT_FALSE(timer.in_flight(a));
   EXPECT_TRUE(timer.links().empty());  // nothing measured

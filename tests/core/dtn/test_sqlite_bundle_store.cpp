@@ -178,9 +178,8 @@ TEST(SqliteBundleStore, ReportLogIsNotABundleStore) {
   const TempDir dir;
   const auto path = dir.file("reports.db");
   { const core::ReportLog log(path); }
-  EXPECT_THAT(open_error(path),
-              HasSubstr("not a covernet bundle store (SQLite application_id 0x434e524c, "
-                        "expected 0x434e4253)"));
+  EXPECT_THAT(open_error(path), HasSubstr("not a covernet bundle store (SQLite application_id 0x434e524c, "
+                                          "expected 0x434e4253)"));
 }
 
 TEST(SqliteBundleStore, OtherSchemaVersionIsRejected) {
@@ -188,9 +187,8 @@ TEST(SqliteBundleStore, OtherSchemaVersionIsRejected) {
   const auto path = dir.file("hop.db");
   { const core::SqliteBundleStore store(path); }
   RawDb(path).exec("PRAGMA user_version = 7");
-  EXPECT_THAT(open_error(path),
-              HasSubstr("bundle store has schema version 7; this build reads version " +
-                        std::to_string(core::SqliteBundleStore::kSchemaVersion)));
+  EXPECT_THAT(open_error(path), HasSubstr("bundle store has schema version 7; this build reads version " +
+                                          std::to_string(core::SqliteBundleStore::kSchemaVersion)));
 }
 
 TEST(SqliteBundleStore, MissingDirectoryIsRejected) {

@@ -40,7 +40,7 @@ TEST(RealtimeCompletion, AFinishedReportOfAnOlderStepDoesNotVouchForLaterSteps) 
   c.report(gn, 99, false);
   c.report(gn, 100, false);
   EXPECT_FALSE(c.complete());
-  c.report(gn, 103, true);  // skipped 101 and 102
+  c.report(gn, 103, true);     // skipped 101 and 102
   EXPECT_FALSE(c.complete());  // the SN reported only up to 100
   c.report(sn, 102, true);
   EXPECT_FALSE(c.complete());

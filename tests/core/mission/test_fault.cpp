@@ -68,7 +68,8 @@ TEST(ScenarioFaults, TimeMustLieInTheMission) {
   const ScenarioError e = error_from("  - {action: kill, target: gn0, at: 2000, restart_after: 5}\n");
   EXPECT_EQ(e.key_path(), "faults[0].at");
   EXPECT_THAT(e.what(), HasSubstr("[0, 1000]"));
-  EXPECT_EQ(error_from("  - {action: kill, target: gn0, at: -1, restart_after: 5}\n").key_path(), "faults[0].at");
+  EXPECT_EQ(error_from("  - {action: kill, target: gn0, at: -1, restart_after: 5}\n").key_path(),
+            "faults[0].at");
 }
 
 TEST(ScenarioFaults, OverlappingFaultsOnOneTargetAreErrors) {
@@ -78,9 +79,10 @@ TEST(ScenarioFaults, OverlappingFaultsOnOneTargetAreErrors) {
   EXPECT_EQ(e.key_path(), "faults[1]");
   EXPECT_THAT(e.what(), HasSubstr("overlaps faults[0]"));
   // Back to back is fine, and so is the same time on another target.
-  EXPECT_NO_THROW(parse("  - {action: kill, target: gn0, at: 10, restart_after: 20}\n"
-                        "  - {action: freeze, target: gn0, at: 30, duration: 5}\n"
-                        "  - {action: kill, target: sn1, at: 10, restart_after: 20}\n"));
+  EXPECT_NO_THROW(
+      parse("  - {action: kill, target: gn0, at: 10, restart_after: 20}\n"
+            "  - {action: freeze, target: gn0, at: 30, duration: 5}\n"
+            "  - {action: kill, target: sn1, at: 10, restart_after: 20}\n"));
   EXPECT_EQ(error_from("  - {action: kill, target: sn1, at: 10, restart_after: 0}\n"
                        "  - {action: kill, target: sn1, at: 10, restart_after: 0}\n")
                 .key_path(),

@@ -45,14 +45,14 @@ TEST(FaultSchedule, SkippedStepsApplyAtTheNextIssuedOne) {
 
 TEST(FaultSchedule, ANeededTargetEndsItsFaultEarly) {
   FaultSchedule s({kill("gn0", 10.0, 100.0), kill("sn1", 10.0, 100.0)}, 1.0);
-  EXPECT_EQ(s.due(10, {"sn0"}), (std::vector<FaultStep>{{FaultEvent::kill, "gn0", 0},
-                                                        {FaultEvent::kill, "sn1", 1}}));
+  EXPECT_EQ(s.due(10, {"sn0"}),
+            (std::vector<FaultStep>{{FaultEvent::kill, "gn0", 0}, {FaultEvent::kill, "sn1", 1}}));
   EXPECT_TRUE(s.due(11, {"sn0", "gateway"}).empty());
   EXPECT_EQ(s.due(12, {"gn0"}), (std::vector<FaultStep>{{FaultEvent::restart, "gn0", 0}}));
   // Killed and needed at once: restarted before the same step.
   FaultSchedule t({kill("gn0", 10.0, 100.0)}, 1.0);
-  EXPECT_EQ(t.due(10, {"gn0"}), (std::vector<FaultStep>{{FaultEvent::kill, "gn0", 0},
-                                                        {FaultEvent::restart, "gn0", 0}}));
+  EXPECT_EQ(t.due(10, {"gn0"}),
+            (std::vector<FaultStep>{{FaultEvent::kill, "gn0", 0}, {FaultEvent::restart, "gn0", 0}}));
 }
 
 TEST(FaultSchedule, FinishEndsWhatIsInProgressAndReportsWhatNeverStarted) {

@@ -63,7 +63,8 @@ TEST(MscrTimeline, CsvRoundTripIsExact) {
 }
 
 TEST(MscrTimeline, ReadsCrlfAndBlankLines) {
-  const MscrTimeline t = MscrTimeline::from_csv("t,mscr,r1,r2,delivered\r\n1.000,0.5,0.5,0.5,3\r\n\n2.0,1,1,1,4\n");
+  const MscrTimeline t =
+      MscrTimeline::from_csv("t,mscr,r1,r2,delivered\r\n1.000,0.5,0.5,0.5,3\r\n\n2.0,1,1,1,4\n");
   ASSERT_EQ(t.rows().size(), 2u);
   EXPECT_EQ(t.rows()[0].delivered, 3u);
   EXPECT_DOUBLE_EQ(t.rows()[1].t, 2.0);

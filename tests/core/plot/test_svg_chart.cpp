@@ -121,8 +121,8 @@ TEST(SvgChart, NiceTicksUseOneTwoFiveSteps) {
   EXPECT_EQ(nice_ticks(0.0, 3456.0), (std::vector<double>{0, 1000, 2000, 3000}));
   EXPECT_EQ(nice_ticks(0.0, 100.0), (std::vector<double>{0, 20, 40, 60, 80, 100}));
   EXPECT_EQ(nice_ticks(-3.0, 7.0), (std::vector<double>{-2, 0, 2, 4, 6}));
-  EXPECT_EQ(nice_ticks(0.0, 1.0, 10), (std::vector<double>{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7,
-                                                          0.8, 0.9, 1.0}));
+  EXPECT_EQ(nice_ticks(0.0, 1.0, 10),
+            (std::vector<double>{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0}));
   EXPECT_EQ(nice_tick_step(0.0, 0.0007), 0.0002);
   EXPECT_EQ(nice_tick_step(0.0, 2.4e7), 5e6);
   EXPECT_EQ(nice_tick_step(0.0, 2.6e7), 1e7);  // 5.2e6 per interval rounds up
@@ -281,8 +281,7 @@ TEST(SvgChart, StraightReductionDropsOnlyCollinearPoints) {
   // Equal-y run, then a sloped collinear run, then a corner.
   const std::vector<double> x = {0, 1, 2, 3, 4, 5, 6, 7};
   const std::vector<double> y = {0, 0, 0, 1, 2, 3, 3, 0};
-  EXPECT_EQ(essential_points(x, y, Interpolation::straight),
-            (std::vector<std::size_t>{0, 2, 5, 6, 7}));
+  EXPECT_EQ(essential_points(x, y, Interpolation::straight), (std::vector<std::size_t>{0, 2, 5, 6, 7}));
   // Doubling back along the same line is not collinear "between" and stays.
   EXPECT_EQ(essential_points({0, 2, 1}, {0, 0, 0}, Interpolation::straight),
             (std::vector<std::size_t>{0, 1, 2}));

@@ -42,8 +42,8 @@ TEST(ScenarioSweep, ParsesKeyAndValues) {
 }
 
 TEST(ScenarioSweep, MalformedSweepsAreRejected) {
-  for (const char* bad : {"links.sn_gn.loss", "=0,1", "links.sn_gn.loss=0,,1", "links.sn_gn.loss=",
-                          "a..b=1", "faults[x].at=1"}) {
+  for (const char* bad : {"links.sn_gn.loss", "=0,1", "links.sn_gn.loss=0,,1", "links.sn_gn.loss=", "a..b=1",
+                          "faults[x].at=1"}) {
     EXPECT_THROW(parse_sweep_axis(bad), std::invalid_argument) << bad;
   }
 }

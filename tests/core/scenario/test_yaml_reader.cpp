@@ -78,7 +78,8 @@ TEST(YamlReader, RangeAppliesToEveryListElement) {
 
 TEST(YamlReader, IntegerRangeOfTheTargetType) {
   YamlReader root = YamlReader::parse("n: -1\nbig: 300\n");
-  EXPECT_THAT(scenario_error_from([&] { root.require<unsigned>("n"); }).what(), HasSubstr("n: must be in [0, "));
+  EXPECT_THAT(scenario_error_from([&] { root.require<unsigned>("n"); }).what(),
+              HasSubstr("n: must be in [0, "));
   EXPECT_STREQ(scenario_error_from([&] { root.require<std::uint8_t>("big"); }).what(),
                "big: must be in [0, 255], got 300");
 }
@@ -160,7 +161,8 @@ TEST(YamlReader, TypeMismatchesAreNamed) {
   YamlReader root = YamlReader::parse("r: abc\nm: {a: 1}\nl: [1]\nb: maybe\nn: 1.5\ne:\ns: [1]\n");
   EXPECT_STREQ(scenario_error_from([&] { root.require<double>("r"); }).what(),
                "r: expected a number, got 'abc'");
-  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("m"); }).what(), "m: expected a number, got a map");
+  EXPECT_STREQ(scenario_error_from([&] { root.require<double>("m"); }).what(),
+               "m: expected a number, got a map");
   EXPECT_STREQ(scenario_error_from([&] { root.require<std::string>("l"); }).what(),
                "l: expected a string, got a list");
   EXPECT_STREQ(scenario_error_from([&] { root.require<bool>("b"); }).what(),

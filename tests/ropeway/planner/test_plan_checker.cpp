@@ -33,13 +33,15 @@ TEST(PlanChecker, AcceptsALegalPlan) {
 TEST(PlanChecker, FindsARopeOverTheLimit) {
   Fixture f;
   f.plan.merged_points[3].position = {14.5, 0, 0};
-  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)), HasSubstr("rope 2 is 10.5 m long, over l_max = 10"));
+  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)),
+              HasSubstr("rope 2 is 10.5 m long, over l_max = 10"));
 }
 
 TEST(PlanChecker, FindsAMemberTooFarFromItsMergedPoint) {
   Fixture f;
   f.plan.merged_points[0].position = {-3, 0, 0};
-  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)), HasSubstr("monitoring point 0 is 3 m from its merged point 0"));
+  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)),
+              HasSubstr("monitoring point 0 is 3 m from its merged point 0"));
 }
 
 TEST(PlanChecker, FindsPointsInNoneOrTwoMergedPoints) {
@@ -51,7 +53,8 @@ TEST(PlanChecker, FindsPointsInNoneOrTwoMergedPoints) {
   EXPECT_THAT(text, HasSubstr("monitoring point 1 belongs to 2 merged points"));
   f.plan.merged_points[1].members = {0};
   f.plan.merged_points[3].members = {};
-  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)), HasSubstr("monitoring point 1 belongs to 0 merged points"));
+  EXPECT_THAT(joined(check_plan(f.points, f.params, f.plan)),
+              HasSubstr("monitoring point 1 belongs to 0 merged points"));
 }
 
 TEST(PlanChecker, FindsTooFewRopesAndNoPairing) {

@@ -47,8 +47,8 @@ TEST(MergePhase, AnAnchorKeepsThePointWithinOneRope) {
 }
 
 TEST(ProposedPlanner, TheChainGrowsWhenTheMergeRadiusReachesARope) {
-  // q·r_d = l_max = 10 (the trap: docs/ropeway.md#the-trap-and-the-reading-chosen): a literal main phase would stop
-  // after one merged point. Points every 4 m on a 60 m line need several.
+  // q·r_d = l_max = 10 (the trap: docs/ropeway.md#the-trap-and-the-reading-chosen): a literal main phase
+  // would stop after one merged point. Points every 4 m on a 60 m line need several.
   std::vector<Vec3> line;
   for (int i = 0; i <= 15; ++i) line.push_back({4.0 * i, 0, 0});
   const RopePlan plan = plan_proposed_from(line, with_q(1.0), 0);

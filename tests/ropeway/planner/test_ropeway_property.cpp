@@ -33,7 +33,8 @@ TEST(RopewayProperty, BothMethodsPassTheCheckerOnRandomMaps) {
     p.q = qs[(trial / 3) % 4];
     for (const std::string method : {"proposed", "kmeans"}) {
       const PlanReport r = make_plan_report(method, points, p, 2);
-      const std::string what = method + " trial " + std::to_string(trial) + " n=" + std::to_string(points.size());
+      const std::string what =
+          method + " trial " + std::to_string(trial) + " n=" + std::to_string(points.size());
       ASSERT_TRUE(r.violations.empty()) << what << ": " << r.violations[0];
       EXPECT_GE(r.metrics.movable_min, (1.0 - p.q) * p.rd - 1e-9) << what;
       ++cases;

@@ -13,7 +13,8 @@ using namespace covernet::core;
 namespace {
 
 TEST(RopewayReproduction, EveryPlanOnBothMapsMeetsTheGuarantees) {
-  for (const auto& [name, points] : {std::pair{"grid", ropeway_grid_map()}, std::pair{"trail", ropeway_trail_map()}}) {
+  for (const auto& [name, points] :
+       {std::pair{"grid", ropeway_grid_map()}, std::pair{"trail", ropeway_trail_map()}}) {
     for (double q : {1.0, 0.75, 0.5, 0.25}) {
       for (const std::string method : {"proposed", "kmeans"}) {
         RopeParameters p;

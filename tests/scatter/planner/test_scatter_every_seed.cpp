@@ -47,9 +47,8 @@ TEST_P(ScatterEverySeed, PlanScatterCompletes) {
     ASSERT_NO_THROW(r = run_scatter_experiment(c)) << "seed " << seed;
     ASSERT_EQ(r.rows.size(), 3u * static_cast<std::size_t>(s.sensors)) << "seed " << seed;
     for (const ScatterRow& row : r.rows) {
-      ASSERT_TRUE(std::isfinite(row.mean) && std::isfinite(row.sem)) << "seed " << seed << ", "
-                                                                      << to_string(row.method) << " at "
-                                                                      << row.sensors;
+      ASSERT_TRUE(std::isfinite(row.mean) && std::isfinite(row.sem))
+          << "seed " << seed << ", " << to_string(row.method) << " at " << row.sensors;
     }
   }
 }
@@ -59,7 +58,8 @@ std::string shard_name(const ::testing::TestParamInfo<std::tuple<int, int>>& inf
   const int shard = std::get<1>(info.param);
   auto digits = [](double a) { return std::to_string(static_cast<int>(std::lround(a * 10))); };
   return "alpha0" + digits(s.alpha_x) + "_0" + digits(s.alpha_y) + "_sensors" + std::to_string(s.sensors) +
-         "_seeds" + std::to_string(1 + shard * kSeedsPerShard) + "to" + std::to_string((shard + 1) * kSeedsPerShard);
+         "_seeds" + std::to_string(1 + shard * kSeedsPerShard) + "to" +
+         std::to_string((shard + 1) * kSeedsPerShard);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ScatterEverySeed,

@@ -31,8 +31,7 @@ TEST(ScatterGpVariance, HandComputedTwoAndThreePoints) {
   // y = (1, 0) between (0, 0) and (2, 0): 1 - 2 e^-1 / (1 + e^-2).
   const double e1 = std::exp(-1.0);
   const double e2 = std::exp(-2.0);
-  EXPECT_NEAR(naive_conditional_variance(k, {1, 0}, {{0, 0}, {2, 0}}), 1.0 - 2.0 * e1 / (1.0 + e2),
-              1e-14);
+  EXPECT_NEAR(naive_conditional_variance(k, {1, 0}, {{0, 0}, {2, 0}}), 1.0 - 2.0 * e1 / (1.0 + e2), 1e-14);
   // Far apart, the floor leaves a covariance of 0.01: 1 - 0.01^2.
   EXPECT_NEAR(naive_conditional_variance(k, {0, 0}, {{5, 0}}), 1.0 - 1e-4, 1e-15);
 

@@ -142,8 +142,7 @@ TEST(ScatterSmi, EqualsMiGreedyWhenTheScatterVanishes) {
   for (const auto& v : {jittered, scatter_grid(5, 1.0)}) {
     const bool symmetric = v[1] == ScatterPoint(1.0, 0.0);
     ScatterGp gp(v, RbfKernel{});
-    SmiPlanner smi(std::make_shared<const SmiNodes>(v, RbfKernel{}, still, 3),
-                   SmiObjective::expected_delta);
+    SmiPlanner smi(std::make_shared<const SmiNodes>(v, RbfKernel{}, still, 3), SmiObjective::expected_delta);
     gp.place(v[12]);
     for (int i = 1; i < 12; ++i) {
       const std::size_t mi = greedy_mi_target(gp);

@@ -70,7 +70,8 @@ TEST(ScatterRepeatedLanding, BadInputIsStillRefused) {
   IncrementalCholesky chol;
   chol.append(Eigen::VectorXd(0), 1.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Constant(1, nan), 1.0, 1e-12), std::domain_error);
+  EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Constant(1, nan), 1.0, 1e-12),
+               std::domain_error);
   EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Zero(1), 1.0, 0.0), std::domain_error);
   EXPECT_THROW(chol.append_unless_dependent(Eigen::VectorXd::Zero(2), 1.0, 1e-12), std::invalid_argument);
   EXPECT_EQ(chol.size(), 1);
@@ -94,7 +95,8 @@ TEST(ScatterRepeatedLanding, TwoDropsOnTheSameSpotKeepTheGpUsable) {
     EXPECT_EQ(gp.placed_factor().size(), 1);
     for (const ScatterPoint& probe : {ScatterPoint(0, 0), ScatterPoint(3.7, 0.4), p}) {
       EXPECT_TRUE(std::isfinite(gp.realised_delta(probe))) << probe.transpose();
-      EXPECT_NEAR(gp.variance_given_placed(probe), naive_conditional_variance(gp.kernel(), probe, {p}), 1e-12);
+      EXPECT_NEAR(gp.variance_given_placed(probe), naive_conditional_variance(gp.kernel(), probe, {p}),
+                  1e-12);
     }
     gp.place(ScatterPoint(4, 4));
     EXPECT_EQ(gp.placed().size(), 2u);

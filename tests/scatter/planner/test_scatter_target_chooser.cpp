@@ -26,7 +26,8 @@ LandingModel landing_of(const ScatterConfig& c) {
 
 // The chooser's targets when the sensors land where trial `trial` of the
 // experiment put them.
-std::vector<std::size_t> online_targets(const ScatterConfig& c, ScatterMethod method, const ScatterTrial& trial) {
+std::vector<std::size_t> online_targets(const ScatterConfig& c, ScatterMethod method,
+                                        const ScatterTrial& trial) {
   const std::vector<ScatterPoint> candidates = scatter_grid(c.grid, c.spacing);
   ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c)}, c.quadrature_order, c.seed);
   ScatterGp gp(candidates, c.kernel);
@@ -61,8 +62,8 @@ TEST(ScatterTargetChooser, TheFirstTargetIsTheCentreUnlessAnotherDroneFliesThere
   const std::size_t centre = centre_candidate(candidates);
   EXPECT_EQ(centre, 12u);  // (2, 2) on the 5 x 5 grid
   for (ScatterMethod method : {ScatterMethod::smi, ScatterMethod::mi}) {
-    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c), landing_of(c)}, c.quadrature_order,
-                                 c.seed);
+    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c), landing_of(c)},
+                                 c.quadrature_order, c.seed);
     const ScatterGp gp(candidates, c.kernel);
     EXPECT_EQ(chooser.next(gp, 0, 0, {}), centre) << to_string(method);
     const std::size_t second = chooser.next(gp, 1, 0, {centre});
