@@ -36,7 +36,7 @@ bool ImpairedOutbox::plan(const msg::Envelope& e, std::size_t bytes) {
 }
 
 void ImpairedOutbox::send_planned() {
-  for (const msg::Envelope& e : now_) writer_.write(e);
+  for (const msg::Envelope& e : now_) writers_.write(e);
   now_.clear();
   flush();
 }
@@ -44,7 +44,7 @@ void ImpairedOutbox::send_planned() {
 void ImpairedOutbox::flush() {
   const Clock::time_point now = Clock::now();
   while (!held_.empty() && held_.begin()->first <= now) {
-    writer_.write(held_.begin()->second);
+    writers_.write(held_.begin()->second);
     held_.erase(held_.begin());
   }
 }

@@ -15,7 +15,7 @@
 
 #include "core/lockstep/transport_delay.hpp"
 #include "covernet.h"
-#include "dds/typed_writer.hpp"
+#include "dds/envelope_writers.hpp"
 
 namespace covernet::dds {
 
@@ -25,7 +25,7 @@ class ImpairedOutbox {
   // The impairment of the link to a recipient (none: sent at once).
   using ImpairmentOf = std::function<core::TransportImpairment(const std::string& to)>;
 
-  explicit ImpairedOutbox(Writer<msg::Envelope>& writer) : writer_(writer) {}
+  explicit ImpairedOutbox(EnvelopeWriters& writers) : writers_(writers) {}
   // Without this, every envelope is published at once.
   void impair(ImpairmentOf impairment_of, std::uint64_t seed);
 
@@ -39,7 +39,7 @@ class ImpairedOutbox {
   std::uint64_t delayed() const { return delayed_; }
 
  private:
-  Writer<msg::Envelope>& writer_;
+  EnvelopeWriters& writers_;
   ImpairmentOf impairment_of_;
   std::optional<core::TransportDelayModel> model_;
   const Clock::time_point start_ = Clock::now();

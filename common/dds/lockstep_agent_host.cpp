@@ -17,6 +17,7 @@
 #include "dds/cdr_bytes.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/envelope_inbox.hpp"
+#include "dds/envelope_writers.hpp"
 #include "dds/impaired_outbox.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
@@ -32,8 +33,8 @@ struct LockstepAgentHost::Endpoints {
   Endpoints(const Participant& p, const std::string& agent)
       : alive(p, agent),
         ticks(p, topic::clock_tick, reliable_stream()),
-        inbox(p, topic::envelope, reliable_stream()),
-        outbox(p, topic::envelope, reliable_stream(), kCloseTimeout),
+        inbox(p, topic::envelope_to(agent), reliable_stream()),
+        outbox(p, kCloseTimeout),
         done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}
   // At stop the clock already holds every report and the mission is over, so
   // waiting long for acknowledgements (e.g. from the ghost of a killed peer,
@@ -42,7 +43,7 @@ struct LockstepAgentHost::Endpoints {
   AgentAliveBeacon alive;  // the clock learns of our death from its DDS liveliness
   Reader<msg::ClockTick> ticks;
   Reader<msg::Envelope> inbox;
-  Writer<msg::Envelope> outbox;
+  EnvelopeWriters outbox;
   Writer<msg::StepDone> done;
 };
 

@@ -16,6 +16,7 @@
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
 #include "dds/envelope_conversion.hpp"
+#include "dds/envelope_writers.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
 #include "dds/step_barrier.hpp"
@@ -31,11 +32,11 @@ struct LockstepClock::Endpoints {
   explicit Endpoints(const Participant& p)
       : ticks(p, topic::clock_tick, reliable_stream(), std::chrono::milliseconds(500)),
         done(p, topic::step_done, reliable_stream()),
-        notices(p, topic::envelope, reliable_stream(), std::chrono::milliseconds(500)),
+        notices(p, std::chrono::milliseconds(500)),
         liveliness(p) {}
   Writer<msg::ClockTick> ticks;
   Reader<msg::StepDone> done;
-  Writer<msg::Envelope> notices;  // AgentLost, from core::kClockSender
+  EnvelopeWriters notices;  // AgentLost, from core::kClockSender
   LivelinessMonitor liveliness;
 };
 
@@ -130,6 +131,7 @@ void LockstepClock::Session::await_ready() {
       if (d.step() == kReadyStep && agents.count(d.source())) ready.insert(d.source());
     }
   }
+  result.ready_at = std::chrono::steady_clock::now();
   spdlog::info("clock: all {} agents ready", agents.size());
 }
 

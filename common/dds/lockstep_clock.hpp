@@ -5,6 +5,7 @@
 // step (skipping idle stretches). Real time: ticks at rate x wall time and
 // never waits.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -69,6 +70,8 @@ struct ClockResult {
   ClockStatus status;
   bool reached_limit = false;
   std::optional<core::ScheduleLagSummary> schedule_lag;  // real time only
+  // When every agent had announced itself (the end of start-up).
+  std::chrono::steady_clock::time_point ready_at;
 };
 
 class LockstepClock {

@@ -18,15 +18,20 @@ using namespace std::chrono_literals;
 // Same QoS as the agents' own readers: reliable, so no segment is missed
 // (a missed one would misplace an agent until its next change). Its deep
 // reader history acknowledges at once, so writers never wait for it.
+// Envelopes travel on their recipient's topic, so it reads each agent's.
 struct MissionMonitor::Endpoints {
-  explicit Endpoints(const Participant& p)
-      : envelopes(p, topic::envelope, reliable_stream()), done(p, topic::step_done, reliable_stream()) {}
-  Reader<msg::Envelope> envelopes;
+  Endpoints(const Participant& p, const std::vector<std::string>& agents)
+      : done(p, topic::step_done, reliable_stream()) {
+    envelopes.reserve(agents.size());
+    for (const std::string& a : agents) envelopes.emplace_back(p, topic::envelope_to(a), reliable_stream());
+  }
+  std::vector<Reader<msg::Envelope>> envelopes;
   Reader<msg::StepDone> done;
 };
 
-MissionMonitor::MissionMonitor(const Participant& participant, MissionMonitorCallbacks callbacks)
-    : callbacks_(std::move(callbacks)), io_(std::make_unique<Endpoints>(participant)) {
+MissionMonitor::MissionMonitor(const Participant& participant, const std::vector<std::string>& agents,
+                               MissionMonitorCallbacks callbacks)
+    : callbacks_(std::move(callbacks)), io_(std::make_unique<Endpoints>(participant, agents)) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -37,7 +42,8 @@ MissionMonitor::~MissionMonitor() {
 
 void MissionMonitor::run() {
   while (!stop_) {
-    if (!poll()) io_->envelopes.wait(20ms);
+    // Every step ends in step-done reports, so they are what to wake on.
+    if (!poll()) io_->done.wait(20ms);
   }
   poll();
 }
@@ -45,7 +51,7 @@ void MissionMonitor::run() {
 bool MissionMonitor::poll() {
   std::vector<msg::Envelope> envelopes;
   std::vector<msg::StepDone> done;
-  io_->envelopes.take(envelopes);
+  for (Reader<msg::Envelope>& r : io_->envelopes) r.take(envelopes);
   io_->done.take(done);
   for (const msg::Envelope& e : envelopes) {
     const auto kind = e.body()._d();

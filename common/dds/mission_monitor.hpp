@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/step/agent.hpp"
 #include "core/step/messages.hpp"
@@ -30,7 +31,9 @@ struct MissionMonitorCallbacks {
 
 class MissionMonitor {
  public:
-  MissionMonitor(const Participant& participant, MissionMonitorCallbacks callbacks);
+  // agents: whose envelope topics to watch (every agent of the mission).
+  MissionMonitor(const Participant& participant, const std::vector<std::string>& agents,
+                 MissionMonitorCallbacks callbacks);
   // Drains what has arrived, then stops the thread.
   ~MissionMonitor();
   MissionMonitor(const MissionMonitor&) = delete;

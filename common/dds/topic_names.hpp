@@ -3,6 +3,7 @@
 // so that covernet traffic is recognisable in a shared DDS domain; Writer and Reader
 // refuse names without the prefix.
 
+#include <string>
 #include <string_view>
 
 namespace covernet::dds::topic {
@@ -16,7 +17,9 @@ inline constexpr std::string_view scatter_command = "covernet/scatter_command";
 inline constexpr std::string_view drop_report = "covernet/drop_report";
 inline constexpr std::string_view bundle = "covernet/bundle";
 inline constexpr std::string_view custody_ack = "covernet/custody_ack";
-/// Every agent-to-agent message of a lockstep step (telemetry, bundles, custody acks).
+/// Every agent-to-agent message of a lockstep step (telemetry, bundles, custody acks)
+/// goes on its recipient's topic, envelope_to(recipient): only agents that exchange
+/// envelopes are matched, so reliability traffic follows the links in use.
 inline constexpr std::string_view envelope = "covernet/envelope";
 inline constexpr std::string_view clock_tick = "covernet/clock_tick";
 inline constexpr std::string_view step_done = "covernet/step_done";
@@ -27,6 +30,11 @@ inline constexpr std::string_view link_status = "covernet/link_status";
 inline constexpr std::string_view agent_alive = "covernet/agent_alive";
 /// Diagnostics only: the probe processes and DDS-layer tests use it.
 inline constexpr std::string_view probe = "covernet/probe";
+
+/// The topic of the envelopes addressed to `recipient`: "covernet/envelope/<recipient>".
+inline std::string envelope_to(std::string_view recipient) {
+  return std::string(envelope) + "/" + std::string(recipient);
+}
 
 /// True if `name` is a legal covernet topic name (prefix plus a non-empty rest).
 constexpr bool is_covernet_topic(std::string_view name) noexcept {

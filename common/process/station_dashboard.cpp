@@ -28,7 +28,8 @@ StationDashboard::~StationDashboard() {
   if (server_) server_->stop();
 }
 
-void StationDashboard::start(const dds::Participant& participant, core::MissionDashboardFeed& feed,
+void StationDashboard::start(const dds::Participant& participant, const std::vector<std::string>& agents,
+                             core::MissionDashboardFeed& feed,
                              const std::optional<core::HttpAddress>& http) {
   feed_ = &feed;
   dds::MissionMonitorCallbacks callbacks;
@@ -39,7 +40,7 @@ void StationDashboard::start(const dds::Participant& participant, core::MissionD
     feed.on_step_done(agent, step, c);
   };
   callbacks.hop = [&feed](const core::Envelope& e) { feed.on_hop(e); };
-  monitor_ = std::make_unique<dds::MissionMonitor>(participant, std::move(callbacks));
+  monitor_ = std::make_unique<dds::MissionMonitor>(participant, agents, std::move(callbacks));
   if (!http) return;
   server_ = std::make_unique<web::DashboardServer>(hub_);
   // The default port may be taken (another mission): any free one will do, it is printed.

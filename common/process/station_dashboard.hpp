@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/dashboard/dashboard_hub.hpp"
 #include "core/dashboard/http_address.hpp"
@@ -32,8 +34,9 @@ class StationDashboard {
   core::DashboardHub& hub() { return hub_; }
   // The monitor hands every agent's segments and counters to `feed`, which
   // must live until finish(). Writes <run_dir>/dashboard/address (the page's
-  // URL) once serving.
-  void start(const dds::Participant& participant, core::MissionDashboardFeed& feed,
+  // URL) once serving. agents: every agent id of the mission (whose envelopes to watch).
+  void start(const dds::Participant& participant, const std::vector<std::string>& agents,
+             core::MissionDashboardFeed& feed,
              const std::optional<core::HttpAddress>& http);
   // The mission is over: what the monitor has is taken, the feed publishes
   // "end", the log is flushed; the page stays up `linger_s` more seconds (or

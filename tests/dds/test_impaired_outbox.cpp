@@ -28,11 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string topic_for_test() {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(dds::topic::prefix) + "test/" + info->test_suite_name() + "/" + info->name();
-}
-
 msg::Envelope envelope(const std::string& to, std::uint64_t seq) {
   return dds::to_idl(core::Envelope{"gateway", to, seq, 1.0, core::CustodyAck{{{"sn0", seq}}}}, 2);
 }
@@ -59,14 +54,17 @@ void drain(dds::ImpairedOutbox& out, std::chrono::seconds timeout) {
   }
 }
 
+// The gateway's writers and the readers of two of its recipients (each on its own topic).
 struct Bus {
   dds::Participant sender{{.name = "impaired-sender"}};
   dds::Participant receiver{{.name = "impaired-receiver"}};
-  dds::Writer<msg::Envelope> writer;
-  dds::Reader<msg::Envelope> reader;
-  explicit Bus(const std::string& topic)
-      : writer(sender, topic, dds::reliable_stream()), reader(receiver, topic, dds::reliable_stream()) {
-    if (!writer.wait_for_matched(1, 20s) || !reader.wait_for_matched(1, 20s))
+  dds::EnvelopeWriters writers{sender, 5s};
+  dds::Reader<msg::Envelope> to_station{receiver, dds::topic::envelope_to("ground_station"),
+                                        dds::reliable_stream()};
+  dds::Reader<msg::Envelope> to_gn0{receiver, dds::topic::envelope_to("gn0"), dds::reliable_stream()};
+  Bus() {
+    writers.open({"ground_station", "gn0"});
+    if (!to_station.wait_for_matched(1, 20s) || !to_gn0.wait_for_matched(1, 20s))
       throw std::runtime_error("no match");
   }
 };
@@ -74,18 +72,18 @@ struct Bus {
 }  // namespace
 
 TEST(ImpairedOutbox, WithoutImpairmentEverythingGoesOutAtOnce) {
-  Bus bus(topic_for_test());
-  dds::ImpairedOutbox out(bus.writer);
+  Bus bus;
+  dds::ImpairedOutbox out(bus.writers);
   for (std::uint64_t i = 0; i < 3; ++i) EXPECT_FALSE(out.plan(envelope("ground_station", i), 1'000'000));
   EXPECT_EQ(out.wait_bound(7s), 7s);
   out.send_planned();
-  EXPECT_EQ(take_seqs(bus.reader, 3, 20s), (std::vector<std::uint64_t>{0, 1, 2}));
+  EXPECT_EQ(take_seqs(bus.to_station, 3, 20s), (std::vector<std::uint64_t>{0, 1, 2}));
   EXPECT_EQ(out.delayed(), 0u);
 }
 
 TEST(ImpairedOutbox, ABandwidthCapHoldsAnEnvelopeForSizeOverRateInLinkOrder) {
-  Bus bus(topic_for_test());
-  dds::ImpairedOutbox out(bus.writer);
+  Bus bus;
+  dds::ImpairedOutbox out(bus.writers);
   // 1000 bytes/s towards gn0 only: 600 bytes take 0.6 s, the next 600 queue behind them.
   out.impair(
       [](const std::string& to) {
@@ -99,19 +97,19 @@ TEST(ImpairedOutbox, ABandwidthCapHoldsAnEnvelopeForSizeOverRateInLinkOrder) {
   EXPECT_EQ(out.delayed(), 2u);
   EXPECT_LE(out.wait_bound(1h), 600ms);
   out.send_planned();
-  EXPECT_EQ(take_seqs(bus.reader, 1, 20s), (std::vector<std::uint64_t>{2}));
+  EXPECT_EQ(take_seqs(bus.to_station, 1, 20s), (std::vector<std::uint64_t>{2}));
   drain(out, 30s);
-  EXPECT_EQ(take_seqs(bus.reader, 2, 20s), (std::vector<std::uint64_t>{0, 1}));
+  EXPECT_EQ(take_seqs(bus.to_gn0, 2, 20s), (std::vector<std::uint64_t>{0, 1}));
   // Never early: the second is through the cap only after 1.2 s.
   EXPECT_GE(Clock::now() - planned, 1200ms);
   EXPECT_EQ(out.wait_bound(5s), 5s);
 }
 
 TEST(ImpairedOutbox, PacketLossDelaysAreTheSameForTheSameSeed) {
-  Bus bus(topic_for_test());
+  Bus bus;
   auto lossy = [](const std::string&) { return core::TransportImpairment{0.5, 0.0}; };
   auto decisions = [&](std::uint64_t seed) {
-    dds::ImpairedOutbox out(bus.writer);
+    dds::ImpairedOutbox out(bus.writers);
     out.impair(lossy, seed);
     std::vector<bool> held;
     // One envelope per link: a link's envelopes queue behind its first held one.

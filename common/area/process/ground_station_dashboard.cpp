@@ -19,7 +19,7 @@ GroundStationDashboard::GroundStationDashboard(const core::AreaMission& mission,
   feed_.on_reports(station.accepted());
   feed_.on_mscr_rows(station.timeline().rows());
   reports_seen_ = station.accepted().size();
-  service_.start(participant, feed_, http);
+  service_.start(participant, core::agent_ids(mission.agents()), feed_, http);
   packets_ = std::make_unique<LinkPacketsWatcher>(
       run_dir, [this](const std::vector<core::LinkPackets>& p) { feed_.on_link_packets(p); });
 }

@@ -9,7 +9,7 @@ RopewayStationDashboard::RopewayStationDashboard(const core::RopewayMission& mis
                                                  const std::optional<core::HttpAddress>& http)
     : station_(station), service_(run_dir), feed_(mission, service_.hub()) {
   feed_.publish_mission();
-  service_.start(participant, feed_, http);
+  service_.start(participant, core::agent_ids(mission.agents()), feed_, http);
 }
 
 RopewayStationDashboard::~RopewayStationDashboard() { service_.finish_in_destructor(); }

@@ -13,7 +13,7 @@ ScatterStationDashboard::ScatterStationDashboard(const core::ScatterMission& mis
   feed_.publish_mission();
   // A restarted station starts its log over with what it already holds.
   after_step();
-  service_.start(participant, feed_, http);
+  service_.start(participant, core::agent_ids(mission.agents()), feed_, http);
 }
 
 ScatterStationDashboard::~ScatterStationDashboard() { service_.finish_in_destructor(); }

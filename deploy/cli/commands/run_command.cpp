@@ -225,6 +225,7 @@ struct Launch {
   int run_clock();
   void end_processes(ClockBus& bus, bool any_killed);
   int write_results(const dds::ClockResult& result) const;
+  void print_pace(const dds::ClockResult& result) const;
 
   const RunOptions& o;
   const fs::path out;
@@ -366,6 +367,7 @@ int Launch::run_clock() {
     return kExitFailure;
   }
   if (!o.quiet && isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
+  if (!o.quiet) print_pace(result);
   dashboard.poll(std::cerr);
   faults.finish();
   end_processes(bus, faults.killed_any() || supervisor.restarted_any());
@@ -388,6 +390,17 @@ void Launch::end_processes(ClockBus& bus, bool any_killed) {
     std::fprintf(stderr, "covernet run: the real links dropped %llu packets\n",
                  static_cast<unsigned long long>(netns->dropped_packets()));
   }
+}
+
+// Start-up (spawn to every agent ready) and the step rate after it: what
+// grows with the size of a mission (docs/BENCHMARKS.md, tests/bench/swarm_cost.sh).
+void Launch::print_pace(const dds::ClockResult& result) const {
+  using seconds = std::chrono::duration<double>;
+  const double startup = seconds(result.ready_at - wall_start).count();
+  const double stepping = seconds(std::chrono::steady_clock::now() - result.ready_at).count();
+  std::fprintf(stderr, "covernet run: all %zu agents ready %.2f s after launch; %llu steps in %.2f s (%.0f/s)\n",
+               plan.agents.size(), startup, static_cast<unsigned long long>(result.status.steps_executed),
+               stepping, stepping > 0 ? static_cast<double>(result.status.steps_executed) / stepping : 0.0);
 }
 
 int Launch::write_results(const dds::ClockResult& result) const {
