@@ -6,7 +6,6 @@ covernet_layer(NAME covernet_dds DIR dds
     coverage_status_publisher.cpp
     envelope_conversion.cpp
     envelope_inbox.cpp
-    envelope_writers.cpp
     impaired_outbox.cpp
     lockstep_agent_host.cpp
     lockstep_clock.cpp

@@ -39,7 +39,7 @@ fdds::LivelinessQosPolicy liveliness() {
   // its participant's 20 s lease would end it).
   p.kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   p.lease_duration = millis(kAgentLeaseMs);
-  p.announcement_period = millis(kAgentLeaseMs / 4);
+  p.announcement_period = millis(kAgentAssertMs);
   return p;
 }
 
@@ -80,7 +80,7 @@ AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::st
   if (!impl_->writer->write(&h)) throw DdsError("could not write the liveliness beacon of " + agent);
   impl_->asserter = std::thread([impl = impl_.get()] {
     std::unique_lock<std::mutex> lock(impl->mutex);
-    while (!impl->wake.wait_for(lock, std::chrono::milliseconds(kAgentLeaseMs / 4),
+    while (!impl->wake.wait_for(lock, std::chrono::milliseconds(kAgentAssertMs),
                                 [impl] { return impl->stop; })) {
       impl->writer->assert_liveliness();
     }

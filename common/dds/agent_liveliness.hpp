@@ -2,7 +2,7 @@
 // Which agent processes are alive, by DDS liveliness (not a timer of ours):
 // every agent process keeps an AgentAliveBeacon, a writer on
 // covernet/agent_alive whose liveliness is MANUAL_BY_TOPIC with a lease of
-// kAgentLeaseMs, asserted by a thread of its own every quarter lease while
+// kAgentLeaseMs, asserted by a thread of its own every kAgentAssertMs while
 // the process runs; the clock's
 // LivelinessMonitor maps each such writer to its agent from the one sample
 // it wrote, and reports the agent lost when Fast DDS reports that writer's
@@ -21,7 +21,10 @@ namespace covernet::dds {
 
 class Participant;
 
-inline constexpr int kAgentLeaseMs = 1000;
+// Eight assertions per lease: with 67 processes starting on two cores a
+// 1 s lease with four was lost now and then for processes that were alive.
+inline constexpr int kAgentLeaseMs = 2000;
+inline constexpr int kAgentAssertMs = 250;
 
 class AgentAliveBeacon {
  public:

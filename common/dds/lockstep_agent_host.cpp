@@ -32,7 +32,7 @@ using namespace std::chrono_literals;
 struct LockstepAgentHost::Endpoints {
   Endpoints(const Participant& p, const std::string& agent)
       : alive(p, agent),
-        ticks(p, topic::clock_tick, reliable_stream()),
+        ticks(p, topic::clock_tick_to(agent), reliable_stream()),
         inbox(p, topic::envelope_to(agent), reliable_stream()),
         outbox(p, kCloseTimeout),
         done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}

@@ -19,6 +19,7 @@
 #include "dds/envelope_writers.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
+#include "dds/recipient_writers.hpp"
 #include "dds/step_barrier.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
@@ -30,11 +31,11 @@ using namespace std::chrono_literals;
 
 struct LockstepClock::Endpoints {
   explicit Endpoints(const Participant& p)
-      : ticks(p, topic::clock_tick, reliable_stream(), std::chrono::milliseconds(500)),
+      : ticks(p, topic::clock_tick, std::chrono::milliseconds(500)),
         done(p, topic::step_done, reliable_stream()),
         notices(p, std::chrono::milliseconds(500)),
         liveliness(p) {}
-  Writer<msg::ClockTick> ticks;
+  RecipientWriters<msg::ClockTick> ticks;  // one per agent: a tick wakes only whom it concerns
   Reader<msg::StepDone> done;
   EnvelopeWriters notices;  // AgentLost, from core::kClockSender
   LivelinessMonitor liveliness;
@@ -48,7 +49,7 @@ LockstepClock::~LockstepClock() = default;
 void LockstepClock::stop_agents() {
   msg::ClockTick tick;
   tick.stop(true);
-  io_->ticks.write(tick);
+  for (const std::string& agent : options_.agents) io_->ticks.write(agent, tick);
   io_->ticks.wait_for_acknowledgments(2s);
 }
 
@@ -63,6 +64,7 @@ struct LockstepClock::Session {
   void await_rejoin(const std::vector<std::string>& started);
   std::map<std::string, std::uint64_t> announce_losses();
   void compose_tick(const std::map<std::string, std::uint64_t>& notices);
+  void publish_tick(const std::string& also = {});
   void keep_real_time_pace() const;
   void apply_faults();
   void absorb(const msg::StepDone& report);
@@ -209,6 +211,23 @@ void LockstepClock::Session::compose_tick(const std::map<std::string, std::uint6
   barrier.open(step, tick.active());
 }
 
+// In lockstep only the agents that take part are woken (so a step costs what
+// its work costs, not what the mission's size does), plus `also` (a restarted
+// agent that must find the current step newest); in real time every agent
+// steps every tick.
+void LockstepClock::Session::publish_tick(const std::string& also) {
+  if (!lockstep) {
+    for (const std::string& agent : options.agents) io.ticks.write(agent, tick);
+    return;
+  }
+  bool also_done = also.empty();
+  for (const std::string& agent : tick.active()) {
+    io.ticks.write(agent, tick);
+    also_done = also_done || agent == also;
+  }
+  if (!also_done) io.ticks.write(also, tick);
+}
+
 void LockstepClock::Session::keep_real_time_pace() const {
   if (lockstep) return;
   std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(tick.sim_time() / options.rate));
@@ -236,7 +255,7 @@ void LockstepClock::Session::absorb(const msg::StepDone& d) {
       spdlog::warn("clock: {} restarted; re-issuing step {}", d.source(), step);
       if (options.on_rejoin) options.on_rejoin(d.source());
       tick.revision(tick.revision() + 1);
-      io.ticks.write(tick);
+      publish_tick(d.source());
       return;
     case StepBarrier::Report::counters:
     case StepBarrier::Report::awaited:
@@ -289,6 +308,7 @@ double LockstepClock::Session::wall_s() const {
 void LockstepClock::Session::record_step(const ProgressFn& progress) {
   ClockStatus& status = result.status;
   ++status.steps_executed;
+  status.agent_steps += lockstep ? tick.active().size() : options.agents.size();
   status.step = step;
   status.time = tick.sim_time();
   if (!lockstep) {
@@ -331,7 +351,7 @@ ClockResult LockstepClock::run(const ProgressFn& progress, const AbortFn& abort)
     s.compose_tick({});
     s.keep_real_time_pace();
     s.apply_faults();
-    io_->ticks.write(s.tick);
+    s.publish_tick();
     if (s.lockstep) {
       s.await_reports();
     } else {

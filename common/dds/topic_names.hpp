@@ -21,6 +21,8 @@ inline constexpr std::string_view custody_ack = "covernet/custody_ack";
 /// goes on its recipient's topic, envelope_to(recipient): only agents that exchange
 /// envelopes are matched, so reliability traffic follows the links in use.
 inline constexpr std::string_view envelope = "covernet/envelope";
+/// The clock's ticks, each on the topic of an agent it wakes (clock_tick_to): an agent
+/// that takes no part in a step is not woken by it.
 inline constexpr std::string_view clock_tick = "covernet/clock_tick";
 inline constexpr std::string_view step_done = "covernet/step_done";
 inline constexpr std::string_view mscr_status = "covernet/mscr_status";
@@ -31,10 +33,14 @@ inline constexpr std::string_view agent_alive = "covernet/agent_alive";
 /// Diagnostics only: the probe processes and DDS-layer tests use it.
 inline constexpr std::string_view probe = "covernet/probe";
 
-/// The topic of the envelopes addressed to `recipient`: "covernet/envelope/<recipient>".
-inline std::string envelope_to(std::string_view recipient) {
-  return std::string(envelope) + "/" + std::string(recipient);
+/// The per-recipient topic of a base topic: "<base>/<recipient>".
+inline std::string to(std::string_view base, std::string_view recipient) {
+  return std::string(base) + "/" + std::string(recipient);
 }
+/// The topic of the envelopes addressed to `recipient`: "covernet/envelope/<recipient>".
+inline std::string envelope_to(std::string_view recipient) { return to(envelope, recipient); }
+/// The topic of the clock's ticks to `agent`: "covernet/clock_tick/<agent>".
+inline std::string clock_tick_to(std::string_view agent) { return to(clock_tick, agent); }
 
 /// True if `name` is a legal covernet topic name (prefix plus a non-empty rest).
 constexpr bool is_covernet_topic(std::string_view name) noexcept {

@@ -16,6 +16,7 @@ add_library(covernet_cli_netns STATIC
   launch/child_process.cpp
   launch/dashboard_relay.cpp
   launch/fault_injector.cpp
+  launch/local_discovery_server.cpp
   launch/process_group.cpp
   launch/run_supervisor.cpp
   launch/system_tool.cpp

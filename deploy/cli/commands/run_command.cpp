@@ -32,6 +32,7 @@
 #include "launch/run_supervisor.hpp"
 #include "launch/scatter_run_output.hpp"
 #include "launch/shm_janitor.hpp"
+#include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
 #include "process/stop_signal.hpp"
@@ -56,7 +57,7 @@ struct RunOptions {
   DashboardOptions dashboard;
   bool netns = false;
   bool no_spawn = false;
-  std::string discovery = "peers";
+  std::string discovery = "auto";
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -223,6 +224,8 @@ struct Launch {
   dds::ClockOptions clock_options(FaultInjector& faults, RunSupervisor& supervisor) const;
   std::string stop_reason(RunSupervisor& supervisor) const;
   int run_clock();
+  bool discovery_by_server() const;
+  int start_discovery_server();
   void end_processes(ClockBus& bus, bool any_killed);
   int write_results(const dds::ClockResult& result) const;
   void print_pace(const dds::ClockResult& result) const;
@@ -236,6 +239,7 @@ struct Launch {
   std::vector<HostLink> links;
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
+  std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
   bool model_transport = false;
   std::chrono::steady_clock::time_point wall_start;
   ProcessGroup children;
@@ -249,11 +253,35 @@ void Launch::prepare_run_folder() const {
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
 }
 
+// auto: peers suffice for small missions; from kServerDiscoveryFromAgents on,
+// every participant meeting every other one made start-up take tens of
+// seconds. A user's own profile, agents started elsewhere and --netns (whose
+// namespaces have their own profiles) keep peers unless asked.
+bool Launch::discovery_by_server() const {
+  if (o.discovery != "auto") return o.discovery == "server";
+  const char* own_profile = std::getenv(dds::kProfileEnv);
+  return !o.netns && !o.no_spawn && (own_profile == nullptr || *own_profile == '\0') &&
+         plan.agents.size() >= kServerDiscoveryFromAgents;
+}
+
+// Every process of the run (the clock too) inherits the client profile.
+int Launch::start_discovery_server() {
+  if (o.netns || !discovery_by_server()) return 0;
+  try {
+    discovery_server = std::make_unique<LocalDiscoveryServer>(out);
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  setenv(dds::kProfileEnv, discovery_server->client_profile().c_str(), 1);
+  return 0;
+}
+
 int Launch::open_namespaces() {
-  if (!o.netns) return 0;
+  if (!o.netns) return start_discovery_server();
   try {
     NetnsSessionOptions netns_options;
-    netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
+    netns_options.discovery = discovery_by_server() ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
     netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
   } catch (const std::exception& e) {
@@ -398,9 +426,12 @@ void Launch::print_pace(const dds::ClockResult& result) const {
   using seconds = std::chrono::duration<double>;
   const double startup = seconds(result.ready_at - wall_start).count();
   const double stepping = seconds(std::chrono::steady_clock::now() - result.ready_at).count();
-  std::fprintf(stderr, "covernet run: all %zu agents ready %.2f s after launch; %llu steps in %.2f s (%.0f/s)\n",
-               plan.agents.size(), startup, static_cast<unsigned long long>(result.status.steps_executed),
-               stepping, stepping > 0 ? static_cast<double>(result.status.steps_executed) / stepping : 0.0);
+  const auto steps = static_cast<double>(result.status.steps_executed);
+  std::fprintf(stderr,
+               "covernet run: all %zu agents ready %.2f s after launch; %.0f steps in %.2f s (%.0f/s), "
+               "%.1f agents woken per step\n",
+               plan.agents.size(), startup, steps, stepping, stepping > 0 ? steps / stepping : 0.0,
+               steps > 0 ? static_cast<double>(result.status.agent_steps) / steps : 0.0);
 }
 
 int Launch::write_results(const dds::ClockResult& result) const {
@@ -472,9 +503,11 @@ void register_run_command(CLI::App& app, int& exit_code) {
                 "Every process in its own network namespace, joined by veths to a bridge (needs root); "
                 "applies the links' packet_loss, bandwidth and outages to real packets");
   run->add_option("--discovery", o->discovery,
-                  "With --netns: DDS discovery by initial peers or a Discovery "
-                  "Server in the ground station's namespace")
-      ->check(CLI::IsMember({"peers", "server"}));
+                  "DDS discovery by initial peers or through a Discovery Server (on this host, or with "
+                  "--netns in the ground station's namespace); auto (default): a server from " +
+                      std::to_string(kServerDiscoveryFromAgents) +
+                      " agents on, unless --netns, --no-spawn or $COVERNET_FASTDDS_PROFILE is given")
+      ->check(CLI::IsMember({"auto", "peers", "server"}));
   run->add_flag("--no-spawn", o->no_spawn,
                 "Start no agent processes, only the clock: the agents run elsewhere (other machines, "
                 "systemd units; see docs/deploy.md). --out must be the ground station's --run-dir")

@@ -1,0 +1,40 @@
+#pragma once
+// Discovery through a Discovery Server on this host, for missions too large
+// for every participant to meet every other one by initial peers (start-up
+// grew to tens of seconds with 67 processes): the launcher starts
+// fast-discovery-server on 127.0.0.1 and a free UDP port, and every process of
+// the run loads a client profile (shared memory and UDP on 127.0.0.1 as
+// deploy/fastdds/covernet-localhost.xml, discovery through the server)
+// written to <run>/fastdds/. A client then learns only of the participants it
+// shares a topic with.
+
+#include <filesystem>
+#include <string>
+
+#include "launch/process_group.hpp"
+
+namespace covernet::cli {
+
+// The missions from this many agents on use a Discovery Server by default.
+inline constexpr std::size_t kServerDiscoveryFromAgents = 24;
+
+// The client and server profiles for a server on 127.0.0.1:`port`.
+std::string localhost_client_profile(int port);
+std::string localhost_server_profile(int port);
+
+class LocalDiscoveryServer {
+ public:
+  // Throws std::runtime_error if fast-discovery-server is missing or the
+  // profiles cannot be written.
+  explicit LocalDiscoveryServer(const std::filesystem::path& run_dir);
+  // The profile every process of the run loads ($COVERNET_FASTDDS_PROFILE).
+  const std::filesystem::path& client_profile() const { return client_profile_; }
+  int port() const { return port_; }
+
+ private:
+  int port_ = 0;
+  std::filesystem::path client_profile_;
+  ProcessGroup server_;
+};
+
+}  // namespace covernet::cli
