@@ -7,11 +7,29 @@
 #include "core/scenario/scenario_error.hpp"
 #include "process/agent_process_options.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/launcher_death.hpp"
 #include "process/stop_signal.hpp"
 #include "ropeway/process/ropeway_agent_process.hpp"
 #include "scatter/process/scatter_agent_process.hpp"
 
 namespace covernet::process {
+
+namespace {
+
+// An exit code if the process must not start: its launcher has already
+// ended (1), or $COVERNET_LAUNCHER_PID is not a pid (2).
+std::optional<int> die_with_launcher_or_exit(const std::string& id) {
+  try {
+    if (die_with_launcher()) return std::nullopt;
+    spdlog::error("{}: the covernet run that started it has already ended; not joining", id);
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}: {}", id, e.what());
+    return 2;
+  }
+}
+
+}  // namespace
 
 int run_agent_process(int argc, char** argv, const char* role) {
   AgentProcessOptions options;
@@ -19,6 +37,7 @@ int run_agent_process(int argc, char** argv, const char* role) {
     return *exit_now;
   spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
   const std::atomic<bool>& stop = install_stop_signal();
+  if (const std::optional<int> exit_now = die_with_launcher_or_exit(options.id)) return *exit_now;
   try {
     switch (core::read_mission_kind_file(options.scenario_path)) {
       case core::MissionKind::area:

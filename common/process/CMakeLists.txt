@@ -4,6 +4,7 @@ covernet_layer(NAME covernet_process DIR process
   SOURCES
     agent_process_options.cpp
     hosted_agent.cpp
+    launcher_death.cpp
     link_packets_watcher.cpp
     station_dashboard.cpp
     stop_signal.cpp

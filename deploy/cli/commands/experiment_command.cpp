@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -52,7 +53,9 @@ std::string how_it_ran(const ExperimentOptions& o) {
 int run_child(const std::vector<std::string>& argv, const fs::path& log) {
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + log.string());
-  const pid_t pid = start_child(argv, ChildSetup{.output_fd = fd});
+  // SIGTERM if the experiment dies: a `covernet run` then stops its agents and
+  // removes its namespaces itself (its agents die with it in any case).
+  const pid_t pid = start_child(argv, ChildSetup{.output_fd = fd, .death_signal = SIGTERM});
   close(fd);
   if (pid < 0) throw std::runtime_error("fork failed");
   return exit_code_of(wait_for_child(pid));

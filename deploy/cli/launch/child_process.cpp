@@ -1,5 +1,6 @@
 #include "launch/child_process.hpp"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,8 +11,15 @@ namespace covernet::cli {
 
 namespace {
 
+// If the launcher ended before the death signal was armed, the child has
+// already been handed to another parent and would never get it: it leaves.
+void die_with(pid_t launcher, int death_signal) {
+  if (prctl(PR_SET_PDEATHSIG, death_signal) != 0 || getppid() != launcher) _exit(127);
+}
+
 // Only async-signal-safe calls from here until exec.
-[[noreturn]] void become(char* const* args, const ChildSetup& setup) {
+[[noreturn]] void become(char* const* args, const ChildSetup& setup, pid_t launcher) {
+  die_with(launcher, setup.death_signal);
   if (setup.stdin_fd >= 0) dup2(setup.stdin_fd, STDIN_FILENO);
   if (setup.output_fd >= 0) {
     dup2(setup.output_fd, STDOUT_FILENO);
@@ -41,8 +49,9 @@ pid_t start_child(const std::vector<std::string>& argv, const ChildSetup& setup)
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  const pid_t launcher = getpid();
   const pid_t pid = fork();
-  if (pid == 0) become(args.data(), setup);
+  if (pid == 0) become(args.data(), setup, launcher);
   return pid;
 }
 

@@ -89,6 +89,9 @@ std::vector<std::string> NetnsSession::command_for(const std::string& agent,
     throw NetnsError("cannot start " + agent + ": " + (argv.empty() ? "" : argv[0]) +
                      " is not an executable (is the build complete?)");
   }
+  // `ip netns exec` and `env` each exec the next program in place (iproute2
+  // 6.1; only `ip -b`/`-all` fork), so the agent is still the launcher's own
+  // child and keeps the death signal start_child armed before the first exec.
   std::vector<std::string> wrapped = topology_->exec_prefix(agent);
   wrapped.push_back(find_tool("env"));
   wrapped.push_back("COVERNET_FASTDDS_PROFILE=" + profile_of(agent).string());
