@@ -5,7 +5,7 @@
 # Includes are rooted here: "commands/...", "launch/...", "netns/...".
 # The launcher's parts that need no DDS (--netns addresses, namespaces, nft rules,
 # Fast DDS profiles; child processes, the process group, its supervision and fault
-# injection), shared with the unit tests in tests/cli.
+# injection, the one-host process limit), shared with the unit tests in tests/cli.
 add_library(covernet_cli_netns STATIC
   netns/link_heartbeat.cpp
   netns/netns_fastdds_profile.cpp
@@ -16,6 +16,7 @@ add_library(covernet_cli_netns STATIC
   launch/child_process.cpp
   launch/dashboard_relay.cpp
   launch/fault_injector.cpp
+  launch/one_host_limit.cpp
   launch/process_group.cpp
   launch/run_supervisor.cpp
   launch/system_tool.cpp

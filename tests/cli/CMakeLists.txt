@@ -23,17 +23,20 @@ set_target_properties(covernet_cli_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 gtest_discover_tests(covernet_cli_tests)
 
 # The parts of `covernet run` that need no DDS (--netns addresses, nft rules,
-# Fast DDS profile; the process group), in-process.
+# Fast DDS profile; child processes and the process group; the one-host limit), in-process.
 add_executable(covernet_cli_netns_tests
   netns/test_link_heartbeat.cpp
   netns/test_netns_plan.cpp
   netns/test_packet_loss_rules.cpp
   launch/test_dashboard_relay.cpp
+  launch/test_child_process.cpp
   launch/test_fault_injector.cpp
+  launch/test_one_host_limit.cpp
   launch/test_process_group.cpp
   launch/test_run_supervisor.cpp
 )
-target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest::gtest_main)
+target_link_libraries(covernet_cli_netns_tests PRIVATE covernet_cli_netns GTest::gtest_main GTest::gmock)
+target_compile_definitions(covernet_cli_netns_tests PRIVATE COVERNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 covernet_target_options(covernet_cli_netns_tests)
 set_target_properties(covernet_cli_netns_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_cli_netns_tests)

@@ -26,6 +26,7 @@
 #include "launch/dashboard_relay.hpp"
 #include "launch/fault_injector.hpp"
 #include "launch/launch_plan.hpp"
+#include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
 #include "launch/readable_file_check.hpp"
 #include "launch/ropeway_run_output.hpp"
@@ -34,6 +35,7 @@
 #include "launch/shm_janitor.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
+#include "process/launcher_death.hpp"
 #include "process/stop_signal.hpp"
 
 namespace covernet::cli {
@@ -74,6 +76,16 @@ std::string executable_for(const std::string& role) {
   return "covernet-" + role;
 }
 
+// Every process the launcher starts shares this machine's DDS port layout
+// (or, with --netns, its namespace subnet). With --no-spawn the agents run
+// wherever the operator put them: that is the way out for a larger mission.
+bool fits_one_host(const RunOptions& o, const LaunchPlan& plan) {
+  if (o.no_spawn) return true;
+  const std::string why = too_large_for_one_host(plan.agents.size(), o.netns);
+  if (!why.empty()) std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+  return why.empty();
+}
+
 // Returns 0, or the exit code after saying what in the scenario or the
 // options cannot be run.
 int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::string>& dashboard_args) {
@@ -83,6 +95,7 @@ int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::str
     std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
+  if (!fits_one_host(o, plan)) return kExitBadInput;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
   } catch (const std::invalid_argument& e) {
@@ -246,6 +259,9 @@ void Launch::prepare_run_folder() const {
   fs::create_directories(out / "logs");
   fs::create_directories(out / "stores");
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
+  // Every child, the agents and the Discovery Server, dies with the launcher
+  // (start_child); agents arm the same signal again themselves (launcher_death.hpp).
+  setenv(process::kLauncherPidEnv, std::to_string(getpid()).c_str(), 1);
 }
 
 int Launch::open_namespaces() {
@@ -280,10 +296,11 @@ int Launch::relay_dashboard() {
 int Launch::spawn_agents() {
   // Over shared memory a restart must not reuse its predecessor's participant
   // id (see ProcessGroup). The first lives take the lowest ids (each agent
-  // one, the launcher a few); restarts take ids above them, up to the 119
-  // that the localhost profile's discovery reaches.
-  if (!netns && plan.agents.size() + 8 < 119) {
-    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
+  // one, the launcher a few); restarts take ids above them, up to the last
+  // one that the localhost profile's discovery reaches.
+  constexpr unsigned kLastId = kParticipantsPerHost - 1;
+  if (!netns && plan.agents.size() + 8 < kLastId) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, kLastId);
   }
   if (o.no_spawn) return 0;
   try {
