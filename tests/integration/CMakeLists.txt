@@ -156,3 +156,26 @@ add_test(NAME deploy_several_hosts
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
 set_tests_properties(deploy_several_hosts PROPERTIES LABELS "dds;integration;netns" TIMEOUT 180 RUN_SERIAL TRUE)
+
+# `covernet run` killed with SIGKILL mid-mission: no agent (nor, with --netns,
+# the Discovery Server, nor any process in the run's namespaces) outlives it.
+add_test(NAME run_launcher_killed
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/launcher_killed_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-mobile.yaml)
+add_test(NAME run_launcher_killed_netns
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/launcher_killed_test.sh --netns ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-mobile.yaml)
+set_tests_properties(run_launcher_killed PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(run_launcher_killed_netns PROPERTIES LABELS "dds;integration;netns" TIMEOUT 120
+  RUN_SERIAL TRUE)
+# A mission too large for one host (16 x 16 SNs: 260 processes) is refused with
+# exit 2 before anything starts, with and without --netns; `covernet sim` runs it.
+add_test(NAME run_refuses_too_large_for_one_host
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/one_host_limit_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/large-split16.yaml)
+set_tests_properties(run_refuses_too_large_for_one_host PROPERTIES LABELS "dds;integration" TIMEOUT 360
+  RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(run_launcher_killed run_launcher_killed_netns PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
