@@ -165,8 +165,9 @@ add_test(NAME run_launcher_killed
 add_test(NAME run_launcher_killed_netns
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/launcher_killed_test.sh --netns ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-mobile.yaml)
-set_tests_properties(run_launcher_killed PROPERTIES LABELS "dds;integration" TIMEOUT 120 RUN_SERIAL TRUE)
-set_tests_properties(run_launcher_killed_netns PROPERTIES LABELS "dds;integration;netns" TIMEOUT 120
+# 240 s: at load 77 on the two cores the --netns case took 68 s (5 s idle).
+set_tests_properties(run_launcher_killed PROPERTIES LABELS "dds;integration" TIMEOUT 240 RUN_SERIAL TRUE)
+set_tests_properties(run_launcher_killed_netns PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240
   RUN_SERIAL TRUE)
 # A mission too large for one host (16 x 16 SNs: 260 processes) is refused with
 # exit 2 before anything starts, with and without --netns; `covernet sim` runs it.
