@@ -17,10 +17,10 @@ std::string too_large_for_one_host(std::size_t agents, bool netns) {
   const std::size_t limit = one_host_limit(netns);
   if (needed <= limit) return "";
   const std::string count = std::to_string(needed) + (netns ? " hosts" : " DDS participants on this host");
-  const std::string room =
-      netns ? "the --netns subnet " + std::string(kNetnsSubnet) + " has addresses for"
-            : "one host runs in one domain (participant ids 0-" + std::to_string(limit - 1) +
-                  " of Fast DDS's port layout; deploy/fastdds/README.md)";
+  const std::string room = netns ? "the --netns subnet " + std::string(kNetnsSubnet) + " has addresses for"
+                                 : "one host runs in one domain (participant ids 0-" +
+                                       std::to_string(limit - 1) +
+                                       " of Fast DDS's port layout; deploy/fastdds/README.md)";
   return "the mission needs " + count + " (" + std::to_string(agents) +
          " agent processes and the launcher's clock), more than the " + std::to_string(limit) + " " + room +
          "; run it across several hosts: split the agents across hosts with a Discovery Server and start "

@@ -67,7 +67,8 @@ TEST(OneHostLimit, SixteenBySixteenSubAreasAreTooManyForOneHost) {
   const core::AreaMission mission(
       core::load_area_scenario_file(COVERNET_SOURCE_DIR "/tests/integration/scenarios/large-split16.yaml"));
   EXPECT_EQ(mission.agents().size(), 259u) << "256 SNs, GN, gateway, ground station";
-  EXPECT_THAT(too_large_for_one_host(mission.agents().size(), false), HasSubstr("needs 260 DDS participants"));
+  EXPECT_THAT(too_large_for_one_host(mission.agents().size(), false),
+              HasSubstr("needs 260 DDS participants"));
   EXPECT_THAT(too_large_for_one_host(mission.agents().size(), true), HasSubstr("needs 260 hosts"));
 }
 
