@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|swarm|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
 #               every generated report exactly once.
+#   swarm:      equals-sim for a mission of many agents, which (by default)
+#               discovers through a Discovery Server the launcher starts.
 #   realtime:   a real-time run must still deliver every report exactly once.
 #   child-dies: SIGKILL of the GN mid-mission must stop the launcher with a
 #               non-zero exit naming the process and its log, and stop every child.
@@ -75,12 +77,17 @@ for scenario in "$@"; do
     [[ "$delayed" -gt 0 ]] || fail "$name: no envelope was delayed"
     [[ "$(field "$work/$name-sim" envelopes_delayed)" == 0 ]] || fail "$name: sim delayed envelopes"
     echo "  mscr.csv identical to sim; $delayed envelopes delayed, wall $(field "$work/$name-run" wall_s) s"
-  elif [[ $kind == equals-sim ]]; then
+  elif [[ $kind == equals-sim || $kind == swarm ]]; then
     "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
-    "$bin/covernet" run "$scenario" --out "$work/$name-run" -q
+    "$bin/covernet" run "$scenario" --out "$work/$name-run" 2> "$work/err" || { cat "$work/err"; fail "run failed"; }
     check_delivery "$work/$name-run"
     cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
     echo "  mscr.csv identical ($(wc -l < "$work/$name-run/mscr.csv") lines)"
+    grep "agents ready" "$work/err" || fail "$name: no start-up line"
+    if [[ $kind == swarm ]]; then
+      [[ -s "$work/$name-run/fastdds/client.xml" ]] || fail "$name: no Discovery Server client profile"
+      grep -q "CLIENT" "$work/$name-run/fastdds/client.xml" || fail "$name: the profile is not a client's"
+    fi
   else
     "$bin/covernet" run "$scenario" --out "$work/$name-rt" --mode realtime --rate 2000 -q
     check_delivery "$work/$name-rt"
@@ -88,6 +95,7 @@ for scenario in "$@"; do
   fi
   # Every process must have stopped cleanly and removed its shared memory.
   for log in "$work"/"$name"-*/logs/*.log; do
+    [[ $(basename "$log") == discovery-server.log ]] && continue  # not one of ours
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done
 done
