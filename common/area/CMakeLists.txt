@@ -14,6 +14,7 @@ covernet_layer(NAME covernet_area DIR area
     experiment_chart.cpp
     experiment_table.cpp
     gateway_uav_agent.cpp
+    gn_partition.cpp
     ground_station_agent.cpp
     mission_summary.cpp
     peer_tracker.cpp

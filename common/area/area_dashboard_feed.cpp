@@ -10,11 +10,9 @@ namespace covernet::core {
 
 namespace {
 
-std::vector<AreaDashboardFeed::Link> mission_links(const AreaScenario& s) {
+std::vector<AreaDashboardFeed::Link> mission_links(const AreaMission& mission) {
   std::vector<AreaDashboardFeed::Link> links;
-  for (int i = 0; i < s.sn_count(); ++i) links.push_back({sn_id(i), kGnId, s.sn_gn, "sn_gn"});
-  links.push_back({kGnId, kGatewayId, s.gn_gateway, "gn_gateway"});
-  links.push_back({kGatewayId, kGroundStationId, s.gateway_ground, "gateway_ground"});
+  for (const AreaLink& l : mission.links()) links.push_back({l.from, l.to, l.spec, l.kind});
   return links;
 }
 
@@ -37,7 +35,7 @@ AreaDashboardFeed::AreaDashboardFeed(const AreaMission& mission, DashboardHub& h
     : MissionDashboardFeed(hub, mission.scenario().dt),
       mission_(mission),
       grid_(mission.scenario().side, mission.scenario().depth),
-      links_(mission_links(mission.scenario())),
+      links_(mission_links(mission)),
       quality_(unmeasured(links_)) {}
 
 void AreaDashboardFeed::on_link_packets(const std::vector<LinkPackets>& packets) {

@@ -15,9 +15,14 @@ namespace covernet::core {
 
 AreaMission::AreaMission(AreaScenario scenario) : scenario_(std::move(scenario)), contacts_(scenario_.seed) {
   for (int i = 0; i < scenario_.sn_count(); ++i) agents_.push_back({sn_id(i), kSnRole});
-  agents_.push_back({kGnId, kGnRole});
+  for (int g = 0; g < scenario_.gn_count; ++g) agents_.push_back({gn_id(g), kGnRole});
   agents_.push_back({kGatewayId, kGatewayRole});
   agents_.push_back({kGroundStationId, kGroundStationRole});
+  for (int i = 0; i < scenario_.sn_count(); ++i)
+    links_.push_back({"sn_gn", sn_id(i), gn_id(scenario_.gn_serving(i)), scenario_.sn_gn});
+  for (int g = 0; g < scenario_.gn_count; ++g)
+    links_.push_back({"gn_gateway", gn_id(g), kGatewayId, scenario_.gn_gateway});
+  links_.push_back({"gateway_ground", kGatewayId, kGroundStationId, scenario_.gateway_ground});
 }
 
 GroundStationConfig AreaMission::ground_station_config() const {
@@ -32,11 +37,23 @@ GroundStationConfig AreaMission::ground_station_config() const {
   return c;
 }
 
+namespace {
+
+// GN g's route: in mobile mode its sub-area centres in SN order (the whole
+// area's patrol with one GN), else one hover point.
+std::vector<Vec3> gn_route(const AreaScenario& s, int g) {
+  if (s.mode != ConnectionMode::mobile_intermittent) return {s.gn_part_centre(g)};
+  const double half = s.sub_area_side() / 2.0;
+  std::vector<Vec3> route;
+  const SnRun run = s.sns_served_by(g);
+  for (int i = run.first; i < run.end; ++i) route.push_back(s.sub_area_origin(i) + Vec3{half, half, 0.0});
+  return route;
+}
+
+}  // namespace
+
 std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStore& store) const {
   const AreaScenario& s = scenario_;
-  std::vector<std::string> sns;
-  for (int i = 0; i < s.sn_count(); ++i) sns.push_back(sn_id(i));
-
   for (int i = 0; i < s.sn_count(); ++i) {
     if (id != sn_id(i)) continue;
     SensingUavConfig c;
@@ -46,7 +63,7 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     c.sensing_time = s.sensing_time;
     c.mode = s.mode;
     c.batch = s.batch;
-    c.gns = {kGnId};
+    c.gns = {gn_id(s.gn_serving(i))};
     c.link = s.sn_gn;
     c.dt = s.dt;
     c.destination = kGroundStationId;
@@ -54,18 +71,14 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     c.ack_timeout = s.ack_timeout();
     return std::make_unique<SensingUavAgent>(std::move(c), store, contacts_);
   }
-  if (id == kGnId) {
+  for (int g = 0; g < s.gn_count; ++g) {
+    if (id != gn_id(g)) continue;
     GatewayUavConfig c;
     c.id = id;
-    if (s.mode == ConnectionMode::mobile_intermittent) {
-      // Patrol the sub-area centres in SN order, from the first at t = 0.
-      const double half = s.sub_area_side() / 2.0;
-      for (int i = 0; i < s.sn_count(); ++i) c.route.push_back(s.sub_area_origin(i) + Vec3{half, half, 0.0});
-    } else {
-      c.route = {Vec3{s.side / 2.0, s.side / 2.0, 0.0}};
-    }
+    c.route = gn_route(s, g);  // from its first point at t = 0
     c.speed = s.gn_speed;
-    c.sns = sns;
+    const SnRun run = s.sns_served_by(g);
+    for (int i = run.first; i < run.end; ++i) c.sns.push_back(sn_id(i));
     c.sn_link = s.sn_gn;
     c.gateway = kGatewayId;
     c.gateway_link = s.gn_gateway;

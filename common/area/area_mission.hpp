@@ -16,6 +16,14 @@
 
 namespace covernet::core {
 
+// A link that can carry bundles; they flow from `from` to `to`.
+struct AreaLink {
+  std::string kind;  // sn_gn, gn_gateway or gateway_ground
+  std::string from;
+  std::string to;
+  LinkSpec spec;
+};
+
 class AreaMission {
  public:
   explicit AreaMission(AreaScenario scenario);
@@ -24,6 +32,9 @@ class AreaMission {
   const ContactModel& contacts() const { return contacts_; }
   // Every agent, in a fixed order: SNs, GN, gateway, ground station.
   const std::vector<AgentSpec>& agents() const { return agents_; }
+  // Every link, in a fixed order: each SN to its GN, each GN to the gateway,
+  // the gateway to the ground station.
+  const std::vector<AreaLink>& links() const { return links_; }
   // Throws std::invalid_argument for an id that is not in agents().
   // The ground station is made like any other agent but without a report
   // log; callers that persist reports build it from this config.
@@ -37,6 +48,7 @@ class AreaMission {
   AreaScenario scenario_;
   ContactModel contacts_;
   std::vector<AgentSpec> agents_;
+  std::vector<AreaLink> links_;
 };
 
 }  // namespace covernet::core

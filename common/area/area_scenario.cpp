@@ -2,12 +2,14 @@
 #include "core/mission/link_spec_reader.hpp"
 #include "core/step/agent_roles.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 namespace covernet::core {
 
 std::string sn_id(int i) { return kSnRole + std::to_string(i); }
+std::string gn_id(int g) { return kGnRole + std::to_string(g); }
 
 std::uint64_t AreaScenario::limit_step() const {
   return static_cast<std::uint64_t>(std::floor(time_limit / dt + 1e-9));
@@ -16,16 +18,50 @@ std::uint64_t AreaScenario::limit_step() const {
 std::vector<std::string> AreaScenario::agent_ids() const {
   std::vector<std::string> ids;
   for (int i = 0; i < sn_count(); ++i) ids.push_back(sn_id(i));
-  ids.insert(ids.end(), {kGnId, kGatewayId, kGroundStationId});
+  for (int g = 0; g < gn_count; ++g) ids.push_back(gn_id(g));
+  ids.insert(ids.end(), {kGatewayId, kGroundStationId});
   return ids;
 }
 
-Vec3 AreaScenario::sub_area_origin(int i) const {
+namespace {
+
+struct Cell {
+  int col = 0;
+  int row = 0;
+};
+
+// Sub-area i's column and row: boustrophedon over the split.
+Cell sub_area_cell(int i, int split) {
   const int row = i / split;
   const int col_in_row = i % split;
-  const int col = row % 2 == 0 ? col_in_row : split - 1 - col_in_row;
+  return Cell{row % 2 == 0 ? col_in_row : split - 1 - col_in_row, row};
+}
+
+}  // namespace
+
+Vec3 AreaScenario::sub_area_origin(int i) const {
+  const Cell c = sub_area_cell(i, split);
   const double w = sub_area_side();
-  return Vec3{col * w, row * w, 0.0};
+  return Vec3{c.col * w, c.row * w, 0.0};
+}
+
+int AreaScenario::gn_serving(int sn) const { return core::gn_serving(sn, sn_count(), gn_count); }
+
+SnRun AreaScenario::sns_served_by(int gn) const { return core::sns_served_by(gn, sn_count(), gn_count); }
+
+Vec3 AreaScenario::gn_part_centre(int gn) const {
+  // In sub-area units, so that one GN's box (0 .. split) gives exactly side / 2.
+  const SnRun run = sns_served_by(gn);
+  int col_min = split, col_max = 0, row_min = split, row_max = 0;
+  for (int i = run.first; i < run.end; ++i) {
+    const Cell c = sub_area_cell(i, split);
+    col_min = std::min(col_min, c.col);
+    col_max = std::max(col_max, c.col + 1);
+    row_min = std::min(row_min, c.row);
+    row_max = std::max(row_max, c.row + 1);
+  }
+  const double to_metres = side / (2.0 * split);
+  return Vec3{(col_min + col_max) * to_metres, (row_min + row_max) * to_metres, 0.0};
 }
 
 namespace {
@@ -75,6 +111,12 @@ AreaScenario load_area_scenario(YamlReader root) {
       gn.require_choice("mode", {"full_fixed", "mobile_intermittent", "fixed_intermittent"}));
   s.gn_speed = gn.optional<double>("speed", s.gn_speed, ValueRange::closed(0.01, 1000.0));
   s.sn_gn.range = gn.optional<double>("range", default_range(s.mode), ValueRange::positive());
+  s.gn_count = gn.optional<int>("count", s.gn_count, ValueRange::closed(1, 4096));
+  if (s.gn_count > s.sn_count()) {
+    gn.child("count").fail("must be no larger than the number of SNs (area.split² = " +
+                           std::to_string(s.sn_count()) + "): each GN serves at least one SN, got " +
+                           std::to_string(s.gn_count));
+  }
 
   if (auto links = root.optional_child("links")) {
     const double range = s.sn_gn.range;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "area/connection_mode.hpp"
+#include "area/gn_partition.hpp"
 #include "area/sensing_plan.hpp"
 #include "core/dtn/ack_timeout.hpp"
 #include "core/dtn/contact_model.hpp"
@@ -38,6 +39,9 @@ struct AreaScenario {
 
   ConnectionMode mode = ConnectionMode::full_fixed;
   double gn_speed = 5.0;
+  // GNs, each serving its own contiguous run of sub-areas (area/gn_partition.hpp);
+  // 1 is the paper's mission.
+  int gn_count = 1;
 
   LinkSpec sn_gn;  // range defaults to the mode's
   LinkSpec gn_gateway;
@@ -62,7 +66,13 @@ struct AreaScenario {
   Vec3 sub_area_origin(int i) const;
   double sub_area_side() const { return side / split; }
   int sub_area_blocks() const { return (1 << depth) / split; }
-  // Every agent id: SNs, GN, gateway, ground station (AreaMission's order).
+  // The GN that SN i reports to, and the SNs GN g serves (area/gn_partition.hpp).
+  int gn_serving(int sn) const;
+  SnRun sns_served_by(int gn) const;
+  // The centre of the bounding box of GN g's sub-areas: where a hovering GN
+  // waits; the area centre when there is one GN.
+  Vec3 gn_part_centre(int gn) const;
+  // Every agent id: SNs, GNs, gateway, ground station (AreaMission's order).
   std::vector<std::string> agent_ids() const;
 };
 
@@ -72,6 +82,8 @@ AreaScenario load_area_scenario_file(const std::string& path);
 
 // The agent ids of a mission, in a fixed order.
 std::string sn_id(int i);
+std::string gn_id(int g);
+// The first GN (the only one with gn.count 1).
 inline const std::string kGnId = "gn0";
 
 }  // namespace covernet::core

@@ -6,6 +6,7 @@ add_executable(covernet_area_tests
   test_area_scenario.cpp
   test_experiment_table.cpp
   test_gateway_uav_agent.cpp
+  test_gn_partition.cpp
   test_ground_station_agent.cpp
   test_mission_summary.cpp
   test_peer_tracker.cpp

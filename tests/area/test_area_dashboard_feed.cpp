@@ -40,6 +40,25 @@ TEST(AreaDashboardFeed, MissionEventNamesEveryAgentAndLink) {
   EXPECT_TRUE(m["links"][4]["range"].is_null());  // no range: up unless in an outage
 }
 
+TEST(AreaDashboardFeed, WithSeveralGnsEverySnLinksToItsOwnGn) {
+  AreaScenario s =
+      load_area_scenario_file(COVERNET_SOURCE_DIR "/tests/integration/scenarios/small-bfs-mobile.yaml");
+  s.gn_count = 2;
+  const AreaMission mission(s);
+  DashboardHub hub;
+  AreaDashboardFeed feed(mission, hub);
+  feed.publish_mission();
+  const json m = state(hub)["mission"];
+  ASSERT_EQ(m["links"].size(), 4u + 2u + 1u);
+  EXPECT_EQ(m["links"][1]["b"], "gn0");
+  EXPECT_EQ(m["links"][2]["b"], "gn1");
+  EXPECT_EQ(m["links"][5]["a"], "gn1");
+  EXPECT_EQ(m["links"][5]["b"], "gateway");
+  int gns = 0;
+  for (const json& a : m["agents"]) gns += a["role"] == "gn" ? 1 : 0;
+  EXPECT_EQ(gns, 2);
+}
+
 TEST(AreaDashboardFeed, LinkGoesUpAndDownWithDistanceAgainstTheRange) {
   const AreaMission mission = small_mission();
   DashboardHub hub;

@@ -101,3 +101,75 @@ TEST(AreaMission, SameSeedSameTimeline) {
   s.sn_gn.loss = 0.2;
   EXPECT_EQ(run_sim(s).timeline.to_csv(), run_sim(s).timeline.to_csv());
 }
+
+// gn.count > 1 (docs/model.md#several-gns): each SN reports to the GN of its
+// part, each GN carries to the gateway, and the mission still ends with
+// everything delivered exactly once.
+TEST(AreaMission, SeveralGnsDeliverEveryReportOnceInEveryMode) {
+  for (ConnectionMode mode : {ConnectionMode::full_fixed, ConnectionMode::mobile_intermittent,
+                              ConnectionMode::fixed_intermittent}) {
+    for (int gns : {2, 3, 16}) {
+      AreaScenario s = small(SensingPolicy::xy_sweep, mode);
+      s.split = 4;
+      s.depth = 4;
+      s.gn_count = gns;
+      const SimRun skipping = run_sim(s, true);
+      const std::string what = std::string(to_string(mode)) + ", " + std::to_string(gns) + " GNs";
+      EXPECT_FALSE(skipping.result.reached_limit) << what;
+      EXPECT_EQ(skipping.summary.generated, 1u << (2 * s.depth)) << what;  // one report per finest block
+      EXPECT_EQ(skipping.summary.delivered, skipping.summary.generated) << what;
+      // A copy retransmitted when the ack missed the contact is dropped, not counted.
+      EXPECT_EQ(skipping.summary.rejected, 0u) << what;
+      EXPECT_DOUBLE_EQ(skipping.summary.final_mscr, 1.0) << what;
+      for (int g = 0; g < gns; ++g) {
+        const std::string gn = gn_id(g);
+        ASSERT_TRUE(skipping.result.counters.count(gn)) << what;
+        EXPECT_GT(skipping.result.counters.at(gn).transmissions, 0u) << what << ": " << gn << " carried nothing";
+      }
+      EXPECT_EQ(skipping.timeline.to_csv(), run_sim(s, false).timeline.to_csv()) << what;
+    }
+  }
+}
+
+TEST(AreaMission, EachSnIsLinkedToTheGnOfItsPartOnly) {
+  AreaScenario s = small(SensingPolicy::bfs, ConnectionMode::mobile_intermittent);
+  s.split = 4;
+  s.gn_count = 2;
+  const AreaMission mission(s);
+  std::vector<std::string> ids;
+  for (const AgentSpec& a : mission.agents()) ids.push_back(a.id);
+  EXPECT_EQ(ids.size(), 16u + 2u + 2u);
+  EXPECT_EQ(ids[16], "gn0");
+  EXPECT_EQ(ids[17], "gn1");
+  const std::vector<AreaLink>& links = mission.links();
+  ASSERT_EQ(links.size(), 16u + 2u + 1u);
+  for (int i = 0; i < 16; ++i) {
+    EXPECT_EQ(links[i].kind, "sn_gn");
+    EXPECT_EQ(links[i].from, sn_id(i));
+    EXPECT_EQ(links[i].to, i < 8 ? "gn0" : "gn1");
+  }
+  EXPECT_EQ(links[16].from, "gn0");
+  EXPECT_EQ(links[17].from, "gn1");
+  EXPECT_EQ(links[17].to, "gateway");
+  EXPECT_EQ(links[18].kind, "gateway_ground");
+}
+
+TEST(AreaMission, GnCountOneIsThePaperMission) {
+  AreaScenario s = small(SensingPolicy::eddy_sweep, ConnectionMode::mobile_intermittent);
+  const std::string implicit = run_sim(s).timeline.to_csv();
+  s.gn_count = 1;
+  EXPECT_EQ(run_sim(s).timeline.to_csv(), implicit);
+  EXPECT_EQ(AreaMission(s).links().size(), 4u + 1u + 1u);
+}
+
+TEST(AreaMission, SwarmScenariosDeliverEverythingAndRepeatExactly) {
+  for (const char* name : {"area-swarm-16sn-2gn", "area-swarm-64sn-4gn"}) {
+    const AreaScenario s = scenario_file(name);
+    const SimRun run = run_sim(s);
+    EXPECT_FALSE(run.result.reached_limit) << name;
+    EXPECT_EQ(run.summary.generated, static_cast<std::uint64_t>(1u << (2 * s.depth))) << name;
+    EXPECT_EQ(run.summary.delivered, run.summary.generated) << name;
+    EXPECT_DOUBLE_EQ(run.summary.final_mscr, 1.0) << name;
+    EXPECT_EQ(run_sim(s).timeline.to_csv(), run.timeline.to_csv()) << name;
+  }
+}

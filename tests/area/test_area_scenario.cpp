@@ -41,7 +41,9 @@ TEST(AreaScenario, LoadsEveryShippedAreaScenario) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("area-", 0) == 0 && entry.path().extension() == ".yaml") files.push_back(entry.path());
+    // The paper's nine; the area-swarm-* files are covernet's multi-GN extension.
+    if (name.rfind("area-", 0) == 0 && name.rfind("area-swarm-", 0) != 0 && entry.path().extension() == ".yaml")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   ASSERT_EQ(files.size(), 9u) << "3 policies x 3 connection modes";
@@ -199,6 +201,56 @@ TEST(AreaScenario, SplitMustBeAPowerOfTwo) {
             "area.split");
   EXPECT_EQ(parse(with("side: 1024, depth: 2, split: 4", "policy: bfs", "mode: full_fixed")).split, 4);
   EXPECT_EQ(parse(with("side: 1024, split: 1", "policy: bfs", "mode: full_fixed")).sn_count(), 1);
+}
+
+TEST(AreaScenario, GnCountDefaultsToOneAndNamesEveryGn) {
+  const AreaScenario one = parse(kMinimal);
+  EXPECT_EQ(one.gn_count, 1);
+  EXPECT_EQ(one.agent_ids(), (std::vector<std::string>{"sn0", "sn1", "sn2", "sn3", "gn0", "gateway",
+                                                       "ground_station"}));
+  const AreaScenario two = parse(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2"));
+  EXPECT_EQ(two.gn_count, 2);
+  const std::vector<std::string> ids = two.agent_ids();
+  ASSERT_EQ(ids.size(), 16u + 2u + 2u);
+  EXPECT_EQ(ids[16], "gn0");
+  EXPECT_EQ(ids[17], "gn1");
+  // A fault may target any of them, and no GN beyond them.
+  EXPECT_EQ(parse(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2",
+                       "faults: [{action: kill, target: gn1, at: 5, restart_after: 1}]"))
+                .faults.size(),
+            1u);
+  const ScenarioError gn2 = error_from(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2",
+                                            "faults: [{action: kill, target: gn2, at: 5, restart_after: 1}]"));
+  EXPECT_THAT(gn2.what(), HasSubstr("gn2"));
+}
+
+TEST(AreaScenario, GnCountMustBeBetweenOneAndTheSns) {
+  const ScenarioError zero = error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 0"));
+  EXPECT_EQ(zero.key_path(), "gn.count");
+  const ScenarioError many = error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 5"));
+  EXPECT_EQ(many.key_path(), "gn.count");
+  EXPECT_THAT(many.what(), HasSubstr("gn.count"));
+  EXPECT_THAT(many.what(), HasSubstr("number of SNs (area.split² = 4)"));
+  EXPECT_THAT(many.what(), HasSubstr("got 5"));
+  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 1.5")).key_path(), "gn.count");
+  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: two")).key_path(), "gn.count");
+  EXPECT_EQ(parse(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 4")).gn_count, 4);
+}
+
+TEST(AreaScenario, EachGnHoversAtTheCentreOfItsPart) {
+  const AreaScenario one = parse(kMinimal);
+  EXPECT_EQ(one.gn_part_centre(0), (Vec3{512, 512, 0}));
+  // split 4, 2 GNs: gn0 the lower two rows of sub-areas, gn1 the upper two.
+  const AreaScenario two = parse(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2"));
+  EXPECT_EQ(two.gn_part_centre(0), (Vec3{512, 256, 0}));
+  EXPECT_EQ(two.gn_part_centre(1), (Vec3{512, 768, 0}));
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(two.gn_serving(i), 0);
+  for (int i = 8; i < 16; ++i) EXPECT_EQ(two.gn_serving(i), 1);
+  // One GN per SN: each hovers over its SN's sub-area.
+  const AreaScenario four = parse(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 4"));
+  for (int g = 0; g < 4; ++g) {
+    EXPECT_EQ(four.gn_part_centre(g), (four.sub_area_origin(g) + Vec3{256, 256, 0})) << "gn" << g;
+  }
 }
 
 TEST(AreaScenario, LevelWeightsMustMatchDepthAndSumToOne) {
