@@ -32,6 +32,10 @@ add_test(NAME area_run_equals_sim
           ${AREA_SCENARIOS}/small-bfs-mobile.yaml
           ${AREA_SCENARIOS}/small-eddy-fixed.yaml
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
+# gn.count > 1 (covernet's multi-GN extension): 16 SNs and 2 GNs, 21 processes.
+add_test(NAME area_run_gn_count_equals_sim
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh gn-count ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-swarm-16sn-2gn.yaml)
 add_test(NAME area_run_realtime
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh realtime ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
@@ -100,7 +104,7 @@ add_test(NAME fault_run_realtime_freeze
 add_test(NAME fault_run_outage
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh outage ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-outage.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
-set(AREA_RUN_TESTS area_run_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
+set(AREA_RUN_TESTS area_run_equals_sim area_run_gn_count_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
     fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
     realtime_run_ends realtime_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)

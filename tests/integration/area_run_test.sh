@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|gn-count|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
 #               every generated report exactly once.
+#   gn-count:   SCENARIO has gn.count > 1: as equals-sim, and one covernet-gn
+#               process ran per GN, each carried bundles, and every agent's
+#               counters in summary.json equal sim's.
 #   realtime:   a real-time run must still deliver every report exactly once.
 #   child-dies: SIGKILL of the GN mid-mission must stop the launcher with a
 #               non-zero exit naming the process and its log, and stop every child.
@@ -75,6 +78,14 @@ for scenario in "$@"; do
     [[ "$delayed" -gt 0 ]] || fail "$name: no envelope was delayed"
     [[ "$(field "$work/$name-sim" envelopes_delayed)" == 0 ]] || fail "$name: sim delayed envelopes"
     echo "  mscr.csv identical to sim; $delayed envelopes delayed, wall $(field "$work/$name-run" wall_s) s"
+  elif [[ $kind == gn-count ]]; then
+    "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
+    "$bin/covernet" run "$scenario" --out "$work/$name-run" -q
+    check_delivery "$work/$name-run"
+    cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
+    gns=$(python3 "$(dirname "${BASH_SOURCE[0]}")/swarm_summary_check.py" "$work/$name-sim" "$work/$name-run") \
+      || fail "$name: run and sim summaries differ"
+    echo "  mscr.csv and every agent's counters identical; $gns GN processes"
   elif [[ $kind == equals-sim ]]; then
     "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
     "$bin/covernet" run "$scenario" --out "$work/$name-run" -q

@@ -202,8 +202,9 @@ void register_experiment_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("experiment", "Run a scenario over a grid of settings and compare them");
   cmd->add_option("scenario", o->scenario, "Area scenario file (YAML)")->required()->check(readable_file());
   cmd->add_option("--sweep", o->sweeps,
-                  "KEY=V1,V2,...: any scenario key path (e.g. links.sn_gn.loss=0,0.1,0.3); repeat the flag "
-                  "for a grid. The first value of each is the baseline");
+                  "KEY=V1,V2,...: any scenario key path (e.g. links.sn_gn.loss=0,0.1,0.3; area.split=2,4,8 "
+                  "with gn.count=1,2,4 sizes the swarm); repeat the flag for a grid. The first value of each "
+                  "is the baseline; every setting is validated before the first run");
   cmd->add_option("--repeat", o->repeat, "Runs per setting (repeat r uses seed + r)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--engine", o->engine, "run (one process per agent over DDS) or sim (in one process, fast)")

@@ -22,7 +22,7 @@ struct HostLink {
   core::LinkSpec spec;
 };
 
-// Every host pair a scenario link joins, from the mission's agents.
+// Every host pair a scenario link joins (AreaMission::links()) among `agents`.
 std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
                                          const core::AreaScenario& scenario);
 

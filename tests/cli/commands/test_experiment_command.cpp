@@ -3,11 +3,13 @@
 // clear errors for a bad --sweep.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "covernet_runner.hpp"
@@ -112,5 +114,54 @@ TEST(ExperimentCommand, BadSweepKeyFailsWithTheScenarioMessage) {
       run_cli("experiment '" + kScenario + "' --engine sim --sweep loss --out '" + out.string() + "'");
   EXPECT_EQ(syntax.exit_code, 2);
   EXPECT_THAT(syntax.err, HasSubstr("expected KEY=V1,V2"));
+  std::filesystem::remove_all(scratch_dir());
+}
+
+// The swarm's size as an experiment axis: area.split (SNs) by gn.count (GNs).
+TEST(ExperimentCommand, SweepsTheSplitAndTheGnCount) {
+  const auto out = scratch_dir() / "swarm";
+  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep area.split=2,4 --sweep gn.count=1,2 -q --out '" +
+                         out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> csv = lines_of(out / "experiment.csv");
+  ASSERT_EQ(csv.size(), 5u);
+  const std::vector<std::pair<int, int>> settings{{2, 1}, {2, 2}, {4, 1}, {4, 2}};
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    const auto [split, gns] = settings[i];
+    const std::string label = "area.split=" + std::to_string(split) + ",gn.count=" + std::to_string(gns);
+    EXPECT_THAT(csv[i + 1], ::testing::StartsWith("\"" + label + "\",emulated,1,"));
+    // After the quoted label (it holds a comma): loss_kind, repeats, generated, delivered.
+    const std::vector<std::string> f = fields(csv[i + 1].substr(label.size() + 3));
+    ASSERT_GE(f.size(), 4u);
+    EXPECT_EQ(f[2], f[3]) << label << ": generated == delivered";
+    const nlohmann::json summary = nlohmann::json::parse(text_of(out / label / "0" / "summary.json"));
+    int sn_agents = 0;
+    int gn_agents = 0;
+    for (const auto& [id, counters] : summary.at("agents").items()) {
+      if (id.rfind("sn", 0) == 0) ++sn_agents;
+      if (id.rfind("gn", 0) == 0) ++gn_agents;
+    }
+    EXPECT_EQ(sn_agents, split * split) << label;
+    EXPECT_EQ(gn_agents, gns) << label;
+    EXPECT_EQ(summary.at("generated"), summary.at("delivered")) << label;
+  }
+  std::filesystem::remove_all(scratch_dir());
+}
+
+TEST(ExperimentCommand, ASwarmSettingWithMoreGnsThanSnsIsRefusedBeforeAnyRun) {
+  const auto out = scratch_dir() / "too-many-gns";
+  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep area.split=2,1 --sweep gn.count=1,2 --out '" +
+                         out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("area.split=1,gn.count=2"));  // which setting
+  EXPECT_THAT(r.err, HasSubstr("gn.count"));
+  EXPECT_THAT(r.err, HasSubstr("number of SNs (area.split² = 1)"));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("[1/")));  // nothing ran
+  EXPECT_FALSE(std::filesystem::exists(out / "experiment.csv"));
+  const auto split = run_cli("experiment '" + kScenario + "' --engine sim --sweep area.split=2,3 --out '" +
+                             out.string() + "'");
+  EXPECT_EQ(split.exit_code, 2);
+  EXPECT_THAT(split.err, HasSubstr("area.split=3"));
+  EXPECT_THAT(split.err, HasSubstr("power of two"));
   std::filesystem::remove_all(scratch_dir());
 }

@@ -96,6 +96,29 @@ core::AreaScenario scenario_from(const std::string& links) {
                               links));
 }
 
+TEST(HostLinks, WithSeveralGnsEachSnPairsWithItsOwnGnAndEveryGnWithTheGateway) {
+  core::AreaScenario s = scenario_from("links:\n  sn_gn: {packet_loss: 0.3}\n");
+  s.gn_count = 2;
+  const core::AreaMission mission(s);
+  const std::vector<HostLink> links = mission_host_links(mission.agents(), s);
+  ASSERT_EQ(links.size(), 4u + 2u + 1u);
+  EXPECT_EQ(links[0].b, "gn0");
+  EXPECT_EQ(links[1].b, "gn0");
+  EXPECT_EQ(links[2].b, "gn1");
+  EXPECT_EQ(links[3].b, "gn1");
+  EXPECT_EQ(links[4].a, "gn0");
+  EXPECT_EQ(links[5].a, "gn1");
+  EXPECT_EQ(links[5].b, "gateway");
+  std::map<std::string, std::string> address;
+  int i = 2;
+  for (const core::AgentSpec& a : mission.agents()) address[a.id] = "10.77.0." + std::to_string(i++);
+  const auto rules = host_rules(links, address, std::vector<bool>(links.size(), false));
+  // Each GN drops only towards its own two SNs.
+  ASSERT_EQ(rules.at("gn1").size(), 2u);
+  EXPECT_EQ(rules.at("gn1")[0].peer_address, address.at("sn2"));
+  EXPECT_EQ(rules.at("sn3")[0].peer_address, address.at("gn1"));
+}
+
 TEST(HostLinks, EverySnPairsWithTheGnAndTheChainContinuesToTheGroundStation) {
   const core::AreaScenario s = scenario_from(
       "links:\n  sn_gn: {packet_loss: 0.3}\n  gn_gateway: {packet_loss: 0.2, bandwidth: 125000}\n");
