@@ -32,7 +32,7 @@ add_test(NAME area_run_equals_sim
           ${AREA_SCENARIOS}/small-bfs-mobile.yaml
           ${AREA_SCENARIOS}/small-eddy-fixed.yaml
           ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
-# gn.count > 1 (covernet's multi-GN extension): 16 SNs and 2 GNs, 21 processes.
+# gn.count > 1 (covernet's multi-GN extension): 16 SNs and 2 GNs, 20 agent processes.
 add_test(NAME area_run_gn_count_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh gn-count ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-swarm-16sn-2gn.yaml)
