@@ -113,9 +113,9 @@ AreaScenario load_area_scenario(YamlReader root) {
   s.sn_gn.range = gn.optional<double>("range", default_range(s.mode), ValueRange::positive());
   s.gn_count = gn.optional<int>("count", s.gn_count, ValueRange::closed(1, 4096));
   if (s.gn_count > s.sn_count()) {
-    gn.child("count").fail("must be no larger than the number of SNs (area.split² = " +
-                           std::to_string(s.sn_count()) + "): each GN serves at least one SN, got " +
-                           std::to_string(s.gn_count));
+    gn.child("count").fail(
+        "must be no larger than the number of SNs (area.split² = " + std::to_string(s.sn_count()) +
+        "): each GN serves at least one SN, got " + std::to_string(s.gn_count));
   }
 
   if (auto links = root.optional_child("links")) {

@@ -208,7 +208,8 @@ std::string experiment_markdown(const std::vector<SettingResult>& rows, const st
   std::string out = "# Experiment: " + scenario + "\n\n";
   out += "Means over the repeats of each setting. Delays are against the first setting (`" +
          (rows.empty() ? std::string() : rows.front().label) +
-         "`). Times in sim seconds; peak held = bundles buffered at peak per hop (SN: the fullest SN; GN: the fullest GN).\n\n";
+         "`). Times in sim seconds; peak held = bundles buffered at peak per hop (SN: the fullest SN; GN: "
+         "the fullest GN).\n\n";
   out +=
       "| setting | loss | repeats | generated | delivered | duplicates dropped | retransmissions | "
       "peak held SN | peak held GN | peak held gateway | t_mscr_0.5 | t_mscr_1.0 | delay 0.5 | delay 1.0 | "

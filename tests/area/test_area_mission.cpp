@@ -124,7 +124,8 @@ TEST(AreaMission, SeveralGnsDeliverEveryReportOnceInEveryMode) {
       for (int g = 0; g < gns; ++g) {
         const std::string gn = gn_id(g);
         ASSERT_TRUE(skipping.result.counters.count(gn)) << what;
-        EXPECT_GT(skipping.result.counters.at(gn).transmissions, 0u) << what << ": " << gn << " carried nothing";
+        EXPECT_GT(skipping.result.counters.at(gn).transmissions, 0u)
+            << what << ": " << gn << " carried nothing";
       }
       EXPECT_EQ(skipping.timeline.to_csv(), run_sim(s, false).timeline.to_csv()) << what;
     }

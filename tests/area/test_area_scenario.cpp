@@ -42,7 +42,8 @@ TEST(AreaScenario, LoadsEveryShippedAreaScenario) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     // The paper's nine; the area-swarm-* files are covernet's multi-GN extension.
-    if (name.rfind("area-", 0) == 0 && name.rfind("area-swarm-", 0) != 0 && entry.path().extension() == ".yaml")
+    if (name.rfind("area-", 0) == 0 && name.rfind("area-swarm-", 0) != 0 &&
+        entry.path().extension() == ".yaml")
       files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -206,8 +207,8 @@ TEST(AreaScenario, SplitMustBeAPowerOfTwo) {
 TEST(AreaScenario, GnCountDefaultsToOneAndNamesEveryGn) {
   const AreaScenario one = parse(kMinimal);
   EXPECT_EQ(one.gn_count, 1);
-  EXPECT_EQ(one.agent_ids(), (std::vector<std::string>{"sn0", "sn1", "sn2", "sn3", "gn0", "gateway",
-                                                       "ground_station"}));
+  EXPECT_EQ(one.agent_ids(),
+            (std::vector<std::string>{"sn0", "sn1", "sn2", "sn3", "gn0", "gateway", "ground_station"}));
   const AreaScenario two = parse(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2"));
   EXPECT_EQ(two.gn_count, 2);
   const std::vector<std::string> ids = two.agent_ids();
@@ -219,8 +220,9 @@ TEST(AreaScenario, GnCountDefaultsToOneAndNamesEveryGn) {
                        "faults: [{action: kill, target: gn1, at: 5, restart_after: 1}]"))
                 .faults.size(),
             1u);
-  const ScenarioError gn2 = error_from(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2",
-                                            "faults: [{action: kill, target: gn2, at: 5, restart_after: 1}]"));
+  const ScenarioError gn2 =
+      error_from(with("side: 1024, split: 4", "policy: bfs", "mode: full_fixed, count: 2",
+                      "faults: [{action: kill, target: gn2, at: 5, restart_after: 1}]"));
   EXPECT_THAT(gn2.what(), HasSubstr("gn2"));
 }
 
@@ -232,8 +234,10 @@ TEST(AreaScenario, GnCountMustBeBetweenOneAndTheSns) {
   EXPECT_THAT(many.what(), HasSubstr("gn.count"));
   EXPECT_THAT(many.what(), HasSubstr("number of SNs (area.split² = 4)"));
   EXPECT_THAT(many.what(), HasSubstr("got 5"));
-  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 1.5")).key_path(), "gn.count");
-  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: two")).key_path(), "gn.count");
+  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 1.5")).key_path(),
+            "gn.count");
+  EXPECT_EQ(error_from(with("side: 1024", "policy: bfs", "mode: full_fixed, count: two")).key_path(),
+            "gn.count");
   EXPECT_EQ(parse(with("side: 1024", "policy: bfs", "mode: full_fixed, count: 4")).gn_count, 4);
 }
 

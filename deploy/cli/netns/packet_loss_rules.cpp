@@ -6,7 +6,6 @@
 #include <sstream>
 #include <stdexcept>
 
-
 namespace covernet::cli {
 
 std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,

@@ -120,8 +120,9 @@ TEST(ExperimentCommand, BadSweepKeyFailsWithTheScenarioMessage) {
 // The swarm's size as an experiment axis: area.split (SNs) by gn.count (GNs).
 TEST(ExperimentCommand, SweepsTheSplitAndTheGnCount) {
   const auto out = scratch_dir() / "swarm";
-  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep area.split=2,4 --sweep gn.count=1,2 -q --out '" +
-                         out.string() + "'");
+  const auto r =
+      run_cli("experiment '" + kScenario +
+              "' --engine sim --sweep area.split=2,4 --sweep gn.count=1,2 -q --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> csv = lines_of(out / "experiment.csv");
   ASSERT_EQ(csv.size(), 5u);
@@ -150,8 +151,9 @@ TEST(ExperimentCommand, SweepsTheSplitAndTheGnCount) {
 
 TEST(ExperimentCommand, ASwarmSettingWithMoreGnsThanSnsIsRefusedBeforeAnyRun) {
   const auto out = scratch_dir() / "too-many-gns";
-  const auto r = run_cli("experiment '" + kScenario + "' --engine sim --sweep area.split=2,1 --sweep gn.count=1,2 --out '" +
-                         out.string() + "'");
+  const auto r =
+      run_cli("experiment '" + kScenario +
+              "' --engine sim --sweep area.split=2,1 --sweep gn.count=1,2 --out '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("area.split=1,gn.count=2"));  // which setting
   EXPECT_THAT(r.err, HasSubstr("gn.count"));
