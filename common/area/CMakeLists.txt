@@ -1,14 +1,17 @@
-# covernet_area: seed 003, the area mission: SN, GN and ground-station agents, sensing plan, connection modes, scenario, wiring, simulation, summary, figure, experiment table, dashboard feed.
+# covernet_area: seed 003, the area mission: SN, GN and ground-station agents, sensing plan, connection modes, scenario, wiring, simulation, host links, run output (sim and run), summary and its printout, figure, experiment table, dashboard feed.
 covernet_layer(NAME covernet_area DIR area
   SOURCES
     area_dashboard_feed.cpp
     area_figure.cpp
     area_figure_chart.cpp
     area_figure_output.cpp
+    area_host_links.cpp
     area_mission.cpp
+    area_run_output.cpp
     area_scenario.cpp
     area_shape.cpp
     area_simulation.cpp
+    area_summary_printer.cpp
     area_thresholds.cpp
     connection_mode.cpp
     experiment_chart.cpp

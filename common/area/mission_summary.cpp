@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/mission/run_end.hpp"
 #include "core/plot/svg_chart.hpp"
 
 namespace covernet::core {
@@ -50,8 +51,6 @@ nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
   for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
   nlohmann::json j{{"scenario", s.scenario},
-                   {"mode", s.mode},
-                   {"processes", s.processes},
                    {"generated", s.generated},
                    {"delivered", s.delivered},
                    {"duplicates_dropped", s.duplicates_dropped},
@@ -64,12 +63,8 @@ nlohmann::json summary_json(const MissionSummary& s) {
                    {"t_mscr_0.5", optional_number(s.t_mscr_05)},
                    {"t_mscr_0.85", optional_number(s.t_mscr_085)},
                    {"t_mscr_1.0", optional_number(s.t_mscr_10)},
-                   {"sim_end", s.sim_end},
-                   {"wall_s", s.wall_s},
-                   {"steps_executed", s.steps_executed},
-                   {"reached_time_limit", s.reached_time_limit},
                    {"agents", agents}};
-  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  add_run_end_json(j, s);
   return j;
 }
 

@@ -10,17 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/lockstep/schedule_lag.hpp"
+#include "core/mission/run_end.hpp"
 #include "core/mission/run_folder.hpp"
 #include "core/mscr/mscr_timeline.hpp"
 #include "core/step/agent.hpp"
 
 namespace covernet::core {
 
-struct MissionSummary {
+// The run's end (mode, processes, sim end, steps, wall time) is the base.
+struct MissionSummary : RunEndFields {
   std::string scenario;
-  std::string mode;  // "lockstep", "realtime" or "sim"
-  std::uint64_t processes = 0;
   std::uint64_t generated = 0;
   std::uint64_t delivered = 0;
   std::uint64_t duplicates_dropped = 0;
@@ -33,11 +32,6 @@ struct MissionSummary {
   std::optional<double> t_mscr_05;
   std::optional<double> t_mscr_085;
   std::optional<double> t_mscr_10;
-  double sim_end = 0.0;
-  double wall_s = 0.0;
-  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
-  std::uint64_t steps_executed = 0;
-  bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;
   // `covernet run` only: each link's measured figures (dashboard/links.json
   // with the --netns packet counts); null: none, and no "links" key.

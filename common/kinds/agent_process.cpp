@@ -2,14 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include "area/process/area_agent_process.hpp"
-#include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
+#include "kinds/mission_kind_registry.hpp"
 #include "process/agent_process_options.hpp"
 #include "process/hosted_agent.hpp"
 #include "process/stop_signal.hpp"
-#include "ropeway/process/ropeway_agent_process.hpp"
-#include "scatter/process/scatter_agent_process.hpp"
 
 namespace covernet::process {
 
@@ -20,17 +17,7 @@ int run_agent_process(int argc, char** argv, const char* role) {
   spdlog::set_pattern("[%H:%M:%S.%e] [%l] %v");
   const std::atomic<bool>& stop = install_stop_signal();
   try {
-    switch (core::read_mission_kind_file(options.scenario_path)) {
-      case core::MissionKind::area:
-        run_area_agent(options, stop);
-        break;
-      case core::MissionKind::scatter:
-        run_scatter_agent(options, stop);
-        break;
-      case core::MissionKind::ropeway:
-        run_ropeway_agent(options, stop);
-        break;
-    }
+    mission_kind_of_file(options.scenario_path).run_agent(options, stop);
     return 0;
   } catch (const core::ScenarioError& e) {
     spdlog::error("{}", e.located(options.scenario_path));

@@ -106,8 +106,6 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
   }
   nlohmann::json j{{"scenario", scenario.name},
                    {"kind", "ropeway"},
-                   {"mode", run.mode},
-                   {"processes", run.processes},
                    {"method", scenario.method},
                    {"schedule", scenario.schedule == RopeScheduleKind::dwell ? "dwell" : "patrol"},
                    {"cameras", scenario.camera_count()},
@@ -115,13 +113,9 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
                    {"observations_made", generated},
                    {"observations_delivered", coverage.at("observations")},
                    {"retransmissions", retransmissions},
-                   {"sim_end", run.sim_end},
-                   {"steps_executed", run.steps_executed},
-                   {"reached_time_limit", run.reached_time_limit},
-                   {"wall_s", run.wall_s},
                    {"coverage", coverage},
                    {"agents", agents}};
-  if (run.schedule_lag) j["schedule_lag"] = to_json(*run.schedule_lag);
+  add_run_end_json(j, run);
   return j;
 }
 

@@ -1,4 +1,4 @@
-# covernet_scatter: the scatter mission: drone and planner agents, scenario, wiring, simulation, summary, map, dashboard feed.
+# covernet_scatter: the scatter mission: drone and planner agents, scenario, wiring, simulation, summary, run output (sim and run), map, dashboard feed.
 covernet_layer(NAME covernet_scatter DIR scatter
   SOURCES
     scatter_dashboard_feed.cpp
@@ -6,6 +6,7 @@ covernet_layer(NAME covernet_scatter DIR scatter
     scatter_map.cpp
     scatter_mission.cpp
     scatter_planner_agent.cpp
+    scatter_run_output.cpp
     scatter_scenario.cpp
     scatter_simulation.cpp
     scatter_summary.cpp

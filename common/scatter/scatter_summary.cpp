@@ -1,5 +1,6 @@
 #include "scatter/scatter_summary.hpp"
 
+#include "core/mission/run_end.hpp"
 #include "core/mission/run_folder.hpp"
 #include "scatter/scatter_map.hpp"
 
@@ -30,8 +31,6 @@ nlohmann::json to_json(const ScatterSummary& s) {
   }
   nlohmann::json j{{"scenario", s.scenario},
                    {"kind", "scatter"},
-                   {"mode", s.mode},
-                   {"processes", s.processes},
                    {"method", s.method},
                    {"drones", s.drones},
                    {"sensors", s.sensors},
@@ -39,12 +38,8 @@ nlohmann::json to_json(const ScatterSummary& s) {
                    {"drops_recorded", s.drops_recorded},
                    {"rejected", s.rejected},
                    {"cumulative_delta", s.cumulative_delta},
-                   {"sim_end", s.sim_end},
-                   {"wall_s", s.wall_s},
-                   {"steps_executed", s.steps_executed},
-                   {"reached_time_limit", s.reached_time_limit},
                    {"agents", agents}};
-  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  add_run_end_json(j, s);
   return j;
 }
 

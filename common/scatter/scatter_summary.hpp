@@ -13,17 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/lockstep/schedule_lag.hpp"
+#include "core/mission/run_end.hpp"
 #include "core/step/agent.hpp"
 #include "scatter/planner/scatter_drop.hpp"
 #include "scatter/scatter_scenario.hpp"
 
 namespace covernet::core {
 
-struct ScatterSummary {
+// The run's end (mode, processes, sim end, steps, wall time) is the base.
+struct ScatterSummary : RunEndFields {
   std::string scenario;
-  std::string mode;  // "lockstep", "realtime" or "sim"
-  std::uint64_t processes = 0;
   std::string method;
   int drones = 0;
   int sensors = 0;               // planned
@@ -31,11 +30,6 @@ struct ScatterSummary {
   std::uint64_t drops_recorded = 0;
   std::uint64_t rejected = 0;
   double cumulative_delta = 0.0;
-  double sim_end = 0.0;
-  double wall_s = 0.0;
-  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
-  std::uint64_t steps_executed = 0;
-  bool reached_time_limit = false;
   std::map<std::string, AgentCounters> agents;
 };
 

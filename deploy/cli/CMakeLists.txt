@@ -1,7 +1,8 @@
 # `covernet`: the front door. commands/ holds one file pair per subcommand,
 # launch/ what starts and supervises a run (launch plan, process group, fault
-# injector, run outputs, summary printer), netns/ the private network namespaces
-# (addresses, topology, nft loss rules, Fast DDS profiles, link heartbeat).
+# injector), netns/ the private network namespaces (addresses, topology, nft
+# loss rules, Fast DDS profiles, link heartbeat). It names no mission kind for
+# sim and run: those go through the registry (common/kinds/).
 # Includes are rooted here: "commands/...", "launch/...", "netns/...".
 # The launcher's parts that need no DDS (--netns addresses, namespaces, nft rules,
 # Fast DDS profiles; child processes, the process group, its supervision and fault
@@ -34,16 +35,12 @@ add_executable(covernet
   commands/replay_command.cpp
   commands/run_command.cpp
   commands/sim_command.cpp
-  launch/area_run_output.cpp
   launch/dashboard_options.cpp
   launch/launch_plan.cpp
-  launch/ropeway_run_output.cpp
-  launch/scatter_run_output.cpp
   launch/shm_janitor.cpp
   launch/sim_options.cpp
-  launch/summary_printer.cpp
   main.cpp
 )
-target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_area covernet_ropeway covernet_scatter
+target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_kinds covernet_area covernet_ropeway covernet_scatter
   covernet_coverage covernet_dds covernet_process covernet_web CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

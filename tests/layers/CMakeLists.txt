@@ -33,6 +33,9 @@ layer_probe(dds_cannot_see_area covernet_dds area/mission_summary.hpp FORBIDDEN)
 layer_probe(ropeway_cannot_see_area covernet_ropeway area/area_scenario.hpp FORBIDDEN)
 layer_probe(area_cannot_see_its_process covernet_area area/process/area_agent_process.hpp FORBIDDEN)
 layer_probe(planner_cannot_see_mission covernet_scatter_planner core/mission/fault.hpp FORBIDDEN)
+# The interface every kind implements sees no kind; the registry above them sees each.
+layer_probe(process_cannot_see_a_kind covernet_process area/area_scenario.hpp FORBIDDEN)
+layer_probe(kinds_see_each_kind covernet_kinds scatter/process/scatter_kind.hpp ALLOWED)
 
 # Every #include "<folder>/..." in common/ names a folder its layer declares
 # (also catches header-only uses, and relative paths that would bypass the roots).
@@ -40,3 +43,12 @@ add_test(NAME layers_includes_follow_the_graph
   COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/layers/graph.txt
           -DSOURCE=${PROJECT_SOURCE_DIR}/common -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(layers_includes_follow_the_graph PROPERTIES LABELS "layers")
+
+# `covernet sim` and `covernet run` reach every kind through the registry: a
+# new kind is a folder and a registration, not an edit of the front door.
+set(FRONT_DOOR ${PROJECT_SOURCE_DIR}/deploy/cli)
+add_test(NAME layers_sim_and_run_name_no_kind
+  COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/layers/graph.txt
+          "-DFILES=${FRONT_DOOR}/commands/sim_command.cpp;${FRONT_DOOR}/commands/run_command.cpp;${FRONT_DOOR}/launch/launch_plan.cpp;${FRONT_DOOR}/launch/launch_plan.hpp;${FRONT_DOOR}/launch/sim_options.cpp;${FRONT_DOOR}/launch/sim_options.hpp"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_front_door.cmake)
+set_tests_properties(layers_sim_and_run_name_no_kind PROPERTIES LABELS "layers")

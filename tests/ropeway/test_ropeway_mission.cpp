@@ -10,7 +10,6 @@
 #include <fstream>
 
 #include "core/coverage/quota_coverage.hpp"
-#include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "ropeway/ropeway_output.hpp"
 #include "ropeway/ropeway_simulation.hpp"
@@ -54,8 +53,6 @@ TEST(RopewayScenario, PlansTheMapAndNamesItsAgents) {
   EXPECT_EQ(ids[ids.size() - 2], "gateway");
   EXPECT_EQ(ids.back(), "ground_station");
   EXPECT_EQ(s.time_limit, 180.0);  // horizon + 60 s to drain
-  EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/ropeway-map1.yaml"),
-            MissionKind::ropeway);
   EXPECT_NO_THROW(load_ropeway_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/ropeway-map1.yaml"));
 }
 

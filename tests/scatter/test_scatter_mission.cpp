@@ -8,7 +8,6 @@
 #include <cmath>
 #include <set>
 
-#include "core/mission/mission_kind.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "scatter/scatter_simulation.hpp"
 #include "scenario_error_from.hpp"
@@ -49,10 +48,6 @@ TEST(ScatterScenario, ShippedScenariosLoad) {
   const ScatterScenario two =
       load_scatter_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-two-drones.yaml");
   EXPECT_EQ(two.drone_count(), 2);
-  EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml"),
-            MissionKind::scatter);
-  EXPECT_EQ(read_mission_kind_file(COVERNET_SOURCE_DIR "/deploy/scenarios/area-bfs-mobile.yaml"),
-            MissionKind::area);
 }
 
 TEST(ScatterScenario, BadKeysAndValuesNameTheKeyAndRange) {

@@ -4,12 +4,9 @@
 
 namespace covernet::core {
 
-MissionKind read_mission_kind_file(const std::string& path) {
+std::string read_mission_kind_file(const std::string& path, const std::vector<std::string>& kinds) {
   YamlReader root = YamlReader::load_file(path);
-  const std::string kind = root.optional_choice("kind", {"area", "scatter", "ropeway"}, "area");
-  if (kind == "scatter") return MissionKind::scatter;
-  if (kind == "ropeway") return MissionKind::ropeway;
-  return MissionKind::area;
+  return root.optional_choice("kind", kinds, kinds.front());
 }
 
 }  // namespace covernet::core

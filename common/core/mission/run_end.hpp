@@ -8,7 +8,10 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/lockstep/in_process_runner.hpp"
 #include "core/lockstep/schedule_lag.hpp"
@@ -16,32 +19,41 @@
 
 namespace covernet::core {
 
-struct RunEnd {
+// What every kind's summary says of the run's end (MissionSummary and
+// ScatterSummary hold it as their base; ropeway's summary is built from a RunEnd).
+struct RunEndFields {
   std::string mode;  // "lockstep", "realtime" or "sim"
   std::uint64_t processes = 0;
   double sim_end = 0.0;
   std::uint64_t steps_executed = 0;
   bool reached_time_limit = false;
   double wall_s = 0.0;
+  std::optional<ScheduleLagSummary> schedule_lag;  // real time only: how far steps fell behind
+};
+
+struct RunEnd : RunEndFields {
   std::map<std::string, AgentCounters> agents;
-  std::optional<ScheduleLagSummary> schedule_lag;  // real time only
 };
 
 // The end of a run in this process that began at wall_start: one process,
 // sim time at its last step.
 RunEnd simulated_run_end(const RunResult& run, double dt, std::chrono::steady_clock::time_point wall_start);
 
-// Copies the end into a kind's summary (MissionSummary, ScatterSummary),
-// whose fields share its names; the summary's agents come from summarizing.
-template <class Summary>
-void stamp_run_end(Summary& summary, const RunEnd& end) {
-  summary.mode = end.mode;
-  summary.processes = end.processes;
-  summary.sim_end = end.sim_end;
-  summary.steps_executed = end.steps_executed;
-  summary.reached_time_limit = end.reached_time_limit;
-  summary.wall_s = end.wall_s;
-  summary.schedule_lag = end.schedule_lag;
-}
+// Copies the end into a kind's summary; the summary's agents come from summarizing.
+void stamp_run_end(RunEndFields& summary, const RunEnd& end);
+
+// The run-end keys of summary.json: mode, processes, sim_end,
+// steps_executed, reached_time_limit, wall_s and, in real time, schedule_lag.
+void add_run_end_json(nlohmann::json& summary, const RunEndFields& end);
+
+// The summary's closing lines: "time     sim end ..." and, in real time, the pace line.
+std::string run_end_lines(const RunEndFields& end);
+
+// A finished distributed run whose ground station left no readable result
+// file: the run folder cannot be written.
+class StationOutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace covernet::core

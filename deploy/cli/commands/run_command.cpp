@@ -11,26 +11,22 @@
 #include <map>
 #include <optional>
 
-#include "area/area_mission.hpp"
-#include "area/mission_summary.hpp"
 #include "core/mission/run_end.hpp"
-#include "core/scenario/scenario_error.hpp"
+#include "core/mission/run_folder.hpp"
 #include "core/step/agent_roles.hpp"
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
-#include "launch/area_run_output.hpp"
+#include "kinds/mission_kind_registry.hpp"
 #include "launch/dashboard_options.hpp"
 #include "launch/dashboard_relay.hpp"
 #include "launch/fault_injector.hpp"
 #include "launch/launch_plan.hpp"
 #include "launch/process_group.hpp"
 #include "launch/readable_file_check.hpp"
-#include "launch/ropeway_run_output.hpp"
 #include "launch/run_supervisor.hpp"
-#include "launch/scatter_run_output.hpp"
 #include "launch/shm_janitor.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
@@ -76,20 +72,18 @@ std::string executable_for(const std::string& role) {
 
 // Returns 0, or the exit code after saying what in the scenario or the
 // options cannot be run.
-int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::string>& dashboard_args) {
-  try {
-    plan = load_launch_plan(o.scenario);
-  } catch (const core::ScenarioError& e) {
-    std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
-    return kExitBadInput;
-  }
+int read_launch_plan(const RunOptions& o, std::unique_ptr<const LaunchPlan>& plan,
+                     std::vector<std::string>& dashboard_args) {
+  plan = load_launch_plan(o.scenario, "run");
+  if (!plan) return kExitBadInput;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
   } catch (const std::invalid_argument& e) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
+  if (const std::string why = FaultInjector::unsupported(plan->plan().faults, o.mode == "lockstep");
+      !why.empty()) {
     std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
     return kExitBadInput;
   }
@@ -148,12 +142,12 @@ std::string exact_number(double v) {
 // every few seconds.
 class ProgressLine {
  public:
-  ProgressLine(core::MissionKind kind, std::chrono::steady_clock::time_point wall_start)
-      : kind_(kind), wall_start_(wall_start) {}
+  ProgressLine(const LaunchPlan& mission, std::chrono::steady_clock::time_point wall_start)
+      : mission_(mission), wall_start_(wall_start) {}
   void print(const dds::ClockStatus& s);
 
  private:
-  const core::MissionKind kind_;
+  const LaunchPlan& mission_;
   const std::chrono::steady_clock::time_point wall_start_;
   const bool tty_ = isatty(STDERR_FILENO) != 0;
   const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
@@ -172,8 +166,8 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const auto now = std::chrono::steady_clock::now();
   if (now - last_print_ < interval_) return;
   last_print_ = now;
-  unsigned long long generated = 0;
-  unsigned long long delivered = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t delivered = 0;
   for (const auto& [id, c] : s.counters) {
     generated += c.generated;
     delivered += c.delivered;
@@ -182,20 +176,8 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
   const char* start = tty_ ? "\r" : "";
   const char* end = tty_ ? "" : "\n";
-  switch (kind_) {
-    case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s",
-                   start, s.time, delivered, generated, rate, lag_note(s).c_str(), end);
-      return;
-    case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start,
-                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
-      return;
-    case core::MissionKind::area:
-      break;
-  }
-  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start,
-               s.time, s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
+  std::fprintf(stderr, "%s  t = %8.1f s   %s   %6.0f steps/s%s %s", start, s.time,
+               mission_.progress_figures(s.mscr, delivered, generated).c_str(), rate, lag_note(s).c_str(), end);
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
@@ -226,13 +208,13 @@ struct Launch {
   void end_processes(ClockBus& bus, bool any_killed);
   int write_results(const dds::ClockResult& result) const;
 
+  const core::MissionPlan& plan() const { return mission->plan(); }
+
   const RunOptions& o;
   const fs::path out;
-  LaunchPlan plan;
+  std::unique_ptr<const LaunchPlan> mission;
   std::vector<std::string> dashboard_args;
   int domain = 0;
-  std::optional<core::AreaMission> mission;
-  std::vector<HostLink> links;
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
   bool model_transport = false;
@@ -254,13 +236,13 @@ int Launch::open_namespaces() {
     NetnsSessionOptions netns_options;
     netns_options.discovery = o.discovery == "server" ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
-    netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
+    netns = std::make_unique<NetnsSession>(plan().agents, plan().links, out, netns_options);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
   }
   if (const int failed = relay_dashboard(); failed != 0) return failed;
-  slow_heartbeat_for_links(o, links);
+  slow_heartbeat_for_links(o, plan().links);
   return 0;
 }
 
@@ -268,7 +250,7 @@ int Launch::open_namespaces() {
 int Launch::relay_dashboard() {
   if (o.dashboard.off) return 0;
   try {
-    relay = relay_into_station(o.dashboard.http, plan.agents, netns->plan(), out);
+    relay = relay_into_station(o.dashboard.http, plan().agents, netns->plan(), out);
     dashboard_args = ground_station_dashboard_args(behind_relay(o.dashboard));
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -282,12 +264,12 @@ int Launch::spawn_agents() {
   // id (see ProcessGroup). The first lives take the lowest ids (each agent
   // one, the launcher a few); restarts take ids above them, up to the 119
   // that the localhost profile's discovery reaches.
-  if (!netns && plan.agents.size() + 8 < 119) {
-    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, 119);
+  if (!netns && plan().agents.size() + 8 < 119) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan().agents.size()) + 8, 119);
   }
   if (o.no_spawn) return 0;
   try {
-    for (const core::AgentSpec& spec : plan.agents) {
+    for (const core::AgentSpec& spec : plan().agents) {
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(),
                                     "--scenario",
                                     o.scenario,
@@ -313,9 +295,9 @@ int Launch::spawn_agents() {
 
 dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
   dds::ClockOptions c;
-  for (const core::AgentSpec& spec : plan.agents) c.agents.push_back(spec.id);
-  c.dt = plan.dt;
-  c.limit_step = plan.limit_step;
+  for (const core::AgentSpec& spec : plan().agents) c.agents.push_back(spec.id);
+  c.dt = plan().dt;
+  c.limit_step = plan().limit_step;
   c.skip_idle = !o.every_step;
   c.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   c.rate = o.rate;
@@ -343,11 +325,11 @@ int Launch::run_clock() {
   if (netns) participant_options.profile_file = netns->enter_clock_host();
   ClockBus bus;
   bus.participant = std::make_unique<dds::Participant>(participant_options);
-  FaultInjector faults(plan.faults, plan.dt, o.mode != "realtime", children);
+  FaultInjector faults(plan().faults, plan().dt, o.mode != "realtime", children);
   // 30 s: on a loaded machine discovery alone can take over 15 s.
   RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
   bus.clock = std::make_unique<dds::LockstepClock>(*bus.participant, clock_options(faults, supervisor));
-  ProgressLine line(plan.kind, wall_start);
+  ProgressLine line(*mission, wall_start);
   DashboardAnnouncer dashboard(out, !o.dashboard.off, relay ? relay->url() : "");
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
@@ -400,29 +382,24 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   end.agents = result.status.counters;
   end.schedule_lag = result.schedule_lag;
-  switch (plan.kind) {
-    case core::MissionKind::scatter:
-      return finish_scatter_run(*plan.scatter, out.string(), end);
-    case core::MissionKind::ropeway:
-      return finish_ropeway_run(*plan.ropeway, out.string(), end);
-    case core::MissionKind::area:
-      break;
+  try {
+    mission->write_run_results(out.string(), end);
+  } catch (const core::StationOutputError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
   }
-  return finish_area_run(*plan.area, out.string(), end);
+  return kExitOk;
 }
 
 int Launch::run() {
-  if (const int bad = read_launch_plan(o, plan, dashboard_args); bad != 0) return bad;
+  if (const int bad = read_launch_plan(o, mission, dashboard_args); bad != 0) return bad;
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
   prepare_run_folder();
   catch_interrupts();
-  if (plan.area) mission.emplace(*plan.area);
-  // Only area scenarios have links with impairments; the other kinds' hosts talk over clean links.
-  if (mission) links = mission_host_links(mission->agents(), *plan.area);
   if (const int failed = open_namespaces(); failed != 0) return failed;
-  model_transport = !netns && agents_model_transport(links);
+  model_transport = !netns && agents_model_transport(plan().links);
   wall_start = std::chrono::steady_clock::now();
   if (const int failed = spawn_agents(); failed != 0) return failed;
   if (!o.quiet) {
@@ -437,9 +414,10 @@ int run_mission(const RunOptions& o) { return Launch(o).run(); }
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
+  const std::string kinds = process::mission_kind_names();
   CLI::App* run =
-      app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")
+      app.add_subcommand("run", "Run a mission (" + kinds + ") as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says " + kinds + ")")
       ->required()
       ->check(readable_file());
   run->add_option("--out", o->out, "Run folder to write")->required();

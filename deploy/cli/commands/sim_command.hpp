@@ -1,6 +1,7 @@
 #pragma once
-// `covernet sim SCENARIO --out DIR`: the area mission in one process without
-// DDS, the reference run. Writes summary.json, mscr.csv, mscr.svg and stores.
+// `covernet sim SCENARIO --out DIR`: a mission of any registered kind in one
+// process without DDS, the reference run. Writes the kind's run folder
+// (summary.json and the kind's results) and the stores.
 
 #include <CLI/CLI.hpp>
 

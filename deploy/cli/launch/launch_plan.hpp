@@ -1,37 +1,20 @@
 #pragma once
-// What the launcher needs from a scenario file of any mission kind: the
-// agents to start (one process each), the clock's step and limit, and the
-// loaded scenario itself (named after the file when it has no name) for
-// writing the run folder afterwards. `covernet sim` takes its scenario from
-// here too, so both commands name and load it alike.
+// The scenario file of `covernet sim` and `covernet run`, loaded by its mission
+// kind (kinds/mission_kind_registry.hpp): the plan the launcher starts and
+// clocks, and the kind's own sim and run results. Both commands load and name
+// it alike.
 
-#include <cstdint>
-#include <optional>
+#include <memory>
 #include <string>
-#include <vector>
 
-#include "area/area_scenario.hpp"
-#include "core/mission/agent_spec.hpp"
-#include "core/mission/fault.hpp"
-#include "core/mission/mission_kind.hpp"
-#include "ropeway/ropeway_scenario.hpp"
-#include "scatter/scatter_scenario.hpp"
+#include "process/mission_kind_support.hpp"
 
 namespace covernet::cli {
 
-struct LaunchPlan {
-  core::MissionKind kind = core::MissionKind::area;
-  std::string name;  // the scenario's name, else the file's stem
-  double dt = 0.5;
-  std::uint64_t limit_step = 0;
-  std::vector<core::AgentSpec> agents;
-  std::vector<core::Fault> faults;               // the scenario's `faults:`, any kind
-  std::optional<core::AreaScenario> area;        // set for kind area
-  std::optional<core::ScatterScenario> scatter;  // set for kind scatter
-  std::optional<core::RopewayScenario> ropeway;  // set for kind ropeway
-};
+using LaunchPlan = process::LoadedMission;
 
-// Throws core::ScenarioError for a bad scenario file.
-LaunchPlan load_launch_plan(const std::string& path);
+// Null after saying on stderr what is wrong with the file
+// ("covernet <command>: <file>:<line>: ...").
+std::unique_ptr<const LaunchPlan> load_launch_plan(const std::string& path, const std::string& command);
 
 }  // namespace covernet::cli

@@ -5,30 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/step/agent_roles.hpp"
-
 namespace covernet::cli {
-
-std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
-                                         const core::AreaScenario& scenario) {
-  std::string gn;
-  std::string gateway;
-  std::string ground;
-  for (const core::AgentSpec& a : agents) {
-    if (a.role == core::kGnRole) gn = a.id;
-    if (a.role == core::kGatewayRole) gateway = a.id;
-    if (a.role == core::kGroundStationRole) ground = a.id;
-  }
-  std::vector<HostLink> links;
-  for (const core::AgentSpec& a : agents) {
-    if (a.role == core::kSnRole && !gn.empty()) links.push_back({"sn_gn", a.id, gn, scenario.sn_gn});
-  }
-  if (!gn.empty() && !gateway.empty()) links.push_back({"gn_gateway", gn, gateway, scenario.gn_gateway});
-  if (!gateway.empty() && !ground.empty()) {
-    links.push_back({"gateway_ground", gateway, ground, scenario.gateway_ground});
-  }
-  return links;
-}
 
 std::string nft_ruleset(const std::vector<PeerRule>& rules, const std::vector<std::string>& counted) {
   std::ostringstream s;

@@ -1,7 +1,7 @@
 #pragma once
-// Real-network impairments of `covernet run --netns`: which hosts each
-// scenario link joins, and the nftables ruleset that imposes a link's packet
-// loss, bandwidth cap and outage in one host's namespace. Pure text
+// Real-network impairments of `covernet run --netns`: the nftables ruleset
+// that imposes a link's packet loss, bandwidth cap and outage in one host's
+// namespace (the links come from the mission kind's plan). Pure text
 // generation; netns_topology loads the result with `nft -f`.
 
 #include <cstdint>
@@ -9,22 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "area/area_mission.hpp"
-#include "core/dtn/contact_model.hpp"
+#include "core/mission/mission_plan.hpp"
 
 namespace covernet::cli {
 
-// One scenario link between two hosts (for sn_gn: one per SN).
-struct HostLink {
-  std::string link;  // the scenario key: sn_gn, gn_gateway, gateway_ground
-  std::string a;     // agent ids
-  std::string b;
-  core::LinkSpec spec;
-};
-
-// Every host pair a scenario link joins, from the mission's agents.
-std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
-                                         const core::AreaScenario& scenario);
+// One scenario link between two hosts, from the mission kind's plan.
+using HostLink = core::HostLink;
 
 // What one host does to the packets it sends to one peer.
 struct PeerRule {

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "area/area_host_links.hpp"
 #include "area/area_mission.hpp"
 #include "core/scenario/yaml_reader.hpp"
 #include "netns/netns_fastdds_profile.hpp"
@@ -100,7 +101,7 @@ TEST(HostLinks, EverySnPairsWithTheGnAndTheChainContinuesToTheGroundStation) {
   const core::AreaScenario s = scenario_from(
       "links:\n  sn_gn: {packet_loss: 0.3}\n  gn_gateway: {packet_loss: 0.2, bandwidth: 125000}\n");
   const core::AreaMission mission(s);
-  const std::vector<HostLink> links = mission_host_links(mission.agents(), s);
+  const std::vector<HostLink> links = core::area_host_links(mission.agents(), s);
   ASSERT_EQ(links.size(), 6u);  // 4 SNs + GN-gateway + gateway-ground station
   EXPECT_EQ(links[0].link, "sn_gn");
   EXPECT_EQ(links[0].b, "gn0");

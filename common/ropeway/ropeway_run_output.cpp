@@ -1,4 +1,4 @@
-#include "launch/ropeway_run_output.hpp"
+#include "ropeway/ropeway_run_output.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -6,14 +6,14 @@
 #include <iostream>
 
 #include "core/mission/run_folder.hpp"
-#include "exit_codes.hpp"
+#include "ropeway/ropeway_output.hpp"
 #include "ropeway/ropeway_simulation.hpp"
 
-namespace covernet::cli {
+namespace covernet::core {
 
 namespace {
-void write_outputs(const std::string& dir, const nlohmann::json& summary) {
-  core::write_text_file(std::filesystem::path(dir) / "summary.json", summary.dump(2) + "\n");
+void write_summary(const std::string& dir, const nlohmann::json& summary) {
+  write_text_file(std::filesystem::path(dir) / "summary.json", summary.dump(2) + "\n");
 }
 
 std::string scores_line(const nlohmann::json& s) {
@@ -25,38 +25,33 @@ std::string scores_line(const nlohmann::json& s) {
 }
 }  // namespace
 
-int run_ropeway_sim(const core::RopewayScenario& scenario, const SimOptions& o) {
+void run_ropeway_sim(const RopewayScenario& scenario, const SimulationOptions& options,
+                     const std::string& out) {
   const auto wall_start = std::chrono::steady_clock::now();
-  // No fault note: kills for good are simulated (the camera is lost), and a
-  // restart or a freeze changes no result.
-  const core::SimulationOptions options = prepare_simulation(o);
-  const core::RopewaySimulationResult result = core::simulate_ropeway(scenario, options);
+  // Kills for good are simulated (the camera is lost); a restart or a freeze changes no result.
+  const RopewaySimulationResult result = simulate_ropeway(scenario, options);
 
-  std::string csv = core::coverage_csv_header();
-  for (const core::CoverageRow& row : result.rows) csv += core::coverage_csv_row(row);
-  const std::filesystem::path dir(o.out);
-  core::write_text_file(dir / "coverage.csv", csv);
-  core::write_text_file(dir / "coverage.json", result.coverage.dump(2) + "\n");
-  const core::RunEnd run = core::simulated_run_end(result.run, scenario.dt, wall_start);
-  const nlohmann::json summary = core::ropeway_summary_json(scenario, result.coverage, run);
-  write_outputs(o.out, summary);
-  print_ropeway_summary(std::cout, summary, o.out);
-  return kExitOk;
+  std::string csv = coverage_csv_header();
+  for (const CoverageRow& row : result.rows) csv += coverage_csv_row(row);
+  const std::filesystem::path dir(out);
+  write_text_file(dir / "coverage.csv", csv);
+  write_text_file(dir / "coverage.json", result.coverage.dump(2) + "\n");
+  const RunEnd run = simulated_run_end(result.run, scenario.dt, wall_start);
+  const nlohmann::json summary = ropeway_summary_json(scenario, result.coverage, run);
+  write_summary(out, summary);
+  print_ropeway_summary(std::cout, summary, out);
 }
 
-int finish_ropeway_run(const core::RopewayScenario& scenario, const std::string& out,
-                       const core::RunEnd& run) {
+void finish_ropeway_run(const RopewayScenario& scenario, const std::string& out, const RunEnd& run) {
   nlohmann::json coverage;
   try {
-    coverage = nlohmann::json::parse(core::read_text_file(std::filesystem::path(out) / "coverage.json"));
+    coverage = nlohmann::json::parse(read_text_file(std::filesystem::path(out) / "coverage.json"));
   } catch (const std::exception& e) {
-    std::cerr << "covernet run: cannot read the ground station's coverage: " << e.what() << "\n";
-    return kExitFailure;
+    throw StationOutputError(std::string("cannot read the ground station's coverage: ") + e.what());
   }
-  const nlohmann::json summary = core::ropeway_summary_json(scenario, coverage, run);
-  write_outputs(out, summary);
+  const nlohmann::json summary = ropeway_summary_json(scenario, coverage, run);
+  write_summary(out, summary);
   print_ropeway_summary(std::cout, summary, out);
-  return kExitOk;
 }
 
 void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std::string& dir) {
@@ -106,4 +101,4 @@ void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std
   out << "files    " << dir << "/coverage.csv, " << dir << "/coverage.json, " << dir << "/summary.json\n";
 }
 
-}  // namespace covernet::cli
+}  // namespace covernet::core

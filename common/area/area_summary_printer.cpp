@@ -1,8 +1,8 @@
-#include "launch/summary_printer.hpp"
+#include "area/area_summary_printer.hpp"
 
 #include <cstdio>
 
-namespace covernet::cli {
+namespace covernet::core {
 
 namespace {
 std::string seconds(const std::optional<double>& t) {
@@ -13,7 +13,7 @@ std::string seconds(const std::optional<double>& t) {
 }
 }  // namespace
 
-void print_summary(std::ostream& out, const core::MissionSummary& s, const std::string& dir) {
+void print_area_summary(std::ostream& out, const MissionSummary& s, const std::string& dir) {
   char buf[160];
   out << "mission  " << s.scenario << " (" << s.mode << ", " << s.processes << " process"
       << (s.processes == 1 ? "" : "es") << ")\n";
@@ -28,12 +28,8 @@ void print_summary(std::ostream& out, const core::MissionSummary& s, const std::
                 s.final_mscr, seconds(s.t_mscr_05).c_str(), seconds(s.t_mscr_085).c_str(),
                 seconds(s.t_mscr_10).c_str());
   out << buf;
-  std::snprintf(buf, sizeof buf, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n", s.sim_end,
-                static_cast<unsigned long long>(s.steps_executed), s.wall_s,
-                s.reached_time_limit ? " (stopped at time.limit)" : "");
-  out << buf;
-  if (s.schedule_lag) out << core::pace_line(*s.schedule_lag);
+  out << run_end_lines(s);
   out << "plot     " << dir << "/mscr.svg\n";
 }
 
-}  // namespace covernet::cli
+}  // namespace covernet::core
