@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "core/scenario/scenario_error.hpp"
 #include "core/step/agent_roles.hpp"
@@ -93,6 +94,28 @@ TEST(MissionKindRegistry, EachKindSaysItsOwnProgressFigures) {
   EXPECT_EQ(figures("area-bfs-mobile.yaml"), "MSCR 0.2500   delivered     3 /     7");
   EXPECT_EQ(figures("scatter-paper.yaml"), "drops recorded   3 / made   7");
   EXPECT_EQ(figures("ropeway-map1.yaml"), "observations delivered     3 / made     7");
+}
+
+// A finished run whose ground station wrote nothing: each kind names the file it could not read.
+TEST(MissionKindRegistry, EachKindRefusesARunFolderWithoutItsStationsResult) {
+  const std::filesystem::path empty =
+      std::filesystem::temp_directory_path() / ("covernet-empty-run-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(empty);
+  const std::pair<const char*, const char*> cases[] = {{"area-bfs-mobile.yaml", "timeline"},
+                                                       {"scatter-paper.yaml", "drops"},
+                                                       {"ropeway-map1.yaml", "coverage"}};
+  for (const auto& [name, what] : cases) {
+    try {
+      load_mission(shipped(name))->write_run_results(empty.string(), core::RunEnd{});
+      ADD_FAILURE() << name << ": no StationOutputError";
+    } catch (const core::StationOutputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("cannot read the ground station's ") + what),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(empty)) << "nothing written without the station's result";
+  std::filesystem::remove_all(empty);
 }
 
 }  // namespace
