@@ -5,6 +5,7 @@
 
 #include "core/mission/run_end.hpp"
 #include "core/plot/svg_chart.hpp"
+#include "core/step/agent_counters_json.hpp"
 
 namespace covernet::core {
 
@@ -33,23 +34,17 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},
-          {"held", c.held},
-          {"peak_held", c.peak_held},
-          {"transmissions", c.transmissions},
-          {"retransmissions", c.retransmissions},
-          {"lost_transmissions", c.lost_transmissions},
-          {"transport_delayed", c.transport_delayed},
-          {"duplicates_dropped", c.duplicates_dropped},
-          {"expired", c.expired},
-          {"delivered", c.delivered},
-          {"rejected", c.rejected}};
+// summary.json's agents also say what expired and what the transport model delayed.
+nlohmann::json summary_counters_json(const AgentCounters& c) {
+  nlohmann::json j = transfer_counters_json(c);
+  j["transport_delayed"] = c.transport_delayed;
+  j["expired"] = c.expired;
+  return j;
 }
 
 nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
-  for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
+  for (const auto& [id, c] : s.agents) agents[id] = summary_counters_json(c);
   nlohmann::json j{{"scenario", s.scenario},
                    {"generated", s.generated},
                    {"delivered", s.delivered},

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <set>
 
+#include "core/step/agent_counters_json.hpp"
+
 namespace covernet::core {
 
 namespace {
@@ -92,15 +94,7 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
   std::uint64_t generated = 0;
   std::uint64_t retransmissions = 0;
   for (const auto& [id, c] : run.agents) {
-    agents[id] = {{"generated", c.generated},
-                  {"held", c.held},
-                  {"peak_held", c.peak_held},
-                  {"transmissions", c.transmissions},
-                  {"retransmissions", c.retransmissions},
-                  {"lost_transmissions", c.lost_transmissions},
-                  {"duplicates_dropped", c.duplicates_dropped},
-                  {"delivered", c.delivered},
-                  {"rejected", c.rejected}};
+    agents[id] = transfer_counters_json(c);
     if (id.rfind("cam", 0) == 0) generated += c.generated;
     retransmissions += c.retransmissions;
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/step/agent_counters_json.hpp"
+
 namespace covernet::core {
 
 nlohmann::json xyz_json(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
@@ -11,16 +13,9 @@ nlohmann::json finite_or_null(double v) {
 }
 
 nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},
-          {"held", c.held},
-          {"peak_held", c.peak_held},
-          {"transmissions", c.transmissions},
-          {"retransmissions", c.retransmissions},
-          {"lost_transmissions", c.lost_transmissions},
-          {"duplicates_dropped", c.duplicates_dropped},
-          {"expired", c.expired},
-          {"delivered", c.delivered},
-          {"rejected", c.rejected}};
+  nlohmann::json j = transfer_counters_json(c);
+  j["expired"] = c.expired;
+  return j;
 }
 
 nlohmann::json segment_json(const MotionSegment& m) {
