@@ -38,7 +38,8 @@ class LoadedMission {
 
   // The kind's own figures on the launcher's progress line, from the clock's
   // totals of every agent's counters (and the ground station's MSCR).
-  virtual std::string progress_figures(double mscr, std::uint64_t delivered, std::uint64_t generated) const = 0;
+  virtual std::string progress_figures(double mscr, std::uint64_t delivered,
+                                       std::uint64_t generated) const = 0;
 
  private:
   core::MissionPlan plan_;

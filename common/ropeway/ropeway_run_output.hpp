@@ -17,7 +17,8 @@
 namespace covernet::core {
 
 // `covernet sim` of a ropeway scenario into the emptied folder `out`.
-void run_ropeway_sim(const RopewayScenario& scenario, const SimulationOptions& options, const std::string& out);
+void run_ropeway_sim(const RopewayScenario& scenario, const SimulationOptions& options,
+                     const std::string& out);
 
 // After `covernet run`: reads <out>/coverage.json, writes summary.json, prints.
 // Throws StationOutputError without a readable coverage.json.

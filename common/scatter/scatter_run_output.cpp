@@ -34,8 +34,8 @@ void finish_scatter_run(const ScatterScenario& scenario, const std::string& out,
   print_scatter_summary(std::cout, summary, drops, out);
 }
 
-void print_scatter_summary(std::ostream& out, const ScatterSummary& s,
-                           const std::vector<ScatterDrop>& drops, const std::string& dir) {
+void print_scatter_summary(std::ostream& out, const ScatterSummary& s, const std::vector<ScatterDrop>& drops,
+                           const std::string& dir) {
   char buf[200];
   out << "mission  " << s.scenario << " (scatter, " << s.method << ", " << s.drones << " drone"
       << (s.drones == 1 ? "" : "s") << "; " << s.mode << ", " << s.processes << " process"

@@ -15,7 +15,8 @@
 namespace covernet::core {
 
 // `covernet sim` of a scatter scenario into the emptied folder `out`.
-void run_scatter_sim(const ScatterScenario& scenario, const SimulationOptions& options, const std::string& out);
+void run_scatter_sim(const ScatterScenario& scenario, const SimulationOptions& options,
+                     const std::string& out);
 
 // After `covernet run` of a scatter scenario: reads <out>/scatter_run.csv,
 // writes summary.json and scatter_map.svg, prints the table. Throws
@@ -23,7 +24,7 @@ void run_scatter_sim(const ScatterScenario& scenario, const SimulationOptions& o
 void finish_scatter_run(const ScatterScenario& scenario, const std::string& out, const RunEnd& end);
 
 // One line per drop (sensor, drone, target, landed, delta, cumulative) and the totals.
-void print_scatter_summary(std::ostream& out, const ScatterSummary& summary, const std::vector<ScatterDrop>& drops,
-                           const std::string& dir);
+void print_scatter_summary(std::ostream& out, const ScatterSummary& summary,
+                           const std::vector<ScatterDrop>& drops, const std::string& dir);
 
 }  // namespace covernet::core

@@ -27,7 +27,7 @@ struct MissionPlan {
   double dt = 0.5;
   std::uint64_t limit_step = 0;
   std::vector<AgentSpec> agents;
-  std::vector<Fault> faults;   // the scenario's `faults:`
+  std::vector<Fault> faults;    // the scenario's `faults:`
   std::vector<HostLink> links;  // empty: the kind's hosts talk over clean links
 };
 

@@ -30,8 +30,8 @@ void add_run_end_json(nlohmann::json& summary, const RunEndFields& end) {
 
 std::string run_end_lines(const RunEndFields& end) {
   char text[200];
-  std::snprintf(text, sizeof text, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n", end.sim_end,
-                static_cast<unsigned long long>(end.steps_executed), end.wall_s,
+  std::snprintf(text, sizeof text, "time     sim end %.1f s, %llu steps executed, wall %.2f s%s\n",
+                end.sim_end, static_cast<unsigned long long>(end.steps_executed), end.wall_s,
                 end.reached_time_limit ? " (stopped at time.limit)" : "");
   std::string lines = text;
   if (end.schedule_lag) lines += pace_line(*end.schedule_lag);

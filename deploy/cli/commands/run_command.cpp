@@ -177,7 +177,8 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const char* start = tty_ ? "\r" : "";
   const char* end = tty_ ? "" : "\n";
   std::fprintf(stderr, "%s  t = %8.1f s   %s   %6.0f steps/s%s %s", start, s.time,
-               mission_.progress_figures(s.mscr, delivered, generated).c_str(), rate, lag_note(s).c_str(), end);
+               mission_.progress_figures(s.mscr, delivered, generated).c_str(), rate, lag_note(s).c_str(),
+               end);
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
