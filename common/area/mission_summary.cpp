@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/mission/run_end.hpp"
 #include "core/plot/svg_chart.hpp"
+#include "core/step/agent_counters_json.hpp"
 
 namespace covernet::core {
 
@@ -32,26 +34,18 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},
-          {"held", c.held},
-          {"peak_held", c.peak_held},
-          {"transmissions", c.transmissions},
-          {"retransmissions", c.retransmissions},
-          {"lost_transmissions", c.lost_transmissions},
-          {"transport_delayed", c.transport_delayed},
-          {"duplicates_dropped", c.duplicates_dropped},
-          {"expired", c.expired},
-          {"delivered", c.delivered},
-          {"rejected", c.rejected}};
+// summary.json's agents also say what expired and what the transport model delayed.
+nlohmann::json summary_counters_json(const AgentCounters& c) {
+  nlohmann::json j = transfer_counters_json(c);
+  j["transport_delayed"] = c.transport_delayed;
+  j["expired"] = c.expired;
+  return j;
 }
 
 nlohmann::json summary_json(const MissionSummary& s) {
   nlohmann::json agents = nlohmann::json::object();
-  for (const auto& [id, c] : s.agents) agents[id] = counters_json(c);
+  for (const auto& [id, c] : s.agents) agents[id] = summary_counters_json(c);
   nlohmann::json j{{"scenario", s.scenario},
-                   {"mode", s.mode},
-                   {"processes", s.processes},
                    {"generated", s.generated},
                    {"delivered", s.delivered},
                    {"duplicates_dropped", s.duplicates_dropped},
@@ -64,12 +58,8 @@ nlohmann::json summary_json(const MissionSummary& s) {
                    {"t_mscr_0.5", optional_number(s.t_mscr_05)},
                    {"t_mscr_0.85", optional_number(s.t_mscr_085)},
                    {"t_mscr_1.0", optional_number(s.t_mscr_10)},
-                   {"sim_end", s.sim_end},
-                   {"wall_s", s.wall_s},
-                   {"steps_executed", s.steps_executed},
-                   {"reached_time_limit", s.reached_time_limit},
                    {"agents", agents}};
-  if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  add_run_end_json(j, s);
   return j;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <set>
 
+#include "core/step/agent_counters_json.hpp"
+
 namespace covernet::core {
 
 namespace {
@@ -92,22 +94,12 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
   std::uint64_t generated = 0;
   std::uint64_t retransmissions = 0;
   for (const auto& [id, c] : run.agents) {
-    agents[id] = {{"generated", c.generated},
-                  {"held", c.held},
-                  {"peak_held", c.peak_held},
-                  {"transmissions", c.transmissions},
-                  {"retransmissions", c.retransmissions},
-                  {"lost_transmissions", c.lost_transmissions},
-                  {"duplicates_dropped", c.duplicates_dropped},
-                  {"delivered", c.delivered},
-                  {"rejected", c.rejected}};
+    agents[id] = transfer_counters_json(c);
     if (id.rfind("cam", 0) == 0) generated += c.generated;
     retransmissions += c.retransmissions;
   }
   nlohmann::json j{{"scenario", scenario.name},
                    {"kind", "ropeway"},
-                   {"mode", run.mode},
-                   {"processes", run.processes},
                    {"method", scenario.method},
                    {"schedule", scenario.schedule == RopeScheduleKind::dwell ? "dwell" : "patrol"},
                    {"cameras", scenario.camera_count()},
@@ -115,13 +107,9 @@ nlohmann::json ropeway_summary_json(const RopewayScenario& scenario, const nlohm
                    {"observations_made", generated},
                    {"observations_delivered", coverage.at("observations")},
                    {"retransmissions", retransmissions},
-                   {"sim_end", run.sim_end},
-                   {"steps_executed", run.steps_executed},
-                   {"reached_time_limit", run.reached_time_limit},
-                   {"wall_s", run.wall_s},
                    {"coverage", coverage},
                    {"agents", agents}};
-  if (run.schedule_lag) j["schedule_lag"] = to_json(*run.schedule_lag);
+  add_run_end_json(j, run);
   return j;
 }
 

@@ -11,17 +11,15 @@
 #include <map>
 #include <optional>
 
-#include "area/area_mission.hpp"
-#include "area/mission_summary.hpp"
 #include "core/mission/run_end.hpp"
-#include "core/scenario/scenario_error.hpp"
+#include "core/mission/run_folder.hpp"
 #include "core/step/agent_roles.hpp"
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
 #include "exit_codes.hpp"
-#include "launch/area_run_output.hpp"
+#include "kinds/mission_kind_registry.hpp"
 #include "launch/dashboard_options.hpp"
 #include "launch/dashboard_relay.hpp"
 #include "launch/fault_injector.hpp"
@@ -29,9 +27,7 @@
 #include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
 #include "launch/readable_file_check.hpp"
-#include "launch/ropeway_run_output.hpp"
 #include "launch/run_supervisor.hpp"
-#include "launch/scatter_run_output.hpp"
 #include "launch/shm_janitor.hpp"
 #include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
@@ -80,7 +76,7 @@ std::string executable_for(const std::string& role) {
 // Every process the launcher starts shares this machine's DDS port layout
 // (or, with --netns, its namespace subnet). With --no-spawn the agents run
 // wherever the operator put them: that is the way out for a larger mission.
-bool fits_one_host(const RunOptions& o, const LaunchPlan& plan) {
+bool fits_one_host(const RunOptions& o, const core::MissionPlan& plan) {
   if (o.no_spawn) return true;
   const std::string why = too_large_for_one_host(plan.agents.size(), o.netns);
   if (!why.empty()) std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
@@ -89,21 +85,19 @@ bool fits_one_host(const RunOptions& o, const LaunchPlan& plan) {
 
 // Returns 0, or the exit code after saying what in the scenario or the
 // options cannot be run.
-int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::string>& dashboard_args) {
-  try {
-    plan = load_launch_plan(o.scenario);
-  } catch (const core::ScenarioError& e) {
-    std::cerr << "covernet run: " << e.located(o.scenario) << "\n";
-    return kExitBadInput;
-  }
-  if (!fits_one_host(o, plan)) return kExitBadInput;
+int read_launch_plan(const RunOptions& o, std::unique_ptr<const LaunchPlan>& plan,
+                     std::vector<std::string>& dashboard_args) {
+  plan = load_launch_plan(o.scenario, "run");
+  if (!plan) return kExitBadInput;
+  if (!fits_one_host(o, plan->plan())) return kExitBadInput;
   try {
     dashboard_args = ground_station_dashboard_args(o.dashboard);
   } catch (const std::invalid_argument& e) {
     std::cerr << "covernet run: --http " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
+  if (const std::string why = FaultInjector::unsupported(plan->plan().faults, o.mode == "lockstep");
+      !why.empty()) {
     std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
     return kExitBadInput;
   }
@@ -162,12 +156,12 @@ std::string exact_number(double v) {
 // every few seconds.
 class ProgressLine {
  public:
-  ProgressLine(core::MissionKind kind, std::chrono::steady_clock::time_point wall_start)
-      : kind_(kind), wall_start_(wall_start) {}
+  ProgressLine(const LaunchPlan& mission, std::chrono::steady_clock::time_point wall_start)
+      : mission_(mission), wall_start_(wall_start) {}
   void print(const dds::ClockStatus& s);
 
  private:
-  const core::MissionKind kind_;
+  const LaunchPlan& mission_;
   const std::chrono::steady_clock::time_point wall_start_;
   const bool tty_ = isatty(STDERR_FILENO) != 0;
   const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
@@ -186,8 +180,8 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const auto now = std::chrono::steady_clock::now();
   if (now - last_print_ < interval_) return;
   last_print_ = now;
-  unsigned long long generated = 0;
-  unsigned long long delivered = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t delivered = 0;
   for (const auto& [id, c] : s.counters) {
     generated += c.generated;
     delivered += c.delivered;
@@ -196,20 +190,9 @@ void ProgressLine::print(const dds::ClockStatus& s) {
   const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
   const char* start = tty_ ? "\r" : "";
   const char* end = tty_ ? "" : "\n";
-  switch (kind_) {
-    case core::MissionKind::ropeway:  // cameras "generate" observations, the station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   observations delivered %5llu / made %5llu   %6.0f steps/s%s %s",
-                   start, s.time, delivered, generated, rate, lag_note(s).c_str(), end);
-      return;
-    case core::MissionKind::scatter:  // its drones "generate" drops and its station "delivers" them
-      std::fprintf(stderr, "%s  t = %8.1f s   drops recorded %3llu / made %3llu   %6.0f steps/s%s %s", start,
-                   s.time, delivered, generated, rate, lag_note(s).c_str(), end);
-      return;
-    case core::MissionKind::area:
-      break;
-  }
-  std::fprintf(stderr, "%s  t = %8.1f s   MSCR %.4f   delivered %5llu / %5llu   %6.0f steps/s%s %s", start,
-               s.time, s.mscr, delivered, generated, rate, lag_note(s).c_str(), end);
+  std::fprintf(stderr, "%s  t = %8.1f s   %s   %6.0f steps/s%s %s", start, s.time,
+               mission_.progress_figures(s.mscr, delivered, generated).c_str(), rate, lag_note(s).c_str(),
+               end);
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
@@ -243,13 +226,13 @@ struct Launch {
   int write_results(const dds::ClockResult& result) const;
   void print_pace(const dds::ClockResult& result) const;
 
+  const core::MissionPlan& plan() const { return mission->plan(); }
+
   const RunOptions& o;
   const fs::path out;
-  LaunchPlan plan;
+  std::unique_ptr<const LaunchPlan> mission;
   std::vector<std::string> dashboard_args;
   int domain = 0;
-  std::optional<core::AreaMission> mission;
-  std::vector<HostLink> links;
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
   std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
@@ -277,7 +260,7 @@ bool Launch::discovery_by_server() const {
   if (o.discovery != "auto") return o.discovery == "server";
   const char* own_profile = std::getenv(dds::kProfileEnv);
   return !o.netns && !o.no_spawn && (own_profile == nullptr || *own_profile == '\0') &&
-         plan.agents.size() >= kServerDiscoveryFromAgents;
+         plan().agents.size() >= kServerDiscoveryFromAgents;
 }
 
 // Every process of the run (the clock too) inherits the client profile.
@@ -299,13 +282,13 @@ int Launch::open_namespaces() {
     NetnsSessionOptions netns_options;
     netns_options.discovery = discovery_by_server() ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
-    netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
+    netns = std::make_unique<NetnsSession>(plan().agents, plan().links, out, netns_options);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
   }
   if (const int failed = relay_dashboard(); failed != 0) return failed;
-  slow_heartbeat_for_links(o, links);
+  slow_heartbeat_for_links(o, plan().links);
   return 0;
 }
 
@@ -313,7 +296,7 @@ int Launch::open_namespaces() {
 int Launch::relay_dashboard() {
   if (o.dashboard.off) return 0;
   try {
-    relay = relay_into_station(o.dashboard.http, plan.agents, netns->plan(), out);
+    relay = relay_into_station(o.dashboard.http, plan().agents, netns->plan(), out);
     dashboard_args = ground_station_dashboard_args(behind_relay(o.dashboard));
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -328,12 +311,12 @@ int Launch::spawn_agents() {
   // one, the launcher a few); restarts take ids above them, up to the last
   // one that the localhost profile's discovery reaches.
   constexpr unsigned kLastId = kParticipantsPerHost - 1;
-  if (!netns && plan.agents.size() + 8 < kLastId) {
-    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan.agents.size()) + 8, kLastId);
+  if (!netns && plan().agents.size() + 8 < kLastId) {
+    children.fresh_participant_ids_on_restart(static_cast<unsigned>(plan().agents.size()) + 8, kLastId);
   }
   if (o.no_spawn) return 0;
   try {
-    for (const core::AgentSpec& spec : plan.agents) {
+    for (const core::AgentSpec& spec : plan().agents) {
       std::vector<std::string> argv{(bin_dir() / executable_for(spec.role)).string(),
                                     "--scenario",
                                     o.scenario,
@@ -359,9 +342,9 @@ int Launch::spawn_agents() {
 
 dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
   dds::ClockOptions c;
-  for (const core::AgentSpec& spec : plan.agents) c.agents.push_back(spec.id);
-  c.dt = plan.dt;
-  c.limit_step = plan.limit_step;
+  for (const core::AgentSpec& spec : plan().agents) c.agents.push_back(spec.id);
+  c.dt = plan().dt;
+  c.limit_step = plan().limit_step;
   c.skip_idle = !o.every_step;
   c.mode = o.mode == "realtime" ? dds::ClockMode::realtime : dds::ClockMode::lockstep;
   c.rate = o.rate;
@@ -389,11 +372,11 @@ int Launch::run_clock() {
   if (netns) participant_options.profile_file = netns->enter_clock_host();
   ClockBus bus;
   bus.participant = std::make_unique<dds::Participant>(participant_options);
-  FaultInjector faults(plan.faults, plan.dt, o.mode != "realtime", children);
+  FaultInjector faults(plan().faults, plan().dt, o.mode != "realtime", children);
   // 30 s: on a loaded machine discovery alone can take over 15 s.
   RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
   bus.clock = std::make_unique<dds::LockstepClock>(*bus.participant, clock_options(faults, supervisor));
-  ProgressLine line(plan.kind, wall_start);
+  ProgressLine line(*mission, wall_start);
   DashboardAnnouncer dashboard(out, !o.dashboard.off, relay ? relay->url() : "");
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
@@ -447,7 +430,7 @@ void Launch::print_pace(const dds::ClockResult& result) const {
   std::fprintf(stderr,
                "covernet run: all %zu agents ready %.2f s after launch; %.0f steps in %.2f s (%.0f/s), "
                "%.1f agents woken per step\n",
-               plan.agents.size(), startup, steps, stepping, stepping > 0 ? steps / stepping : 0.0,
+               plan().agents.size(), startup, steps, stepping, stepping > 0 ? steps / stepping : 0.0,
                steps > 0 ? static_cast<double>(result.status.agent_steps) / steps : 0.0);
 }
 
@@ -461,29 +444,24 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   end.agents = result.status.counters;
   end.schedule_lag = result.schedule_lag;
-  switch (plan.kind) {
-    case core::MissionKind::scatter:
-      return finish_scatter_run(*plan.scatter, out.string(), end);
-    case core::MissionKind::ropeway:
-      return finish_ropeway_run(*plan.ropeway, out.string(), end);
-    case core::MissionKind::area:
-      break;
+  try {
+    mission->write_run_results(out.string(), end);
+  } catch (const core::StationOutputError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitFailure;
   }
-  return finish_area_run(*plan.area, out.string(), end);
+  return kExitOk;
 }
 
 int Launch::run() {
-  if (const int bad = read_launch_plan(o, plan, dashboard_args); bad != 0) return bad;
+  if (const int bad = read_launch_plan(o, mission, dashboard_args); bad != 0) return bad;
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
   prepare_run_folder();
   catch_interrupts();
-  if (plan.area) mission.emplace(*plan.area);
-  // Only area scenarios have links with impairments; the other kinds' hosts talk over clean links.
-  if (mission) links = mission_host_links(mission->agents(), *plan.area);
   if (const int failed = open_namespaces(); failed != 0) return failed;
-  model_transport = !netns && agents_model_transport(links);
+  model_transport = !netns && agents_model_transport(plan().links);
   wall_start = std::chrono::steady_clock::now();
   if (const int failed = spawn_agents(); failed != 0) return failed;
   if (!o.quiet) {
@@ -498,9 +476,10 @@ int run_mission(const RunOptions& o) { return Launch(o).run(); }
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
+  const std::string kinds = process::mission_kind_names();
   CLI::App* run =
-      app.add_subcommand("run", "Run a mission (area, scatter or ropeway) as one process per agent over DDS");
-  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says area, scatter or ropeway)")
+      app.add_subcommand("run", "Run a mission (" + kinds + ") as one process per agent over DDS");
+  run->add_option("scenario", o->scenario, "Scenario file (YAML; its kind says " + kinds + ")")
       ->required()
       ->check(readable_file());
   run->add_option("--out", o->out, "Run folder to write")->required();

@@ -8,18 +8,6 @@
 
 namespace covernet::cli {
 
-std::vector<HostLink> mission_host_links(const std::vector<core::AgentSpec>& agents,
-                                         const core::AreaScenario& scenario) {
-  std::set<std::string> hosts;
-  for (const core::AgentSpec& a : agents) hosts.insert(a.id);
-  std::vector<HostLink> links;
-  const core::AreaMission mission(scenario);
-  for (const core::AreaLink& l : mission.links()) {
-    if (hosts.count(l.from) && hosts.count(l.to)) links.push_back({l.kind, l.from, l.to, l.spec});
-  }
-  return links;
-}
-
 std::string nft_ruleset(const std::vector<PeerRule>& rules, const std::vector<std::string>& counted) {
   std::ostringstream s;
   // Declaring the table first makes the delete valid when it does not exist
