@@ -4,15 +4,21 @@
 For each size (SNs = area.split squared, GNs = gn.count) it runs `covernet sim`
 and lockstep `covernet run` on the same scenario, checks run == sim (mscr.csv
 byte for byte), and reports: processes, start-up (spawn to every agent ready),
-executed steps/s after start-up, wall time of run and sim, peak RSS per
+executed steps/s after start-up (shutdown included), wall time of run and sim, peak RSS per
 process (mean and max over the agent processes), and CPU per executed step
 (user + system of every process of the run). Writes a Markdown table to stdout
 and an SVG plot (cost against SNs, log-log) to --plot.
 
 Runs everything in a private network namespace (tests/integration/netns_run.sh).
-usage: swarm_cost.py [--build DIR] [--sizes 2:1,4:1,8:1,8:4] [--base SCENARIO] [--plot FILE.svg]
+With --baseline DIR (a build of another commit) each size is run with both
+builds back to back, and the table gets a row per build: compare them as
+ratios within the one script run.
+
+usage: swarm_cost.py [--build DIR] [--baseline DIR] [--sizes 2:1,4:1,8:1,8:4] [--base SCENARIO]
+                     [--plot FILE.svg]
 """
 import argparse
+import datetime
 import json
 import os
 import re
@@ -30,6 +36,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
+    p.add_argument("--baseline", default=None, help="a second build to compare with, run back to back")
     p.add_argument("--sizes", default="2:1,4:1,8:1", help="split:gn_count,... (SNs = split^2)")
     p.add_argument("--base", default=os.path.join(ROOT, "deploy", "scenarios", "area-xy-mobile.yaml"))
     p.add_argument("--limit", type=float, default=None, help="time.limit [s] for every size")
@@ -75,6 +82,21 @@ class RssSampler(threading.Thread):
                     self.peak_kib[pid] = max(self.peak_kib.get(pid, 0), int(hwm.group(1)))
 
 
+def last_ready(logs, launched):
+    """Start-up: from launch to the last agent's "ready" line (every build's agents log it)."""
+    latest = None
+    for name in os.listdir(logs):
+        with open(os.path.join(logs, name), errors="replace") as f:
+            for line in f:
+                m = re.match(r"\[(\d\d:\d\d:\d\d\.\d+)\] \[info\] .*: ready, waiting for the clock", line)
+                if m:
+                    t = datetime.datetime.combine(launched.date(), datetime.datetime.strptime(m.group(1),
+                                                                                            "%H:%M:%S.%f").time())
+                    latest = t if latest is None or t > latest else latest
+                    break
+    return (latest - launched).total_seconds() if latest else float("nan")
+
+
 def children_cpu():
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
@@ -89,6 +111,7 @@ def measure(build, scenario, work, tag):
     sampler = RssSampler()
     sampler.start()
     cpu0 = children_cpu()
+    launched = datetime.datetime.now()
     t0 = time.monotonic()
     run = subprocess.run([covernet, "run", scenario, "--out", run_out, "--no-dashboard"],
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -99,16 +122,17 @@ def measure(build, scenario, work, tag):
     if run.returncode != 0:
         sys.exit("covernet run failed for %s:\n%s" % (tag, run.stderr[-3000:]))
     same = open(os.path.join(sim_out, "mscr.csv"), "rb").read() == open(os.path.join(run_out, "mscr.csv"), "rb").read()
-    pace = re.search(r"all (\d+) agents ready ([0-9.]+) s after launch; (\d+) steps in ([0-9.]+) s", run.stderr)
+    startup = last_ready(os.path.join(run_out, "logs"), launched)
     summary = json.load(open(os.path.join(run_out, "summary.json")))
     steps = summary["steps_executed"]
     peaks = [kib / 1024.0 for kib in sampler.peak_kib.values()]
     lost = run.stderr.count("liveliness")
     return {
         "tag": tag, "processes": summary["processes"] + 1, "run_equals_sim": same,
-        "startup_s": float(pace.group(2)) if pace else float("nan"),
+        "startup_s": startup,
         "steps": steps,
-        "steps_per_s": steps / float(pace.group(4)) if pace and float(pace.group(4)) > 0 else float("nan"),
+        # After start-up, shutdown included: the same measure for every build.
+        "steps_per_s": steps / (run_wall - startup) if run_wall > startup else float("nan"),
         "run_wall_s": run_wall, "sim_wall_s": sim_wall,
         "rss_mean_mib": sum(peaks) / len(peaks) if peaks else float("nan"),
         "rss_max_mib": max(peaks) if peaks else float("nan"),
@@ -119,12 +143,12 @@ def measure(build, scenario, work, tag):
 
 
 def table(rows):
-    out = ["| SNs | GNs | processes | start-up [s] | executed steps | steps/s | run wall [s] | sim wall [s] | run / sim "
+    out = ["| build | SNs | GNs | processes | start-up [s] | executed steps | steps/s | run wall [s] | sim wall [s] | run / sim "
            "| RSS per process mean / max [MiB] | CPU per step [ms] | run == sim | liveliness warnings |",
-           "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|"]
+           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|"]
     for r in rows:
-        out.append("| %d | %d | %d | %.2f | %d | %.0f | %.2f | %.2f | %.0f | %.1f / %.1f | %.2f | %s | %d |" % (
-            r["sns"], r["gns"], r["processes"], r["startup_s"], r["steps"], r["steps_per_s"], r["run_wall_s"],
+        out.append("| %s | %d | %d | %d | %.2f | %d | %.0f | %.2f | %.2f | %.0f | %.1f / %.1f | %.2f | %s | %d |" % (
+            r["build"], r["sns"], r["gns"], r["processes"], r["startup_s"], r["steps"], r["steps_per_s"], r["run_wall_s"],
             r["sim_wall_s"], r["run_wall_s"] / r["sim_wall_s"], r["rss_mean_mib"], r["rss_max_mib"],
             r["cpu_ms_per_step"], "yes" if r["run_equals_sim"] else "NO", r["liveliness_messages"]))
     return "\n".join(out)
@@ -135,7 +159,7 @@ def plot(rows, path):
     import math
     series = [("start-up [s]", "startup_s", "#1f77b4"), ("run wall [s]", "run_wall_s", "#d62728"),
               ("CPU per step [ms]", "cpu_ms_per_step", "#2ca02c"), ("sim wall [s]", "sim_wall_s", "#7f7f7f")]
-    rows = [r for r in rows if r["gns"] == 1] or rows
+    rows = [r for r in rows if r["build"] == "this" and r["gns"] == 1] or rows
     xs = [r["sns"] for r in rows]
     ys = [r[k] for _, k, _ in series for r in rows if r[k] > 0]
     if len(xs) < 2 or not ys:
@@ -179,11 +203,13 @@ def main():
             tag = "%dsn-%dgn" % (split * split, gns)
             scenario = os.path.join(work, tag + ".yaml")
             scenario_for(a.base, split, gns, a.limit, scenario)
-            print("measuring %s ..." % tag, file=sys.stderr, flush=True)
-            r = measure(build, scenario, work, tag)
-            r.update(sns=split * split, gns=gns)
-            rows.append(r)
-            print(json.dumps(r), file=sys.stderr, flush=True)
+            builds = [("this", build)] + ([("baseline", os.path.abspath(a.baseline))] if a.baseline else [])
+            for label, b in builds:
+                print("measuring %s with %s ..." % (tag, label), file=sys.stderr, flush=True)
+                r = measure(b, scenario, work, tag + "-" + label)
+                r.update(sns=split * split, gns=gns, build=label)
+                rows.append(r)
+                print(json.dumps(r), file=sys.stderr, flush=True)
         print(table(rows))
         if a.plot:
             plot(rows, a.plot)
