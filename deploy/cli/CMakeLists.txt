@@ -13,9 +13,11 @@ add_library(covernet_cli_netns STATIC
   netns/netns_session.cpp
   netns/netns_topology.cpp
   netns/packet_loss_rules.cpp
+  netns/planned_host_links.cpp
   launch/child_process.cpp
   launch/dashboard_relay.cpp
   launch/fault_injector.cpp
+  launch/host_plan.cpp
   launch/local_discovery_server.cpp
   launch/one_host_limit.cpp
   launch/process_group.cpp
@@ -23,7 +25,7 @@ add_library(covernet_cli_netns STATIC
   launch/system_tool.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(covernet_cli_netns PUBLIC covernet_area)
+target_link_libraries(covernet_cli_netns PUBLIC covernet_area yaml-cpp)
 covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet

@@ -28,9 +28,11 @@ add_executable(covernet_cli_netns_tests
   netns/test_link_heartbeat.cpp
   netns/test_netns_plan.cpp
   netns/test_packet_loss_rules.cpp
+  netns/test_planned_host_links.cpp
   launch/test_dashboard_relay.cpp
   launch/test_child_process.cpp
   launch/test_fault_injector.cpp
+  launch/test_host_plan.cpp
   launch/test_one_host_limit.cpp
   launch/test_process_group.cpp
   launch/test_run_supervisor.cpp

@@ -25,6 +25,7 @@
 #include "launch/dashboard_options.hpp"
 #include "launch/dashboard_relay.hpp"
 #include "launch/fault_injector.hpp"
+#include "launch/host_plan.hpp"
 #include "launch/launch_plan.hpp"
 #include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
@@ -60,6 +61,7 @@ struct RunOptions {
   bool netns = false;
   bool no_spawn = false;
   std::string discovery = "auto";
+  std::string hosts;  // --hosts: a host plan file (launch/host_plan.hpp)
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -81,7 +83,7 @@ std::string executable_for(const std::string& role) {
 // (or, with --netns, its namespace subnet). With --no-spawn the agents run
 // wherever the operator put them: that is the way out for a larger mission.
 bool fits_one_host(const RunOptions& o, const LaunchPlan& plan) {
-  if (o.no_spawn) return true;
+  if (o.no_spawn || !o.hosts.empty()) return true;  // a host plan checks each of its hosts instead
   const std::string why = too_large_for_one_host(plan.agents.size(), o.netns);
   if (!why.empty()) std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
   return why.empty();
@@ -105,6 +107,19 @@ int read_launch_plan(const RunOptions& o, LaunchPlan& plan, std::vector<std::str
   }
   if (const std::string why = FaultInjector::unsupported(plan.faults, o.mode == "lockstep"); !why.empty()) {
     std::cerr << "covernet run: " << o.scenario << ": " << why << "\n";
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+// --hosts: which process runs on which host, each host within the one-host
+// limit (with its share of the clock and, unless peers are asked for, the Discovery Server).
+int read_host_plan(const RunOptions& o, const LaunchPlan& plan, std::optional<HostPlan>& hosts) {
+  if (o.hosts.empty()) return 0;
+  try {
+    hosts = load_host_plan(o.hosts, plan.agents, o.discovery != "peers");
+  } catch (const HostPlanError& e) {
+    std::cerr << "covernet run: --hosts " << e.what() << "\n";
     return kExitBadInput;
   }
   return 0;
@@ -249,6 +264,7 @@ struct Launch {
   std::vector<std::string> dashboard_args;
   int domain = 0;
   std::optional<core::AreaMission> mission;
+  std::optional<HostPlan> hosts;
   std::vector<HostLink> links;
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
@@ -275,6 +291,7 @@ void Launch::prepare_run_folder() const {
 // namespaces have their own profiles) keep peers unless asked.
 bool Launch::discovery_by_server() const {
   if (o.discovery != "auto") return o.discovery == "server";
+  if (hosts) return true;  // a host holds up to 120 participants: peers would probe all their ports
   const char* own_profile = std::getenv(dds::kProfileEnv);
   return !o.netns && !o.no_spawn && (own_profile == nullptr || *own_profile == '\0') &&
          plan.agents.size() >= kServerDiscoveryFromAgents;
@@ -299,6 +316,7 @@ int Launch::open_namespaces() {
     NetnsSessionOptions netns_options;
     netns_options.discovery = discovery_by_server() ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
+    netns_options.hosts = hosts;
     netns = std::make_unique<NetnsSession>(plan.agents, links, out, netns_options);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -474,6 +492,7 @@ int Launch::write_results(const dds::ClockResult& result) const {
 
 int Launch::run() {
   if (const int bad = read_launch_plan(o, plan, dashboard_args); bad != 0) return bad;
+  if (const int bad = read_host_plan(o, plan, hosts); bad != 0) return bad;
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
@@ -519,6 +538,11 @@ void register_run_command(CLI::App& app, int& exit_code) {
   run->add_flag("--netns", o->netns,
                 "Every process in its own network namespace, joined by veths to a bridge (needs root); "
                 "applies the links' packet_loss, bandwidth and outages to real packets");
+  run->add_option("--hosts", o->hosts,
+                  "With --netns: a host plan (YAML, docs/deploy.md \"Host plans\") placing the agents and "
+                  "the clock on hosts: one namespace per host instead of per process")
+      ->check(readable_file())
+      ->needs("--netns");
   run->add_option("--discovery", o->discovery,
                   "DDS discovery by initial peers or through a Discovery Server (on this host, or with "
                   "--netns in the ground station's namespace); auto (default): a server from " +
@@ -529,6 +553,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                 "Start no agent processes, only the clock: the agents run elsewhere (other machines, "
                 "systemd units; see docs/deploy.md). --out must be the ground station's --run-dir")
       ->excludes("--netns")
+      ->excludes("--hosts")
       ->excludes("--restart");
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");

@@ -35,9 +35,9 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
     << "        <type>UDPv4</type>\n"
     << "        <interfaceWhiteList><address>" << o.own_address
     << "</address></interfaceWhiteList>\n"
-    // One participant per host; a restarted process may get id 1 while the
-    // old one's ports linger.
-    << "        <maxInitialPeersRange>4</maxInitialPeersRange>\n"
+    // One participant per host, unless a host plan says otherwise; a
+    // restarted process may get the next id while the old one's ports linger.
+    << "        <maxInitialPeersRange>" << o.max_initial_peers_range << "</maxInitialPeersRange>\n"
     << "      </transport_descriptor>\n"
     << "    </transport_descriptors>\n"
     << "    <participant profile_name=\"covernet_participant\" is_default_profile=\"true\">\n"

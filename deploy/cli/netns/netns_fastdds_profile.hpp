@@ -25,6 +25,9 @@ struct NetnsProfileOptions {
   // announcement period keeps a lossy peer from being declared gone.
   int lease_duration_s = 60;
   int announcement_period_s = 1;
+  // Participant ids initial peers reach on each address: a few for one
+  // process per host, the one-host limit's ids when a host plan puts many on one.
+  int max_initial_peers_range = 4;
 };
 
 // The XML text, defining participant profile covernet_participant.

@@ -9,6 +9,7 @@ const NetnsHost& NetnsPlan::host(const std::string& name) const {
   for (const NetnsHost& h : hosts) {
     if (h.name == name) return h;
   }
+  if (const auto it = placed.find(name); it != placed.end() && it->second != name) return host(it->second);
   throw std::out_of_range("no host " + name + " in the network plan");
 }
 
@@ -63,9 +64,14 @@ std::string format_ipv4(std::uint32_t a) {
 }
 
 NetnsPlan plan_netns(int run_id, const std::vector<std::string>& agents, const std::string& subnet) {
-  const Ipv4Subnet net = parse_subnet(subnet);
   std::vector<std::string> names{kClockHost};
   names.insert(names.end(), agents.begin(), agents.end());
+  return plan_netns_hosts(run_id, names, {}, subnet);
+}
+
+NetnsPlan plan_netns_hosts(int run_id, const std::vector<std::string>& names,
+                           const std::map<std::string, std::string>& placed, const std::string& subnet) {
+  const Ipv4Subnet net = parse_subnet(subnet);
   // The network and broadcast addresses are not hosts.
   if (names.size() + 2 > net.size()) {
     throw std::invalid_argument("subnet " + subnet + " has room for " + std::to_string(net.size() - 2) +
@@ -90,6 +96,10 @@ NetnsPlan plan_netns(int run_id, const std::vector<std::string>& agents, const s
     h.address = format_ipv4(net.network + static_cast<std::uint32_t>(i) + 1);
     plan.hosts.push_back(h);
   }
+  for (const auto& [agent, host] : placed) {
+    if (seen.count(host) == 0) throw std::invalid_argument(agent + " is placed on host " + host + ", which is not in the network plan");
+  }
+  plan.placed = placed;
   return plan;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The layout of a `covernet run --netns` network: one network namespace per
-// process ("host") plus one holding the bridge, their names (all carrying a
+// process ("host"), or per host of a host plan (--hosts), plus one holding the bridge, their names (all carrying a
 // run-specific prefix, so leftovers of a crashed run can be found) and the
 // hosts' addresses. Pure: computing the plan touches nothing.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,8 +34,11 @@ struct NetnsPlan {
   std::string host_interface = "eth0";  // the host end of each veth, inside the host's namespace
   int prefix_length = 24;
   std::vector<NetnsHost> hosts;  // kClockHost first, then the agents in the order given
+  // With a host plan: agent id -> the host it runs on (the clock's under kClockHost).
+  std::map<std::string, std::string> placed;
 
-  const NetnsHost& host(const std::string& name) const;  // throws std::out_of_range
+  // A host by its name, or by an agent placed on it; throws std::out_of_range.
+  const NetnsHost& host(const std::string& name) const;
   std::string cidr(const NetnsHost& h) const { return h.address + "/" + std::to_string(prefix_length); }
 };
 
@@ -53,6 +57,13 @@ std::string format_ipv4(std::uint32_t address);
 // std::invalid_argument if the subnet has too few addresses or a name repeats.
 NetnsPlan plan_netns(int run_id, const std::vector<std::string>& agents,
                      const std::string& subnet = kNetnsSubnet);
+
+// A host plan's network: one namespace per host (named as given, in order),
+// with `placed` (agent id -> host, the clock under kClockHost) saying who runs
+// where. Throws as plan_netns, and if a placement names no host of the list.
+NetnsPlan plan_netns_hosts(int run_id, const std::vector<std::string>& hosts,
+                           const std::map<std::string, std::string>& placed,
+                           const std::string& subnet = kNetnsSubnet);
 
 // The launcher pid in a namespace name made by plan_netns, or nullopt if the
 // name is not one of ours.

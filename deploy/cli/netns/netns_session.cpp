@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "core/step/agent_roles.hpp"
+#include "launch/one_host_limit.hpp"
 #include "launch/system_tool.hpp"
+#include "netns/planned_host_links.hpp"
 
 namespace covernet::cli {
 
@@ -18,6 +20,17 @@ int outage_at(const core::LinkSpec& spec, double t) {
     if (spec.outages[i].start <= t && t < spec.outages[i].end) return static_cast<int>(i);
   }
   return -1;
+}
+
+// One namespace per process, or per host of the plan.
+NetnsPlan plan_network(const std::vector<std::string>& agents, const std::optional<HostPlan>& hosts) {
+  const int run_id = static_cast<int>(getpid());
+  if (!hosts) return plan_netns(run_id, agents);
+  std::vector<std::string> names;
+  for (const PlannedHost& h : hosts->hosts) names.push_back(h.name);
+  std::map<std::string, std::string> placed = hosts->host_of;
+  placed[kClockHost] = hosts->clock_host;
+  return plan_netns_hosts(run_id, names, placed);
 }
 
 }  // namespace
@@ -37,16 +50,23 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
     agents.push_back(a.id);
     if (a.role == core::kGroundStationRole) ground_station = a.id;
   }
-  NetnsPlan plan = plan_netns(static_cast<int>(getpid()), agents);
+  NetnsPlan plan;
+  try {
+    plan = plan_network(agents, options_.hosts);
+    if (options_.hosts) links_ = links_between_hosts(links_, options_.hosts->host_of);
+  } catch (const std::invalid_argument& e) {
+    throw NetnsError(e.what());
+  }
   for (const NetnsHost& h : plan.hosts) address_of_[h.name] = h.address;
 
   // Profiles first: writing files can fail without anything to undo.
   fs::create_directories(run_dir_ / "netns");
   NetnsProfileOptions profile;
   profile.discovery = options_.discovery;
+  if (options_.hosts) profile.max_initial_peers_range = static_cast<int>(kParticipantsPerHost);
   for (const NetnsHost& h : plan.hosts) profile.peer_addresses.push_back(h.address);
   if (options_.discovery == NetnsDiscovery::server) {
-    profile.server_address = address_of_.at(ground_station);
+    profile.server_address = plan.host(ground_station).address;
     std::ofstream(run_dir_ / "netns" / "discovery-server.xml")
         << netns_discovery_server_profile(profile.server_address);
   }
@@ -79,8 +99,9 @@ NetnsSession::~NetnsSession() {
   topology_.reset();
 }
 
-fs::path NetnsSession::profile_of(const std::string& host) const {
-  return fs::absolute(run_dir_ / "netns" / (host + ".xml"));
+// `who`: a host, or a process placed on one (all processes of a host share its profile).
+fs::path NetnsSession::profile_of(const std::string& who) const {
+  return fs::absolute(run_dir_ / "netns" / (topology_->plan().host(who).name + ".xml"));
 }
 
 std::vector<std::string> NetnsSession::command_for(const std::string& agent,

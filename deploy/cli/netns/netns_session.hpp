@@ -1,6 +1,7 @@
 #pragma once
 // Everything `covernet run --netns` adds to a run: the topology (one
-// namespace per process, the launcher's clock in its own), a generated Fast
+// namespace per process, the launcher's clock in its own; or one per host of
+// a host plan), a generated Fast
 // DDS profile per host in <run>/netns/, the optional Discovery Server in the
 // ground station's namespace, and the scenario's real-link impairments kept
 // up to date as sim time advances. Destroying it removes all of it.
@@ -8,11 +9,13 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/dashboard/link_packets.hpp"
 #include "core/mission/agent_spec.hpp"
+#include "launch/host_plan.hpp"
 #include "launch/process_group.hpp"
 #include "netns/netns_fastdds_profile.hpp"
 #include "netns/netns_topology.hpp"
@@ -27,6 +30,10 @@ struct NetnsSessionOptions {
   // wall time (the barrier would otherwise wait forever for a message held
   // behind it, and sim time could never reach the outage's end).
   std::chrono::milliseconds lockstep_outage_cap{1500};
+  // --hosts: one namespace per host of the plan, holding all of its
+  // processes (and the clock on the plan's clock host), instead of one per
+  // process; links' impairments then apply between hosts (planned_host_links.hpp).
+  std::optional<HostPlan> hosts;
 };
 
 class NetnsSession {

@@ -39,6 +39,17 @@ TEST(NetnsPlan, RefusesTooSmallSubnetsAndRepeatedNames) {
   EXPECT_THROW(plan_netns(1, {"switch"}), std::invalid_argument);
 }
 
+TEST(NetnsPlan, AHostPlanGetsOneNamespacePerHostAndFindsHostsByTheirAgents) {
+  const NetnsPlan p = plan_netns_hosts(42, {"m0", "m1"}, {{"sn0", "m1"}, {"ground_station", "m0"}, {"clock", "m0"}});
+  ASSERT_EQ(p.hosts.size(), 2u);
+  EXPECT_EQ(p.hosts[0].netns, "covernet-42-m0");
+  EXPECT_EQ(p.hosts[1].address, "10.77.0.2");
+  EXPECT_EQ(p.host("sn0").name, "m1");
+  EXPECT_EQ(p.host(kClockHost).netns, "covernet-42-m0");
+  EXPECT_THROW(p.host("sn1"), std::out_of_range);
+  EXPECT_THROW(plan_netns_hosts(42, {"m0"}, {{"sn0", "m9"}}), std::invalid_argument);
+}
+
 TEST(NetnsPlan, ParsesSubnetsAndRejectsBadOnes) {
   const Ipv4Subnet s = parse_subnet("10.77.0.0/24");
   EXPECT_TRUE(s.contains(0x0A4D0005));   // 10.77.0.5
