@@ -165,6 +165,24 @@ add_test(NAME deploy_several_hosts
           ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
 set_tests_properties(deploy_several_hosts PROPERTIES LABELS "dds;integration;netns" TIMEOUT 180 RUN_SERIAL TRUE)
 
+# The multi-host drill (docs/deploy.md "Host plans"): `covernet run --netns
+# --hosts` places the processes on four namespace "machines" of a host plan,
+# with a Discovery Server; run == sim, every report delivered once, nothing left.
+# CI-sized: 64 SNs and 4 GNs (70 agents); the 256-SN mission (262 processes)
+# runs too long for CI's budget on two cores (label `long`, docs/testing.md).
+add_test(NAME hosts_plan_64sn
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/hosts_plan_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-swarm-64sn-4gn.yaml
+          ${AREA_SCENARIOS}/hosts-4-machines-64sn.yaml ${AREA_SCENARIOS}/large-split16.yaml)
+set_tests_properties(hosts_plan_64sn PROPERTIES LABELS "dds;integration;netns" TIMEOUT 240 RUN_SERIAL TRUE)
+add_test(NAME hosts_plan_256sn
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/hosts_plan_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/swarm-256sn-4gn.yaml ${AREA_SCENARIOS}/hosts-4-machines-256sn.yaml)
+set_tests_properties(hosts_plan_256sn PROPERTIES LABELS "dds;integration;netns;long" TIMEOUT 1200 RUN_SERIAL TRUE)
+if(COVERNET_SANITIZE)
+  set_tests_properties(hosts_plan_64sn hosts_plan_256sn PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
+
 # `covernet run` killed with SIGKILL mid-mission: no agent (nor, with --netns,
 # the Discovery Server, nor any process in the run's namespaces) outlives it.
 add_test(NAME run_launcher_killed
