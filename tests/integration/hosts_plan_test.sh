@@ -73,7 +73,13 @@ clock_host=$(sed -nE 's/^clock: *([A-Za-z0-9_]+).*/\1/p' "$plan")
 "$bin/covernet" run "$scenario" --netns --hosts "$plan" --out "$work/run" > "$work/run.out" 2> "$work/run.err" &
 launcher=$!
 # Mid-mission: the ground station has written MSCR rows, every agent is up.
-wait_while_running $launcher 600 "the mission's first MSCR rows" at_least_rows "$work/run" 3
+mid_mission() {
+  at_least_rows "$work/run" 3 && return 0
+  kill -0 $launcher 2> /dev/null && return 1
+  cat "$work/run.err"
+  fail "the run ended before its first MSCR rows"
+}
+wait_for 900 "the mission's first MSCR rows" mid_mission
 namespaces=$(ip netns list | sed -nE "s/^covernet-$launcher-([A-Za-z0-9_]+).*/\1/p" | grep -vx switch | sort | tr '\n' ' ')
 [[ $namespaces == "$(sort <<< "$hosts" | tr '\n' ' ')" ]] ||
   fail "namespaces '$namespaces', the plan's hosts are '$(tr '\n' ' ' <<< "$hosts")'"

@@ -148,11 +148,9 @@ void check_everyone_placed(const Mission& m, const HostPlan& plan) {
 
 void check_host_sizes(const HostPlan& plan, const std::string& server_host) {
   for (const PlannedHost& h : plan.hosts) {
-    const std::size_t participants =
-        h.agents.size() + (h.name == plan.clock_host ? 1 : 0) + (h.name == server_host ? 1 : 0);
-    if (const std::string why = host_over_limit(h.name, participants, h.agents.size()); !why.empty()) {
-      throw HostPlanError(why);
-    }
+    const std::string why =
+        host_over_limit(h.name, h.agents.size(), h.name == plan.clock_host, h.name == server_host);
+    if (!why.empty()) throw HostPlanError(why);
   }
 }
 

@@ -27,12 +27,15 @@ std::string too_large_for_one_host(std::size_t agents, bool netns) {
          "only the clock here with `covernet run --no-spawn`, see docs/deploy.md (\"Several machines\")";
 }
 
-std::string host_over_limit(const std::string& host, std::size_t participants, std::size_t agents) {
+std::string host_over_limit(const std::string& host, std::size_t agents, bool clock, bool discovery_server) {
+  const std::size_t participants = agents + (clock ? 1 : 0) + (discovery_server ? 1 : 0);
   if (participants <= kParticipantsPerHost) return "";
-  return "host " + host + " runs " + std::to_string(participants) + " DDS participants (" +
-         std::to_string(agents) + " agents" + (participants > agents ? " and the launcher's" : "") +
-         (participants > agents ? " clock or Discovery Server" : "") + "), more than the " +
-         std::to_string(kParticipantsPerHost) + " one host runs (participant ids 0-" +
+  std::string parts = std::to_string(agents) + " agents";
+  if (clock && discovery_server) parts += ", the launcher's clock and the Discovery Server";
+  else if (clock) parts += " and the launcher's clock";
+  else if (discovery_server) parts += " and the Discovery Server";
+  return "host " + host + " runs " + std::to_string(participants) + " DDS participants (" + parts +
+         "), more than the " + std::to_string(kParticipantsPerHost) + " one host runs (participant ids 0-" +
          std::to_string(kParticipantsPerHost - 1) + " of Fast DDS's port layout); move agents to another host";
 }
 

@@ -28,9 +28,9 @@ std::size_t one_host_limit(bool netns);
 // Discovery Server and `covernet run --no-spawn`, docs/deploy.md).
 std::string too_large_for_one_host(std::size_t agents, bool netns);
 
-// With a host plan (--hosts), each host of it must fit on its own: "" if
-// `participants` (its agents, and the clock or Discovery Server if they run
-// there) fit in one host's participant ids, else the refusal naming the host and the count.
-std::string host_over_limit(const std::string& host, std::size_t participants, std::size_t agents);
+// With a host plan (--hosts), each host of it must fit on its own: "" if its
+// `agents`, with the launcher's clock and the Discovery Server if they run
+// there, fit in one host's participant ids, else the refusal naming the host and the count.
+std::string host_over_limit(const std::string& host, std::size_t agents, bool clock, bool discovery_server);
 
 }  // namespace covernet::cli

@@ -93,12 +93,13 @@ TEST(HostPlan, AHostOverTheOneHostLimitIsNamedWithItsCount) {
   EXPECT_THAT(error_of("clock: big\nhosts:\n  - {name: big, roles: [sn]}\n"
                        "  - {name: rest, roles: [gn, gateway, ground_station]}\n",
                        mission(120)),
-              HasSubstr("host big runs 121 DDS participants (120 agents and the launcher's clock or "
-                        "Discovery Server), more than the 120 one host runs"));
+              HasSubstr("host big runs 121 DDS participants (120 agents and the launcher's clock), more "
+                        "than the 120 one host runs"));
   // The ground station's host also holds the Discovery Server and (by default) the clock.
   const std::string two_extra = "hosts:\n  - {name: m0, roles: [sn, gn, gateway, ground_station]}\n";
   EXPECT_NO_THROW(parse(two_extra, mission(115)));
-  EXPECT_THAT(error_of(two_extra, mission(116)), HasSubstr("host m0 runs 121 DDS participants (119 agents"));
+  EXPECT_THAT(error_of(two_extra, mission(116)), HasSubstr("host m0 runs 121 DDS participants (119 agents, the launcher's clock and the "
+                                                         "Discovery Server)"));
   EXPECT_NO_THROW(parse(two_extra, mission(116), /*server=*/false));
 }
 

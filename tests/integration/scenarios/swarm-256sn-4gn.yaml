@@ -1,5 +1,5 @@
 # 256 SNs (16 x 16 sub-areas of 64 m) and four GNs, gateway and ground
-# station: 262 processes with the clock, more than one host's DDS port layout
+# station: 262 agents, 263 processes with the clock, more than one host's DDS port layout
 # holds. The multi-host drill (hosts_plan_test.sh) runs it over four
 # namespace "machines" (hosts-4-machines-256sn.yaml); `covernet sim` is its reference.
 name: swarm-256sn-4gn
