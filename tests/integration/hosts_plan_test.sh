@@ -72,6 +72,7 @@ clock_host=$(sed -nE 's/^clock: *([A-Za-z0-9_]+).*/\1/p' "$plan")
 [[ -n $clock_host ]] || clock_host=$(head -n 1 <<< "$hosts")  # the ground station's host, first in our plans
 "$bin/covernet" run "$scenario" --netns --hosts "$plan" --out "$work/run" > "$work/run.out" 2> "$work/run.err" &
 launcher=$!
+trap 'kill $launcher 2> /dev/null || true; rm -rf "$work"' EXIT  # a failed check stops the mission too
 # Mid-mission: the ground station has written MSCR rows, every agent is up.
 mid_mission() {
   at_least_rows "$work/run" 3 && return 0

@@ -146,11 +146,13 @@ void catch_interrupts() { g_interrupted = &process::install_stop_signal({SIGINT,
 // the heartbeats and their acknowledgements alone overrun a 20 kB/s policer
 // (see link_heartbeat.hpp). Set before any participant, and inherited by the children.
 void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& links) {
-  const std::uint32_t ms = heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs);
+  const std::uint32_t ms = std::max(heartbeat_ms_for_links(links, dds::kDefaultHeartbeatMs),
+                                    o.hosts.empty() ? dds::kDefaultHeartbeatMs : kHostPlanHeartbeatMs);
   if (ms == dds::kDefaultHeartbeatMs) return;
   setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
   if (!o.quiet)
-    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (the links' smallest bandwidth cap)\n", ms);
+    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
+                 ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
 }
 
 // Without real links the agents model the transport's loss and bandwidth

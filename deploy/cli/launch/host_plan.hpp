@@ -5,6 +5,7 @@
 // once, no unknown agent, and every host within the one-host participant limit.
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,10 @@ struct HostPlan {
 
   const std::string& host_of_agent(const std::string& agent) const { return host_of.at(agent); }
 };
+
+// DDS heartbeat period for a run with a host plan: with 10 ms, the clock's
+// 262 tick writers and the replies to their heartbeats alone flooded its host's sockets.
+inline constexpr std::uint32_t kHostPlanHeartbeatMs = 50;
 
 // Parses the YAML text of a plan (`file` names it in errors) against the
 // mission's agents. `discovery_server`: the run starts a Discovery Server in

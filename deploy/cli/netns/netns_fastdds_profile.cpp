@@ -13,6 +13,12 @@ std::string udp_locator(const std::string& address, int port = 0) {
   return s + "</udpv4></locator>";
 }
 
+std::string socket_buffers(int bytes) {
+  if (bytes <= 0) return "";
+  return "        <sendBufferSize>" + std::to_string(bytes) + "</sendBufferSize>\n        <receiveBufferSize>" +
+         std::to_string(bytes) + "</receiveBufferSize>\n";
+}
+
 }  // namespace
 
 std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
@@ -35,6 +41,7 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
     << "        <type>UDPv4</type>\n"
     << "        <interfaceWhiteList><address>" << o.own_address
     << "</address></interfaceWhiteList>\n"
+    << socket_buffers(o.socket_buffer_bytes)
     // One participant per host, unless a host plan says otherwise; a
     // restarted process may get the next id while the old one's ports linger.
     << "        <maxInitialPeersRange>" << o.max_initial_peers_range << "</maxInitialPeersRange>\n"
@@ -76,7 +83,7 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
   return x.str();
 }
 
-std::string netns_discovery_server_profile(const std::string& address) {
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes) {
   if (address.empty()) throw std::invalid_argument("discovery server profile: no address");
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -88,6 +95,7 @@ std::string netns_discovery_server_profile(const std::string& address) {
     << "        <transport_id>covernet_udp_server</transport_id>\n"
     << "        <type>UDPv4</type>\n"
     << "        <interfaceWhiteList><address>" << address << "</address></interfaceWhiteList>\n"
+    << socket_buffers(socket_buffer_bytes)
     << "      </transport_descriptor>\n"
     << "    </transport_descriptors>\n"
     << "    <participant profile_name=\"covernet_discovery_server\" is_default_profile=\"true\">\n"

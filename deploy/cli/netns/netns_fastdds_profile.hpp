@@ -28,7 +28,14 @@ struct NetnsProfileOptions {
   // Participant ids initial peers reach on each address: a few for one
   // process per host, the one-host limit's ids when a host plan puts many on one.
   int max_initial_peers_range = 4;
+  // SO_SNDBUF / SO_RCVBUF of the UDP sockets, 0: Fast DDS's default. A host
+  // of many processes needs more: with 70 on one, the clock's, the ground
+  // station's and the Discovery Server's sockets overflowed by the hundred thousand.
+  int socket_buffer_bytes = 0;
 };
+
+// The socket buffers of the hosts of a host plan (the kernel caps them at net.core.rmem_max / wmem_max).
+inline constexpr int kPlannedHostSocketBufferBytes = 4 << 20;
 
 // The XML text, defining participant profile covernet_participant.
 std::string netns_fastdds_profile(const NetnsProfileOptions& options);
@@ -38,6 +45,6 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& options);
 // Without it the tool adds shared memory and loopback, and a client in the
 // same namespace (the ground station) is answered on 127.0.0.1, where it does
 // not listen.
-std::string netns_discovery_server_profile(const std::string& address);
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes = 0);
 
 }  // namespace covernet::cli
