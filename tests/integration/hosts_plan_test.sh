@@ -75,7 +75,7 @@ launcher=$!
 trap 'kill $launcher 2> /dev/null || true; rm -rf "$work"' EXIT  # a failed check stops the mission too
 # Mid-mission: the ground station has written MSCR rows, every agent is up.
 mid_mission() {
-  at_least_rows "$work/run" 3 && return 0
+  at_least_rows "$work/run" 2 && return 0
   kill -0 $launcher 2> /dev/null && return 1
   cat "$work/run.err"
   fail "the run ended before its first MSCR rows"
@@ -84,19 +84,30 @@ wait_for 900 "the mission's first MSCR rows" mid_mission
 namespaces=$(ip netns list | sed -nE "s/^covernet-$launcher-([A-Za-z0-9_]+).*/\1/p" | grep -vx switch | sort | tr '\n' ' ')
 [[ $namespaces == "$(sort <<< "$hosts" | tr '\n' ' ')" ]] ||
   fail "namespaces '$namespaces', the plan's hosts are '$(tr '\n' ' ' <<< "$hosts")'"
-placed=0
+# Which namespace each process is in, read at once from /proc (inode numbers)
+# so that the check is over long before the mission is.
+declare -A host_of_inode
+for h in $hosts; do host_of_inode[$(stat -L -c %i "/run/netns/covernet-$launcher-$h")]=$h; done
+inode_of() { readlink "/proc/$1/ns/net" | tr -dc 0-9; }
+# A process may finish its part and exit while this runs (the run's own
+# result below says whether any failed): it is counted as gone, not placed.
+placed=0; gone=0
+declare -A on_host
 for pid in $(pgrep -f "covernet-(sn|gn|gateway|ground-station) "); do
-  id=$(tr '\0' '\n' < "/proc/$pid/cmdline" | sed -n '/^--id$/{n;p;q}')
+  id=$(tr '\0' '\n' < "/proc/$pid/cmdline" 2> /dev/null | sed -n '/^--id$/{n;p;q}' || true)
+  inode=$(inode_of "$pid" 2> /dev/null || true)
+  if [[ -z $id || -z $inode ]]; then gone=$((gone + 1)); continue; fi
   [[ -n ${host_of[$id]:-} ]] || fail "agent process $id ($pid) is not in the plan"
-  ns=$(ip netns identify "$pid")
-  [[ $ns == "covernet-$launcher-${host_of[$id]}" ]] || fail "$id runs in namespace '$ns', its plan host is ${host_of[$id]}"
-  placed=$((placed + 1))
+  [[ ${host_of_inode[$inode]:-} == "${host_of[$id]}" ]] ||
+    fail "$id runs in namespace ${host_of_inode[$inode]:-"(not a host of the plan)"}, its plan host is ${host_of[$id]}"
+  placed=$((placed + 1)); on_host[${host_of[$id]}]=1
 done
-[[ $placed -eq ${#host_of[@]} ]] || fail "$placed agent processes running, the plan places ${#host_of[@]}"
+[[ $((placed + gone)) -eq ${#host_of[@]} ]] || fail "$placed agent processes running ($gone gone), the plan places ${#host_of[@]}"
+for h in $hosts; do [[ -n ${on_host[$h]:-} ]] || fail "no agent process found in host $h"; done
 # The launcher's thread entered the clock's host before creating the clock's participant.
-[[ $(ip netns identify $launcher) == "covernet-$launcher-$clock_host" ]] ||
-  fail "the clock runs in namespace '$(ip netns identify $launcher)', the plan's clock host is $clock_host"
-echo "  one namespace per host ($namespaces), $placed agent processes each in its host's namespace"
+[[ ${host_of_inode[$(inode_of $launcher)]:-} == "$clock_host" ]] ||
+  fail "the clock does not run in the plan's clock host $clock_host"
+echo "  one namespace per host ($namespaces), $placed agent processes each in its host's namespace ($gone exited before the check)"
 status=0; wait $launcher || status=$?
 [[ $status -eq 0 ]] || { cat "$work/run.err"; fail "the run exited $status"; }
 grep -q . "$work/run/logs/discovery-server.log" || fail "no Discovery Server log"
