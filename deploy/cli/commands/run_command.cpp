@@ -377,8 +377,14 @@ int Launch::spawn_agents() {
   return 0;
 }
 
+// How long the clock waits for every agent to report ready: 60 s, and for
+// large missions 0.75 s per agent (262 agents on two loaded cores were not
+// all ready after 60 s, though every one of them started).
+double ready_timeout_s(std::size_t agents) { return std::max(60.0, 0.75 * static_cast<double>(agents)); }
+
 dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
   dds::ClockOptions c;
+  c.ready_timeout_s = ready_timeout_s(plan.agents.size());
   for (const core::AgentSpec& spec : plan.agents) c.agents.push_back(spec.id);
   c.dt = plan.dt;
   c.limit_step = plan.limit_step;
