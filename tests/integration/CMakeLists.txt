@@ -104,15 +104,11 @@ add_test(NAME fault_run_realtime_freeze
 add_test(NAME fault_run_outage
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh outage ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-outage.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
-<<<<<<< HEAD
 # 64 SNs, 67 processes: the largest mission of the CI (run == sim, every report delivered once).
 add_test(NAME swarm_run_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh swarm ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/swarm-64sn.yaml)
-set(AREA_RUN_TESTS area_run_equals_sim swarm_run_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
-=======
-set(AREA_RUN_TESTS area_run_equals_sim area_run_gn_count_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
->>>>>>> gncount
+set(AREA_RUN_TESTS area_run_equals_sim area_run_gn_count_equals_sim swarm_run_equals_sim area_run_realtime area_run_transport_model area_run_child_dies area_run_restart
     fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
     realtime_run_ends realtime_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
