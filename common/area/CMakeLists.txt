@@ -18,6 +18,7 @@ covernet_layer(NAME covernet_area DIR area
     ground_station_agent.cpp
     mission_summary.cpp
     peer_tracker.cpp
+    report_plausibility.cpp
     sensing_plan.cpp
     sensing_uav_agent.cpp
   DEPS covernet_step covernet_dtn covernet_geometry covernet_lockstep covernet_mission covernet_mscr covernet_plot covernet_relay covernet_scenario covernet_dashboard

@@ -23,6 +23,15 @@ AreaMission::AreaMission(AreaScenario scenario) : scenario_(std::move(scenario))
   for (int g = 0; g < scenario_.gn_count; ++g)
     links_.push_back({"gn_gateway", gn_id(g), kGatewayId, scenario_.gn_gateway});
   links_.push_back({"gateway_ground", kGatewayId, kGroundStationId, scenario_.gateway_ground});
+  std::map<std::string, std::vector<Vec3>> plans;
+  for (int i = 0; i < scenario_.sn_count(); ++i) plans.emplace(sn_id(i), sn_plan(i));
+  plausibility_ = std::make_shared<const ReportPlausibility>(std::move(plans), scenario_.sensing_time,
+                                                             scenario_.dt, kGroundStationId);
+}
+
+std::vector<Vec3> AreaMission::sn_plan(int i) const {
+  const AreaScenario& s = scenario_;
+  return sensing_points(s.policy, s.sub_area_origin(i), s.sub_area_side(), s.sub_area_blocks());
 }
 
 GroundStationConfig AreaMission::ground_station_config() const {
@@ -34,6 +43,8 @@ GroundStationConfig AreaMission::ground_station_config() const {
   for (int i = 0; i < scenario_.sn_count(); ++i) c.sources.insert(sn_id(i));
   c.gateway_link = scenario_.gateway_ground;
   c.ack_timeout = scenario_.ack_timeout();
+  c.gateway = kGatewayId;
+  c.plausibility = plausibility_;
   return c;
 }
 
@@ -58,7 +69,7 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     if (id != sn_id(i)) continue;
     SensingUavConfig c;
     c.id = id;
-    c.plan = sensing_points(s.policy, s.sub_area_origin(i), s.sub_area_side(), s.sub_area_blocks());
+    c.plan = sn_plan(i);
     c.speed = s.sn_speed;
     c.sensing_time = s.sensing_time;
     c.mode = s.mode;
@@ -84,11 +95,17 @@ std::unique_ptr<Agent> AreaMission::make_agent(const std::string& id, BundleStor
     c.gateway_link = s.gn_gateway;
     c.dt = s.dt;
     c.ack_timeout = s.ack_timeout();
+    c.plausibility = plausibility_;
     return std::make_unique<GatewayUavAgent>(std::move(c), store, contacts_);
   }
   if (id == kGatewayId) {
-    return std::make_unique<GatewayAgent>(
-        field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout()), store, contacts_);
+    GatewayConfig c = field_gateway_config(s.gn_gateway, s.gateway_ground, s.dt, s.ack_timeout());
+    c.field.emplace();
+    for (int g = 0; g < s.gn_count; ++g) c.field->insert(gn_id(g));
+    c.bundle_check = [plausibility = plausibility_](const Envelope&, const Bundle& b, double now) {
+      return plausibility->check(b, now);
+    };
+    return std::make_unique<GatewayAgent>(std::move(c), store, contacts_);
   }
   if (id == kGroundStationId) {
     return std::make_unique<GroundStationAgent>(ground_station_config(), store, contacts_);

@@ -9,6 +9,7 @@
 
 #include "area/area_scenario.hpp"
 #include "area/ground_station_agent.hpp"
+#include "area/report_plausibility.hpp"
 #include "core/dtn/bundle_store.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/mission/agent_spec.hpp"
@@ -40,6 +41,8 @@ class AreaMission {
   // log; callers that persist reports build it from this config.
   std::unique_ptr<Agent> make_agent(const std::string& id, BundleStore& store) const;
   GroundStationConfig ground_station_config() const;
+  // SN i's sensing points in visiting order.
+  std::vector<Vec3> sn_plan(int i) const;
   // The scenario link between two agents (either order: sn_gn, gn_gateway,
   // gateway_ground), or null if they are not neighbours.
   const LinkSpec* link_between(const std::string& a, const std::string& b) const;
@@ -49,6 +52,8 @@ class AreaMission {
   ContactModel contacts_;
   std::vector<AgentSpec> agents_;
   std::vector<AreaLink> links_;
+  // Every SN's plan, which the GNs, the gateway and the station check reports against.
+  std::shared_ptr<const ReportPlausibility> plausibility_;
 };
 
 }  // namespace covernet::core

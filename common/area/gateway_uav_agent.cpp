@@ -21,6 +21,17 @@ GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store, co
     throw std::invalid_argument(config_.id + ": a patrolling GN needs speed > 0");
   }
   start_leg(0.0);
+  // SNs hand us their own bundles and tell us where they fly; the gateway
+  // takes custody of what we forward.
+  const std::set<std::string> sns(config_.sns.begin(), config_.sns.end());
+  screen_.telemetry_from = sns;
+  screen_.bundles_from = sns;
+  screen_.acks_from = std::set<std::string>{config_.gateway};
+  dtn_.set_bundle_check([this](const Envelope& e, const Bundle& b, double now) -> std::optional<std::string> {
+    if (b.id.origin != e.from) return rejection::kUnknownSender;
+    if (config_.plausibility) return config_.plausibility->check(b, now);
+    return std::nullopt;
+  });
   if (std::optional<std::string> state = dtn_.agent_state()) {
     const nlohmann::json j = state_json::parse(config_.id, *state);
     leg_index_ = j.at("leg_index").get<std::size_t>();
@@ -61,7 +72,9 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
   dtn_.begin_step(input.step, t);
   advance_to(t);
   for (const Envelope& e : input.inbox) {
-    if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
+    if (std::optional<std::string> reason = screen_.check(e)) {
+      dtn_.reject(*reason);
+    } else if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
       peers_.update(e.from, *tel);
     } else {
       dtn_.receive(e);
@@ -96,6 +109,7 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
   out.next_event_step = std::min(next_leg, dtn_.next_forwarding_step(config_.gateway_link, config_.dt,
                                                                      input.step, config_.contact_scan_steps));
   out.finished = dtn_.held() == 0;
+  wake_for_waiting(outbox_, input.step, out);
   return out;
 }
 

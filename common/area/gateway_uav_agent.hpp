@@ -4,15 +4,20 @@
 // gateway at once.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "area/connection_mode.hpp"
 #include "area/peer_tracker.hpp"
+#include "area/report_plausibility.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/envelope_screen.hpp"
 #include "core/step/outbox.hpp"
 #include "core/step/step_clock.hpp"
 
@@ -31,6 +36,8 @@ struct GatewayUavConfig {
   double dt = 0.5;
   AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;
+  // The SNs' plans: a bundle must be what its SN can have made (null: not checked).
+  std::shared_ptr<const ReportPlausibility> plausibility;
 };
 
 class GatewayUavAgent : public Agent {
@@ -50,6 +57,7 @@ class GatewayUavAgent : public Agent {
   GatewayUavConfig config_;
   DtnNode dtn_;
   PeerTracker peers_;
+  EnvelopeScreen screen_;
   StepClock clock_;
   Outbox outbox_;
   MotionSegment leg_;

@@ -25,14 +25,34 @@ GroundStationAgent::GroundStationAgent(GroundStationConfig config, BundleStore& 
       log_(log) {
   if (log_) restore_from_log();
   if (std::optional<std::string> state = dtn_.agent_state()) {
-    const nlohmann::json saved = state_json::parse(config_.id, *state);
-    resumed_after_ = saved.at("step").get<std::uint64_t>();
-    rejected_ = saved.value("rejected", std::uint64_t{0});
+    resumed_after_ = state_json::parse(config_.id, *state).at("step").get<std::uint64_t>();
   }
+  // Bundles come from the gateway only; the station forwards nothing, so
+  // nobody has a custody ack to give it.
+  screen_.bundles_from = std::set<std::string>{config_.gateway};
+  dtn_.set_bundle_check([this](const Envelope&, const Bundle& b, double now) { return check(b, now); });
+}
+
+std::optional<std::string> GroundStationAgent::check(const Bundle& b, double now) const {
+  if (!valid(b)) return rejection::kMalformed;
+  if (config_.plausibility) return config_.plausibility->check(b, now);
+  if (b.observation) return rejection::kWrongKind;
+  return std::nullopt;
+}
+
+// The first accepted copy counts (its position is the plan's, as is any
+// plausible copy's, so coverage is the same either way); the duplicate is
+// still acked, so the hop holding it lets it go.
+void GroundStationAgent::note_conflict(const Envelope& e, double now) {
+  const auto* transfer = std::get_if<BundleTransfer>(&e.payload);
+  if (!transfer || check(transfer->bundle, now)) return;  // an implausible one is rejected instead
+  const auto it = accepted_by_id_.find(transfer->bundle.id);
+  if (it != accepted_by_id_.end() && !(it->second == transfer->bundle.report)) dtn_.reject(rejection::kConflict);
 }
 
 bool GroundStationAgent::count(const LoggedReport& r) {
   accepted_.push_back(r);
+  accepted_by_id_.emplace(r.id, r.report);
   const double before = mscr_.mscr();
   mscr_.add(grid_.locate(r.report.position.x, r.report.position.y));
   return mscr_.mscr() != before;
@@ -67,14 +87,15 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
   if (log_) log_batch.emplace(*log_);
   bool changed = false;
   for (const Envelope& e : input.inbox) {
+    if (std::optional<std::string> reason = screen_.check(e)) {
+      dtn_.reject(*reason);
+      continue;
+    }
+    note_conflict(e, t);
     std::optional<Bundle> b = dtn_.receive(e);
     if (!b) continue;
     // The station is the destination: custody ends here, the id stays seen.
     dtn_.consume(b->id);
-    if (!valid(*b)) {
-      ++rejected_;
-      continue;
-    }
     const LoggedReport record{b->id, b->report, t};
     // The log also filters duplicates: after a kill between the log's commit
     // and the store's, the store has not seen a report that is on record.
@@ -85,13 +106,13 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
     if (ContactModel::in_outage(config_.gateway_link, t)) return std::nullopt;
     return config_.gateway_link;
   });
-  dtn_.save_agent_state(nlohmann::json{{"step", input.step}, {"rejected", rejected_}}.dump());
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
   if (log_batch) log_batch->commit();
   StepOutput out = end_dtn_step(dtn_, outbox_);
   if (changed) timeline_.append(MscrRow{t, mscr_.mscr(), mscr_.level_ratios(), delivered()});
   out.finished = true;
+  wake_for_waiting(outbox_, input.step, out);
   out.counters.delivered = delivered();
-  out.counters.rejected = rejected_;
   return out;
 }
 

@@ -6,11 +6,14 @@
 // MSCR and timeline from that log.
 
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "area/report_plausibility.hpp"
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
 #include "core/dtn/report_log.hpp"
@@ -19,6 +22,7 @@
 #include "core/mscr/mscr_timeline.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/envelope_screen.hpp"
 #include "core/step/outbox.hpp"
 
 namespace covernet::core {
@@ -29,6 +33,9 @@ struct GroundStationConfig {
   int depth = 5;
   std::vector<double> level_weights;  // empty: uniform
   std::set<std::string> sources;      // origins whose reports are accepted
+  std::string gateway = kGatewayId;   // the one hop that hands the station bundles
+  // Each SN's plan: a report must be what its SN can have made (null: not checked).
+  std::shared_ptr<const ReportPlausibility> plausibility;
   LinkSpec gateway_link;
   AckTimeout ack_timeout{2};
 };
@@ -49,10 +56,14 @@ class GroundStationAgent : public Agent {
   std::vector<MscrRow> take_new_rows();
   const std::vector<LoggedReport>& accepted() const { return accepted_; }
   std::uint64_t delivered() const { return accepted_.size(); }
-  std::uint64_t rejected() const { return rejected_; }
+  std::uint64_t rejected() const { return total(dtn_.rejections()); }
+  const Rejections& rejections() const { return dtn_.rejections(); }
 
  private:
   bool valid(const Bundle& b) const;
+  std::optional<std::string> check(const Bundle& b, double now) const;
+  // Counts a report again under an accepted id with other content.
+  void note_conflict(const Envelope& e, double now);
   // Adds an accepted report to the MSCR; true if the MSCR changed.
   bool count(const LoggedReport& r);
   void restore_from_log();
@@ -66,7 +77,8 @@ class GroundStationAgent : public Agent {
   std::size_t rows_taken_ = 0;
   ReportLog* log_;
   std::vector<LoggedReport> accepted_;
-  std::uint64_t rejected_ = 0;
+  std::map<BundleId, SensingReport> accepted_by_id_;
+  EnvelopeScreen screen_;
   std::optional<std::uint64_t> resumed_after_;
 };
 

@@ -18,6 +18,7 @@ MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, con
     s.lost_transmissions += c.lost_transmissions;
     s.envelopes_delayed += c.transport_delayed;
     s.rejected += c.rejected;
+    for (const auto& [reason, n] : c.rejections) s.rejections[reason] += n;
     s.expired += c.expired;
   }
   if (!timeline.rows().empty()) s.final_mscr = timeline.rows().back().mscr;
@@ -32,8 +33,10 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+// "rejections" only when something was rejected: a mission nobody attacked
+// writes the summary it always did.
 nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},
+  nlohmann::json j{{"generated", c.generated},
           {"held", c.held},
           {"peak_held", c.peak_held},
           {"transmissions", c.transmissions},
@@ -44,6 +47,8 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"expired", c.expired},
           {"delivered", c.delivered},
           {"rejected", c.rejected}};
+  if (!c.rejections.empty()) j["rejections"] = c.rejections;
+  return j;
 }
 
 nlohmann::json summary_json(const MissionSummary& s) {
@@ -70,6 +75,7 @@ nlohmann::json summary_json(const MissionSummary& s) {
                    {"reached_time_limit", s.reached_time_limit},
                    {"agents", agents}};
   if (s.schedule_lag) j["schedule_lag"] = to_json(*s.schedule_lag);
+  if (!s.rejections.empty()) j["rejections"] = s.rejections;
   return j;
 }
 

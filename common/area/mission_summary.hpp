@@ -28,6 +28,7 @@ struct MissionSummary {
   std::uint64_t lost_transmissions = 0;
   std::uint64_t envelopes_delayed = 0;  // by the application-level transport model
   std::uint64_t rejected = 0;
+  Rejections rejections;  // per reason, summed over the agents
   std::uint64_t expired = 0;
   double final_mscr = 0.0;
   std::optional<double> t_mscr_05;

@@ -27,6 +27,9 @@ SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store, co
     throw std::invalid_argument(config_.id + ": sensing time must be >= 0");
   }
   start_hover(Purpose::sense, 0.0, config_.plan.front(), config_.sensing_time);
+  const std::set<std::string> gns(config_.gns.begin(), config_.gns.end());
+  screen_.telemetry_from = gns;
+  screen_.acks_from = gns;
   if (std::optional<std::string> state = dtn_.agent_state()) restore(*state);
 }
 
@@ -209,7 +212,9 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
   dtn_.begin_step(input.step, t);
   advance_to(t);  // catch up over steps the clock skipped
   for (const Envelope& e : input.inbox) {
-    if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
+    if (std::optional<std::string> reason = screen_.check(e)) {
+      dtn_.reject(*reason);
+    } else if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
       peers_.update(e.from, *tel);
     } else {
       dtn_.receive(e);
@@ -230,6 +235,7 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
   StepOutput out = end_dtn_step(dtn_, outbox_);
   out.next_event_step = next_event(input.step);
   out.finished = plan_done_ && dtn_.held() == 0;
+  wake_for_waiting(outbox_, input.step, out);
   out.counters.generated = generated_;
   return out;
 }

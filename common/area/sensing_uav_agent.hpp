@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "core/dtn/dtn_node.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/envelope_screen.hpp"
 #include "core/step/outbox.hpp"
 #include "core/step/step_clock.hpp"
 
@@ -72,6 +74,7 @@ class SensingUavAgent : public Agent {
   const ContactModel& contacts_;
   DtnNode dtn_;
   PeerTracker peers_;
+  EnvelopeScreen screen_;  // only its GNs talk to an SN
   StepClock clock_;
   Outbox outbox_;
   Activity current_;

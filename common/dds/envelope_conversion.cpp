@@ -229,6 +229,12 @@ msg::AgentCounters to_idl(const core::AgentCounters& c) {
   out.expired(c.expired);
   out.delivered(c.delivered);
   out.rejected(c.rejected);
+  for (const auto& [reason, count] : c.rejections) {
+    msg::RejectionCount r;
+    r.reason(reason);
+    r.count(count);
+    out.rejections().push_back(std::move(r));
+  }
   return out;
 }
 
@@ -245,6 +251,7 @@ core::AgentCounters from_idl(const msg::AgentCounters& c) {
   out.expired = c.expired();
   out.delivered = c.delivered();
   out.rejected = c.rejected();
+  for (const msg::RejectionCount& r : c.rejections()) out.rejections[r.reason()] += r.count();
   return out;
 }
 

@@ -12,6 +12,7 @@ add_executable(covernet_area_tests
   test_peer_tracker.cpp
   test_sensing_plan.cpp
   test_sensing_uav_agent.cpp
+  test_wire_validation.cpp
 )
 target_include_directories(covernet_area_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(covernet_area_tests PRIVATE covernet_area GTest::gtest_main GTest::gmock)

@@ -102,20 +102,16 @@ TEST(GroundStationAgent, RejectsReportsOutsideTheAreaOrFromUnknownOrigins) {
   EXPECT_EQ(out.counters.rejected, 5u);
   EXPECT_DOUBLE_EQ(s.gs.mscr().mscr(), 0.0);
   EXPECT_TRUE(s.gs.timeline().rows().empty());
-  // All acked, so that the gateway stops sending them.
-  std::vector<BundleId> ids = acked(out);
-  std::sort(ids.begin(), ids.end());
-  std::vector<BundleId> want;
-  for (const Bundle& b : bad) want.push_back(b.id);
-  std::sort(want.begin(), want.end());
-  EXPECT_EQ(ids, want);
-  // A rejected id is not reconsidered (nor counted twice) when resent.
+  EXPECT_EQ(out.counters.rejections, (Rejections{{"malformed", 5}}));
+  // None acked: custody of a rejected bundle is never confirmed.
+  EXPECT_TRUE(acked(out).empty());
+  // A rejected bundle sent again is rejected (and counted) again.
   run_step(s.gs, 2, {report("intruder", 0, 1.0, 1.0)});
-  EXPECT_EQ(s.gs.rejected(), 5u);
+  EXPECT_EQ(s.gs.rejected(), 6u);
   // The area's far edge and corners are inside.
   run_step(s.gs, 3, {report("sn1", 0, 4.0, 4.0), report("sn1", 1, 0.0, 0.0)});
   EXPECT_EQ(s.gs.delivered(), 2u);
-  EXPECT_EQ(s.gs.rejected(), 5u);
+  EXPECT_EQ(s.gs.rejected(), 6u);
 }
 
 TEST(GroundStationAgent, TimelineRowOnlyWhenMscrChanges) {

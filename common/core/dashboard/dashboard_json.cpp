@@ -10,8 +10,9 @@ nlohmann::json finite_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
+// "rejections" (per reason) only once something was rejected.
 nlohmann::json counters_json(const AgentCounters& c) {
-  return {{"generated", c.generated},
+  nlohmann::json j{{"generated", c.generated},
           {"held", c.held},
           {"peak_held", c.peak_held},
           {"transmissions", c.transmissions},
@@ -21,6 +22,8 @@ nlohmann::json counters_json(const AgentCounters& c) {
           {"expired", c.expired},
           {"delivered", c.delivered},
           {"rejected", c.rejected}};
+  if (!c.rejections.empty()) j["rejections"] = c.rejections;
+  return j;
 }
 
 nlohmann::json segment_json(const MotionSegment& m) {

@@ -34,6 +34,7 @@ void DtnNode::save_agent_state(const std::string& state) {
                      {"expired", expired_},
                      {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
   if (!timer_.links().empty()) dtn["round_trips"] = timer_.save_links();
+  if (!rejections_.empty()) dtn["rejections"] = rejections_;
   store_.save_agent_state("{\"agent\":" + state + ",\"dtn\":" + dtn.dump() + "}");
   agent_state_ = state;
 }
@@ -52,6 +53,7 @@ void DtnNode::restore_state() {
     duplicates_ = dtn.at("duplicates").get<std::uint64_t>();
     expired_ = dtn.at("expired").get<std::uint64_t>();
     peak_before_ = dtn.at("peak_held").get<std::uint64_t>();
+    if (const auto r = dtn.find("rejections"); r != dtn.end()) rejections_ = r->get<Rejections>();
     agent_state_ = j.at("agent").dump();
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("saved hop state in the store is unreadable (") + e.what() + ")");
@@ -60,6 +62,7 @@ void DtnNode::restore_state() {
 
 void DtnNode::begin_step(std::uint64_t step, double now) {
   step_ = step;
+  now_ = now;
   batch_.emplace(store_);
   for (const Bundle& b : store_.expire(now)) {
     held_.erase(b.id);
@@ -77,22 +80,43 @@ void DtnNode::originate(const Bundle& bundle) {
 std::optional<Bundle> DtnNode::receive(const Envelope& envelope) {
   if (const auto* transfer = std::get_if<BundleTransfer>(&envelope.payload)) {
     const Bundle& b = transfer->bundle;
+    if (check_) {
+      if (std::optional<std::string> reason = check_(envelope, b, now_)) {
+        reject(*reason);
+        return std::nullopt;
+      }
+    }
     // Ack duplicates too: the sender evidently missed our earlier ack.
     acks_owed_[envelope.from].push_back(b.id);
     if (!store_.put(b)) {
       ++duplicates_;
+      // The first copy stays; another content under its id is counted.
+      if (const auto held = held_.find(b.id); held != held_.end() && !(held->second == b)) {
+        reject(rejection::kConflict);
+      }
       return std::nullopt;
     }
     held_.emplace(b.id, b);
     return b;
   }
-  if (const auto* ack = std::get_if<CustodyAck>(&envelope.payload)) {
-    for (const BundleId& id : ack->ids) {
-      if (held_.erase(id) != 0) store_.release(id);
-      timer_.acknowledge(id, step_);
-    }
-  }
+  if (const auto* ack = std::get_if<CustodyAck>(&envelope.payload)) take_ack(envelope, *ack);
   return std::nullopt;
+}
+
+// An ack for a bundle we hold but never sent to its sender is forged (or
+// from a confused peer): releasing it would lose the bundle. An ack for one
+// we no longer hold is a late copy of an earlier ack and changes nothing.
+void DtnNode::take_ack(const Envelope& envelope, const CustodyAck& ack) {
+  bool forged = false;
+  for (const BundleId& id : ack.ids) {
+    if (!timer_.in_flight_to(id, envelope.from)) {
+      forged = forged || held_.count(id) != 0;
+      continue;
+    }
+    if (held_.erase(id) != 0) store_.release(id);
+    timer_.acknowledge(id, step_);
+  }
+  if (forged) reject(rejection::kForgedAck);
 }
 
 void DtnNode::send_acks(Outbox& out, std::uint64_t step, double t, const LinkLookup& link_to) {
@@ -150,6 +174,8 @@ void DtnNode::add_counters(AgentCounters& c) const {
   c.lost_transmissions = lost_;
   c.duplicates_dropped = duplicates_;
   c.expired = expired_;
+  c.rejections = rejections_;
+  c.rejected = total(rejections_);
 }
 
 }  // namespace covernet::core

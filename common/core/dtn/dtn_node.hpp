@@ -29,9 +29,19 @@ class DtnNode {
   // Takes custody of a bundle this agent made (a new sensing report).
   void originate(const Bundle& bundle);
 
+  // What a hop checks of a bundle handed to it before taking custody: the
+  // reason to reject it (core/step/rejection.hpp), or nullopt to accept.
+  using BundleCheck = std::function<std::optional<std::string>(const Envelope&, const Bundle&, double now)>;
+  void set_bundle_check(BundleCheck check) { check_ = std::move(check); }
+
   // Processes a BundleTransfer or CustodyAck; other payloads are ignored.
-  // Returns the bundle if it was new to this hop.
+  // Returns the bundle if it was new to this hop. A bundle the check rejects
+  // is counted and gets no custody ack; an ack is taken only for bundles in
+  // flight to its sender (anything else of it is counted as forged_ack).
   std::optional<Bundle> receive(const Envelope& envelope);
+  // Counts a rejection the agent itself decided (saved with the hop's state).
+  void reject(const std::string& reason) { ++rejections_[reason]; }
+  const Rejections& rejections() const { return rejections_; }
 
   // Sends the acks owed for this step's receipts to each previous hop whose
   // link is up; `link_to` gives that link, or nullopt when it is down now.
@@ -77,6 +87,7 @@ class DtnNode {
 
  private:
   void restore_state();
+  void take_ack(const Envelope& envelope, const CustodyAck& ack);
 
   BundleStore& store_;
   std::optional<BundleStore::Batch> batch_;
@@ -84,6 +95,9 @@ class DtnNode {
   std::map<BundleId, Bundle> held_;  // mirror of the store, ordered by id
   RetransmissionTimer timer_;        // the held bundles awaiting an ack
   std::uint64_t step_ = 0;           // the step being run
+  double now_ = 0.0;                 // its time
+  BundleCheck check_;
+  Rejections rejections_;
   std::map<std::string, std::vector<BundleId>> acks_owed_;
   std::uint64_t transmissions_ = 0;
   std::uint64_t retransmissions_ = 0;

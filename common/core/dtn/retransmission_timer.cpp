@@ -46,6 +46,11 @@ void RetransmissionTimer::acknowledge(const BundleId& id, std::uint64_t step) {
   flights_.erase(it);
 }
 
+bool RetransmissionTimer::in_flight_to(const BundleId& id, const std::string& peer) const {
+  const auto it = flights_.find(id);
+  return it != flights_.end() && (it->second.peer.empty() || it->second.peer == peer);
+}
+
 void RetransmissionTimer::forget(const BundleId& id) { flights_.erase(id); }
 
 bool RetransmissionTimer::due(const BundleId& id, std::uint64_t step) const {

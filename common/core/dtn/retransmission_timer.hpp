@@ -30,6 +30,10 @@ class RetransmissionTimer {
   void forget(const BundleId& id);
 
   bool in_flight(const BundleId& id) const { return flights_.count(id) != 0; }
+  // Whether `id` is in flight to `peer`, the one hop that may ack it. A flight
+  // restored from a fixed timer's state names no peer (that form predates
+  // the check) and is taken as sent to whoever acks it.
+  bool in_flight_to(const BundleId& id, const std::string& peer) const;
   std::size_t size() const { return flights_.size(); }
   // Whether a bundle in flight may go again at `step`.
   bool due(const BundleId& id, std::uint64_t step) const;

@@ -4,12 +4,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "core/dtn/contact_model.hpp"
 #include "core/dtn/dtn_node.hpp"
 #include "core/step/agent.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/envelope_screen.hpp"
 #include "core/step/outbox.hpp"
 
 namespace covernet::core {
@@ -22,6 +24,10 @@ struct GatewayConfig {
   double dt = 0.5;
   AckTimeout ack_timeout{2};
   std::uint64_t contact_scan_steps = 4096;
+  // Who may hand the gateway bundles (nullopt: anyone) and what it checks of
+  // each before taking custody (unset: nothing); the mission knows both.
+  std::optional<std::set<std::string>> field;
+  DtnNode::BundleCheck bundle_check;
 };
 
 class GatewayAgent : public Agent {
@@ -36,6 +42,7 @@ class GatewayAgent : public Agent {
   GatewayConfig config_;
   DtnNode dtn_;
   Outbox outbox_;
+  EnvelopeScreen screen_;
   std::optional<std::uint64_t> resumed_after_;
 };
 

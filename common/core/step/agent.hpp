@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/step/messages.hpp"
+#include "core/step/rejection.hpp"
 
 namespace covernet::core {
 
@@ -32,7 +33,8 @@ struct AgentCounters {
   std::uint64_t duplicates_dropped = 0;
   std::uint64_t expired = 0;    // bundles dropped at the end of their lifetime
   std::uint64_t delivered = 0;  // ground station: unique reports accepted
-  std::uint64_t rejected = 0;   // malformed or unknown-source bundles
+  std::uint64_t rejected = 0;   // every rejected envelope or bundle: total(rejections)
+  Rejections rejections;        // the same, per reason (core/step/rejection.hpp)
   // Process hosts only: envelopes the application-level transport model held
   // back (links' packet_loss / bandwidth without --netns); 0 in `covernet sim`.
   std::uint64_t transport_delayed = 0;

@@ -95,8 +95,13 @@ function shade(f) {
 const ROLE_COLOUR = { sn: '#d9480f', gn: '#1971c2', gateway: '#5f3dc4', ground_station: '#2b8a3e', uav: '#1971c2' };
 
 function totals(counters) {
-  const sum = { generated: 0, delivered: 0, duplicates_dropped: 0, retransmissions: 0 };
-  for (const c of Object.values(counters)) for (const k of Object.keys(sum)) sum[k] += c[k] || 0;
+  const sum = { generated: 0, delivered: 0, duplicates_dropped: 0, retransmissions: 0, rejected: 0 };
+  const reasons = {};
+  for (const c of Object.values(counters)) {
+    for (const k of Object.keys(sum)) sum[k] += c[k] || 0;
+    for (const [r, n] of Object.entries(c.rejections || {})) reasons[r] = (reasons[r] || 0) + n;
+  }
+  sum.reasons = reasons;
   return sum;
 }
 
@@ -485,6 +490,11 @@ function drawNumbers(state, t) {
   put('counter-delivered', sum.delivered);
   put('counter-duplicates', sum.duplicates_dropped);
   put('counter-retransmissions', sum.retransmissions);
+  put('counter-rejected', sum.rejected);
+  // Per reason (forged_ack, unknown_sender, ...): what the agents turned away.
+  const reasons = Object.entries(sum.reasons).sort().map(([r, n]) => `${r} ${n}`).join(', ');
+  const why = text('counter-rejections', reasons);
+  if (why) why.dataset.value = JSON.stringify(sum.reasons);
   const table = document.getElementById('buffered');
   table.replaceChildren();
   const ids = state.mission ? state.mission.agents.map(a => a.id) : Object.keys(state.counters);
