@@ -5,6 +5,7 @@
 // delivered once and the rejection counted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -248,7 +249,7 @@ std::unique_ptr<Rogue> rogue_of(Rogue::Plan plan) { return std::make_unique<Rogu
 struct MissionRun {
   RunResult result;
   MissionSummary summary;
-  std::map<std::string, AgentCounters> counters;
+  const AgentCounters& counters_of(const std::string& id) const { return result.counters.at(id); }
 };
 
 MissionRun run_mission(const AreaScenario& scenario, std::unique_ptr<Rogue> rogue) {
@@ -333,7 +334,12 @@ TEST(WireValidationMission, ForgedReportTakingARealIdFirstDoesNotBlockTheRealOne
       envelope("gateway", "ground_station", BundleTransfer{report("sn0", 0, first, 10.25)}, kForgedSeq)};
   const MissionRun run = run_mission(s, rogue_of(std::move(plan)));
   expect_complete(run);
-  EXPECT_EQ(run.summary.rejections, (Rejections{{"conflict", 1}, {"implausible_seq", 2}}));
+  // The station keeps the first copy and counts the real one as a conflict;
+  // its ack for the forged copy reaches the gateway as the real bundle does,
+  // before the gateway sent it on: a forged_ack there, which releases nothing.
+  EXPECT_EQ(run.summary.rejections,
+            (Rejections{{"conflict", 1}, {"forged_ack", 1}, {"implausible_seq", 2}}));
+  EXPECT_EQ(run.counters_of("gateway").rejections, (Rejections{{"forged_ack", 1}}));
 }
 
 TEST(WireValidationMission, SenderNamesKindsAndSeqsThatCannotBeAreRejected) {
