@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/lockstep/published_steps_log.hpp"
+#include "core/step/outbox.hpp"
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
 #include "dds/cdr_bytes.hpp"
@@ -51,6 +52,10 @@ LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent
     : participant_(participant), agent_(agent), mode_(mode) {}
 
 LockstepAgentHost::~LockstepAgentHost() = default;
+
+// An agent's Outbox carries what exceeds one step's bound over to the next
+// steps, so a flood to it never makes it send more than a writer keeps.
+static_assert(core::kMaxEnvelopesPerStep <= static_cast<std::size_t>(qos::kStreamWriterDepth));
 
 void require_within_writer_depth(const std::string& agent, const std::string& what, std::size_t envelopes) {
   if (envelopes <= static_cast<std::size_t>(qos::kStreamWriterDepth)) return;
