@@ -106,7 +106,8 @@ StepOutput GroundStationAgent::step(const StepInput& input) {
     if (ContactModel::in_outage(config_.gateway_link, t)) return std::nullopt;
     return config_.gateway_link;
   });
-  dtn_.save_agent_state(nlohmann::json{{"step", input.step}}.dump());
+  // "rejected" as the station always saved it (its store file stays byte-identical).
+  dtn_.save_agent_state(nlohmann::json{{"step", input.step}, {"rejected", rejected()}}.dump());
   if (log_batch) log_batch->commit();
   StepOutput out = end_dtn_step(dtn_, outbox_);
   if (changed) timeline_.append(MscrRow{t, mscr_.mscr(), mscr_.level_ratios(), delivered()});
