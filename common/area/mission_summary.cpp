@@ -20,6 +20,7 @@ MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, con
     s.lost_transmissions += c.lost_transmissions;
     s.envelopes_delayed += c.transport_delayed;
     s.rejected += c.rejected;
+    for (const auto& [reason, n] : c.rejections) s.rejections[reason] += n;
     s.expired += c.expired;
   }
   if (!timeline.rows().empty()) s.final_mscr = timeline.rows().back().mscr;
@@ -34,11 +35,14 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-// summary.json's agents also say what expired and what the transport model delayed.
+// summary.json's agents also say what expired and what the transport model
+// delayed; "rejections" only when something was rejected: a mission nobody
+// attacked writes the summary it always did.
 nlohmann::json summary_counters_json(const AgentCounters& c) {
   nlohmann::json j = transfer_counters_json(c);
   j["transport_delayed"] = c.transport_delayed;
   j["expired"] = c.expired;
+  if (!c.rejections.empty()) j["rejections"] = c.rejections;
   return j;
 }
 
@@ -60,6 +64,7 @@ nlohmann::json summary_json(const MissionSummary& s) {
                    {"t_mscr_1.0", optional_number(s.t_mscr_10)},
                    {"agents", agents}};
   add_run_end_json(j, s);
+  if (!s.rejections.empty()) j["rejections"] = s.rejections;
   return j;
 }
 

@@ -12,9 +12,11 @@ nlohmann::json finite_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
+// "rejections" (per reason) only once something was rejected.
 nlohmann::json counters_json(const AgentCounters& c) {
   nlohmann::json j = transfer_counters_json(c);
   j["expired"] = c.expired;
+  if (!c.rejections.empty()) j["rejections"] = c.rejections;
   return j;
 }
 
