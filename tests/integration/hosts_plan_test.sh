@@ -73,14 +73,16 @@ clock_host=$(sed -nE 's/^clock: *([A-Za-z0-9_]+).*/\1/p' "$plan")
 "$bin/covernet" run "$scenario" --netns --hosts "$plan" --out "$work/run" > "$work/run.out" 2> "$work/run.err" &
 launcher=$!
 trap 'kill $launcher 2> /dev/null || true; rm -rf "$work"' EXIT  # a failed check stops the mission too
-# Mid-mission: the ground station has written MSCR rows, every agent is up.
-mid_mission() {
-  at_least_rows "$work/run" 2 && return 0
+# Every agent process is up (none exits before the clock's stop, which comes
+# only after all of them were ready): check where each runs right then, since
+# a short mission on a fast machine may be over a few seconds later.
+all_agents_up() {
+  [[ $(pgrep -fc "covernet-(sn|gn|gateway|ground-station) " || true) -ge ${#host_of[@]} ]] && return 0
   kill -0 $launcher 2> /dev/null && return 1
   cat "$work/run.err"
-  fail "the run ended before its first MSCR rows"
+  fail "the run ended before all its agent processes were up"
 }
-wait_for 900 "the mission's first MSCR rows" mid_mission
+wait_for 900 "every agent process of the plan" all_agents_up
 namespaces=$(ip netns list | sed -nE "s/^covernet-$launcher-([A-Za-z0-9_]+).*/\1/p" | grep -vx switch | sort | tr '\n' ' ')
 [[ $namespaces == "$(sort <<< "$hosts" | tr '\n' ' ')" ]] ||
   fail "namespaces '$namespaces', the plan's hosts are '$(tr '\n' ' ' <<< "$hosts")'"
