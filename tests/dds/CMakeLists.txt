@@ -7,7 +7,7 @@ covernet_target_options(covernet_dds_tests)
 set_target_properties(covernet_dds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME dds_layer_tests
   COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/netns_run.sh $<TARGET_FILE:covernet_dds_tests>)
-set_tests_properties(dds_layer_tests PROPERTIES LABELS dds TIMEOUT 60)
+set_tests_properties(dds_layer_tests PROPERTIES LABELS dds TIMEOUT 120)
 if(COVERNET_SANITIZE)
   # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
   set_tests_properties(dds_layer_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")

@@ -97,8 +97,9 @@ TEST(LivelinessMonitor, AKilledAgentIsLostByItsIdAndALiveOneIsNot) {
   ASSERT_TRUE(beacon_seen(beacons, "cam3"));
   EXPECT_TRUE(monitor.lost().empty());
   doomed.kill_hard();
-  // Within a few leases (1 s each); generous for a loaded machine.
-  ASSERT_TRUE(monitor.wait_lost("cam3", std::chrono::milliseconds(30 * dds::kAgentLeaseMs)));
+  // Within a few leases; generous for a loaded machine, and below the test
+  // binary's ctest timeout so that a slow detection fails this test, not the run.
+  ASSERT_TRUE(monitor.wait_lost("cam3", std::chrono::milliseconds(15 * dds::kAgentLeaseMs)));
   EXPECT_EQ(monitor.lost(), (std::set<std::string>{"cam3"}));
   EXPECT_FALSE(monitor.wait_lost("cam4", 0ms));
 }
