@@ -21,9 +21,12 @@ namespace covernet::dds {
 
 class Participant;
 
-// Eight assertions per lease: with 67 processes starting on two cores a
-// 1 s lease with four was lost now and then for processes that were alive.
-inline constexpr int kAgentLeaseMs = 2000;
+// A 2 s lease (asserted every 250 ms) was never reported lost for a killed
+// beacon in a clean-clone CI run (test_agent_liveliness), so 1 s it stays;
+// with 67 processes starting on two cores it is lost now and then for
+// processes that are alive (only a log line: the clock uses liveliness to
+// confirm a scenario's kills).
+inline constexpr int kAgentLeaseMs = 1000;
 inline constexpr int kAgentAssertMs = 250;
 
 class AgentAliveBeacon {

@@ -99,7 +99,7 @@ TEST(LivelinessMonitor, AKilledAgentIsLostByItsIdAndALiveOneIsNot) {
   doomed.kill_hard();
   // Within a few leases; generous for a loaded machine, and below the test
   // binary's ctest timeout so that a slow detection fails this test, not the run.
-  ASSERT_TRUE(monitor.wait_lost("cam3", std::chrono::milliseconds(15 * dds::kAgentLeaseMs)));
+  ASSERT_TRUE(monitor.wait_lost("cam3", std::chrono::milliseconds(30 * dds::kAgentLeaseMs)));
   EXPECT_EQ(monitor.lost(), (std::set<std::string>{"cam3"}));
   EXPECT_FALSE(monitor.wait_lost("cam4", 0ms));
 }
