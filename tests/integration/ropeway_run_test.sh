@@ -73,7 +73,15 @@ for scenario in "$@"; do
   done
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
-[[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+if grep -qs "action: kill" "$@"; then
+  # A camera SIGKILLed by the scenario: the launcher removes the files no live
+  # process holds as far as it can tell (area_run_test.sh's restart case says
+  # why that is not always all); this namespace's private /dev/shm goes with
+  # the test. Reported, not failed.
+  echo "  shared-memory files left after a kill: $leftover"
+else
+  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+fi
 if [[ ${#run_flags[@]} -gt 0 ]]; then
   PATH="$PATH:/usr/sbin:/sbin"
   [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
