@@ -12,6 +12,7 @@
 #include "area/mission_summary.hpp"
 #include "core/dtn/memory_bundle_store.hpp"
 #include "core/lockstep/in_process_runner.hpp"
+#include "in_process_area_run.hpp"
 
 using namespace covernet::core;
 
@@ -24,21 +25,10 @@ struct SimRun {
 };
 
 SimRun run_sim(const AreaScenario& scenario, bool skip_idle = true) {
-  AreaMission mission(scenario);
-  std::vector<std::unique_ptr<MemoryBundleStore>> stores;
-  std::vector<std::unique_ptr<Agent>> agents;
-  std::vector<Agent*> raw;
-  GroundStationAgent* gs = nullptr;
-  for (const AgentSpec& spec : mission.agents()) {
-    stores.push_back(std::make_unique<MemoryBundleStore>());
-    agents.push_back(mission.make_agent(spec.id, *stores.back()));
-    raw.push_back(agents.back().get());
-    if (spec.role == "ground_station") gs = dynamic_cast<GroundStationAgent*>(agents.back().get());
-  }
-  InProcessRunner runner(raw, scenario.dt, scenario.limit_step(), skip_idle);
+  area_test::InProcessAreaRun in_process = area_test::run_area_in_process(scenario, skip_idle);
   SimRun run;
-  run.result = runner.run();
-  run.timeline = gs->timeline();
+  run.result = std::move(in_process.result);
+  run.timeline = std::move(in_process.timeline);
   run.summary = summarize(run.result.counters, run.timeline);
   return run;
 }

@@ -23,6 +23,7 @@
 #include "core/dtn/memory_bundle_store.hpp"
 #include "core/lockstep/in_process_runner.hpp"
 #include "core/step/outbox.hpp"
+#include "in_process_area_run.hpp"
 
 using namespace covernet::core;
 
@@ -253,23 +254,13 @@ struct MissionRun {
 };
 
 MissionRun run_mission(const AreaScenario& scenario, std::unique_ptr<Rogue> rogue) {
-  AreaMission mission(scenario);
-  std::vector<std::unique_ptr<MemoryBundleStore>> stores;
-  std::vector<std::unique_ptr<Agent>> agents;
-  std::vector<Agent*> raw;
-  GroundStationAgent* gs = nullptr;
-  for (const AgentSpec& spec : mission.agents()) {
-    stores.push_back(std::make_unique<MemoryBundleStore>());
-    agents.push_back(mission.make_agent(spec.id, *stores.back()));
-    raw.push_back(agents.back().get());
-    if (spec.role == "ground_station") gs = dynamic_cast<GroundStationAgent*>(agents.back().get());
-  }
-  if (rogue) raw.push_back(rogue.get());
-  InProcessRunner runner(raw, scenario.dt, scenario.limit_step(), true);
+  std::vector<Agent*> extra;
+  if (rogue) extra.push_back(rogue.get());
+  area_test::InProcessAreaRun in_process = area_test::run_area_in_process(scenario, true, extra);
   MissionRun run;
-  run.result = runner.run();
+  run.result = std::move(in_process.result);
   run.result.counters.erase("rogue");
-  run.summary = summarize(run.result.counters, gs->timeline());
+  run.summary = summarize(run.result.counters, in_process.timeline);
   return run;
 }
 

@@ -9,15 +9,13 @@
 #include <stdexcept>
 
 #include "launch/system_tool.hpp"
+#include "netns/netns_fastdds_profile.hpp"
 
 namespace fs = std::filesystem;
 
 namespace covernet::cli {
 
 namespace {
-
-// `fast-discovery-server -i 0` uses this prefix; clients name the server by it.
-constexpr const char* kServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
 
 std::string server_locator(int port) {
   return "<locator><udpv4><address>127.0.0.1</address><port>" + std::to_string(port) +
@@ -80,7 +78,7 @@ std::string localhost_client_profile(int port) {
     << "        <builtin>\n"
     << "          <discovery_config>\n"
     << "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
-    << "            <discoveryServersList><RemoteServer prefix=\"" << kServerPrefix << "\">\n"
+    << "            <discoveryServersList><RemoteServer prefix=\"" << kDiscoveryServerPrefix << "\">\n"
     << "              <metatrafficUnicastLocatorList>" << server_locator(port)
     << "</metatrafficUnicastLocatorList>\n"
     << "            </RemoteServer></discoveryServersList>\n"
@@ -98,7 +96,7 @@ std::string localhost_server_profile(int port) {
   std::ostringstream p;
   p << "    <participant profile_name=\"covernet_discovery_server\" is_default_profile=\"true\">\n"
     << "      <rtps>\n"
-    << "        <prefix>" << kServerPrefix << "</prefix>\n"
+    << "        <prefix>" << kDiscoveryServerPrefix << "</prefix>\n"
     << "        <useBuiltinTransports>false</useBuiltinTransports>\n"
     << "        <userTransports><transport_id>covernet_udp_localhost</transport_id></userTransports>\n"
     << "        <builtin>\n"
