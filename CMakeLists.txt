@@ -26,6 +26,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(OpenSSL 3.0 REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 # Debian builds cpp-httplib as a shared library; its pkg-config file carries
 # the feature defines the library was built with (they change its ABI).

@@ -36,6 +36,9 @@ layer_probe(planner_cannot_see_mission covernet_scatter_planner core/mission/fau
 # The interface every kind implements sees no kind; the registry above them sees each.
 layer_probe(process_cannot_see_a_kind covernet_process area/area_scenario.hpp FORBIDDEN)
 layer_probe(kinds_see_each_kind covernet_kinds scatter/process/scatter_kind.hpp ALLOWED)
+# The key material is OpenSSL only: no Fast DDS header, no mission.
+layer_probe(security_cannot_see_dds covernet_security dds/topic_names.hpp FORBIDDEN)
+layer_probe(security_cannot_see_area covernet_security area/area_scenario.hpp FORBIDDEN)
 
 # Every #include "<folder>/..." in common/ names a folder its layer declares
 # (also catches header-only uses, and relative paths that would bypass the roots).
