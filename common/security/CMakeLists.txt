@@ -4,8 +4,24 @@
 # what a process may publish and subscribe comes in as data.
 covernet_layer(NAME covernet_security DIR security
   SOURCES
+    certificate.cpp
+    certificate_authority.cpp
+    certificate_chain.cpp
+    domain_range.cpp
+    file_text.cpp
+    governance_document.cpp
+    key_material.cpp
     key_material_layout.cpp
+    manifest.cpp
+    memory_bio.cpp
+    new_file.cpp
+    openssl_error.cpp
+    permissions_document.cpp
+    private_key.cpp
     process_files.cpp
+    smime_document.cpp
     subject_name.cpp
-  LIBS OpenSSL::Crypto
+    validity.cpp
+    xml_text.cpp
+  LIBS OpenSSL::Crypto nlohmann_json::nlohmann_json
 )

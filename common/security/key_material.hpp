@@ -1,0 +1,46 @@
+#pragma once
+// `covernet security init`'s work: a key-material folder for one deployment
+// (docs/security.md, "Key material"): both CAs, a key and certificate per
+// process, the signed governance, a signed permissions document per process
+// and manifest.json.
+
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "security/domain_range.hpp"
+#include "security/permissions_document.hpp"
+#include "security/validity.hpp"
+
+namespace covernet::security {
+
+// Certificates last 1 to this many days.
+inline constexpr int kMaxValidityDays = 3650;
+
+struct KeyMaterialProcess {
+  std::string id;
+  std::string role;   // for the manifest and the operator
+  TopicGrant topics;  // what its permissions allow
+};
+
+struct KeyMaterialRequest {
+  std::string scenario;  // the scenario's name, for the manifest
+  DomainRange domains;
+  int days = 30;
+  std::time_t now = 0;
+  std::vector<KeyMaterialProcess> processes;
+};
+
+struct WrittenKeyMaterial {
+  std::vector<std::filesystem::path> files;  // relative to the folder, in the order written
+  Validity validity;                         // of every certificate and grant
+};
+
+// Writes the folder `dir`, which must not exist or be empty (its parent must
+// exist). Everything is written beside it first and moved into place at the
+// end, so a failure leaves no half folder. Throws SecurityError for bad input
+// (the folder, the days, a process id) and for a failure, saying which.
+WrittenKeyMaterial write_key_material(const std::filesystem::path& dir, const KeyMaterialRequest& request);
+
+}  // namespace covernet::security
