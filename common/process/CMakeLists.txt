@@ -6,6 +6,7 @@ covernet_layer(NAME covernet_process DIR process
     hosted_agent.cpp
     launcher_death.cpp
     link_packets_watcher.cpp
+    role_topics.cpp
     station_dashboard.cpp
     stop_signal.cpp
   DEPS covernet_step covernet_dtn covernet_lockstep covernet_mission covernet_dashboard covernet_dds covernet_web

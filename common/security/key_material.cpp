@@ -25,31 +25,38 @@ fs::path folder_path(const fs::path& dir) {
   if (p.filename().empty()) p = p.parent_path();
   return p;
 }
+}  // namespace
 
-void require_new_or_empty(const fs::path& dir) {
+void require_new_or_empty_folder(const fs::path& dir) {
   std::error_code ec;
   const fs::path parent = folder_path(dir).parent_path();
   if (!fs::is_directory(parent, ec)) {
-    throw SecurityError(dir.string() + ": its parent folder " + parent.string() + " does not exist");
+    throw KeyMaterialInputError(dir.string() + ": its parent folder " + parent.string() + " does not exist");
   }
   if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw SecurityError(dir.string() + " exists and is not a folder");
+  if (!fs::is_directory(dir, ec)) throw KeyMaterialInputError(dir.string() + " exists and is not a folder");
   if (!fs::is_empty(dir, ec)) {
-    throw SecurityError(dir.string() + " is not empty: key material is never written over other files; " +
-                        "name a new or empty folder");
+    throw KeyMaterialInputError(dir.string() +
+                                " is not empty: key material is never written over other files; " +
+                                "name a new or empty folder");
   }
 }
 
+namespace {
 void require_valid_request(const KeyMaterialRequest& r) {
   if (r.days < 1 || r.days > kMaxValidityDays) {
-    throw SecurityError("--days " + std::to_string(r.days) + ": certificates last 1 to " +
-                        std::to_string(kMaxValidityDays) + " days");
+    throw KeyMaterialInputError("--days " + std::to_string(r.days) + ": certificates last 1 to " +
+                                std::to_string(kMaxValidityDays) + " days");
   }
-  if (r.processes.empty()) throw SecurityError("no process to make key material for");
+  if (r.processes.empty()) throw KeyMaterialInputError("no process to make key material for");
   std::set<std::string> ids;
   for (const KeyMaterialProcess& p : r.processes) {
-    subject_for(p.id);
-    if (!ids.insert(p.id).second) throw SecurityError("process id '" + p.id + "' appears twice");
+    try {
+      subject_for(p.id);
+    } catch (const SecurityError& e) {
+      throw KeyMaterialInputError(e.what());
+    }
+    if (!ids.insert(p.id).second) throw KeyMaterialInputError("process id '" + p.id + "' appears twice");
   }
 }
 
@@ -125,7 +132,7 @@ WrittenKeyMaterial write_folder(const fs::path& root, const KeyMaterialRequest& 
 
 WrittenKeyMaterial write_key_material(const fs::path& dir, const KeyMaterialRequest& request) {
   require_valid_request(request);
-  require_new_or_empty(dir);
+  require_new_or_empty_folder(dir);
   const fs::path target = folder_path(dir);
   const fs::path staging =
       target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));

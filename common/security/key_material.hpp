@@ -11,9 +11,15 @@
 
 #include "security/domain_range.hpp"
 #include "security/permissions_document.hpp"
+#include "security/security_error.hpp"
 #include "security/validity.hpp"
 
 namespace covernet::security {
+
+// What a request or its folder gets wrong (bad input, as opposed to a failure while writing).
+class KeyMaterialInputError : public SecurityError {
+  using SecurityError::SecurityError;
+};
 
 // Certificates last 1 to this many days.
 inline constexpr int kMaxValidityDays = 3650;
@@ -37,10 +43,14 @@ struct WrittenKeyMaterial {
   Validity validity;                         // of every certificate and grant
 };
 
+// Throws KeyMaterialInputError unless `dir` is a new or empty folder whose parent exists.
+void require_new_or_empty_folder(const std::filesystem::path& dir);
+
 // Writes the folder `dir`, which must not exist or be empty (its parent must
 // exist). Everything is written beside it first and moved into place at the
-// end, so a failure leaves no half folder. Throws SecurityError for bad input
-// (the folder, the days, a process id) and for a failure, saying which.
+// end, so a failure leaves no half folder. Throws KeyMaterialInputError for
+// bad input (the folder, the days, a process id) and SecurityError for a
+// failure while writing.
 WrittenKeyMaterial write_key_material(const std::filesystem::path& dir, const KeyMaterialRequest& request);
 
 }  // namespace covernet::security

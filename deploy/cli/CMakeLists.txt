@@ -38,6 +38,7 @@ add_executable(covernet
   commands/plan_scatter_command.cpp
   commands/replay_command.cpp
   commands/run_command.cpp
+  commands/security_command.cpp
   commands/sim_command.cpp
   launch/dashboard_options.cpp
   launch/launch_plan.cpp
@@ -46,5 +47,5 @@ add_executable(covernet
   main.cpp
 )
 target_link_libraries(covernet PRIVATE covernet_cli_netns covernet_kinds covernet_area covernet_ropeway covernet_scatter
-  covernet_coverage covernet_dds covernet_process covernet_web CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp)
+  covernet_coverage covernet_dds covernet_process covernet_security covernet_web CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json yaml-cpp)
 covernet_target_options(covernet)

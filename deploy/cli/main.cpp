@@ -12,6 +12,7 @@
 #include "commands/plan_scatter_command.hpp"
 #include "commands/replay_command.hpp"
 #include "commands/run_command.hpp"
+#include "commands/security_command.hpp"
 #include "commands/sim_command.hpp"
 #include "exit_codes.hpp"
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   register_plan_scatter_command(app, exit_code);
   register_replay_command(app, exit_code);
   register_plan_ropes_command(app, exit_code);
+  register_security_command(app, exit_code);
 
   try {
     app.parse(argc, argv);
