@@ -8,6 +8,7 @@ add_executable(covernet_cli_tests
   commands/test_replay_command.cpp
   commands/test_run_command.cpp
   commands/test_scatter_sim_command.cpp
+  commands/test_security_command.cpp
   commands/test_unreadable_files.cpp
 )
 target_link_libraries(covernet_cli_tests PRIVATE GTest::gtest_main GTest::gmock
