@@ -9,6 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libsqlite3-dev libcpp-httplib-dev
+  libssl-dev openssl
   iproute2 util-linux nftables systemd
   chromium chromium-driver
 )

@@ -32,7 +32,8 @@ struct SecurityInitOptions {
 
 struct SecurityCheckOptions {
   std::string dir;
-  std::string scenario;  // empty: the processes of DIR/manifest.json
+  std::string scenario;          // empty: the processes of DIR/manifest.json
+  std::vector<std::string> ids;  // non-empty: only these (a host's processes)
 };
 
 // The processes of a scenario with their grants; null after saying what is wrong with the file.
@@ -98,8 +99,9 @@ int run_security_init(const SecurityInitOptions& o) {
   return kExitOk;
 }
 
-// The ids to check: the scenario's processes, else the manifest's.
+// The ids to check: those named, else the scenario's processes, else the manifest's.
 std::optional<std::vector<std::string>> ids_to_check(const SecurityCheckOptions& o) {
+  if (!o.ids.empty()) return o.ids;
   std::vector<std::string> ids;
   if (!o.scenario.empty()) {
     const auto processes = scenario_processes(o.scenario, "security check");
@@ -178,6 +180,10 @@ void register_security_command(CLI::App& app, int& exit_code) {
       ->add_option("--scenario", check_options->scenario,
                    "Check this scenario's processes (default: those of DIR/manifest.json)")
       ->check(readable_file());
+  check
+      ->add_option("--id", check_options->ids,
+                   "Check only this process (repeatable): on a host, the processes it runs")
+      ->excludes("--scenario");
   check->callback([check_options, &exit_code] { exit_code = run_security_check(*check_options); });
 }
 

@@ -151,3 +151,15 @@ TEST(SecurityCommand, CheckOfAFolderWithoutManifestOrScenarioIsBadInput) {
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_THAT(none.err, HasSubstr("is not a folder"));
 }
+
+TEST(SecurityCommand, CheckOfAHostChecksOnlyItsOwnProcesses) {
+  const fs::path dir = init("host");
+  fs::remove_all(dir / "sn0");  // this host runs sn1 and gn0 only
+  const auto host = run_cli("security check " + q(dir) + " --id sn1 --id gn0");
+  EXPECT_EQ(host.exit_code, 0) << host.out << host.err;
+  EXPECT_EQ(host.out.find("sn0"), std::string::npos) << host.out;
+  EXPECT_THAT(host.out, HasSubstr("gn0: ok"));
+  const auto all = run_cli("security check " + q(dir));
+  EXPECT_EQ(all.exit_code, 2);
+  EXPECT_THAT(all.out, HasSubstr("sn0: " + (dir / "sn0" / "identity.pem").string() + " is missing"));
+}
