@@ -17,3 +17,13 @@ target_compile_definitions(covernet_security_tests PRIVATE COVERNET_OPENSSL_BIN=
 covernet_target_options(covernet_security_tests)
 set_target_properties(covernet_security_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_security_tests)
+
+# Fast DDS 2.9 itself takes init's folder: secure participants, granted and
+# refused endpoints. Starts participants, so it runs inside netns_run.sh.
+add_executable(covernet_security_fastdds_tests test_fastdds_acceptance.cpp)
+target_link_libraries(covernet_security_fastdds_tests PRIVATE covernet_security covernet_idl fastrtps GTest::gtest)
+covernet_target_options(covernet_security_fastdds_tests)
+set_target_properties(covernet_security_fastdds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME security_fastdds_acceptance
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/netns_run.sh $<TARGET_FILE:covernet_security_fastdds_tests>)
+set_tests_properties(security_fastdds_acceptance PROPERTIES LABELS dds TIMEOUT 120)
