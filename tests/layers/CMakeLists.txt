@@ -39,6 +39,10 @@ layer_probe(kinds_see_each_kind covernet_kinds scatter/process/scatter_kind.hpp 
 # The key material is OpenSSL only: no Fast DDS header, no mission.
 layer_probe(security_cannot_see_dds covernet_security dds/topic_names.hpp FORBIDDEN)
 layer_probe(security_cannot_see_area covernet_security area/area_scenario.hpp FORBIDDEN)
+add_test(NAME layers_security_includes_no_fast_dds
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/common/security
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fast_dds.cmake)
+set_tests_properties(layers_security_includes_no_fast_dds PROPERTIES LABELS "layers")
 
 # Every #include "<folder>/..." in common/ names a folder its layer declares
 # (also catches header-only uses, and relative paths that would bypass the roots).
