@@ -1,6 +1,10 @@
 #include "security/key_material.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <set>
 
@@ -64,9 +68,11 @@ void require_valid_request(const KeyMaterialRequest& r) {
 class FolderWriter {
  public:
   explicit FolderWriter(fs::path root) : root_(std::move(root)) {}
-  void folder(const fs::path& path, fs::perms perms) {
-    fs::create_directory(path);
-    fs::permissions(path, perms);
+  // Created with its mode (less the umask), as the files are.
+  void folder(const fs::path& path, mode_t mode) {
+    if (::mkdir(path.c_str(), mode) != 0) {
+      throw SecurityError("cannot create " + path.string() + ": " + std::strerror(errno));
+    }
   }
   void file(const fs::path& path, const std::string& content, FileAccess access) {
     write_new_file(path, content, access);
@@ -89,9 +95,7 @@ void write_process(FolderWriter& w, const fs::path& root, const KeyMaterialProce
                    const CertificateAuthority& identity_ca, const CertificateAuthority& permissions_ca,
                    const KeyMaterialRequest& r, const Validity& validity) {
   const ProcessFiles files = layout::process_files(root, p.id);
-  w.folder(layout::process_folder(root, p.id), fs::perms::owner_all | fs::perms::group_read |
-                                                   fs::perms::group_exec | fs::perms::others_read |
-                                                   fs::perms::others_exec);
+  w.folder(layout::process_folder(root, p.id), 0755);
   const Identity identity = issue_identity(identity_ca, p.id, validity);
   w.file(files.private_key, private_key_pem(identity.key.get()), FileAccess::owner_only);
   w.file(files.identity_certificate, certificate_pem(identity.certificate.get()), FileAccess::world_readable);
@@ -110,7 +114,7 @@ Manifest manifest_of(const KeyMaterialRequest& r, const Validity& validity) {
 WrittenKeyMaterial write_folder(const fs::path& root, const KeyMaterialRequest& r) {
   const Validity validity = validity_for_days(r.now, r.days);
   FolderWriter w(root);
-  w.folder(layout::ca_folder(root), fs::perms::owner_all);
+  w.folder(layout::ca_folder(root), 0700);
   const CertificateAuthority identity_ca =
       create_certificate_authority("covernet identity CA", CertificateRole::identity_ca, validity);
   write_authority(w, identity_ca, layout::identity_ca_certificate(root), layout::identity_ca_key(root));
