@@ -9,6 +9,7 @@ add_executable(covernet_security_tests
   test_domain_range.cpp
   test_key_material.cpp
   test_new_file.cpp
+  test_permissions_document.cpp
   test_process_files.cpp
   test_smime_document.cpp
 )
