@@ -10,6 +10,7 @@ covernet_layer(NAME covernet_security DIR security
     domain_range.cpp
     file_text.cpp
     governance_document.cpp
+    host_export.cpp
     key_material.cpp
     key_material_layout.cpp
     manifest.cpp

@@ -39,6 +39,7 @@ add_executable(covernet
   commands/replay_command.cpp
   commands/run_command.cpp
   commands/security_command.cpp
+  commands/security_export_command.cpp
   commands/sim_command.cpp
   launch/dashboard_options.cpp
   launch/launch_plan.cpp

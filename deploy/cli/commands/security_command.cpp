@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/security_export_command.hpp"
 #include "exit_codes.hpp"
 #include "launch/launch_plan.hpp"
 #include "launch/readable_file_check.hpp"
@@ -185,6 +186,8 @@ void register_security_command(CLI::App& app, int& exit_code) {
                    "Check only this process (repeatable): on a host, the processes it runs")
       ->excludes("--scenario");
   check->callback([check_options, &exit_code] { exit_code = run_security_check(*check_options); });
+
+  register_security_export_command(*security, exit_code);
 }
 
 }  // namespace covernet::cli

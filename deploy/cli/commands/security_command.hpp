@@ -3,6 +3,7 @@
 // Security for every process of a scenario (docs/security.md, "Key material").
 // `covernet security check DIR [--scenario FILE]`: checks each process's
 // files as Fast DDS would take them, one line per process (exit 2 on any fault).
+// `covernet security export`: commands/security_export_command.hpp.
 
 #include <CLI/CLI.hpp>
 

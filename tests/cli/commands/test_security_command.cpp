@@ -163,3 +163,54 @@ TEST(SecurityCommand, CheckOfAHostChecksOnlyItsOwnProcesses) {
   EXPECT_EQ(all.exit_code, 2);
   EXPECT_THAT(all.out, HasSubstr("sn0: " + (dir / "sn0" / "identity.pem").string() + " is missing"));
 }
+
+TEST(SecurityCommand, ExportGivesAHostItsProcessesAndNoCaKey) {
+  const fs::path dir = init("export-source");
+  const fs::path out = scratch() / "export-host";
+  fs::remove_all(out);
+  const auto r = run_cli("security export " + q(dir) + " " + q(out) + " --id sn1 --id gn0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("wrote 13 files to " + out.string() + " for sn1 gn0"));
+  EXPECT_TRUE(fs::exists(out / "ca" / "identity_ca.pem"));
+  EXPECT_TRUE(fs::exists(out / "governance.p7s"));
+  EXPECT_FALSE(fs::exists(out / "ca" / "identity_ca.key"));
+  EXPECT_FALSE(fs::exists(out / "ca" / "permissions_ca.key"));
+  EXPECT_FALSE(fs::exists(out / "sn0"));
+  EXPECT_EQ(mode_of(out / "sn1" / "identity.key"), 0600u);
+  const auto check = run_cli("security check " + q(out) + " --id sn1 --id gn0");
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+  EXPECT_EQ(check.out.find("note:"), std::string::npos) << "no CA key on the host";
+}
+
+TEST(SecurityCommand, ExportWithAHostPlanWritesAFolderPerHost) {
+  const fs::path dir = init("export-plan-source");
+  const fs::path plan = scratch() / "two-hosts.yaml";
+  std::ofstream(plan) << "hosts:\n  - name: field\n    agents: [sn0-sn3, gn0]\n"
+                         "  - name: base\n    agents: [gateway, ground_station]\nclock: base\n";
+  const fs::path out = scratch() / "export-plan";
+  fs::remove_all(out);
+  const auto r = run_cli("security export " + q(dir) + " " + q(out) + " --hosts " + q(plan) + " --scenario " +
+                         q(kScenario));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr(" for sn0 sn1 sn2 sn3 gn0\n"));
+  EXPECT_THAT(r.out, HasSubstr(" for gateway ground_station clock discovery_server\n"));
+  EXPECT_TRUE(fs::exists(out / "base" / "clock" / "identity.key"));
+  EXPECT_FALSE(fs::exists(out / "field" / "clock"));
+  EXPECT_FALSE(fs::exists(out / "field" / "gateway"));
+  EXPECT_TRUE(fs::exists(out / "field" / "sn3" / "permissions.p7s"));
+}
+
+TEST(SecurityCommand, ExportRefusesAFaultyProcessAndWritesNothing) {
+  const fs::path dir = init("export-faulty");
+  fs::permissions(dir / "sn2" / "identity.key", fs::perms(0644));
+  const fs::path out = scratch() / "export-faulty-out";
+  fs::remove_all(out);
+  const auto r = run_cli("security export " + q(dir) + " " + q(out) + " --id sn2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err,
+              HasSubstr("sn2: " + (dir / "sn2" / "identity.key").string() + " is readable by group/others"));
+  EXPECT_FALSE(fs::exists(out));
+  const auto neither = run_cli("security export " + q(dir) + " " + q(out));
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_THAT(neither.err, HasSubstr("--id ID... or a host plan with --hosts FILE"));
+}
