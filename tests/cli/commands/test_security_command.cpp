@@ -15,6 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path scratch() { return covernet::testing::scratch_dir("security tests"); }
+// The folders hold private keys: none is left in the temp folder.
+[[maybe_unused]] const auto* const kCleanup =
+    ::testing::AddGlobalTestEnvironment(new covernet::testing::ScratchCleanup(scratch()));
 covernet::testing::CommandResult run_cli(const std::string& args) {
   return covernet::testing::run_covernet(args, scratch());
 }
