@@ -23,8 +23,8 @@ DtnNode::DtnNode(BundleStore& store, const ContactModel& contacts, AckTimeout ac
   restore_state();
 }
 
-// Stored form: {"agent": <the agent's state>, "dtn": {...}}; "round_trips"
-// only with measured ack timeouts, so a fixed timer's state is as it always was.
+// Stored form: {"agent": <the agent's state>, "dtn": {...}}; "round_trips" and
+// "link_silence" only with measured ack timeouts, so a fixed timer's state is as it always was.
 void DtnNode::save_agent_state(const std::string& state) {
   nlohmann::json dtn{{"in_flight", timer_.save_flights()},
                      {"transmissions", transmissions_},
@@ -34,6 +34,7 @@ void DtnNode::save_agent_state(const std::string& state) {
                      {"expired", expired_},
                      {"peak_held", std::max<std::uint64_t>(peak_before_, store_.stats().peak_held)}};
   if (!timer_.links().empty()) dtn["round_trips"] = timer_.save_links();
+  if (timer_.any_silence()) dtn["link_silence"] = timer_.save_silence();
   if (!rejections_.empty()) dtn["rejections"] = rejections_;
   store_.save_agent_state("{\"agent\":" + state + ",\"dtn\":" + dtn.dump() + "}");
   agent_state_ = state;
@@ -46,7 +47,9 @@ void DtnNode::restore_state() {
     const nlohmann::json j = nlohmann::json::parse(*saved);
     const nlohmann::json& dtn = j.at("dtn");
     const auto links = dtn.find("round_trips");
-    timer_.restore(dtn.at("in_flight"), links == dtn.end() ? nullptr : &*links);
+    const auto silence = dtn.find("link_silence");
+    timer_.restore(dtn.at("in_flight"), links == dtn.end() ? nullptr : &*links,
+                   silence == dtn.end() ? nullptr : &*silence);
     transmissions_ = dtn.at("transmissions").get<std::uint64_t>();
     retransmissions_ = dtn.at("retransmissions").get<std::uint64_t>();
     lost_ = dtn.at("lost").get<std::uint64_t>();

@@ -28,8 +28,27 @@ std::uint64_t RetransmissionTimer::deadline(const Flight& f) const {
   return f.sent + (timeout_steps(f.peer) << doublings);
 }
 
+bool RetransmissionTimer::answered_since(const Flight& f) const {
+  const auto it = silence_.find(f.peer);
+  return it != silence_.end() && it->second.answered && *it->second.answered > f.sent;
+}
+
+std::uint64_t RetransmissionTimer::due_step(const Flight& f) const {
+  const std::uint64_t timeout = deadline(f);
+  if (!timeout_.measured || answered_since(f)) return timeout;
+  const auto it = silence_.find(f.peer);
+  return it == silence_.end() ? timeout : std::max(timeout, it->second.gate);
+}
+
 bool RetransmissionTimer::transmit(const BundleId& id, const std::string& peer, std::uint64_t step) {
   auto [it, first] = flights_.try_emplace(id);
+  if (timeout_.measured && !first && !answered_since(it->second)) {
+    // A probe of a silent link: the next one waits a backed-off RTO.
+    Silence& s = silence_[peer];
+    s.gate =
+        step + (timeout_steps(peer) << std::min<std::uint64_t>(s.probes, timeout_.measured->max_backoff));
+    ++s.probes;
+  }
   it->second.sent = step;
   it->second.peer = peer;
   ++it->second.attempts;
@@ -43,6 +62,7 @@ void RetransmissionTimer::acknowledge(const BundleId& id, std::uint64_t step) {
   if (timeout_.measured && f.attempts == 1 && step >= f.sent) {
     link(f.peer).sample(static_cast<double>(step - f.sent));
   }
+  if (timeout_.measured) silence_[f.peer] = Silence{step, 0, 0};
   flights_.erase(it);
 }
 
@@ -55,17 +75,17 @@ void RetransmissionTimer::forget(const BundleId& id) { flights_.erase(id); }
 
 bool RetransmissionTimer::due(const BundleId& id, std::uint64_t step) const {
   const auto it = flights_.find(id);
-  return it != flights_.end() && step >= deadline(it->second);
+  return it != flights_.end() && step >= due_step(it->second);
 }
 
 bool RetransmissionTimer::any_due(std::uint64_t step) const {
   return std::any_of(flights_.begin(), flights_.end(),
-                     [&](const auto& f) { return step >= deadline(f.second); });
+                     [&](const auto& f) { return step >= due_step(f.second); });
 }
 
 std::uint64_t RetransmissionTimer::next_due_step() const {
   std::uint64_t next = kNoEvent;
-  for (const auto& [id, f] : flights_) next = std::min(next, deadline(f));
+  for (const auto& [id, f] : flights_) next = std::min(next, due_step(f));
   return next;
 }
 
@@ -87,9 +107,19 @@ nlohmann::json RetransmissionTimer::save_links() const {
   return links;
 }
 
+// [answered or null, gate, probes] per peer.
+nlohmann::json RetransmissionTimer::save_silence() const {
+  nlohmann::json links = nlohmann::json::object();
+  for (const auto& [peer, s] : silence_) {
+    links[peer] = {s.answered ? nlohmann::json(*s.answered) : nlohmann::json(nullptr), s.gate, s.probes};
+  }
+  return links;
+}
+
 // A fixed timer's saved flights carry no attempts or peer: one attempt, to
 // nobody measured; a measured hop restarted from them starts with no estimate.
-void RetransmissionTimer::restore(const nlohmann::json& flights, const nlohmann::json* links) {
+void RetransmissionTimer::restore(const nlohmann::json& flights, const nlohmann::json* links,
+                                  const nlohmann::json* silence) {
   flights_.clear();
   for (const nlohmann::json& f : flights) {
     Flight flight;
@@ -99,9 +129,19 @@ void RetransmissionTimer::restore(const nlohmann::json& flights, const nlohmann:
     flights_[BundleId{f.at(0).get<std::string>(), f.at(1).get<std::uint64_t>()}] = flight;
   }
   links_.clear();
-  if (!links || !timeout_.measured) return;
-  for (const auto& [peer, e] : links->items()) {
-    link(peer).restore(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<std::uint64_t>());
+  silence_.clear();
+  if (!timeout_.measured) return;
+  if (links) {
+    for (const auto& [peer, e] : links->items()) {
+      link(peer).restore(e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<std::uint64_t>());
+    }
+  }
+  if (!silence) return;
+  for (const auto& [peer, e] : silence->items()) {
+    Silence& s = silence_[peer];
+    if (!e.at(0).is_null()) s.answered = e.at(0).get<std::uint64_t>();
+    s.gate = e.at(1).get<std::uint64_t>();
+    s.probes = e.at(2).get<std::uint64_t>();
   }
 }
 

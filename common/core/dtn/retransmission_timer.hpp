@@ -2,11 +2,15 @@
 // The bundles a hop has sent and awaits custody acks for, and when each is due
 // to go again: after AckTimeout's fixed steps, or, measured, after its link's
 // RTO (RttEstimator) doubled for every time the bundle already went unacked
-// (RFC 6298's back-off, per bundle). Fixed timers keep today's exact timing,
+// (RFC 6298's back-off, per bundle). A measured link whose peer has not
+// answered since a bundle went is silent (the peer is down, or everything is
+// lost): it gets one probe per backed-off RTO, as TCP's single timer per
+// connection, not every bundle again. Fixed timers keep today's exact timing,
 // so `covernet sim` and lockstep runs are unchanged.
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -22,9 +26,9 @@ class RetransmissionTimer {
   explicit RetransmissionTimer(AckTimeout timeout);
 
   // Records a transmission of `id` to `peer` at `step`; true if the bundle
-  // was in flight already (a retransmission).
+  // was in flight already (a retransmission; to a silent link, its probe).
   bool transmit(const BundleId& id, const std::string& peer, std::uint64_t step);
-  // The next hop took custody of `id`, as learnt at `step`.
+  // The next hop took custody of `id`, as learnt at `step`: its link answers.
   void acknowledge(const BundleId& id, std::uint64_t step);
   // Stops timing `id` without a sample (expired, consumed).
   void forget(const BundleId& id);
@@ -35,7 +39,8 @@ class RetransmissionTimer {
   // the check) and is taken as sent to whoever acks it.
   bool in_flight_to(const BundleId& id, const std::string& peer) const;
   std::size_t size() const { return flights_.size(); }
-  // Whether a bundle in flight may go again at `step`.
+  // Whether a bundle in flight may go again at `step`: its timeout passed and
+  // its peer answered since it went, or the silent link's probe gate is open.
   bool due(const BundleId& id, std::uint64_t step) const;
   bool any_due(std::uint64_t step) const;
   // The earliest step at which some bundle in flight falls due; kNoEvent if none.
@@ -46,10 +51,13 @@ class RetransmissionTimer {
 
   // The saved form, inside the hop's state: fixed timers save exactly what
   // they always did ([origin, seq, step] per bundle), measured ones add the
-  // attempts, the peer and each link's estimate.
+  // attempts, the peer, each link's estimate and its silence.
   nlohmann::json save_flights() const;
   nlohmann::json save_links() const;
-  void restore(const nlohmann::json& flights, const nlohmann::json* links);
+  nlohmann::json save_silence() const;
+  bool any_silence() const { return !silence_.empty(); }
+  void restore(const nlohmann::json& flights, const nlohmann::json* links,
+               const nlohmann::json* silence = nullptr);
 
  private:
   struct Flight {
@@ -57,12 +65,23 @@ class RetransmissionTimer {
     std::uint64_t attempts = 0;  // transmissions so far
     std::string peer;
   };
+  // Since when a next hop is known to answer, and while it is silent when
+  // its next probe may go (RFC 6298 5.4-5.5, per link).
+  struct Silence {
+    std::optional<std::uint64_t> answered;  // step of its newest ack
+    std::uint64_t gate = 0;                 // no probe before this step
+    std::uint64_t probes = 0;               // probes since it last answered
+  };
   std::uint64_t deadline(const Flight& f) const;
+  // The deadline, held back to the probe gate while the flight's link is silent.
+  std::uint64_t due_step(const Flight& f) const;
+  bool answered_since(const Flight& f) const;
   RttEstimator& link(const std::string& peer);
 
   AckTimeout timeout_;
   std::map<BundleId, Flight> flights_;
   std::map<std::string, RttEstimator> links_;  // measured timers only
+  std::map<std::string, Silence> silence_;     // measured timers only
 };
 
 }  // namespace covernet::core

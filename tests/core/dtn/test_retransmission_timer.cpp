@@ -1,6 +1,7 @@
 // When a hop sends an unacknowledged bundle again: fixed timers as in sim and
-// lockstep, measured ones from each link's round trips with Karn's rule and
-// per-bundle back-off, and both saved forms.
+// lockstep, measured ones from each link's round trips with Karn's rule,
+// per-bundle back-off and one probe at a time to a silent link, and both
+// saved forms.
 #include "core/dtn/retransmission_timer.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@ using namespace covernet::core;
 namespace {
 const BundleId a{"sn0", 1};
 const BundleId b{"sn0", 2};
+const BundleId c{"sn0", 3};
 
 AckTimeout measured(double initial_steps) {
   AckTimeout t(2);
@@ -121,4 +123,63 @@ TEST(RetransmissionTimer, ForgetDropsWithoutASample) {
   EXPECT_FALSE(timer.in_flight(a));
   EXPECT_TRUE(timer.links().empty());
   EXPECT_FALSE(timer.any_due(1000));
+}
+
+TEST(RetransmissionTimer, FixedTimersResendEveryDueBundleInTheSameStep) {
+  RetransmissionTimer timer(AckTimeout(2));
+  timer.transmit(a, "gn0", 10);
+  timer.transmit(b, "gn0", 10);
+  timer.transmit(a, "gn0", 12);
+  EXPECT_TRUE(timer.due(b, 12));  // no silence gate: sim and lockstep as always
+}
+
+// A peer that answers nothing (down, or restarting): one bundle goes per
+// backed-off timeout, not every bundle in flight at each of its own timeouts.
+TEST(RetransmissionTimer, ASilentLinkGetsOneProbePerBackedOffTimeout) {
+  RetransmissionTimer timer(measured(4));
+  for (const BundleId& id : {a, b, c}) timer.transmit(id, "gn0", 0);
+  ASSERT_TRUE(timer.due(a, 4));
+  EXPECT_TRUE(timer.transmit(a, "gn0", 4));  // the probe
+  EXPECT_FALSE(timer.due(b, 4));
+  EXPECT_FALSE(timer.due(c, 7));
+  EXPECT_EQ(timer.next_due_step(), 8u);  // the gate: one timeout after the probe
+  ASSERT_TRUE(timer.due(b, 8));
+  timer.transmit(b, "gn0", 8);
+  EXPECT_FALSE(timer.due(c, 15));
+  EXPECT_TRUE(timer.due(c, 16));  // the second probe waited twice as long
+}
+
+TEST(RetransmissionTimer, AnAckFromTheSilentLinkReleasesItsWaitingBundles) {
+  RetransmissionTimer timer(measured(4));
+  for (const BundleId& id : {a, b, c}) timer.transmit(id, "gn0", 0);
+  timer.transmit(a, "gn0", 4);
+  EXPECT_FALSE(timer.due(b, 5));
+  timer.acknowledge(a, 5);  // the peer answers
+  EXPECT_TRUE(timer.due(b, 5));
+  EXPECT_TRUE(timer.due(c, 5));
+}
+
+// Lost bundles on a link that answers: each goes again at its own timeout.
+TEST(RetransmissionTimer, OnAnAnsweringLinkEveryLostBundleGoesAtItsTimeout) {
+  RetransmissionTimer timer(measured(30));
+  for (const BundleId& id : {a, b, c}) timer.transmit(id, "gn0", 0);
+  timer.acknowledge(a, 2);  // srtt 2, rttvar 1: timeout 2 + 4 x 1 = 6
+  ASSERT_EQ(timer.timeout_steps("gn0"), 6u);
+  EXPECT_FALSE(timer.due(b, 5));
+  timer.transmit(b, "gn0", 6);
+  EXPECT_TRUE(timer.due(c, 6));
+}
+
+TEST(RetransmissionTimer, ASilentLinksProbeGateIsSavedAndRestored) {
+  RetransmissionTimer timer(measured(4));
+  for (const BundleId& id : {a, b}) timer.transmit(id, "gn0", 0);
+  timer.transmit(a, "gn0", 4);
+  ASSERT_TRUE(timer.any_silence());
+  RetransmissionTimer restored(measured(4));
+  const nlohmann::json links = timer.save_links();
+  const nlohmann::json silence = timer.save_silence();
+  restored.restore(timer.save_flights(), &links, &silence);
+  EXPECT_EQ(restored.next_due_step(), 8u);
+  EXPECT_FALSE(restored.due(b, 7));
+  EXPECT_EQ(restored.save_silence(), silence);
 }
