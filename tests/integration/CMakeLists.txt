@@ -98,6 +98,11 @@ add_test(NAME realtime_run_ends
 add_test(NAME realtime_run_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/realtime_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-bfs-mobile.yaml 50)
+# Emulated 30 % loss in real time over 8 seeds at rates 50 and 100: retransmissions
+# per delivery match the loss model (1/(1-p)^2 - 1 per lossy hop), not the rate.
+add_test(NAME realtime_loss_retransmissions
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/realtime_loss_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml ${AREA_SCENARIOS}/small-bfs-mobile.yaml 8 50 100)
 add_test(NAME fault_run_realtime_freeze
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/fault_run_test.sh realtime-freeze ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/small-freeze.yaml)
@@ -111,7 +116,7 @@ add_test(NAME swarm_run_equals_sim
 set(AREA_RUN_TESTS area_run_equals_sim swarm_run_equals_sim area_run_gn_count_equals_sim area_run_realtime
     area_run_transport_model area_run_child_dies area_run_restart
     fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
-    realtime_run_ends realtime_run_restart)
+    realtime_run_ends realtime_run_restart realtime_loss_retransmissions)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
 # Two DDS missions at once would share the two cores with each other's barriers.
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)
@@ -119,6 +124,8 @@ if(COVERNET_SANITIZE)
   # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
   set_tests_properties(${AREA_RUN_TESTS} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+# 18 real-time runs, sequential: about 4 minutes on a loaded 2-core machine.
+set_tests_properties(realtime_loss_retransmissions PROPERTIES LABELS "dds;integration;long" TIMEOUT 900)
 
 # The dashboard: its HTTP API during and after a mission (curl), and the page
 # itself in Debian's headless chromium (playwright-core from tests/e2e).

@@ -8,8 +8,9 @@
 #           byte for byte (sim ignores the faults).
 #   realtime-kill: the same SCENARIO in real time (rate 50): every kill and
 #           restart applied, each killed process resumes from its store, every
-#           report delivered exactly once, and the mission ends before its
-#           limit. BASELINE, a scenario with a kill for good (no
+#           report delivered exactly once, the mission ends before its
+#           limit, and each hop drops no more duplicates than the loss and
+#           the kills explain (duplicate_bound.py). BASELINE, a scenario with a kill for good (no
 #           restart_after), is refused in real time (exit 2, saying why).
 #   realtime-freeze: SCENARIO freezes processes; a real-time run must still
 #           deliver every report exactly once.
@@ -62,6 +63,10 @@ elif [[ $kind == realtime-kill ]]; then
   check_delivery "$work/rt"
   [[ "$(field "$work/rt" rejected)" == "0" ]] || fail "reports rejected"
   [[ "$(field "$work/rt" reached_time_limit)" == false ]] || fail "ran into time.limit"
+  # Duplicates per hop within what the 10 % SN-GN loss and one kill of each
+  # receiving hop predict (the model and its reasoning: duplicate_bound.py).
+  python3 "$(dirname "${BASH_SOURCE[0]}")/duplicate_bound.py" "$work/rt" gn0:sn0,sn1,sn2,sn3:0.1:1 \
+    gateway:gn0:0:1 ground_station:gateway:0:1 || fail "more duplicates than loss and kills explain"
   no_children_left
   status=0
   "$bin/covernet" run "$baseline" --out "$work/rt-for-good" --mode realtime -q > /dev/null 2> "$work/fg.err" || status=$?

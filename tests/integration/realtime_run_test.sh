@@ -12,7 +12,8 @@
 #   restart: with --restart 2, SIGKILL of the GN and then of the ground
 #            station mid-mission (after rows in mscr.csv, not after wall
 #            times): each resumes from its store and the mission completes
-#            with every report delivered exactly once.
+#            with every report delivered exactly once, and no more
+#            duplicates per hop than the kills explain (duplicate_bound.py).
 set -euo pipefail
 kind=$1; bin=$2; scenario=$3; rate=$4
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -59,6 +60,9 @@ elif [[ $kind == restart ]]; then
   for p in gn0 ground_station; do
     grep -q "resuming after step" "$dir/logs/$p.log" || fail "$p did not resume"
   done
+  # Loss-free: duplicates only from the two kills (duplicate_bound.py).
+  python3 "$(dirname "${BASH_SOURCE[0]}")/duplicate_bound.py" "$dir" gn0:sn0,sn1,sn2,sn3:0:1 \
+    gateway:gn0:0:0 ground_station:gateway:0:1 || fail "more duplicates than the kills explain"
 else
   echo "unknown kind $kind" >&2; exit 2
 fi
