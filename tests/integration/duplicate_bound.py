@@ -4,8 +4,9 @@ model predicts from the emulated loss and the kills.
 
 Usage: duplicate_bound.py RUN_DIR RECEIVER:SENDER,...:LOSS:KILLS ...
 
-For each receiving hop (its senders, the loss p on their links, how often it
-was killed and restarted), from RUN_DIR/summary.json's per-agent counters:
+For each receiving hop (its senders, the loss p on their links, KILLS: how
+often it or one of its senders was killed and restarted), from
+RUN_DIR/summary.json's per-agent counters:
 
   duplicates(RECEIVER) <= 2 * n * p / (1 - p)
                           + KILLS * (senders * PROBES + sum of the senders' peak_held)
@@ -16,12 +17,16 @@ was killed and restarted), from RUN_DIR/summary.json's per-agent counters:
   took (its senders' generated bundles: one report each). Twice that allows
   for the scatter (acks cover several bundles, so they are lost together).
 - A kill: each link into the killed hop is silent until it answers again and
-  gets one probe per backed-off timeout (RTO x 1, 2, 4 ... 64, then every
-  64 RTO; RTO >= 2 steps): a downtime under 1,000 steps (10 s of wall time at
-  rate 50, dt 0.5) holds fewer than PROBES = 13 of them, each replayed to the
-  restarted hop as a duplicate. And each bundle its senders held may come
+  gets one probe per backed-off timeout (the first one RTO after the bundle
+  went, then gaps of 1, 2, 4 ... 64 RTO, then every 64 RTO; RTO >= 2 steps):
+  8 probes take 128 RTO, so a downtime under 1,000 steps (10 s of wall time
+  at rate 50, dt 0.5) holds at most 8 + (500 - 128) / 64 < PROBES = 14 of
+  them, each replayed to the restarted hop as a duplicate. And each bundle its senders held may come
   once more: its ack died with the hop, or the restarted hop took it from the
-  replay while the sender was out of range and dropped the ack.
+  replay while the sender was out of range and dropped the ack. A killed
+  sender resumes after its last committed step and drops acks stamped
+  before it (a late one among them), so its bundles in flight go once more:
+  again at most what it held. (Both allowances for either kind of kill.)
 
 Before the silent-link probe (every bundle resent at each of its own
 timeouts) fault_run_realtime_kill dropped 127-350 duplicates at the gateway
@@ -30,7 +35,7 @@ alone, 283-809 in all (four runs).
 import json
 import sys
 
-PROBES = 13
+PROBES = 14
 
 
 def main(argv):

@@ -63,10 +63,10 @@ elif [[ $kind == realtime-kill ]]; then
   check_delivery "$work/rt"
   [[ "$(field "$work/rt" rejected)" == "0" ]] || fail "reports rejected"
   [[ "$(field "$work/rt" reached_time_limit)" == false ]] || fail "ran into time.limit"
-  # Duplicates per hop within what the 10 % SN-GN loss and one kill of each
-  # receiving hop predict (the model and its reasoning: duplicate_bound.py).
+  # Duplicates per hop within what the 10 % SN-GN loss and the kills of each
+  # hop and of its sender predict (the model and its reasoning: duplicate_bound.py).
   python3 "$(dirname "${BASH_SOURCE[0]}")/duplicate_bound.py" "$work/rt" gn0:sn0,sn1,sn2,sn3:0.1:1 \
-    gateway:gn0:0:1 ground_station:gateway:0:1 || fail "more duplicates than loss and kills explain"
+    gateway:gn0:0:2 ground_station:gateway:0:2 || fail "more duplicates than loss and kills explain"
   no_children_left
   status=0
   "$bin/covernet" run "$baseline" --out "$work/rt-for-good" --mode realtime -q > /dev/null 2> "$work/fg.err" || status=$?

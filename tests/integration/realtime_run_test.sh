@@ -60,9 +60,10 @@ elif [[ $kind == restart ]]; then
   for p in gn0 ground_station; do
     grep -q "resuming after step" "$dir/logs/$p.log" || fail "$p did not resume"
   done
-  # Loss-free: duplicates only from the two kills (duplicate_bound.py).
+  # Loss-free: duplicates only from the two kills, of a receiver or of its
+  # sender (duplicate_bound.py).
   python3 "$(dirname "${BASH_SOURCE[0]}")/duplicate_bound.py" "$dir" gn0:sn0,sn1,sn2,sn3:0:1 \
-    gateway:gn0:0:0 ground_station:gateway:0:1 || fail "more duplicates than the kills explain"
+    gateway:gn0:0:1 ground_station:gateway:0:1 || fail "more duplicates than the kills explain"
 else
   echo "unknown kind $kind" >&2; exit 2
 fi
