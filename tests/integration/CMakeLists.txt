@@ -124,8 +124,8 @@ if(COVERNET_SANITIZE)
   # libfastrtps 2.9 itself deletes an RTPSReader through the wrong type (not our code).
   set_tests_properties(${AREA_RUN_TESTS} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
-# 18 real-time runs, sequential: about 4 minutes on a loaded 2-core machine.
-set_tests_properties(realtime_loss_retransmissions PROPERTIES LABELS "dds;integration;long" TIMEOUT 900)
+# 18 real-time runs, sequential: 6.5 minutes on the 2-core machine at load 15-18 (9-35 s a run).
+set_tests_properties(realtime_loss_retransmissions PROPERTIES LABELS "dds;integration;long" TIMEOUT 1200)
 
 # The dashboard: its HTTP API during and after a mission (curl), and the page
 # itself in Debian's headless chromium (playwright-core from tests/e2e).
