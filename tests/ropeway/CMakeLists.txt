@@ -9,6 +9,7 @@ add_executable(covernet_ropeway_tests
   planner/test_proposed_planner.cpp
   planner/test_rope_schedule.cpp
   planner/test_ropeway_maps.cpp
+  planner/test_ropeway_pinned_plans.cpp
   planner/test_ropeway_property.cpp
   planner/test_ropeway_reproduction.cpp
   test_rope_camera_agent.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace covernet::core {
 
@@ -63,6 +64,19 @@ std::vector<Vec3> ropeway_trail_map() {
     }
   }
   points.insert(points.end(), sparse.begin(), sparse.end());
+  return points;
+}
+
+std::vector<Vec3> ropeway_jittered_grid(std::size_t n) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; points.size() < n; ++i) {
+    const double x = 4.0 * static_cast<double>(i % side) + jitter(rng);
+    const double y = 4.0 * static_cast<double>(i / side) + jitter(rng);
+    points.push_back({x, y, kSlopeHeight * y / kFieldDepth});
+  }
   return points;
 }
 

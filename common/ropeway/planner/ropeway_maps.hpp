@@ -4,6 +4,7 @@
 // Field 40 x 32 x 10.5 m: the ground rises along y from z = 0 to 10.5 m
 // (a slope facing the farm land), so z = 10.5 · y / 32 for every point.
 
+#include <cstddef>
 #include <vector>
 
 #include "core/geometry/vec3.hpp"
@@ -21,5 +22,10 @@ std::vector<Vec3> ropeway_grid_map();
 // make 98 points in all (2 x 23, about 2.07 m apart along the trail).
 // Dense points first, then sparse in grid order.
 std::vector<Vec3> ropeway_trail_map();
+
+// A field-scale stand-in: n points on a square 4 m grid (row by row,
+// ceil(sqrt n) per row), each jittered by up to 0.5 m in x and y
+// (std::mt19937_64 seed 7), on the same slope. The benchmarks' large maps.
+std::vector<Vec3> ropeway_jittered_grid(std::size_t n);
 
 }  // namespace covernet::core
