@@ -8,10 +8,11 @@ namespace covernet::core {
 
 NearestPointIndex::NearestPointIndex(double cell) : cell_(cell > 0.0 ? cell : 1.0) {}
 
+// Columns in plan view (z is always cell 0): the maps lie on terrain, so a
+// column holds what a cube would, and a ring is 8 r cells instead of ~24 r^2.
 NearestPointIndex::Cell NearestPointIndex::cell_of(Vec3 p) const {
   return {static_cast<std::int64_t>(std::floor(p.x / cell_)),
-          static_cast<std::int64_t>(std::floor(p.y / cell_)),
-          static_cast<std::int64_t>(std::floor(p.z / cell_))};
+          static_cast<std::int64_t>(std::floor(p.y / cell_)), 0};
 }
 
 std::uint64_t NearestPointIndex::key(std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -38,8 +39,8 @@ double NearestPointIndex::unseen_distance(Vec3 at, Cell c, std::int64_t ring) co
     return std::min(v - lo, hi - v);
   };
   // Rounding in floor() can put `at` a hair outside its cell: never below ring · cell.
-  return std::max(static_cast<double>(ring) * cell_,
-                  std::min({gap(at.x, c.x), gap(at.y, c.y), gap(at.z, c.z)}));
+  // Columns: a point outside them is at least its plan-view gap away.
+  return std::max(static_cast<double>(ring) * cell_, std::min(gap(at.x, c.x), gap(at.y, c.y)));
 }
 
 std::size_t NearestPointIndex::nearest(Vec3 at, std::size_t except) const {

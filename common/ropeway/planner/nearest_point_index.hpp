@@ -1,7 +1,7 @@
 #pragma once
 // Nearest neighbour among a growing set of points (the merged points of a
-// plan being built): a hash grid searched in rings of cells around the
-// query, stopping once no unseen cell can hold anything closer. Ties go to
+// plan being built): a hash grid of plan-view columns searched in rings of
+// cells around the query, stopping once no unseen cell can hold anything closer. Ties go to
 // the lowest id, exactly like a linear scan.
 
 #include <cstddef>

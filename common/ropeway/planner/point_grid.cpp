@@ -17,6 +17,8 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, double cell) : points_(&po
   }
   origin_ = lo;
   cell_ = cell > 0.0 && std::isfinite(cell) ? cell : 1.0;
+  // Columns: the maps lie on terrain, so one z cell holds what a stack would.
+  hi.z = lo.z;
   const double limit = 8.0 * static_cast<double>(n) + 1024.0;
   for (;;) {
     const auto count = [&](double extent) { return std::floor(extent / cell_) + 1.0; };

@@ -1,5 +1,6 @@
 #pragma once
-// A uniform grid over a fixed point set that answers "which points still in
+// A uniform grid of plan-view columns (x, y cells; z only in the distance)
+// over a fixed point set that answers "which points still in
 // play lie within r of c" and lets points leave play (once merged) in O(1):
 // each cell keeps its points in play first. Copying it is a few flat arrays,
 // which is what lets every restart of the planner start from a fresh copy.

@@ -22,7 +22,10 @@ namespace covernet::core {
 namespace {
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-double grid_cell(const RopeParameters& p) { return std::max(p.lmax + p.merge_radius(), 1e-3); }
+// A quarter of the next-target reach: a merge query (radius q r_d) then
+// scans about twice the points its ball holds, not six times, as with one
+// cell per reach; the answers do not depend on the cell.
+double grid_cell(const RopeParameters& p) { return std::max((p.lmax + p.merge_radius()) / 4.0, 1e-3); }
 
 std::size_t add_merged(RopePlan& plan, PointGrid& grid, MergeOutcome outcome) {
   for (std::size_t i : outcome.members) grid.remove(i);
