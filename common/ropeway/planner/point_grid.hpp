@@ -27,6 +27,38 @@ class PointGrid {
   // Takes point i out of play; no-op if it already is.
   void remove(std::size_t i);
 
+  // Nearest-first searches: f(index, squared distance) for every point in
+  // play in the cells at Chebyshev ring `ring` around c's column (ring 0:
+  // c's own). Every point in play outside rings 0..ring is farther from c
+  // than ring_clearance(c, ring); rings past last_ring(c) hold nothing.
+  template <class F>
+  void for_each_in_ring(Vec3 c, std::int64_t ring, F&& f) const {
+    const std::int64_t cx = column(c.x, origin_.x), cy = column(c.y, origin_.y);
+    const std::int64_t y0 = std::max<std::int64_t>(cy - ring, 0), y1 = std::min(cy + ring, ny_ - 1);
+    for (std::int64_t y = y0; y <= y1; ++y) {
+      const bool edge_row = y == cy - ring || y == cy + ring;
+      const std::int64_t step = edge_row || ring == 0 ? 1 : 2 * ring;
+      for (std::int64_t x = cx - ring; x <= cx + ring; x += step) {
+        if (x < 0 || x >= nx_) continue;
+        visit_cell(static_cast<std::size_t>(y * nx_ + x), c, f);
+      }
+    }
+  }
+  double ring_clearance(Vec3 c, std::int64_t ring) const {
+    const auto gap = [&](double v, double o) {
+      const auto k = static_cast<double>(column(v, o));
+      const double lo = o + (k - static_cast<double>(ring)) * cell_;
+      const double hi = o + (k + static_cast<double>(ring) + 1.0) * cell_;
+      return std::min(v - lo, hi - v);
+    };
+    // 1e-9 m under the faces' distance, so rounding never overstates it.
+    return std::max(0.0, std::min(gap(c.x, origin_.x), gap(c.y, origin_.y)) - 1e-9);
+  }
+  std::int64_t last_ring(Vec3 c) const {
+    const std::int64_t cx = column(c.x, origin_.x), cy = column(c.y, origin_.y);
+    return std::max({std::abs(cx), std::abs(cx - (nx_ - 1)), std::abs(cy), std::abs(cy - (ny_ - 1))});
+  }
+
   // Calls f(index, squared distance) for every point in play with |p - c| <= r.
   // f must not call remove().
   template <class F>
@@ -56,6 +88,21 @@ class PointGrid {
   }
 
  private:
+  // c's column index along one axis, unclamped (c may lie off the grid).
+  std::int64_t column(double v, double o) const {
+    return static_cast<std::int64_t>(std::floor((v - o) / cell_));
+  }
+  template <class F>
+  void visit_cell(std::size_t cell, Vec3 c, F& f) const {
+    const std::size_t begin = cell_start_[cell];
+    const std::size_t end = begin + in_play_in_cell_[cell];
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t i = items_[k];
+      const Vec3 d = (*points_)[i] - c;
+      f(i, dot(d, d));
+    }
+  }
+
   const std::vector<Vec3>* points_;
   double cell_ = 1.0;
   Vec3 origin_;

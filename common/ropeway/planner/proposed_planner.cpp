@@ -49,19 +49,33 @@ std::size_t next_target(const PointGrid& grid, const std::vector<Vec3>& points, 
   const auto better = [](double d2, std::size_t i, double best_d2, std::size_t best) {
     return best == kNone || d2 < best_d2 || (d2 == best_d2 && i < best);
   };
-  grid.for_each_within(at, reach, [&](std::size_t i, double d2) {
-    if (better(d2, i, d_any, best_any)) {
-      best_any = i;
-      d_any = d2;
-    }
-    if (back_norm > 0.0 && d2 > 0.0) {
-      const double c = dot(back, points[i] - at) / (back_norm * std::sqrt(d2));
-      if (c <= cos_theta + 1e-12 && better(d2, i, d_angle, best_angle)) {
-        best_angle = i;
-        d_angle = d2;
+  // Rings of cells nearest first: once a preferred point is known and no
+  // unseen cell can hold one as near, or nothing unseen is within reach, the
+  // answer is final (what a scan of the whole reach ball gives, ties included).
+  const double reach2 = reach * reach;
+  const std::int64_t last = grid.last_ring(at);
+  for (std::int64_t ring = 0; ring <= last; ++ring) {
+    grid.for_each_in_ring(at, ring, [&](std::size_t i, double d2) {
+      if (d2 > reach2) return;
+      if (better(d2, i, d_any, best_any)) {
+        best_any = i;
+        d_any = d2;
       }
-    }
-  });
+      if (back_norm > 0.0 && d2 > 0.0) {
+        const double c = dot(back, points[i] - at) / (back_norm * std::sqrt(d2));
+        if (c <= cos_theta + 1e-12 && better(d2, i, d_angle, best_angle)) {
+          best_angle = i;
+          d_angle = d2;
+        }
+      }
+    });
+    const double clear = grid.ring_clearance(at, ring);
+    if (clear > reach) break;
+    // Without a previous rope nothing is preferred: the nearest point is the answer.
+    const std::size_t settled = back_norm > 0.0 ? best_angle : best_any;
+    const double settled_d2 = back_norm > 0.0 ? d_angle : d_any;
+    if (settled != kNone && clear * clear > settled_d2) break;
+  }
   return best_angle != kNone ? best_angle : best_any;
 }
 

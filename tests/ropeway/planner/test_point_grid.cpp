@@ -43,4 +43,34 @@ TEST(PointGrid, RangeQueryMatchesBruteForceAsPointsLeave) {
   EXPECT_EQ(grid.in_play_count(), static_cast<std::size_t>(std::count(gone.begin(), gone.end(), false)));
 }
 
+// The nearest-first search the planner's next target uses: rings 0..last
+// visit every point in play once, and a point outside rings 0..r is farther
+// than ring_clearance(c, r), also for queries off the grid.
+TEST(PointGrid, RingsVisitEveryPointOnceAndTheClearanceIsALowerBound) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-10, 50);
+  std::vector<Vec3> p;
+  for (int i = 0; i < 300; ++i) p.push_back({u(rng) * 0.8, u(rng) * 0.8, u(rng)});
+  PointGrid grid(p, 2.5);
+  for (int i = 0; i < 300; i += 3) grid.remove(static_cast<std::size_t>(i));
+  for (int round = 0; round < 40; ++round) {
+    const Vec3 c{u(rng), u(rng), u(rng)};
+    std::vector<int> seen(p.size(), 0);
+    const std::int64_t last = grid.last_ring(c);
+    for (std::int64_t ring = 0; ring <= last + 2; ++ring) {
+      grid.for_each_in_ring(c, ring, [&](std::size_t i, double d2) {
+        ++seen[i];
+        EXPECT_DOUBLE_EQ(d2, dot(p[i] - c, p[i] - c));
+      });
+      const double clear = grid.ring_clearance(c, ring);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (grid.in_play(i) && seen[i] == 0) {
+          EXPECT_GT(distance(p[i], c), clear) << "round " << round;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(seen[i], grid.in_play(i) ? 1 : 0) << i;
+  }
+}
+
 }  // namespace
