@@ -11,6 +11,11 @@ table is within one paired s.e. of the reference at every count.
 
 usage: smi_convergence.py COVERNET OUT_DIR [--trials 1000] [--threads 0]
        [--rules gh7,gh11,gh15,gh21,gh33,lat4181s1,lat4181] [--reference lat4181]
+       [--settings 0.3,0.2:0.4,0.4] [--reuse]
+
+--reuse keeps a rule's earlier run in OUT_DIR (its trials.csv and wall.txt)
+instead of running it again. OUT_DIR/summary.csv gets one row per setting,
+rule and sensor count (the plot's data, docs/reproduction.md).
 """
 import argparse
 import csv
@@ -58,20 +63,32 @@ def main():
     p.add_argument("--sensors", type=int, default=12)
     p.add_argument("--rules", default="gh7,gh11,gh15,gh21,gh33,lat4181s1,lat4181")
     p.add_argument("--reference", default="lat4181")
+    p.add_argument("--settings", default=":".join(alpha for alpha, _ in SETTINGS))
+    p.add_argument("--reuse", action="store_true")
     a = p.parse_args()
+    settings = [(alpha, alpha.replace(",", "-")) for alpha in a.settings.split(":")]
+    summary = open(os.path.join(a.out, "summary.csv"), "a")
+    if summary.tell() == 0:
+        summary.write("alpha,rule,nodes,sensors,smi,mi,smi_minus_mi,se_mi,smi_minus_ref,se_ref\n")
     rules = a.rules.split(",")
     if a.reference not in rules:
         raise SystemExit("smi_convergence: the reference must be one of the rules")
-    for alpha, tag in SETTINGS:
+    for alpha, tag in settings:
         runs, wall = {}, {}
         for rule in rules:
             flags, _ = rule_flags(rule)
             out = os.path.join(a.out, f"{tag}-{rule}")
-            started = time.monotonic()
-            subprocess.run([a.covernet, "plan-scatter", "--alpha", alpha, "--sensors", str(a.sensors),
-                            "--trials", str(a.trials), "--seed", "1", "--threads", str(a.threads),
-                            "--out", out] + flags, check=True, stdout=subprocess.DEVNULL)
-            wall[rule] = time.monotonic() - started
+            wall_file = os.path.join(out, "wall.txt")
+            if a.reuse and os.path.exists(os.path.join(out, "trials.csv")):
+                wall[rule] = float(open(wall_file).read()) if os.path.exists(wall_file) else math.nan
+            else:
+                started = time.monotonic()
+                subprocess.run([a.covernet, "plan-scatter", "--alpha", alpha, "--sensors", str(a.sensors),
+                                "--trials", str(a.trials), "--seed", "1", "--threads", str(a.threads),
+                                "--out", out] + flags, check=True, stdout=subprocess.DEVNULL)
+                wall[rule] = time.monotonic() - started
+                with open(wall_file, "w") as f:
+                    f.write(f"{wall[rule]:.1f}\n")
             runs[rule] = read_trials(os.path.join(out, "trials.csv"))
             print(f"# {alpha} {rule}: {wall[rule]:.1f} s", file=sys.stderr, flush=True)
         ref = runs[a.reference]["smi"]
@@ -96,6 +113,16 @@ def main():
             dm, sm = paired(smi, mi, keys)
             print(f"| {rule} | {rule_flags(rule)[1]} | {wall[rule]:.1f} | {mean:.4f} | {dm:+.4f} ({sm:.4f}) "
                   f"| {'-' if rule == a.reference else f'{worst:.2f}'} | {above} of {a.sensors} |")
+        for rule in rules:
+            smi, mi = runs[rule]["smi"], runs[rule]["mi"]
+            for k in counts:
+                keys = [(t, k) for t in range(a.trials)]
+                dm, sm = paired(smi, mi, keys)
+                dr, sr = paired(smi, ref, keys)
+                summary.write(f"\"{alpha}\",{rule},{rule_flags(rule)[1]},{k},"
+                              f"{sum(smi[x] for x in keys) / a.trials:.6f},{sum(mi[x] for x in keys) / a.trials:.6f},"
+                              f"{dm:.6f},{sm:.6f},{dr:.6f},{sr:.6f}\n")
+        summary.flush()
         print("\nper count, SMI - MI (paired s.e.):\n")
         print("| rule | " + " | ".join(str(k) for k in counts) + " |")
         print("|---|" + "---:|" * a.sensors)
