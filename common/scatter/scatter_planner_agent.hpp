@@ -18,6 +18,7 @@
 #include "core/step/agent.hpp"
 #include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
+#include "scatter/planner/gauss_hermite.hpp"
 #include "scatter/planner/scatter_drop.hpp"
 #include "scatter/planner/scatter_gp.hpp"
 #include "scatter/planner/scatter_target_chooser.hpp"
@@ -32,7 +33,7 @@ struct ScatterPlannerConfig {
   RbfKernel kernel;
   ScatterMethod method = ScatterMethod::smi;
   int sensors = 12;
-  int quadrature_order = 7;
+  int quadrature_order = kDefaultSmiQuadratureOrder;
   std::uint64_t seed = 1;
 };
 

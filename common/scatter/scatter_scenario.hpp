@@ -33,7 +33,7 @@ struct ScatterScenario {
 
   ScatterMethod method = ScatterMethod::smi;
   int sensors = 12;
-  int quadrature_order = 7;
+  int quadrature_order = kDefaultSmiQuadratureOrder;
 
   double speed = 1.0;               // m/s, every drone
   std::vector<ScatterPoint> homes;  // one per drone; y_init of its landing model

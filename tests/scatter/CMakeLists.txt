@@ -6,6 +6,7 @@ add_executable(covernet_scatter_tests
   planner/test_scatter_planner.cpp
   planner/test_scatter_repeated_landing.cpp
   planner/test_scatter_target_chooser.cpp
+  planner/test_smi_quadrature.cpp
   test_scatter_dashboard_feed.cpp
   test_scatter_drone_agent.cpp
   test_scatter_mission.cpp

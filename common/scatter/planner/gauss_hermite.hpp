@@ -18,6 +18,11 @@ struct QuadratureNode {
 // recurrence). Throws std::invalid_argument unless 1 <= n <= 64.
 void gauss_hermite_normal(int n, std::vector<double>& nodes, std::vector<double>& weights);
 
+// SMI's nodes per axis unless configured: the cheapest rule whose Fig. 5
+// table is within the paired standard error of 33 x 33 in both paper settings
+// (the convergence study, docs/reproduction.md); 7 x 7 is not.
+inline constexpr int kDefaultSmiQuadratureOrder = 11;
+
 // The n x n tensor-product rule for N(0, I_2); weights sum to 1.
 std::vector<QuadratureNode> gauss_hermite_normal_2d(int n);
 

@@ -69,6 +69,7 @@ ScatterTrial run_trial(const ScatterConfig& config, ScatterMethod method, int tr
     out.realised_delta.push_back(gp.realised_delta(p));
     gp.place(p);
   }
+  out.repeated_observations = gp.repeated_observations();
   return out;
 }
 
@@ -151,6 +152,7 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
   // cumulative[m][trial * s + k]: filled by trial index, so threads only
   // decide who computes a trial, never what it yields or where it goes.
   std::vector<std::vector<double>> cumulative(kMethods, std::vector<double>(trials * s, 0.0));
+  std::vector<std::vector<char>> repeated(kMethods, std::vector<char>(trials, 0));
 
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
@@ -163,6 +165,7 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
           const auto trial = run_trial(config, kScatterMethods[m], static_cast<int>(t), candidates, nodes);
           double sum = 0.0;
           for (std::size_t k = 0; k < s; ++k) cumulative[m][t * s + k] = sum += trial.realised_delta[k];
+          repeated[m][t] = trial.repeated_observations > 0 ? 1 : 0;
         }
       } catch (...) {
         const std::lock_guard lock(progress_mutex);
@@ -208,6 +211,9 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
     }
   }
   result.cumulative = std::move(cumulative);
+  for (const auto& flags : repeated)
+    result.trials_with_repeated_observations.push_back(
+        static_cast<int>(std::count(flags.begin(), flags.end(), 1)));
   return result;
 }
 

@@ -41,7 +41,7 @@ struct ScatterConfig {
   int sensors = 12;
   int trials = 100;
   std::uint64_t seed = 1;
-  int quadrature_order = 7;  // Gauss-Hermite nodes per axis
+  int quadrature_order = kDefaultSmiQuadratureOrder;  // Gauss-Hermite nodes per axis
   // > 0: SMI's expectation by the shifted Fibonacci lattice of this many
   // points (shift number lattice_shift) instead of Gauss-Hermite.
   int lattice_points = 0;
@@ -61,6 +61,9 @@ struct ScatterTrial {
   std::vector<std::size_t> targets;    // candidate index aimed at, per drop
   std::vector<ScatterPoint> landings;  // true position, per drop
   std::vector<double> realised_delta;  // per drop (not cumulative)
+  // Landings A already determined (ScatterGp::place keeps them out of A, so
+  // the trial runs on instead of aborting on an indefinite covariance).
+  std::size_t repeated_observations = 0;
 };
 
 // Trial `trial` of `method`. Drop k of every method uses the same pair of
@@ -83,6 +86,8 @@ struct ScatterResult {
   std::vector<ScatterRow> rows;  // method-major (smi, mi, random), then sensors 1..n
   // cumulative[method][trial * sensors + k]: trial's cumulative delta after k + 1 drops.
   std::vector<std::vector<double>> cumulative;
+  // Per method (kScatterMethods order): trials with at least one repeated observation.
+  std::vector<int> trials_with_repeated_observations;
   const ScatterRow& row(ScatterMethod method, int sensors) const;
 };
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ struct PlanScatterOptions {
   int trials = 100;
   std::uint64_t seed = 1;
   int grid = 5;
-  int quadrature = 7;
+  int quadrature = core::kDefaultSmiQuadratureOrder;
   int lattice = 0;
   std::uint64_t lattice_shift = 0;
   std::string objective = "delta";
@@ -71,6 +72,14 @@ int run_plan_scatter(const PlanScatterOptions& o) {
     std::printf("%-7s %7d %11.4f %9.4f %+12.4f %10.4f\n", core::to_string(r.method).c_str(), r.sensors,
                 r.mean, r.sem, r.paired_diff_vs_mi, r.paired_sem_vs_mi);
   }
+  // A landing the placed sensors already determine is a repeated observation:
+  // kept out of A so the trial finishes; counted so that nothing is hidden.
+  std::printf("trials with a repeated observation (landing kept out of A):");
+  for (std::size_t m = 0; m < std::size(core::kScatterMethods); ++m) {
+    std::printf(" %s %d", core::to_string(core::kScatterMethods[m]).c_str(),
+                result.trials_with_repeated_observations[m]);
+  }
+  std::printf(" of %d\n", config.trials);
   for (const auto& path : core::write_scatter_outputs(o.out, result)) {
     std::cout << "wrote    " << path.string() << "\n";
   }

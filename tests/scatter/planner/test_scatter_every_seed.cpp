@@ -33,7 +33,7 @@ class ScatterEverySeed : public ::testing::TestWithParam<std::tuple<int, int>> {
 TEST_P(ScatterEverySeed, PlanScatterCompletes) {
   const Setting& s = kSettings[std::get<0>(GetParam())];
   const int shard = std::get<1>(GetParam());
-  // plan-scatter's defaults (5 x 5 grid, 7 x 7 quadrature, E[delta]) with
+  // plan-scatter's defaults (5 x 5 grid, the default quadrature, E[delta]) with
   // --alpha, --sensors, --trials 1000 and --seed.
   ScatterConfig c;
   c.alpha_x = s.alpha_x;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cstdio>
+#include <iterator>
 
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_output.hpp"
@@ -65,25 +66,54 @@ TEST(ScatterExperiment, ResultDoesNotDependOnThreadCount) {
   EXPECT_DOUBLE_EQ(one.row(ScatterMethod::mi, 3).paired_diff_vs_mi, 0.0);
 }
 
-// The paper (Fig. 5 left): SMI >= MI and >= random at every sensor count.
-// Judged per count on the paired difference over 1,000 trials with common
-// landings: SMI must beat random by more than 2 paired s.e., and must not be
-// below MI by more than 2 paired s.e. (the measured gap to MI is within noise;
-// docs/reproduction.md gives the numbers). Quadrature 5 x 5 keeps it quick.
-TEST(ScatterReproduction, SmiIsNotBelowMiAndAboveRandomAtEveryCount) {
+// Issue 17: a landing the placed sensors already determine is kept out of A
+// and counted, trial by trial, never hidden: every candidate taken (25 of 25)
+// under the floored kernel is where such landings happen.
+TEST(ScatterExperiment, CountsTheTrialsWithARepeatedObservation) {
+  ScatterConfig c;
+  c.trials = 40;
+  c.sensors = 25;
+  c.quadrature_order = 3;
+  c.threads = 2;
+  const auto result = run_scatter_experiment(c);
+  ASSERT_EQ(result.trials_with_repeated_observations.size(), std::size(kScatterMethods));
+  int total = 0;
+  for (std::size_t m = 0; m < std::size(kScatterMethods); ++m) {
+    int expected = 0;
+    for (int t = 0; t < c.trials; ++t)
+      expected += run_scatter_trial(c, kScatterMethods[m], t).repeated_observations > 0;
+    EXPECT_EQ(result.trials_with_repeated_observations[m], expected) << to_string(kScatterMethods[m]);
+    total += expected;
+  }
+  EXPECT_GT(total, 0) << "no trial hit a repeated observation: the case no longer tests the count";
+}
+
+// The paper (Fig. 5 left): SMI above MI and random. Judged per count on the
+// paired difference over 1,000 trials with common landings, at the default
+// (converged) quadrature: SMI beats random by more than 2 paired s.e. at
+// every count, is above MI at every count from 2 on, and by more than 2
+// paired s.e. where docs/reproduction.md's table has it clearly so (2.3 s.e.
+// or more: 4, 5, 11 and 12 sensors; the table has 6, 9 and 10 too, by
+// 2.0-2.2 s.e., too close to the line to pin across compilers).
+TEST(ScatterReproduction, SmiIsAboveMiWhereTheConvergedTableSaysSoAndAboveRandomEverywhere) {
   ScatterConfig c;
   c.alpha_x = 0.3;
   c.alpha_y = 0.2;
   c.trials = 1000;
   c.sensors = 12;
-  c.quadrature_order = 5;
+  ASSERT_EQ(c.quadrature_order, kDefaultSmiQuadratureOrder);
   const auto r = run_scatter_experiment(c);
   for (int k = 1; k <= c.sensors; ++k) {
     const auto& smi = r.row(ScatterMethod::smi, k);
     const auto& rnd = r.row(ScatterMethod::random, k);
     std::printf("k=%2d smi %.4f  smi-mi %+.4f (se %.4f)  random-mi %+.4f (se %.4f)\n", k, smi.mean,
                 smi.paired_diff_vs_mi, smi.paired_sem_vs_mi, rnd.paired_diff_vs_mi, rnd.paired_sem_vs_mi);
-    EXPECT_GE(smi.paired_diff_vs_mi, -2.0 * smi.paired_sem_vs_mi) << "SMI below MI at " << k;
+    if (k >= 2) {
+      EXPECT_GT(smi.paired_diff_vs_mi, 0.0) << "SMI not above MI at " << k;
+    }
+    if (k == 4 || k == 5 || k == 11 || k == 12) {
+      EXPECT_GT(smi.paired_diff_vs_mi, 2.0 * smi.paired_sem_vs_mi) << "SMI not 2 s.e. above MI at " << k;
+    }
     // SMI - random = (SMI - MI) - (random - MI); its s.e. bounded by the sum.
     const double diff = smi.paired_diff_vs_mi - rnd.paired_diff_vs_mi;
     EXPECT_GT(diff, 2.0 * (smi.paired_sem_vs_mi + rnd.paired_sem_vs_mi)) << "SMI not above random at " << k;

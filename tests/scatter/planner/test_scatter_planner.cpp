@@ -6,7 +6,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "scatter/planner/landing_model.hpp"
@@ -191,6 +193,48 @@ TEST(ScatterSmi, LazyPicksWhatThePlainArgmaxPicks) {
       }
     }
   }
+}
+
+// Diminishing returns of SMI's objective, as a set function of the landings:
+// for random states A (random targets, random landings, both paper settings)
+// and a random extension B of A by 1-4 more landings, every target still open
+// under B has an expected gain under B no larger than under A, for both
+// objectives. This is what makes lazy evaluation exact (a stale gain is an
+// upper bound); the proof is in SmiPlanner's header, this checks it on 400
+// random instances.
+TEST(ScatterSmi, ExpectedGainNeverGrowsWhenMoreSensorsHaveLandedOnRandomInstances) {
+  const auto v = scatter_grid(5, 1.0);
+  int checked = 0;
+  for (const auto& [ax, ay] : {std::pair{0.3, 0.2}, std::pair{0.4, 0.4}}) {
+    const LandingModel landing{ax, ay, 0.01, {2.0, -2.0}};
+    const auto nodes = std::make_shared<const SmiNodes>(v, RbfKernel{}, landing, 7);
+    for (int instance = 0; instance < 100; ++instance) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(1000 + instance));
+      std::normal_distribution<double> n(0.0, 1.0);
+      const auto drop = [&](ScatterGp& gp) {
+        const auto& open = gp.unselected();
+        const std::size_t t = open[static_cast<std::size_t>(rng() % open.size())];
+        gp.place(landing.landing(v[t], Eigen::Vector2d(n(rng), n(rng))));
+      };
+      ScatterGp a(v, RbfKernel{});
+      const int in_a = 1 + static_cast<int>(rng() % 10);
+      for (int i = 0; i < in_a; ++i) drop(a);
+      ScatterGp b = a;
+      const int more = 1 + static_cast<int>(rng() % 4);
+      for (int i = 0; i < more; ++i) drop(b);
+      for (const SmiObjective objective : {SmiObjective::expected_delta, SmiObjective::expected_ratio}) {
+        SmiPlanner pa(nodes, objective), pb(nodes, objective);
+        const std::vector<double> ga = pa.expected_gains(a), gb = pb.expected_gains(b);
+        for (std::size_t j = 0; j < b.unselected().size(); ++j) {
+          const std::size_t t = b.unselected()[j];
+          const auto slot_a = static_cast<std::size_t>(a.slot(t));
+          ASSERT_LE(gb[j], ga[slot_a] + 1e-12) << "instance " << instance << " target " << t;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 5000);
 }
 
 }  // namespace
