@@ -33,6 +33,10 @@ TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("trials 6/6"));
   EXPECT_THAT(r.out, HasSubstr("random"));
+  // Issue 17: repeated observations are counted, per method, never hidden.
+  EXPECT_THAT(
+      r.out,
+      HasSubstr("trials with a repeated observation (landing kept out of A): smi 0 mi 0 random 0 of 6"));
   std::ifstream csv(out / "scatter.csv");
   std::vector<std::string> lines;
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
