@@ -1,14 +1,17 @@
 # covernet_dds: the only code in covernet that includes Fast DDS headers; it sees
-# no mission kind (area/, ropeway/, scatter/), only the core mechanisms.
+# no mission kind (area/, ropeway/, scatter/), only the core mechanisms. OpenSSL's
+# libcrypto: the HMAC of the clock's messages (mac_key.cpp).
 covernet_layer(NAME covernet_dds DIR dds
   SOURCES
     agent_liveliness.cpp
+    clock_message_auth.cpp
     coverage_status_publisher.cpp
     envelope_conversion.cpp
     envelope_inbox.cpp
     impaired_outbox.cpp
     lockstep_agent_host.cpp
     lockstep_clock.cpp
+    mac_key.cpp
     mission_monitor.cpp
     mscr_status_publisher.cpp
     participant.cpp
@@ -19,7 +22,7 @@ covernet_layer(NAME covernet_dds DIR dds
     untyped_writer.cpp
     untyped_reader.cpp
   DEPS covernet_step covernet_dtn covernet_lockstep covernet_coverage covernet_mscr
-  LIBS covernet_idl fastrtps spdlog::spdlog
+  LIBS covernet_idl fastrtps OpenSSL::Crypto spdlog::spdlog
 )
 
 # Programs find their profile at <exe dir>/../share/covernet/fastdds/, so the build

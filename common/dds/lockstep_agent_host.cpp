@@ -8,14 +8,17 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "core/lockstep/published_steps_log.hpp"
 #include "core/step/outbox.hpp"
+#include "core/step/rejection.hpp"
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
 #include "dds/cdr_bytes.hpp"
+#include "dds/clock_message_auth.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/envelope_inbox.hpp"
 #include "dds/envelope_writers.hpp"
@@ -48,8 +51,9 @@ struct LockstepAgentHost::Endpoints {
   Writer<msg::StepDone> done;
 };
 
-LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode)
-    : participant_(participant), agent_(agent), mode_(mode) {}
+LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode,
+                                     MacKey clock_key)
+    : participant_(participant), agent_(agent), mode_(mode), clock_key_(clock_key) {}
 
 LockstepAgentHost::~LockstepAgentHost() = default;
 
@@ -95,6 +99,8 @@ struct LockstepAgentHost::Session {
   bool stopping() const { return host.stop_flag_ && host.stop_flag_->load(); }
   void republish_logged_steps();
   void announce_ready();
+  void report(msg::StepDone done);
+  std::vector<msg::ClockTick> take_authentic_ticks();
   std::optional<msg::ClockTick> await_tick();
   bool answer_replayed_tick(const msg::ClockTick& tick);
   bool sits_out(const msg::ClockTick& tick);
@@ -121,6 +127,7 @@ struct LockstepAgentHost::Session {
   std::optional<msg::StepDone> logged_report;
   bool resume_reported = false;
   std::uint64_t delayed_before = 0;  // the transport model's count goes on from the predecessor's
+  std::uint64_t forged_before = 0;   // so does the count of forged ticks
   EnvelopeInbox inbox;
 };
 
@@ -161,13 +168,16 @@ void LockstepAgentHost::Session::republish_logged_steps() {
     logged_report->finished(false);
   }
   delayed_before = logged_report->counters().transport_delayed();
+  for (const msg::RejectionCount& r : logged_report->counters().rejections()) {
+    if (r.reason() == core::rejection::kForgedTick) forged_before = r.count();
+  }
 }
 
 void LockstepAgentHost::Session::announce_ready() {
   msg::StepDone ready;
   ready.source(me);
   ready.step(kReadyStep);
-  io.done.write(ready);
+  report(ready);
   spdlog::info("{}: ready, waiting for the clock", me);
   if (last_step != kReadyStep) {
     spdlog::info("{}: resuming after step {} ({} envelopes of its last steps published again)", me, last_step,
@@ -175,15 +185,40 @@ void LockstepAgentHost::Session::announce_ready() {
   }
 }
 
+void LockstepAgentHost::Session::report(msg::StepDone done) {
+  sign(done, host.clock_key_);
+  io.done.write(done);
+}
+
+// Anyone on the domain can write to our tick topic; only what carries the
+// clock's MAC for us is a tick (a forged one is counted, never acted on).
+std::vector<msg::ClockTick> LockstepAgentHost::Session::take_authentic_ticks() {
+  std::vector<msg::ClockTick> ticks;
+  io.ticks.take(ticks);
+  const std::size_t before = ticks.size();
+  std::erase_if(ticks, [this](const msg::ClockTick& t) { return !verify(t, me, host.clock_key_); });
+  if (ticks.size() != before) {
+    stats.forged_ticks += before - ticks.size();
+    spdlog::warn("{}: dropped {} forged clock tick(s) ({} in all)", me, before - ticks.size(),
+                 stats.forged_ticks);
+  }
+  return ticks;
+}
+
 // Only the newest tick matters: a restarted process is replayed the history.
+// Newest by (step, revision), not by arrival: a genuine old tick sent again
+// (replayed by a rogue that read it) must not hide the current one. A stop wins.
 std::optional<msg::ClockTick> LockstepAgentHost::Session::await_tick() {
   outbox.flush();
-  std::vector<msg::ClockTick> ticks;
-  if (io.ticks.take(ticks) == 0) {
+  const std::vector<msg::ClockTick> ticks = take_authentic_ticks();
+  if (ticks.empty()) {
     io.ticks.wait(outbox.wait_bound(200ms));
     return std::nullopt;
   }
-  return ticks.back();
+  const auto newest = std::max_element(ticks.begin(), ticks.end(), [](const auto& a, const auto& b) {
+    return std::tuple(a.stop(), a.step(), a.revision()) < std::tuple(b.stop(), b.step(), b.revision());
+  });
+  return *newest;
 }
 
 // A tick for a step we (or our predecessor) did already. If the clock still
@@ -201,7 +236,7 @@ bool LockstepAgentHost::Session::answer_replayed_tick(const msg::ClockTick& tick
       done.next_event_step(last_step + 1);
       done.finished(false);
     }
-    io.done.write(done);
+    report(done);
     resume_reported = true;
   }
   return true;
@@ -230,16 +265,13 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
   std::uint32_t revision = tick.revision();
   auto warn_at = std::chrono::steady_clock::now() + 5s;
   collect_inbox();
-  std::vector<msg::ClockTick> ticks;
   while (inbox.held(tick.previous_step()) < expected) {
     if (stopping()) return std::nullopt;
     io.inbox.wait(outbox.wait_bound(20ms));
     outbox.flush();
     collect_inbox();
     // A re-issued step may change what we wait for.
-    ticks.clear();
-    io.ticks.take(ticks);
-    for (const msg::ClockTick& t : ticks) {
+    for (const msg::ClockTick& t : take_authentic_ticks()) {
       if (t.step() == tick.step() && t.revision() > revision) {
         revision = t.revision();
         expected = expected_for(t, me);
@@ -289,6 +321,10 @@ msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& inp
   done.sent() = sent_counts(out.outbox);
   core::AgentCounters counters = out.counters;
   counters.transport_delayed = delayed_before + outbox.delayed();
+  if (const std::uint64_t forged = forged_before + stats.forged_ticks; forged > 0) {
+    counters.rejections[core::rejection::kForgedTick] += forged;
+    counters.rejected += forged;
+  }
   done.counters(to_idl(counters));
   done.mscr(host.mscr_ ? host.mscr_() : 0.0);
   return done;
@@ -309,7 +345,7 @@ void LockstepAgentHost::Session::publish_step(const core::StepInput& input, cons
   if (host.log_) host.log_->save(core::LoggedStep{input.step, std::move(encoded), to_cdr_bytes(done)});
   outbox.send_planned();
   if (host.hook_) host.hook_(input, out);
-  io.done.write(done);
+  report(done);
   last_step = input.step;
   ++stats.steps;
 }

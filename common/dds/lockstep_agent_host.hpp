@@ -16,6 +16,7 @@
 
 #include "core/lockstep/transport_delay.hpp"
 #include "core/step/agent.hpp"
+#include "dds/mac_key.hpp"
 
 namespace covernet::core {
 class PublishedStepsLog;
@@ -36,6 +37,7 @@ struct AgentHostStats {
   std::uint64_t malformed = 0;    // envelopes from the bus that were not valid messages
   std::uint64_t stale = 0;        // envelopes consumed before (replayed after a restart), dropped
   std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
+  std::uint64_t forged_ticks = 0; // ticks whose MAC failed, dropped (counted as forged_tick)
 };
 
 // The envelope writer keeps its newest qos::kStreamWriterDepth samples and never
@@ -51,7 +53,9 @@ class LockstepAgentHost {
   // mscr: a value to report with each step done (the ground station's), or null.
   using MscrProbe = std::function<double()>;
 
-  LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode);
+  // clock_key: this agent's key (the run key derived for its id,
+  // docs/security.md): it acts only on ticks signed with it and signs its reports.
+  LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode, MacKey clock_key);
   ~LockstepAgentHost();
 
   void on_step(StepHook hook) { hook_ = std::move(hook); }
@@ -77,6 +81,7 @@ class LockstepAgentHost {
   const Participant& participant_;
   core::Agent& agent_;
   ClockMode mode_;
+  MacKey clock_key_;
   StepHook hook_;
   MscrProbe mscr_;
   const std::atomic<bool>* stop_flag_ = nullptr;

@@ -13,8 +13,10 @@
 #include "core/lockstep/lockstep_scheduler.hpp"
 #include "core/lockstep/loss_announcer.hpp"
 #include "core/lockstep/realtime_pace.hpp"
+#include "core/step/rejection.hpp"
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
+#include "dds/clock_message_auth.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/envelope_writers.hpp"
 #include "dds/participant.hpp"
@@ -29,27 +31,43 @@ namespace covernet::dds {
 
 using namespace std::chrono_literals;
 
+namespace {
+const MacKey& required_run_key(const ClockOptions& options) {
+  if (!options.run_key) throw std::invalid_argument("the lockstep clock needs the run's clock key");
+  return *options.run_key;
+}
+}  // namespace
+
 struct LockstepClock::Endpoints {
-  explicit Endpoints(const Participant& p)
+  Endpoints(const Participant& p, const ClockOptions& options)
       : ticks(p, topic::clock_tick, std::chrono::milliseconds(500)),
         done(p, topic::step_done, reliable_stream()),
         notices(p, std::chrono::milliseconds(500)),
-        liveliness(p) {}
+        liveliness(p) {
+    for (const std::string& agent : options.agents) keys.emplace(agent, required_run_key(options).derive(agent));
+  }
+  // Signed for `agent` with its key: only the clock can make a tick it acts on.
+  void send_tick(const std::string& agent, const msg::ClockTick& tick) {
+    msg::ClockTick signed_tick = tick;
+    sign(signed_tick, agent, keys.at(agent));
+    ticks.write(agent, signed_tick);
+  }
   RecipientWriters<msg::ClockTick> ticks;  // one per agent: a tick wakes only whom it concerns
   Reader<msg::StepDone> done;
   EnvelopeWriters notices;  // AgentLost, from core::kClockSender
   LivelinessMonitor liveliness;
+  std::map<std::string, MacKey> keys;  // per agent: run_key.derive(agent)
 };
 
 LockstepClock::LockstepClock(const Participant& participant, ClockOptions options)
-    : options_(std::move(options)), io_(std::make_unique<Endpoints>(participant)) {}
+    : options_(std::move(options)), io_(std::make_unique<Endpoints>(participant, options_)) {}
 
 LockstepClock::~LockstepClock() = default;
 
 void LockstepClock::stop_agents() {
   msg::ClockTick tick;
   tick.stop(true);
-  for (const std::string& agent : options_.agents) io_->ticks.write(agent, tick);
+  for (const std::string& agent : options_.agents) io_->send_tick(agent, tick);
   io_->ticks.wait_for_acknowledgments(2s);
 }
 
@@ -67,6 +85,8 @@ struct LockstepClock::Session {
   void publish_tick(const std::string& also = {});
   void keep_real_time_pace() const;
   void apply_faults();
+  bool authentic(const msg::StepDone& report);
+  void count_forged(const std::string& agent, core::AgentCounters& counters) const;
   void absorb(const msg::StepDone& report);
   void await_reports();
   void take_reports_until_next_step();
@@ -87,6 +107,7 @@ struct LockstepClock::Session {
   std::uint64_t previous = kReadyStep;
   msg::ClockTick tick;
   std::vector<msg::StepDone> reports;
+  std::map<std::string, std::uint64_t> forged;  // step reports dropped, by the agent they claim
   std::chrono::steady_clock::time_point wall_start;
 };
 
@@ -104,11 +125,40 @@ void LockstepClock::Session::check_abort() const {
   if (std::string reason = abort(); !reason.empty()) throw std::runtime_error(reason);
 }
 
+// Only reports of mission agents that carry their source's MAC get through:
+// anything else on the topic is nobody's report (a rogue participant's) and
+// can neither end a step nor finish an agent.
 const std::vector<msg::StepDone>& LockstepClock::Session::take_reports(std::chrono::milliseconds wait) {
   if (wait.count() > 0) io.done.wait(wait);
   reports.clear();
   io.done.take(reports);
+  std::erase_if(reports, [this](const msg::StepDone& d) { return !authentic(d); });
   return reports;
+}
+
+// A report in the name of no mission agent is ignored; one whose MAC fails
+// under its claimed source's key is counted against that source.
+bool LockstepClock::Session::authentic(const msg::StepDone& d) {
+  const auto key = io.keys.find(d.source());
+  if (key == io.keys.end()) return false;
+  if (verify(d, key->second)) return true;
+  const std::uint64_t n = ++forged[d.source()];
+  if (n == 1 || n % 1000 == 0) {
+    spdlog::warn("clock: dropped {} forged step report(s) claiming to be from {} (step {})", n, d.source(),
+                 d.step());
+  }
+  core::AgentCounters& counters = result.status.counters[d.source()];
+  ++counters.rejections[core::rejection::kForgedTick];
+  ++counters.rejected;
+  return false;
+}
+
+// An agent's reported counters do not know of the forgeries in its name.
+void LockstepClock::Session::count_forged(const std::string& agent, core::AgentCounters& counters) const {
+  const auto it = forged.find(agent);
+  if (it == forged.end()) return;
+  counters.rejections[core::rejection::kForgedTick] += it->second;
+  counters.rejected += it->second;
 }
 
 // Agents announce themselves once their endpoints exist; the first tick
@@ -217,15 +267,15 @@ void LockstepClock::Session::compose_tick(const std::map<std::string, std::uint6
 // steps every tick.
 void LockstepClock::Session::publish_tick(const std::string& also) {
   if (!lockstep) {
-    for (const std::string& agent : options.agents) io.ticks.write(agent, tick);
+    for (const std::string& agent : options.agents) io.send_tick(agent, tick);
     return;
   }
   bool also_done = also.empty();
   for (const std::string& agent : tick.active()) {
-    io.ticks.write(agent, tick);
+    io.send_tick(agent, tick);
     also_done = also_done || agent == also;
   }
-  if (!also_done) io.ticks.write(also, tick);
+  if (!also_done) io.send_tick(also, tick);
 }
 
 void LockstepClock::Session::keep_real_time_pace() const {
@@ -262,7 +312,9 @@ void LockstepClock::Session::absorb(const msg::StepDone& d) {
       break;
   }
   if (!lockstep) pace.report(*barrier.index_of(d.source()), d.step(), d.finished(), wall_s());
-  result.status.counters[d.source()] = from_idl(d.counters());
+  core::AgentCounters& counters = result.status.counters[d.source()];
+  counters = from_idl(d.counters());
+  count_forged(d.source(), counters);
   if (d.mscr() > 0.0) result.status.mscr = d.mscr();
   if (verdict != StepBarrier::Report::awaited) return;
   for (const msg::SentCount& c : d.sent()) {

@@ -17,6 +17,7 @@
 #include "core/lockstep/schedule_lag.hpp"
 #include "core/step/agent.hpp"
 #include "dds/lockstep_agent_host.hpp"
+#include "dds/mac_key.hpp"
 
 namespace covernet::dds {
 
@@ -24,6 +25,10 @@ class Participant;
 
 struct ClockOptions {
   std::vector<std::string> agents;  // every agent id that must report each step
+  // The run's clock key: agent a's key is run_key->derive(a) (docs/security.md).
+  // Ticks are signed with it, and step reports that fail it are dropped and
+  // counted as forged_tick. Required: the constructor throws without it.
+  std::optional<MacKey> run_key;
   double dt = 0.5;
   std::uint64_t limit_step = 0;
   bool skip_idle = true;
@@ -62,6 +67,8 @@ struct ClockStatus {
   std::uint64_t steps_executed = 0;
   std::uint64_t agent_steps = 0;  // ticks issued to agents: the work a run's cost follows
   double mscr = 0.0;  // the latest one any agent reported
+  // Each agent's latest reported counters, plus the forged step reports in its
+  // name the clock dropped (rejection forged_tick).
   std::map<std::string, core::AgentCounters> counters;
   std::vector<std::string> lost;  // agents declared dead, in order
   std::optional<double> lag_s;    // real time: how late the newest step done was

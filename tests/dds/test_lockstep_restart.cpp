@@ -73,6 +73,12 @@ class ScriptedAgent final : public core::Agent {
   Observed* seen_;
 };
 
+// The run's clock key, as the launcher would make it.
+const dds::MacKey& run_key() {
+  static const dds::MacKey key = dds::MacKey::random();
+  return key;
+}
+
 // One agent "process": participant, host and its thread.
 class Incarnation {
  public:
@@ -80,7 +86,7 @@ class Incarnation {
               core::PublishedStepsLog* log)
       : participant_(std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = id})),
         agent_(id, resumed, seen),
-        host_(*participant_, agent_, dds::ClockMode::lockstep) {
+        host_(*participant_, agent_, dds::ClockMode::lockstep, run_key().derive(id)) {
     host_.keep_published_steps(log);
     host_.stop_when(&stop_);
     thread_ = std::thread([this] { host_.run(); });
@@ -125,6 +131,7 @@ std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds pat
   dds::Participant clock_participant({.name = "clock"});
   dds::ClockOptions options;
   options.agents = {"s", "r"};
+  options.run_key = run_key();
   options.limit_step = 100;
   options.rejoin_timeout_s = 30;
   options.before_tick = [&](std::uint64_t step, const std::vector<std::string>&) -> std::vector<std::string> {

@@ -29,6 +29,9 @@ inline const std::string kMalformed = "malformed";
 // A report again under an accepted (origin, seq) but with other content:
 // the first is kept (acked as a duplicate), the conflict counted.
 inline const std::string kConflict = "conflict";
+// A clock tick or step report whose MAC under the run's clock key fails
+// (dds/clock_message_auth.hpp): no clock and no agent made it.
+inline const std::string kForgedTick = "forged_tick";
 }  // namespace rejection
 
 // No agent sends 2^48 envelopes in a mission (that is ~10^14, over 10^6 per
