@@ -4,6 +4,7 @@
 
 #include "core/scenario/scenario_error.hpp"
 #include "kinds/mission_kind_registry.hpp"
+#include "process/clock_keys.hpp"
 #include "process/agent_process_options.hpp"
 #include "process/hosted_agent.hpp"
 #include "process/launcher_death.hpp"
@@ -43,6 +44,9 @@ int run_agent_process(int argc, char** argv, const char* role) {
     return 2;
   } catch (const WrongAgentError& e) {
     spdlog::error("{}", e.what());
+    return 2;
+  } catch (const ClockKeyError& e) {
+    spdlog::error("{}: {}", options.id, e.what());
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", options.id, e.what());

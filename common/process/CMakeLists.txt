@@ -3,6 +3,7 @@
 covernet_layer(NAME covernet_process DIR process
   SOURCES
     agent_process_options.cpp
+    clock_keys.cpp
     hosted_agent.cpp
     launcher_death.cpp
     link_packets_watcher.cpp

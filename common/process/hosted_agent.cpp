@@ -1,4 +1,5 @@
 #include "process/hosted_agent.hpp"
+#include "process/clock_keys.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -37,7 +38,7 @@ void host_field_agent(const dds::Participant& participant, core::Agent& agent, c
                       const std::atomic<bool>& stop,
                       const std::function<void(dds::LockstepAgentHost&)>& configure) {
   const std::unique_ptr<core::PublishedStepsLog> log = open_published_steps_log(o);
-  dds::LockstepAgentHost host(participant, agent, o.clock_mode);
+  dds::LockstepAgentHost host(participant, agent, o.clock_mode, agent_clock_key(o.id, &stop));
   host.keep_published_steps(log.get());
   if (configure) configure(host);
   host.stop_when(&stop);

@@ -1,7 +1,7 @@
 # The agent processes' shared glue: option parsing in-process, and the real
 # agent binaries refusing bad input before they join the bus (no DDS needed).
 add_executable(covernet_process_tests test_agent_process_options.cpp test_agent_process_errors.cpp
-  test_launcher_death.cpp)
+  test_launcher_death.cpp test_clock_keys.cpp)
 target_include_directories(covernet_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(covernet_process_tests PRIVATE covernet_process GTest::gtest_main GTest::gmock)
 target_compile_definitions(covernet_process_tests PRIVATE

@@ -17,6 +17,7 @@
 #include "dds/mscr_status_publisher.hpp"
 #include "dds/participant.hpp"
 #include "process/hosted_agent.hpp"
+#include "process/clock_keys.hpp"
 
 namespace covernet::process {
 
@@ -69,7 +70,7 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   TimelineFile timeline(fs::path(o.run_dir) / "mscr.csv", station.timeline());
   GroundStationDashboard dashboard(mission, participant, station, o.run_dir, o.http);
   const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
-  dds::LockstepAgentHost host(participant, station, o.clock_mode);
+  dds::LockstepAgentHost host(participant, station, o.clock_mode, agent_clock_key(o.id, &stop));
   host.keep_published_steps(published.get());
   configure(host);
   dds::MscrStatusPublisher status(participant);

@@ -15,6 +15,7 @@
 #include "ropeway/process/ropeway_station_dashboard.hpp"
 #include "ropeway/ropeway_mission.hpp"
 #include "ropeway/ropeway_output.hpp"
+#include "process/clock_keys.hpp"
 
 namespace covernet::process {
 
@@ -36,7 +37,7 @@ void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   RopewayStationDashboard dashboard(mission, *participant, station, o.run_dir, o.http);
   dds::CoverageStatusPublisher status(*participant);
   std::size_t lost_reported = 0;
-  dds::LockstepAgentHost host(*participant, station, o.clock_mode);
+  dds::LockstepAgentHost host(*participant, station, o.clock_mode, agent_clock_key(o.id, &stop));
   host.on_step([&](const core::StepInput& in, const core::StepOutput&) {
     const std::vector<core::CoverageRow> rows = station.take_new_rows();
     for (const core::CoverageRow& row : rows) out << core::coverage_csv_row(row);

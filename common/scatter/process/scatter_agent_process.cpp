@@ -13,6 +13,7 @@
 #include "scatter/process/scatter_station_dashboard.hpp"
 #include "scatter/scatter_mission.hpp"
 #include "scatter/scatter_planner_agent.hpp"
+#include "process/clock_keys.hpp"
 
 namespace covernet::process {
 
@@ -40,7 +41,7 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   append(out, planner.take_new_drops());
   ScatterStationDashboard dashboard(mission, participant, planner, o.run_dir, o.http);
   const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
-  dds::LockstepAgentHost host(participant, planner, o.clock_mode);
+  dds::LockstepAgentHost host(participant, planner, o.clock_mode, agent_clock_key(o.id, &stop));
   host.keep_published_steps(published.get());
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {
     const std::vector<core::ScatterDrop> drops = planner.take_new_drops();

@@ -33,6 +33,7 @@
 #include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
+#include "process/clock_keys.hpp"
 #include "process/launcher_death.hpp"
 #include "process/stop_signal.hpp"
 
@@ -231,6 +232,7 @@ struct Launch {
   explicit Launch(const RunOptions& options) : o(options), out(options.out) {}
   int run();
   void prepare_run_folder() const;
+  int make_clock_keys();
   int open_namespaces();
   int relay_dashboard();
   int spawn_agents();
@@ -255,6 +257,7 @@ struct Launch {
   std::unique_ptr<DashboardRelay> relay;
   std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
   bool model_transport = false;
+  std::optional<dds::MacKey> run_key;  // the clock's; each agent gets run_key->derive(id)
   std::chrono::steady_clock::time_point wall_start;
   ProcessGroup children;
 };
@@ -268,6 +271,32 @@ void Launch::prepare_run_folder() const {
   // Every child, the agents and the Discovery Server, dies with the launcher
   // (start_child); agents arm the same signal again themselves (launcher_death.hpp).
   setenv(process::kLauncherPidEnv, std::to_string(getpid()).c_str(), 1);
+}
+
+// A fresh random key per run, each child given its own in its environment
+// (restarts too). With --no-spawn the agents start elsewhere: their keys go
+// to <out>/clock-keys/<id>.key (0600), kept for the folder's later runs.
+int Launch::make_clock_keys() {
+  try {
+    if (!o.no_spawn) {
+      run_key = dds::MacKey::random();
+      return 0;
+    }
+    const fs::path dir = out / "clock-keys";
+    run_key = process::load_or_create_run_key(dir);
+    std::vector<std::string> ids;
+    for (const core::AgentSpec& spec : plan().agents) ids.push_back(spec.id);
+    process::write_agent_key_files(dir, *run_key, ids);
+    if (!o.quiet) {
+      std::cerr << "covernet run: clock keys in " << dir.string() << ": start each agent with "
+                << process::kClockKeyDirEnv << "=" << dir.string()
+                << " (or copy its <id>.key to its machine, docs/security.md)\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return 0;
 }
 
 // auto: peers suffice for small missions; from kServerDiscoveryFromAgents on,
@@ -351,7 +380,8 @@ int Launch::spawn_agents() {
       if (model_transport) argv.push_back("--model-transport");
       if (o.mode == "realtime") argv.insert(argv.end(), {"--rate", exact_number(o.rate)});
       if (netns) argv = netns->command_for(spec.id, argv);
-      children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string());
+      children.start(spec.id, argv, (out / "logs" / (spec.id + ".log")).string(),
+                     {std::string(process::kClockKeyEnv) + "=" + run_key->derive(spec.id).hex()});
     }
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -367,6 +397,7 @@ double ready_timeout_s(std::size_t agents) { return std::max(60.0, 0.75 * static
 
 dds::ClockOptions Launch::clock_options(FaultInjector& faults, RunSupervisor& supervisor) const {
   dds::ClockOptions c;
+  c.run_key = run_key;
   c.ready_timeout_s = ready_timeout_s(plan().agents.size());
   for (const core::AgentSpec& spec : plan().agents) c.agents.push_back(spec.id);
   c.dt = plan().dt;
@@ -486,6 +517,7 @@ int Launch::run() {
   if (!chosen) return kExitBadInput;
   domain = *chosen;
   prepare_run_folder();
+  if (const int bad = make_clock_keys(); bad != 0) return bad;
   catch_interrupts();
   if (const int failed = open_namespaces(); failed != 0) return failed;
   model_transport = !netns && agents_model_transport(plan().links);

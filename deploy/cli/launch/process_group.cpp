@@ -5,9 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "launch/child_process.hpp"
@@ -16,15 +18,21 @@ namespace covernet::cli {
 
 ProcessGroup::~ProcessGroup() { kill_all(); }
 
+namespace {
+std::string_view env_name(std::string_view entry) { return entry.substr(0, entry.find('=')); }
+}  // namespace
+
 pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::string& log_path,
-                          std::optional<unsigned> participant_id) {
+                          std::vector<std::string> own_env, std::optional<unsigned> participant_id) {
   // Built before fork: the child may not call setenv (see child_process.hpp).
-  const std::string id_var = "COVERNET_PARTICIPANT_ID=";
+  if (participant_id) own_env.push_back("COVERNET_PARTICIPANT_ID=" + std::to_string(*participant_id));
   std::vector<std::string> env_text;
   for (char** e = environ; *e != nullptr; ++e) {
-    if (!participant_id || std::strncmp(*e, id_var.c_str(), id_var.size()) != 0) env_text.emplace_back(*e);
+    const bool overridden = std::any_of(own_env.begin(), own_env.end(),
+                                        [&](const std::string& o) { return env_name(o) == env_name(*e); });
+    if (!overridden) env_text.emplace_back(*e);
   }
-  if (participant_id) env_text.push_back(id_var + std::to_string(*participant_id));
+  env_text.insert(env_text.end(), own_env.begin(), own_env.end());
   std::vector<char*> env;
   for (std::string& e : env_text) env.push_back(e.data());
   env.push_back(nullptr);
@@ -44,13 +52,13 @@ pid_t ProcessGroup::spawn(const std::vector<std::string>& argv, const std::strin
 }
 
 void ProcessGroup::start(const std::string& name, const std::vector<std::string>& argv,
-                         const std::string& log_path) {
+                         const std::string& log_path, const std::vector<std::string>& env) {
   if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
     throw std::runtime_error("cannot start " + name + ": " + (argv.empty() ? "" : argv[0]) +
                              " is not an executable (is the build complete?)");
   }
-  const pid_t pid = spawn(argv, log_path);
-  children_.push_back(Child{name, argv, log_path, pid, true, 0});
+  const pid_t pid = spawn(argv, log_path, env);
+  children_.push_back(Child{name, argv, log_path, env, pid, true, 0});
 }
 
 void ProcessGroup::restart(const std::string& name) {
@@ -58,7 +66,7 @@ void ProcessGroup::restart(const std::string& name) {
     if (c.name != name || c.running) continue;
     std::optional<unsigned> id;
     if (fresh_ids_ && next_participant_id_ <= last_participant_id_) id = next_participant_id_++;
-    c.pid = spawn(c.argv, c.log_path, id);
+    c.pid = spawn(c.argv, c.log_path, c.env, id);
     c.running = true;
     c.down_on_purpose = false;
     c.status = 0;

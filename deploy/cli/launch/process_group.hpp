@@ -19,9 +19,12 @@ class ProcessGroup {
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
-  // Starts `argv[0]` with stdout and stderr appended to `log_path`. Throws
-  // std::runtime_error if the program does not exist or fork fails.
-  void start(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path);
+  // Starts `argv[0]` with stdout and stderr appended to `log_path` and the
+  // launcher's environment plus `env` ("NAME=value", also on every restart:
+  // a child's own clock key). Throws std::runtime_error if the program does
+  // not exist or fork fails.
+  void start(const std::string& name, const std::vector<std::string>& argv, const std::string& log_path,
+             const std::vector<std::string>& env = {});
 
   struct Failure {
     std::string name;
@@ -54,6 +57,7 @@ class ProcessGroup {
     std::string name;
     std::vector<std::string> argv;
     std::string log_path;
+    std::vector<std::string> env;
     pid_t pid = -1;
     bool running = true;
     bool down_on_purpose = false;
@@ -62,7 +66,7 @@ class ProcessGroup {
   void reap(bool block);
   // participant_id: the child's $COVERNET_PARTICIPANT_ID, if any.
   static pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path,
-                     std::optional<unsigned> participant_id = std::nullopt);
+                     std::vector<std::string> env, std::optional<unsigned> participant_id = std::nullopt);
   static std::string describe(const Child& c);
 
   std::vector<Child> children_;
