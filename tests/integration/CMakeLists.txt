@@ -4,7 +4,8 @@ set(NETNS_RUN ${CMAKE_CURRENT_SOURCE_DIR}/netns_run.sh)
 
 add_executable(covernet-dds-probe-writer probe_writer.cpp)
 add_executable(covernet-dds-probe-reader probe_reader.cpp)
-foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader)
+add_executable(covernet-rogue-clock rogue_clock.cpp)
+foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader covernet-rogue-clock)
   target_link_libraries(${probe} PRIVATE covernet_dds CLI11::CLI11)
   covernet_target_options(${probe})
 endforeach()
@@ -202,6 +203,14 @@ add_test(NAME run_refuses_too_large_for_one_host
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/one_host_limit_test.sh ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/large-split16.yaml)
 set_tests_properties(run_refuses_too_large_for_one_host PROPERTIES LABELS "dds;integration" TIMEOUT 360
+  RUN_SERIAL TRUE)
+# Plain mode: a rogue participant forging and replaying clock ticks and step
+# reports at every step neither hangs nor stops the mission (docs/security.md).
+add_test(NAME run_rogue_clock_rejected
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/rogue_clock_test.sh ${CMAKE_BINARY_DIR}/bin
+          $<TARGET_FILE:covernet-rogue-clock> ${AREA_SCENARIOS}/small-eddy-fixed.yaml
+          sn0,sn1,sn2,sn3,gn0,gateway,ground_station)
+set_tests_properties(run_rogue_clock_rejected PROPERTIES LABELS "dds;integration;security" TIMEOUT 180
   RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
   set_tests_properties(run_launcher_killed run_launcher_killed_netns PROPERTIES

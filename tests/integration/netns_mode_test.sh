@@ -100,7 +100,8 @@ mkdir -p "$work/nospawn/logs"
 clock=$!
 for id in sn0 sn1 sn2 sn3 gn0 gateway ground_station; do
   case $id in sn*) exe=covernet-sn;; gn*) exe=covernet-gn;; ground_station) exe=covernet-ground-station;; *) exe=covernet-$id;; esac
-  COVERNET_DOMAIN=42 "$bin/$exe" --scenario "$scenario" --id $id --run-dir "$work/nospawn" --mode lockstep \
+  # Each reads its clock key from the folder the clock writes (waiting for it if need be).
+  COVERNET_DOMAIN=42 COVERNET_CLOCK_KEY_DIR="$work/nospawn/clock-keys" "$bin/$exe" --scenario "$scenario" --id $id --run-dir "$work/nospawn" --mode lockstep \
     > "$work/nospawn/logs/$id.log" 2>&1 &
 done
 status=0; wait $clock || status=$?
@@ -108,6 +109,7 @@ wait
 [[ $status -eq 0 ]] || { cat "$work/err"; fail "--no-spawn clock exited $status"; }
 check_delivery "$work/nospawn"
 cmp "$work/sim/mscr.csv" "$work/nospawn/mscr.csv" || fail "--no-spawn timeline differs from sim"
+[[ $(stat -c %a "$work/nospawn/clock-keys/sn0.key") == 600 ]] || fail "--no-spawn: sn0.key is not 0600"
 echo "  no-spawn: mscr.csv identical to sim"
 
 echo "== SIGINT mid-run"

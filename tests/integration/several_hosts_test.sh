@@ -80,7 +80,9 @@ for h in "${hosts[@]}"; do
   sed -e "s/192\.0\.2\.21/$(address_of "$h")/g; s/192\.0\.2\.10/$gs_address/g" \
     "$src/deploy/fastdds/covernet-lan-client.xml" > "$etc/$h/fastdds.xml"
   [[ $(grep -c "$(address_of "$h")" "$etc/$h/fastdds.xml") -ge 3 ]] || fail "$h: own address not in 3 places"
-  sed -e "s|/etc/covernet/fastdds.xml|$etc/$h/fastdds.xml|" \
+  # Clock keys: where the clock writes them (one file system stands for copying
+  # each <id>.key to its machine, docs/security.md).
+  sed -e "s|/etc/covernet/fastdds.xml|$etc/$h/fastdds.xml|; s|/etc/covernet/clock-keys|$var/run/clock-keys|" \
     "$units/covernet.env.example" > "$etc/$h/covernet.env"
 done
 sed -e "s/192\.0\.2\.10/$gs_address/g" "$src/deploy/fastdds/covernet-lan-server.xml" > "$etc/discovery-server.xml"
