@@ -8,7 +8,8 @@ PACKAGES=(
   libeigen3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libsqlite3-dev libcpp-httplib-dev
+  libsqlite3-dev libcpp-httplib-dev libssl-dev
+  cyclonedds-dev cyclonedds-tools
   iproute2 util-linux nftables systemd
   chromium chromium-driver
 )

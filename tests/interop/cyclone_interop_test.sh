@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Usage: cyclone_interop_test.sh BIN_DIR CYCLONE_READER CYCLONE_CONFIG SCENARIO
+# Must run inside netns_run.sh. A Cyclone DDS subscriber (tests/interop/
+# cyclone_mscr_reader.c, configured by CYCLONE_CONFIG) reads covernet/mscr_status
+# of a running plain-mode lockstep mission: it discovers Fast DDS's
+# participants, decodes the samples, and every row it prints is a row of the
+# run's mscr.csv, the last one included; the run still equals `covernet sim`.
+set -euo pipefail
+bin=$1; reader=$2; config=$3; scenario=$4
+source "$(dirname "${BASH_SOURCE[0]}")/../integration/lib.sh"
+domain=17
+
+echo "== sim (the reference)"
+"$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
+
+echo "== Cyclone DDS reads covernet/mscr_status of a lockstep run"
+CYCLONEDDS_URI="file://$config" "$reader" $domain > "$work/read.csv" 2> "$work/reader.err" &
+cyclone=$!
+wait_while_running $cyclone 30 "the Cyclone reader's start" count_in "reading covernet/mscr_status" "$work/reader.err" 1
+status=0
+"$bin/covernet" run "$scenario" --domain $domain --out "$work/run" -q > /dev/null 2> "$work/run.err" || status=$?
+[[ $status -eq 0 ]] || { cat "$work/run.err"; fail "run exited $status"; }
+check_delivery "$work/run"
+cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run's mscr.csv differs from sim's"
+last=$(tail -n 1 "$work/run/mscr.csv")
+# Reliable delivery: the final value reaches the reader (the writer is gone by now;
+# what it sent is in flight or read already).
+wait_while_running $cyclone 30 "the final MSCR row ($last) at the Cyclone reader" grep -Fqx -- "$last" "$work/read.csv"
+kill -TERM $cyclone
+wait $cyclone || fail "the Cyclone reader exited $?: $(cat "$work/reader.err")"
+
+rows=$(wc -l < "$work/read.csv")
+[[ $rows -ge 2 ]] || fail "the Cyclone reader read only $rows samples"
+unknown=$(grep -Fvxc -f "$work/run/mscr.csv" "$work/read.csv" || true)
+[[ $unknown -eq 0 ]] || { grep -Fvx -f "$work/run/mscr.csv" "$work/read.csv" | head -n 5; fail "$unknown rows read are no row of mscr.csv"; }
+[[ "$(tail -n 1 "$work/read.csv")" == "$last" ]] || fail "the last row read is not mscr.csv's last"
+echo "  Cyclone read $rows samples of covernet/mscr_status, each a row of mscr.csv, the last one $last"
+echo "PASS"
