@@ -30,7 +30,9 @@ kill -TERM $cyclone
 wait $cyclone || fail "the Cyclone reader exited $?: $(cat "$work/reader.err")"
 
 rows=$(wc -l < "$work/read.csv")
-[[ $rows -ge 2 ]] || fail "the Cyclone reader read only $rows samples"
+# The status topic keeps the latest value (KEEP_LAST 1): a reader whose discovery
+# of the ground station completes late gets that one only, so one row suffices.
+[[ $rows -ge 1 ]] || fail "the Cyclone reader read nothing"
 unknown=$(grep -Fvxc -f "$work/run/mscr.csv" "$work/read.csv" || true)
 [[ $unknown -eq 0 ]] || { grep -Fvx -f "$work/run/mscr.csv" "$work/read.csv" | head -n 5; fail "$unknown rows read are no row of mscr.csv"; }
 [[ "$(tail -n 1 "$work/read.csv")" == "$last" ]] || fail "the last row read is not mscr.csv's last"
