@@ -34,10 +34,10 @@ inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 
 struct AgentHostStats {
   std::uint64_t steps = 0;
-  std::uint64_t malformed = 0;    // envelopes from the bus that were not valid messages
-  std::uint64_t stale = 0;        // envelopes consumed before (replayed after a restart), dropped
-  std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
-  std::uint64_t forged_ticks = 0; // ticks whose MAC failed, dropped (counted as forged_tick)
+  std::uint64_t malformed = 0;     // envelopes from the bus that were not valid messages
+  std::uint64_t stale = 0;         // envelopes consumed before (replayed after a restart), dropped
+  std::uint64_t republished = 0;   // envelopes of the predecessor's last steps published again
+  std::uint64_t forged_ticks = 0;  // ticks whose MAC failed, dropped (counted as forged_tick)
 };
 
 // The envelope writer keeps its newest qos::kStreamWriterDepth samples and never

@@ -61,7 +61,8 @@ MacKey::Mac MacKey::mac(std::string_view data) const {
   Mac out{};
   unsigned int length = 0;
   if (HMAC(EVP_sha256(), bytes_.data(), static_cast<int>(bytes_.size()),
-           reinterpret_cast<const unsigned char*>(data.data()), data.size(), out.data(), &length) == nullptr ||
+           reinterpret_cast<const unsigned char*>(data.data()), data.size(), out.data(),
+           &length) == nullptr ||
       length != out.size()) {
     throw std::runtime_error("HMAC-SHA256 (OpenSSL) failed");
   }

@@ -4,8 +4,8 @@
 
 #include "core/scenario/scenario_error.hpp"
 #include "kinds/mission_kind_registry.hpp"
-#include "process/clock_keys.hpp"
 #include "process/agent_process_options.hpp"
+#include "process/clock_keys.hpp"
 #include "process/hosted_agent.hpp"
 #include "process/launcher_death.hpp"
 #include "process/stop_signal.hpp"

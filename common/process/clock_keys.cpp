@@ -65,13 +65,15 @@ dds::MacKey agent_clock_key(const std::string& id, const std::atomic<bool>* stop
   const char* dir = std::getenv(kClockKeyDirEnv);
   if (dir == nullptr || *dir == '\0') {
     throw ClockKeyError(std::string("no clock key: set $") + kClockKeyEnv + " or $" + kClockKeyDirEnv +
-                        " (a folder with " + id + ".key, written by `covernet run --no-spawn`; "
+                        " (a folder with " + id +
+                        ".key, written by `covernet run --no-spawn`; "
                         "docs/security.md)");
   }
   const fs::path path = fs::path(dir) / (id + ".key");
   bool said = false;
   while (!fs::exists(path)) {
-    if (stop != nullptr && stop->load()) throw ClockKeyError(id + ": stopped while waiting for " + path.string());
+    if (stop != nullptr && stop->load())
+      throw ClockKeyError(id + ": stopped while waiting for " + path.string());
     if (!said) spdlog::info("{}: waiting for its clock key {} (the clock writes it)", id, path.string());
     said = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -52,7 +52,8 @@ msg::StepDone some_report() {
 
 TEST(MacKey, DerivesHmacSha256OfTheLabel) {
   // Python: hmac.new(bytes(range(32)), b"sn0", hashlib.sha256).hexdigest()
-  EXPECT_EQ(fixed_key().derive("sn0").hex(), "9d90154b4c75ef99bea358ac261f39d5d70c50c69e51defd294b40b6b47d195a");
+  EXPECT_EQ(fixed_key().derive("sn0").hex(),
+            "9d90154b4c75ef99bea358ac261f39d5d70c50c69e51defd294b40b6b47d195a");
   EXPECT_NE(fixed_key().derive("sn0").hex(), fixed_key().derive("sn1").hex());
 }
 

@@ -170,11 +170,11 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     rogue.run();
     const Sent& s = rogue.sent();
-    std::printf("bursts %llu\nforged_ticks %llu\nreplayed_ticks %llu\nforged_reports %llu\nreplayed_reports %llu\n",
-                static_cast<unsigned long long>(s.bursts), static_cast<unsigned long long>(s.forged_ticks),
-                static_cast<unsigned long long>(s.replayed_ticks),
-                static_cast<unsigned long long>(s.forged_reports),
-                static_cast<unsigned long long>(s.replayed_reports));
+    std::printf(
+        "bursts %llu\nforged_ticks %llu\nreplayed_ticks %llu\nforged_reports %llu\nreplayed_reports %llu\n",
+        static_cast<unsigned long long>(s.bursts), static_cast<unsigned long long>(s.forged_ticks),
+        static_cast<unsigned long long>(s.replayed_ticks), static_cast<unsigned long long>(s.forged_reports),
+        static_cast<unsigned long long>(s.replayed_reports));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rogue-clock: %s\n", e.what());
     return 1;

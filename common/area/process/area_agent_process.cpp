@@ -16,8 +16,8 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/mscr_status_publisher.hpp"
 #include "dds/participant.hpp"
-#include "process/hosted_agent.hpp"
 #include "process/clock_keys.hpp"
+#include "process/hosted_agent.hpp"
 
 namespace covernet::process {
 

@@ -11,11 +11,11 @@
 #include "core/mission/run_folder.hpp"
 #include "dds/coverage_status_publisher.hpp"
 #include "dds/lockstep_agent_host.hpp"
+#include "process/clock_keys.hpp"
 #include "process/hosted_agent.hpp"
 #include "ropeway/process/ropeway_station_dashboard.hpp"
 #include "ropeway/ropeway_mission.hpp"
 #include "ropeway/ropeway_output.hpp"
-#include "process/clock_keys.hpp"
 
 namespace covernet::process {
 

@@ -9,11 +9,11 @@
 
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
+#include "process/clock_keys.hpp"
 #include "process/hosted_agent.hpp"
 #include "scatter/process/scatter_station_dashboard.hpp"
 #include "scatter/scatter_mission.hpp"
 #include "scatter/scatter_planner_agent.hpp"
-#include "process/clock_keys.hpp"
 
 namespace covernet::process {
 
