@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libsqlite3-dev libcpp-httplib-dev
   libssl-dev openssl
+  cyclonedds-dev cyclonedds-tools
   iproute2 util-linux nftables systemd
   chromium chromium-driver
 )
