@@ -26,9 +26,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
-find_package(OpenSSL 3.0 REQUIRED COMPONENTS Crypto)
+find_package(OpenSSL 3.0 REQUIRED COMPONENTS Crypto)  # key material (common/security), the clock MACs (common/dds)
 find_package(Threads REQUIRED)
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # the HMAC of the clock's messages
 # Debian builds cpp-httplib as a shared library; its pkg-config file carries
 # the feature defines the library was built with (they change its ABI).
 find_package(PkgConfig REQUIRED)
