@@ -1,8 +1,11 @@
 # covernet_dds: the only code in covernet that includes Fast DDS headers; it sees
-# no mission kind (area/, ropeway/, scatter/), only the core mechanisms.
+# no mission kind (area/, ropeway/, scatter/), only the core mechanisms, and the
+# key-material checks of security/ (DDS Security's files).
 covernet_layer(NAME covernet_dds DIR dds
   SOURCES
     agent_liveliness.cpp
+    detail/discovered_names.cpp
+    detail/subject_prefix.cpp
     coverage_status_publisher.cpp
     envelope_conversion.cpp
     envelope_inbox.cpp
@@ -12,14 +15,16 @@ covernet_layer(NAME covernet_dds DIR dds
     mission_monitor.cpp
     mscr_status_publisher.cpp
     participant.cpp
+    participant_key.cpp
+    sender_check.cpp
     heartbeat.cpp
     qos.cpp
     state_writer.cpp
     step_barrier.cpp
     untyped_writer.cpp
     untyped_reader.cpp
-  DEPS covernet_step covernet_dtn covernet_lockstep covernet_coverage covernet_mscr
-  LIBS covernet_idl fastrtps spdlog::spdlog
+  DEPS covernet_step covernet_dtn covernet_lockstep covernet_coverage covernet_mscr covernet_security
+  LIBS covernet_idl fastrtps spdlog::spdlog OpenSSL::Crypto
 )
 
 # Programs find their profile at <exe dir>/../share/covernet/fastdds/, so the build

@@ -48,6 +48,12 @@ std::string handle_key(const fdds::InstanceHandle_t& h) {
   for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<char>(h.value[i]);
   return key;
 }
+// A publication handle is the writer's GUID: its participant's prefix first.
+ParticipantKey writer_key(const fdds::InstanceHandle_t& h) {
+  ParticipantKey key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = h.value[i];
+  return key;
+}
 }  // namespace
 
 struct AgentAliveBeacon::Impl {
@@ -112,6 +118,12 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
     fdds::SampleInfo info;
     while (r->take_next_sample(&h, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
+      // A beacon claiming another agent would let its writer's death
+      // declare that agent lost.
+      if (!core->genuine(h.source(), writer_key(info.publication_handle))) {
+        spdlog::warn("clock: ignored a liveliness beacon claiming to be '{}' from another participant", h.source());
+        continue;
+      }
       std::lock_guard<std::mutex> lock(mutex);
       const std::string key = handle_key(info.publication_handle);
       agent_of[key] = h.source();

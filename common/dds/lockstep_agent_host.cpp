@@ -13,6 +13,7 @@
 
 #include "core/lockstep/published_steps_log.hpp"
 #include "core/step/outbox.hpp"
+#include "core/step/rejection.hpp"
 #include "covernet.h"
 #include "dds/agent_liveliness.hpp"
 #include "dds/cdr_bytes.hpp"
@@ -22,6 +23,7 @@
 #include "dds/impaired_outbox.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
+#include "dds/sender_check.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
 #include "dds/typed_writer.hpp"
@@ -36,7 +38,8 @@ struct LockstepAgentHost::Endpoints {
         ticks(p, topic::clock_tick_to(agent), reliable_stream()),
         inbox(p, topic::envelope_to(agent), reliable_stream()),
         outbox(p, kCloseTimeout),
-        done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}
+        done(p, topic::step_done, reliable_stream(), kCloseTimeout),
+        senders(p) {}
   // At stop the clock already holds every report and the mission is over, so
   // waiting long for acknowledgements (e.g. from the ghost of a killed peer,
   // still matched until its lease ends) only delays the exit.
@@ -46,6 +49,7 @@ struct LockstepAgentHost::Endpoints {
   Reader<msg::Envelope> inbox;
   EnvelopeWriters outbox;
   Writer<msg::StepDone> done;
+  SenderCheck senders;
 };
 
 LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode)
@@ -99,6 +103,8 @@ struct LockstepAgentHost::Session {
   bool answer_replayed_tick(const msg::ClockTick& tick);
   bool sits_out(const msg::ClockTick& tick);
   void collect_inbox();
+  std::size_t take_ticks(std::vector<msg::ClockTick>& ticks);
+  bool genuine(const std::string& claimed, const ParticipantKey& writer, const char* what);
   std::optional<std::vector<msg::Envelope>> await_expected_envelopes(const msg::ClockTick& tick);
   std::vector<msg::Envelope> take_arrived_envelopes(const msg::ClockTick& tick);
   core::StepInput step_input(const msg::ClockTick& tick, const std::vector<msg::Envelope>& raw);
@@ -121,6 +127,7 @@ struct LockstepAgentHost::Session {
   std::optional<msg::StepDone> logged_report;
   bool resume_reported = false;
   std::uint64_t delayed_before = 0;  // the transport model's count goes on from the predecessor's
+  std::uint64_t impostors_before = 0;  // so does the count of impostors
   EnvelopeInbox inbox;
 };
 
@@ -161,6 +168,9 @@ void LockstepAgentHost::Session::republish_logged_steps() {
     logged_report->finished(false);
   }
   delayed_before = logged_report->counters().transport_delayed();
+  for (const msg::RejectionCount& r : logged_report->counters().rejections()) {
+    if (r.reason() == core::rejection::kImpostor) impostors_before = r.count();
+  }
 }
 
 void LockstepAgentHost::Session::announce_ready() {
@@ -179,7 +189,7 @@ void LockstepAgentHost::Session::announce_ready() {
 std::optional<msg::ClockTick> LockstepAgentHost::Session::await_tick() {
   outbox.flush();
   std::vector<msg::ClockTick> ticks;
-  if (io.ticks.take(ticks) == 0) {
+  if (take_ticks(ticks) == 0) {
     io.ticks.wait(outbox.wait_bound(200ms));
     return std::nullopt;
   }
@@ -216,10 +226,39 @@ bool LockstepAgentHost::Session::sits_out(const msg::ClockTick& tick) {
   return true;
 }
 
+// Neither the agent nor the inbox's accounting ever sees what the claimed
+// sender did not write: a forged envelope changes no count, only `impostors`.
+bool LockstepAgentHost::Session::genuine(const std::string& claimed, const ParticipantKey& writer,
+                                         const char* what) {
+  if (io.senders.genuine(claimed, writer)) return true;
+  if (stats.impostors++ % 1000 == 0) {
+    spdlog::warn("{}: dropped {} claiming to come from '{}', written by participant {} ({} impostors so far)", me,
+                 what, claimed, to_string(writer), stats.impostors);
+  }
+  return false;
+}
+
 void LockstepAgentHost::Session::collect_inbox() {
   std::vector<msg::Envelope> arrived;
-  io.inbox.take(arrived);
-  for (msg::Envelope& e : arrived) inbox.accept(std::move(e));
+  std::vector<ParticipantKey> writers;
+  io.inbox.take(arrived, writers);
+  for (std::size_t i = 0; i < arrived.size(); ++i) {
+    if (genuine(arrived[i].from(), writers[i], "an envelope")) inbox.accept(std::move(arrived[i]));
+  }
+}
+
+// The ticks the clock wrote, appended to `ticks`; how many.
+std::size_t LockstepAgentHost::Session::take_ticks(std::vector<msg::ClockTick>& ticks) {
+  std::vector<msg::ClockTick> arrived;
+  std::vector<ParticipantKey> writers;
+  io.ticks.take(arrived, writers);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < arrived.size(); ++i) {
+    if (!genuine(core::kClockSender, writers[i], "a clock tick")) continue;
+    ticks.push_back(std::move(arrived[i]));
+    ++n;
+  }
+  return n;
 }
 
 // Lockstep: exactly the envelopes the tick announces from the previous step.
@@ -238,7 +277,7 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
     collect_inbox();
     // A re-issued step may change what we wait for.
     ticks.clear();
-    io.ticks.take(ticks);
+    take_ticks(ticks);
     for (const msg::ClockTick& t : ticks) {
       if (t.step() == tick.step() && t.revision() > revision) {
         revision = t.revision();
@@ -289,6 +328,10 @@ msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& inp
   done.sent() = sent_counts(out.outbox);
   core::AgentCounters counters = out.counters;
   counters.transport_delayed = delayed_before + outbox.delayed();
+  if (const std::uint64_t impostors = impostors_before + stats.impostors; impostors > 0) {
+    counters.rejections[core::rejection::kImpostor] = impostors;  // the agent never counts this reason
+    counters.rejected += impostors;
+  }
   done.counters(to_idl(counters));
   done.mscr(host.mscr_ ? host.mscr_() : 0.0);
   return done;
@@ -337,8 +380,8 @@ AgentHostStats LockstepAgentHost::run() {
     s.publish_step(input, agent_.step(input));
   }
   const AgentHostStats stats = s.counted();
-  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes)", s.me, stats.steps,
-               stats.malformed, stats.stale);
+  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes, {} impostors)", s.me, stats.steps,
+               stats.malformed, stats.stale, stats.impostors);
   return stats;
 }
 

@@ -36,6 +36,7 @@ struct AgentHostStats {
   std::uint64_t malformed = 0;    // envelopes from the bus that were not valid messages
   std::uint64_t stale = 0;        // envelopes consumed before (replayed after a restart), dropped
   std::uint64_t republished = 0;  // envelopes of the predecessor's last steps published again
+  std::uint64_t impostors = 0;    // envelopes and ticks whose claimed sender did not write them, dropped
 };
 
 // The envelope writer keeps its newest qos::kStreamWriterDepth samples and never

@@ -20,6 +20,7 @@
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
 #include "dds/recipient_writers.hpp"
+#include "dds/sender_check.hpp"
 #include "dds/step_barrier.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
@@ -34,11 +35,13 @@ struct LockstepClock::Endpoints {
       : ticks(p, topic::clock_tick, std::chrono::milliseconds(500)),
         done(p, topic::step_done, reliable_stream()),
         notices(p, std::chrono::milliseconds(500)),
-        liveliness(p) {}
+        liveliness(p),
+        senders(p) {}
   RecipientWriters<msg::ClockTick> ticks;  // one per agent: a tick wakes only whom it concerns
   Reader<msg::StepDone> done;
   EnvelopeWriters notices;  // AgentLost, from core::kClockSender
   LivelinessMonitor liveliness;
+  SenderCheck senders;
 };
 
 LockstepClock::LockstepClock(const Participant& participant, ClockOptions options)
@@ -107,7 +110,22 @@ void LockstepClock::Session::check_abort() const {
 const std::vector<msg::StepDone>& LockstepClock::Session::take_reports(std::chrono::milliseconds wait) {
   if (wait.count() > 0) io.done.wait(wait);
   reports.clear();
-  io.done.take(reports);
+  std::vector<msg::StepDone> arrived;
+  std::vector<ParticipantKey> writers;
+  io.done.take(arrived, writers);
+  for (std::size_t i = 0; i < arrived.size(); ++i) {
+    if (io.senders.genuine(arrived[i].source(), writers[i])) {
+      reports.push_back(std::move(arrived[i]));
+      continue;
+    }
+    // Dropped before the barrier: a forged report can neither end a step
+    // nor announce envelopes nobody sent.
+    const std::uint64_t n = ++result.status.rejections[core::rejection::kImpostor];
+    if (n % 1000 == 1) {
+      spdlog::warn("clock: dropped a step report claiming to come from '{}', written by participant {} ({} so far)",
+                   arrived[i].source(), to_string(writers[i]), n);
+    }
+  }
   return reports;
 }
 

@@ -16,6 +16,7 @@
 
 #include "core/lockstep/schedule_lag.hpp"
 #include "core/step/agent.hpp"
+#include "core/step/rejection.hpp"
 #include "dds/lockstep_agent_host.hpp"
 
 namespace covernet::dds {
@@ -65,6 +66,9 @@ struct ClockStatus {
   std::map<std::string, core::AgentCounters> counters;
   std::vector<std::string> lost;  // agents declared dead, in order
   std::optional<double> lag_s;    // real time: how late the newest step done was
+  // What the clock itself dropped: step reports whose claimed source did not
+  // write them (core::rejection::kImpostor).
+  core::Rejections rejections;
 };
 
 struct ClockResult {

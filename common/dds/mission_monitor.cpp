@@ -8,6 +8,7 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
+#include "dds/sender_check.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
 
@@ -21,13 +22,28 @@ using namespace std::chrono_literals;
 // Envelopes travel on their recipient's topic, so it reads each agent's.
 struct MissionMonitor::Endpoints {
   Endpoints(const Participant& p, const std::vector<std::string>& agents)
-      : done(p, topic::step_done, reliable_stream()) {
+      : done(p, topic::step_done, reliable_stream()), senders(p) {
     envelopes.reserve(agents.size());
     for (const std::string& a : agents) envelopes.emplace_back(p, topic::envelope_to(a), reliable_stream());
   }
   std::vector<Reader<msg::Envelope>> envelopes;
   Reader<msg::StepDone> done;
+  SenderCheck senders;
 };
+
+namespace {
+// Keeps what its claimed sender wrote: the dashboard shows no forged motion,
+// hop or counters (the agents and the clock count those as impostors).
+template <class T, class ClaimedSender>
+void keep_genuine(std::vector<T>& samples, const std::vector<ParticipantKey>& writers, const SenderCheck& senders,
+                  ClaimedSender claimed) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (senders.genuine(claimed(samples[i]), writers[i])) samples[kept++] = std::move(samples[i]);
+  }
+  samples.resize(kept);
+}
+}  // namespace
 
 MissionMonitor::MissionMonitor(const Participant& participant, const std::vector<std::string>& agents,
                                MissionMonitorCallbacks callbacks)
@@ -51,8 +67,12 @@ void MissionMonitor::run() {
 bool MissionMonitor::poll() {
   std::vector<msg::Envelope> envelopes;
   std::vector<msg::StepDone> done;
-  for (Reader<msg::Envelope>& r : io_->envelopes) r.take(envelopes);
-  io_->done.take(done);
+  std::vector<ParticipantKey> envelope_writers;
+  std::vector<ParticipantKey> done_writers;
+  for (Reader<msg::Envelope>& r : io_->envelopes) r.take(envelopes, envelope_writers);
+  io_->done.take(done, done_writers);
+  keep_genuine(envelopes, envelope_writers, io_->senders, [](const msg::Envelope& e) { return e.from(); });
+  keep_genuine(done, done_writers, io_->senders, [](const msg::StepDone& d) { return d.source(); });
   for (const msg::Envelope& e : envelopes) {
     const auto kind = e.body()._d();
     const bool hop = kind == msg::BUNDLE_MSG || kind == msg::CUSTODY_ACK_MSG;

@@ -1,5 +1,6 @@
 #include "dds/participant.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <limits>
@@ -23,6 +24,7 @@
 
 #include "dds/detail/participant_core.hpp"
 #include "dds/error.hpp"
+#include "security/process_files.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -74,7 +76,50 @@ void load_profile_file_once(const std::filesystem::path& file) {
   loaded = key;
 }
 
+// Fast DDS's builtin plugins with one process's files. Fast DDS 2.9 reports
+// any fault in them only as "Cannot create participant due to initialization
+// error", so they are checked here first and a fault is named.
+security::ProcessFiles checked_files(const SecurityIdentity& identity) {
+  try {
+    return security::check_process_files(identity.dir, identity.process_id);
+  } catch (const security::SecurityError& e) {
+    throw ConfigError(std::string("DDS Security (key material ") + identity.dir.string() + ", process '" +
+                      identity.process_id + "'): " + e.what());
+  }
+}
+
+void add_security_properties(fdds::DomainParticipantQos& qos, const security::ProcessFiles& files) {
+  const auto file_url = [](const std::filesystem::path& p) { return "file://" + p.string(); };
+  auto& properties = qos.properties().properties();
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back(auth + "identity_ca", file_url(files.identity_ca));
+  properties.emplace_back(auth + "identity_certificate", file_url(files.identity_certificate));
+  properties.emplace_back(auth + "private_key", file_url(files.private_key));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back(access + "permissions_ca", file_url(files.permissions_ca));
+  properties.emplace_back(access + "governance", file_url(files.governance));
+  properties.emplace_back(access + "permissions", file_url(files.permissions));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+ParticipantKey key_of(const fdds::DomainParticipant& participant) {
+  ParticipantKey key{};
+  const auto& prefix = participant.guid().guidPrefix.value;
+  std::copy(std::begin(prefix), std::end(prefix), key.begin());
+  return key;
+}
+
 }  // namespace
+
+std::string participant_name_for(const std::string& process_id) { return "covernet-" + process_id; }
+
+std::optional<SecurityIdentity> security_from_env(const std::string& process_id) {
+  const char* dir = std::getenv(kSecurityDirEnv);
+  if (dir == nullptr || *dir == '\0') return std::nullopt;
+  return SecurityIdentity{std::filesystem::absolute(dir), process_id};
+}
 
 std::filesystem::path default_profile_file() {
   return self_exe().parent_path().parent_path() / "share" / "covernet" / "fastdds" / "covernet-localhost.xml";
@@ -135,8 +180,8 @@ std::optional<std::uint32_t> resolve_participant_id() {
 
 namespace detail {
 
-ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id,
-                                 std::string name)
+ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name,
+                                 const std::optional<SecurityIdentity>& security)
     : profile_file_(std::move(profile_file)), domain_id_(domain_id), name_(std::move(name)) {
   load_profile_file_once(profile_file_);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -149,12 +194,23 @@ ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32
   if (const std::optional<std::uint32_t> id = resolve_participant_id()) {
     qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos);
+  if (security) {
+    const security::ProcessFiles files = checked_files(*security);
+    add_security_properties(qos, files);
+    prefixes_ = std::make_unique<SubjectPrefixes>(files.identity_certificate);
+  }
+  // The listener only learns names (on_participant_discovery is not masked);
+  // no status of any entity reaches it.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id_), qos, &names_,
+                                             fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("could not create DDS participant '" + name_ + "' in domain " +
                    std::to_string(domain_id_) + " from " + profile_file_.string() +
-                   " (transport setup failed? Fast DDS logs the details)");
+                   (security ? " with DDS Security (its files passed covernet's checks; Fast DDS logs the details)"
+                             : " (transport setup failed? Fast DDS logs the details)"));
   }
+  names_.add(key_of(*participant_), name_);
+  check_own_prefix(security);
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
@@ -162,6 +218,35 @@ ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32
     factory->delete_participant(participant_);
     throw DdsError("could not create publisher/subscriber for participant '" + name_ + "'");
   }
+}
+
+// PKI-DH gave us the prefix it derives from our certificate; if SubjectPrefixes
+// derived another, every sender check would fail, so say so now.
+void ParticipantCore::check_own_prefix(const std::optional<SecurityIdentity>& security) {
+  if (!prefixes_) return;
+  const ParticipantKey own = key_of(*participant_);
+  const AuthenticatedPrefix& expected = prefixes_->own();
+  if (std::equal(expected.begin(), expected.end(), own.begin()) &&
+      prefixes_->of(security->process_id) == expected) {
+    return;
+  }
+  factory_delete();
+  throw DdsError("DDS Security: participant '" + name_ + "' got GUID prefix " + to_string(own) +
+                 ", not the one its certificate subject gives; senders could not be checked");
+}
+
+bool ParticipantCore::genuine(const std::string& claimed, const ParticipantKey& writer) const {
+  if (prefixes_) {
+    const AuthenticatedPrefix expected = prefixes_->of(claimed);
+    return std::equal(expected.begin(), expected.end(), writer.begin());
+  }
+  return names_.announced(writer, participant_name_for(claimed));
+}
+
+void ParticipantCore::factory_delete() {
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  participant_ = nullptr;
 }
 
 ParticipantCore::~ParticipantCore() {
@@ -220,13 +305,15 @@ void ParticipantCore::release_topic(const std::string& topic_name) {
 
 Participant::Participant(const ParticipantOptions& options)
     : core_(std::make_shared<detail::ParticipantCore>(resolve_profile_file(options.profile_file),
-                                                      resolve_domain_id(options.domain_id), options.name)) {}
+                                                      resolve_domain_id(options.domain_id), options.name,
+                                                      options.security)) {}
 
 Participant::~Participant() = default;
 
 std::uint32_t Participant::domain_id() const { return core_->domain_id(); }
 const std::filesystem::path& Participant::profile_file() const { return core_->profile_file(); }
 const std::string& Participant::name() const { return core_->name(); }
+bool Participant::secured() const { return core_->secured(); }
 fdds::DomainParticipant& Participant::native() const { return core_->participant(); }
 
 }  // namespace covernet::dds

@@ -27,6 +27,9 @@ inline constexpr const char* kDomainEnv = "COVERNET_DOMAIN";
 inline constexpr const char* kParticipantIdEnv = "COVERNET_PARTICIPANT_ID";
 /// Name of the participant profile every covernet profile file must define.
 inline constexpr const char* kParticipantProfile = "covernet_participant";
+/// Environment variable naming a key-material folder (`covernet security init`):
+/// set, every covernet participant joins with DDS Security (docs/security.md).
+inline constexpr const char* kSecurityDirEnv = "COVERNET_SECURITY_DIR";
 /// Largest domain id for which the RTPS port formula stays below 65535.
 inline constexpr std::uint32_t kMaxDomainId = 232;
 
@@ -49,10 +52,29 @@ std::uint32_t resolve_domain_id(std::optional<std::uint32_t> explicit_id = std::
 /// discovery reaches).
 std::optional<std::uint32_t> resolve_participant_id();
 
+/// The participant name of covernet process `process_id` ("covernet-sn0",
+/// "covernet-clock"): in plain mode a sample claiming sender X is genuine only
+/// from a participant of this name (SenderCheck).
+std::string participant_name_for(const std::string& process_id);
+
+/// Who a secured participant is: the key-material folder and the process id
+/// whose certificate, key and permissions it loads (DIR/<process_id>/).
+struct SecurityIdentity {
+  std::filesystem::path dir;
+  std::string process_id;
+};
+
+/// The identity of `process_id` in $COVERNET_SECURITY_DIR, or nullopt when it is
+/// unset or empty (plain mode).
+std::optional<SecurityIdentity> security_from_env(const std::string& process_id);
+
 struct ParticipantOptions {
   std::optional<std::filesystem::path> profile_file{};  ///< see resolve_profile_file
   std::optional<std::uint32_t> domain_id{};             ///< see resolve_domain_id
   std::string name = "covernet";                        ///< shown by discovery tools
+  /// Set: DDS Security's builtin plugins (PKI-DH, Access-Permissions,
+  /// AES-GCM-GMAC) with this identity's files, checked first (ConfigError).
+  std::optional<SecurityIdentity> security{};
 };
 
 /// Owns one DomainParticipant plus the publisher/subscriber our endpoints hang off.
@@ -71,6 +93,8 @@ class Participant {
   std::uint32_t domain_id() const;
   const std::filesystem::path& profile_file() const;
   const std::string& name() const;
+  /// True when joined with DDS Security.
+  bool secured() const;
 
   /// Escape hatch for code inside common/dds that needs an entity we do not wrap.
   eprosima::fastdds::dds::DomainParticipant& native() const;

@@ -37,6 +37,19 @@ class Reader {
     }
   }
 
+  /// As take(out), and the participant that wrote each sample into `writers`.
+  std::size_t take(std::vector<T>& out, std::vector<ParticipantKey>& writers) {
+    std::size_t n = 0;
+    for (;;) {
+      T sample{};
+      ParticipantKey writer{};
+      if (!impl_->take_next(&sample, &writer)) return n;
+      out.push_back(std::move(sample));
+      writers.push_back(writer);
+      ++n;
+    }
+  }
+
   /// Every available sample, in arrival order (empty if none).
   std::vector<T> take() {
     std::vector<T> out;

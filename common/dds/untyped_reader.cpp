@@ -1,5 +1,6 @@
 #include "dds/untyped_reader.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include <spdlog/spdlog.h>
@@ -10,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include "dds/detail/duration.hpp"
 #include "dds/detail/participant_core.hpp"
@@ -45,7 +47,7 @@ UntypedReader::~UntypedReader() {
   core_->release_topic(topic_name_);
 }
 
-bool UntypedReader::take_next(void* sample) {
+bool UntypedReader::take_next(void* sample, ParticipantKey* writer) {
   fdds::SampleInfo info;
   for (;;) {
     const ReturnCode rc = reader_->take_next_sample(sample, &info);
@@ -53,7 +55,12 @@ bool UntypedReader::take_next(void* sample) {
     if (rc != ReturnCode::RETCODE_OK) {
       throw DdsError("take on " + topic_name_ + " failed with code " + std::to_string(rc()));
     }
-    if (info.valid_data) return true;  // else: an instance-state notification, no payload
+    if (!info.valid_data) continue;  // an instance-state notification, no payload
+    if (writer != nullptr) {
+      const auto guid = eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle);
+      std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), writer->begin());
+    }
+    return true;
   }
 }
 

@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "dds/participant_key.hpp"
+
 namespace eprosima::fastdds::dds {
 class DataReader;
 class TopicDataType;
@@ -34,7 +36,8 @@ class UntypedReader {
 
   /// Deserialises the next valid sample into `*sample` (an instance of the topic type);
   /// false when none is left. Lifecycle-only notifications are skipped.
-  bool take_next(void* sample);
+  /// `writer`, if given, gets the participant whose writer wrote the sample.
+  bool take_next(void* sample, ParticipantKey* writer = nullptr);
   /// True as soon as an untaken sample is available (immediately if one already is).
   bool wait_for_data(std::chrono::nanoseconds timeout);
   std::size_t matched_count() const;

@@ -29,7 +29,8 @@ std::unique_ptr<core::PublishedStepsLog> open_published_steps_log(const AgentPro
 
 std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o) {
   dds::ParticipantOptions options;
-  options.name = "covernet-" + o.id;
+  options.name = dds::participant_name_for(o.id);
+  options.security = dds::security_from_env(o.id);
   return std::make_unique<dds::Participant>(options);
 }
 

@@ -16,7 +16,7 @@ namespace covernet::dds::test {
 inline constexpr const char* kBeaconFlag = "--beacon";
 
 [[noreturn]] inline void run_beacon_child(const std::string& agent) {
-  Participant participant({.name = "beacon-" + agent});
+  Participant participant({.name = participant_name_for(agent)});
   AgentAliveBeacon beacon(participant, agent);
   std::printf("ready\n");
   std::fflush(stdout);

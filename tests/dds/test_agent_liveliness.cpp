@@ -90,7 +90,7 @@ TEST(LivelinessMonitor, AKilledAgentIsLostByItsIdAndALiveOneIsNot) {
   dds::Participant clock({.name = "liveliness-clock"});
   dds::LivelinessMonitor monitor(clock);
   dds::Reader<covernet::msg::Header> beacons(clock, dds::topic::agent_alive, dds::reliable_stream());
-  dds::Participant alive_host({.name = "liveliness-alive"});
+  dds::Participant alive_host({.name = dds::participant_name_for("cam4")});
   dds::AgentAliveBeacon alive(alive_host, "cam4");
   BeaconProcess doomed("cam3");
   ASSERT_TRUE(doomed.ready());
@@ -107,7 +107,7 @@ TEST(LivelinessMonitor, AKilledAgentIsLostByItsIdAndALiveOneIsNot) {
 TEST(LivelinessMonitor, WaitLostTimesOutForAnAgentThatStaysAlive) {
   dds::Participant clock({.name = "liveliness-clock"});
   dds::LivelinessMonitor monitor(clock);
-  dds::Participant host({.name = "liveliness-host"});
+  dds::Participant host({.name = dds::participant_name_for("gn0")});
   dds::AgentAliveBeacon beacon(host, "gn0");
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(monitor.wait_lost("gn0", 300ms));

@@ -78,7 +78,7 @@ class Incarnation {
  public:
   Incarnation(const std::string& id, std::optional<std::uint64_t> resumed, Observed* seen,
               core::PublishedStepsLog* log)
-      : participant_(std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = id})),
+      : participant_(std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
         agent_(id, resumed, seen),
         host_(*participant_, agent_, dds::ClockMode::lockstep) {
     host_.keep_published_steps(log);
@@ -122,7 +122,7 @@ std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds pat
   auto s = std::make_unique<Incarnation>("s", std::nullopt, &seen, s_log ? &*s_log : nullptr);
   auto r = std::make_unique<Incarnation>("r", std::nullopt, &seen, r_log ? &*r_log : nullptr);
 
-  dds::Participant clock_participant({.name = "clock"});
+  dds::Participant clock_participant({.name = dds::participant_name_for("clock")});
   dds::ClockOptions options;
   options.agents = {"s", "r"};
   options.limit_step = 100;

@@ -29,6 +29,10 @@ inline const std::string kMalformed = "malformed";
 // A report again under an accepted (origin, seq) but with other content:
 // the first is kept (acked as a duplicate), the conflict counted.
 inline const std::string kConflict = "conflict";
+// The claimed sender (an envelope's from, a step report's source, the clock
+// of a tick) is not the participant that wrote the sample: dropped by the
+// DDS host before the agent sees it (docs/security.md, "Threat model").
+inline const std::string kImpostor = "impostor";
 }  // namespace rejection
 
 // No agent sends 2^48 envelopes in a mission (that is ~10^14, over 10^6 per

@@ -9,7 +9,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+
+#include "dds/detail/discovered_names.hpp"
+#include "dds/detail/subject_prefix.hpp"
+#include "dds/participant.hpp"
+#include "dds/participant_key.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -23,7 +29,8 @@ namespace covernet::dds::detail {
 
 class ParticipantCore {
  public:
-  ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name);
+  ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name,
+                  const std::optional<SecurityIdentity>& security);
   ~ParticipantCore();
 
   ParticipantCore(const ParticipantCore&) = delete;
@@ -42,8 +49,14 @@ class ParticipantCore {
   std::uint32_t domain_id() const { return domain_id_; }
   const std::filesystem::path& profile_file() const { return profile_file_; }
   const std::string& name() const { return name_; }
+  bool secured() const { return prefixes_ != nullptr; }
+  /// Whether participant `writer` may speak as process `claimed` (SenderCheck).
+  bool genuine(const std::string& claimed, const ParticipantKey& writer) const;
 
  private:
+  void check_own_prefix(const std::optional<SecurityIdentity>& security);
+  void factory_delete();
+
   struct TopicEntry {
     eprosima::fastdds::dds::Topic* topic = nullptr;
     std::size_t users = 0;
@@ -52,6 +65,8 @@ class ParticipantCore {
   std::filesystem::path profile_file_;
   std::uint32_t domain_id_;
   std::string name_;
+  DiscoveredNames names_;                     // plain mode: who announced which name
+  std::unique_ptr<SubjectPrefixes> prefixes_;  // secure mode: the authenticated prefixes
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -1,0 +1,14 @@
+#include "dds/sender_check.hpp"
+
+#include "dds/detail/participant_core.hpp"
+#include "dds/participant.hpp"
+
+namespace covernet::dds {
+
+SenderCheck::SenderCheck(const Participant& participant) : core_(participant.core()) {}
+
+bool SenderCheck::genuine(const std::string& claimed, const ParticipantKey& writer) const {
+  return core_->genuine(claimed, writer);
+}
+
+}  // namespace covernet::dds
