@@ -121,7 +121,8 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
       // A beacon claiming another agent would let its writer's death
       // declare that agent lost.
       if (!core->genuine(h.source(), writer_key(info.publication_handle))) {
-        spdlog::warn("clock: ignored a liveliness beacon claiming to be '{}' from another participant", h.source());
+        spdlog::warn("clock: ignored a liveliness beacon claiming to be '{}' from another participant",
+                     h.source());
         continue;
       }
       std::lock_guard<std::mutex> lock(mutex);

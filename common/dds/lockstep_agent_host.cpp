@@ -126,7 +126,7 @@ struct LockstepAgentHost::Session {
   const std::uint64_t resumed_after;
   std::optional<msg::StepDone> logged_report;
   bool resume_reported = false;
-  std::uint64_t delayed_before = 0;  // the transport model's count goes on from the predecessor's
+  std::uint64_t delayed_before = 0;    // the transport model's count goes on from the predecessor's
   std::uint64_t impostors_before = 0;  // so does the count of impostors
   EnvelopeInbox inbox;
 };
@@ -232,8 +232,8 @@ bool LockstepAgentHost::Session::genuine(const std::string& claimed, const Parti
                                          const char* what) {
   if (io.senders.genuine(claimed, writer)) return true;
   if (stats.impostors++ % 1000 == 0) {
-    spdlog::warn("{}: dropped {} claiming to come from '{}', written by participant {} ({} impostors so far)", me,
-                 what, claimed, to_string(writer), stats.impostors);
+    spdlog::warn("{}: dropped {} claiming to come from '{}', written by participant {} ({} impostors so far)",
+                 me, what, claimed, to_string(writer), stats.impostors);
   }
   return false;
 }
@@ -380,8 +380,8 @@ AgentHostStats LockstepAgentHost::run() {
     s.publish_step(input, agent_.step(input));
   }
   const AgentHostStats stats = s.counted();
-  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes, {} impostors)", s.me, stats.steps,
-               stats.malformed, stats.stale, stats.impostors);
+  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes, {} impostors)", s.me,
+               stats.steps, stats.malformed, stats.stale, stats.impostors);
   return stats;
 }
 

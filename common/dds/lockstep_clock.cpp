@@ -122,8 +122,9 @@ const std::vector<msg::StepDone>& LockstepClock::Session::take_reports(std::chro
     // nor announce envelopes nobody sent.
     const std::uint64_t n = ++result.status.rejections[core::rejection::kImpostor];
     if (n % 1000 == 1) {
-      spdlog::warn("clock: dropped a step report claiming to come from '{}', written by participant {} ({} so far)",
-                   arrived[i].source(), to_string(writers[i]), n);
+      spdlog::warn(
+          "clock: dropped a step report claiming to come from '{}', written by participant {} ({} so far)",
+          arrived[i].source(), to_string(writers[i]), n);
     }
   }
   return reports;

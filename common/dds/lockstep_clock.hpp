@@ -62,7 +62,7 @@ struct ClockStatus {
   double time = 0.0;
   std::uint64_t steps_executed = 0;
   std::uint64_t agent_steps = 0;  // ticks issued to agents: the work a run's cost follows
-  double mscr = 0.0;  // the latest one any agent reported
+  double mscr = 0.0;              // the latest one any agent reported
   std::map<std::string, core::AgentCounters> counters;
   std::vector<std::string> lost;  // agents declared dead, in order
   std::optional<double> lag_s;    // real time: how late the newest step done was

@@ -35,8 +35,8 @@ namespace {
 // Keeps what its claimed sender wrote: the dashboard shows no forged motion,
 // hop or counters (the agents and the clock count those as impostors).
 template <class T, class ClaimedSender>
-void keep_genuine(std::vector<T>& samples, const std::vector<ParticipantKey>& writers, const SenderCheck& senders,
-                  ClaimedSender claimed) {
+void keep_genuine(std::vector<T>& samples, const std::vector<ParticipantKey>& writers,
+                  const SenderCheck& senders, ClaimedSender claimed) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (senders.genuine(claimed(samples[i]), writers[i])) samples[kept++] = std::move(samples[i]);

@@ -180,8 +180,8 @@ std::optional<std::uint32_t> resolve_participant_id() {
 
 namespace detail {
 
-ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id, std::string name,
-                                 const std::optional<SecurityIdentity>& security)
+ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32_t domain_id,
+                                 std::string name, const std::optional<SecurityIdentity>& security)
     : profile_file_(std::move(profile_file)), domain_id_(domain_id), name_(std::move(name)) {
   load_profile_file_once(profile_file_);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -206,8 +206,9 @@ ParticipantCore::ParticipantCore(std::filesystem::path profile_file, std::uint32
   if (participant_ == nullptr) {
     throw DdsError("could not create DDS participant '" + name_ + "' in domain " +
                    std::to_string(domain_id_) + " from " + profile_file_.string() +
-                   (security ? " with DDS Security (its files passed covernet's checks; Fast DDS logs the details)"
-                             : " (transport setup failed? Fast DDS logs the details)"));
+                   (security
+                        ? " with DDS Security (its files passed covernet's checks; Fast DDS logs the details)"
+                        : " (transport setup failed? Fast DDS logs the details)"));
   }
   names_.add(key_of(*participant_), name_);
   check_own_prefix(security);

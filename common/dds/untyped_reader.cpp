@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/BaseStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -11,7 +12,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include "dds/detail/duration.hpp"
 #include "dds/detail/participant_core.hpp"

@@ -23,10 +23,11 @@ add_library(covernet_cli_netns STATIC
   launch/one_host_limit.cpp
   launch/process_group.cpp
   launch/run_supervisor.cpp
+  launch/secure_run.cpp
   launch/system_tool.cpp
 )
 target_include_directories(covernet_cli_netns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(covernet_cli_netns PUBLIC covernet_area yaml-cpp)
+target_link_libraries(covernet_cli_netns PUBLIC covernet_area covernet_security yaml-cpp)
 covernet_target_options(covernet_cli_netns)
 
 add_executable(covernet

@@ -4,7 +4,8 @@ set(NETNS_RUN ${CMAKE_CURRENT_SOURCE_DIR}/netns_run.sh)
 
 add_executable(covernet-dds-probe-writer probe_writer.cpp)
 add_executable(covernet-dds-probe-reader probe_reader.cpp)
-foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader)
+add_executable(covernet-rogue-participant rogue_participant.cpp)
+foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader covernet-rogue-participant)
   target_link_libraries(${probe} PRIVATE covernet_dds CLI11::CLI11)
   covernet_target_options(${probe})
 endforeach()
@@ -206,4 +207,20 @@ set_tests_properties(run_refuses_too_large_for_one_host PROPERTIES LABELS "dds;i
 if(COVERNET_SANITIZE)
   set_tests_properties(run_launcher_killed run_launcher_killed_netns PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
+
+# DDS Security and the sender check (docs/security.md, "Threat model"): a rogue
+# participant (no certificate, another CA's, sn0's) against a secure small
+# mission and an impostor against a plain one, each equal to sim; and a capture
+# on the --netns bridge that sees a report's coordinates in plain mode only.
+foreach(case attacks capture)
+  add_test(NAME secure_run_${case}
+    COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/secure_run_test.sh ${case} ${CMAKE_BINARY_DIR}/bin
+            $<TARGET_FILE:covernet-rogue-participant> ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
+endforeach()
+set_tests_properties(secure_run_attacks secure_run_capture PROPERTIES LABELS "dds;integration;security" TIMEOUT 240
+  RUN_SERIAL TRUE)
+set_tests_properties(secure_run_capture PROPERTIES LABELS "dds;integration;security;netns")
+if(COVERNET_SANITIZE)
+  set_tests_properties(secure_run_attacks secure_run_capture PROPERTIES ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()

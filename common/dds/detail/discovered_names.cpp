@@ -41,9 +41,10 @@ void DiscoveredNames::add(const ParticipantKey& key, const std::string& name) {
   }
   for (const auto& [other, other_name] : names_) {
     if (other != key && other_name == name) {
-      spdlog::warn("dds: participant {} announces the name '{}' that live participant {} has too (a restart, "
-                   "until the predecessor's lease ends, or an impostor)",
-                   to_string(key), name, to_string(other));
+      spdlog::warn(
+          "dds: participant {} announces the name '{}' that live participant {} has too (a restart, "
+          "until the predecessor's lease ends, or an impostor)",
+          to_string(key), name, to_string(other));
       break;
     }
   }

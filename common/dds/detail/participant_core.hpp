@@ -65,7 +65,7 @@ class ParticipantCore {
   std::filesystem::path profile_file_;
   std::uint32_t domain_id_;
   std::string name_;
-  DiscoveredNames names_;                     // plain mode: who announced which name
+  DiscoveredNames names_;                      // plain mode: who announced which name
   std::unique_ptr<SubjectPrefixes> prefixes_;  // secure mode: the authenticated prefixes
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

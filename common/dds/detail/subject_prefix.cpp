@@ -5,10 +5,12 @@
 #include <openssl/pem.h>
 #include <openssl/x509.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include "dds/error.hpp"
+#include "dds/participant_key.hpp"
 
 namespace covernet::dds::detail {
 
@@ -61,11 +63,16 @@ struct SubjectPrefixes::Template {
       const X509_NAME_ENTRY* e = X509_NAME_get_entry(subject.get(), i);
       const ASN1_STRING* data = X509_NAME_ENTRY_get_data(e);
       const bool cn = i == cn_index;
-      const auto* bytes = cn ? reinterpret_cast<const unsigned char*>(value.data()) : ASN1_STRING_get0_data(data);
+      const auto* bytes =
+          cn ? reinterpret_cast<const unsigned char*>(value.data()) : ASN1_STRING_get0_data(data);
       const int len = cn ? static_cast<int>(value.size()) : ASN1_STRING_length(data);
-      const int set = i == 0 ? 0 : (X509_NAME_ENTRY_set(e) == X509_NAME_ENTRY_set(X509_NAME_get_entry(subject.get(), i - 1)) ? -1 : 0);
-      if (X509_NAME_add_entry_by_OBJ(out.get(), X509_NAME_ENTRY_get_object(e), ASN1_STRING_type(data), bytes, len,
-                                     -1, set) != 1) {
+      const int set =
+          i == 0 ? 0
+                 : (X509_NAME_ENTRY_set(e) == X509_NAME_ENTRY_set(X509_NAME_get_entry(subject.get(), i - 1))
+                        ? -1
+                        : 0);
+      if (X509_NAME_add_entry_by_OBJ(out.get(), X509_NAME_ENTRY_get_object(e), ASN1_STRING_type(data), bytes,
+                                     len, -1, set) != 1) {
         throw DdsError("cannot build the certificate subject of '" + value + "'");
       }
     }
@@ -92,3 +99,23 @@ AuthenticatedPrefix SubjectPrefixes::of(const std::string& process_id) const {
 }
 
 }  // namespace covernet::dds::detail
+
+namespace covernet::dds {
+
+// adjust_participant_key's second half: the first 6 bytes of SHA-256 over
+// the candidate prefix and the participant's entity id (00.00.01.c1).
+ParticipantKey authenticated_prefix(const std::filesystem::path& certificate, const ParticipantKey& candidate) {
+  const detail::AuthenticatedPrefix head = detail::SubjectPrefixes(certificate).own();
+  unsigned char key[16] = {};
+  std::copy(candidate.begin(), candidate.end(), key);
+  key[14] = 0x01;
+  key[15] = 0xc1;
+  unsigned char md[EVP_MAX_MD_SIZE];
+  if (EVP_Digest(key, sizeof key, md, nullptr, EVP_sha256(), nullptr) != 1) throw DdsError("SHA-256 failed");
+  ParticipantKey out{};
+  std::copy(head.begin(), head.end(), out.begin());
+  std::copy(md, md + 6, out.begin() + 6);
+  return out;
+}
+
+}  // namespace covernet::dds

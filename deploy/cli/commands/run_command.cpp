@@ -14,10 +14,12 @@
 #include "core/mission/run_end.hpp"
 #include "core/mission/run_folder.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/rejection.hpp"
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "dds/participant_key.hpp"
 #include "exit_codes.hpp"
 #include "kinds/mission_kind_registry.hpp"
 #include "launch/dashboard_options.hpp"
@@ -25,12 +27,13 @@
 #include "launch/fault_injector.hpp"
 #include "launch/host_plan.hpp"
 #include "launch/launch_plan.hpp"
+#include "launch/local_discovery_server.hpp"
 #include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
 #include "launch/readable_file_check.hpp"
 #include "launch/run_supervisor.hpp"
+#include "launch/secure_run.hpp"
 #include "launch/shm_janitor.hpp"
-#include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
 #include "process/launcher_death.hpp"
@@ -57,7 +60,8 @@ struct RunOptions {
   bool netns = false;
   bool no_spawn = false;
   std::string discovery = "auto";
-  std::string hosts;  // --hosts: a host plan file (launch/host_plan.hpp)
+  std::string hosts;   // --hosts: a host plan file (launch/host_plan.hpp)
+  std::string secure;  // --secure: a key-material folder (covernet security init)
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -145,8 +149,9 @@ void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& 
   if (ms == dds::kDefaultHeartbeatMs) return;
   setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
   if (!o.quiet)
-    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
-                 ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
+    std::fprintf(
+        stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
+        ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
 }
 
 // Without real links the agents model the transport's loss and bandwidth
@@ -239,6 +244,7 @@ struct Launch {
   int run_clock();
   bool discovery_by_server() const;
   int start_discovery_server();
+  int check_key_material();
   void end_processes(ClockBus& bus, bool any_killed);
   int write_results(const dds::ClockResult& result) const;
   void print_pace(const dds::ClockResult& result) const;
@@ -251,6 +257,8 @@ struct Launch {
   std::vector<std::string> dashboard_args;
   int domain = 0;
   std::optional<HostPlan> hosts;
+  fs::path key_material;  // empty: plain mode
+  SecuredServer secured_server;  // --secure with a Discovery Server
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
   std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
@@ -286,12 +294,40 @@ bool Launch::discovery_by_server() const {
 int Launch::start_discovery_server() {
   if (o.netns || !discovery_by_server()) return 0;
   try {
-    discovery_server = std::make_unique<LocalDiscoveryServer>(out);
+    discovery_server = std::make_unique<LocalDiscoveryServer>(out, secured_server);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
   }
   setenv(dds::kProfileEnv, discovery_server->client_profile().c_str(), 1);
+  return 0;
+}
+
+// --secure DIR (or, with --no-spawn, $COVERNET_SECURITY_DIR as the agents
+// elsewhere have it): every process this launcher runs must find its files
+// in order before anything starts; the children inherit the folder.
+int Launch::check_key_material() {
+  const char* env = std::getenv(dds::kSecurityDirEnv);
+  if (o.secure.empty() && (env == nullptr || *env == '\0')) return 0;
+  key_material = fs::absolute(o.secure.empty() ? fs::path(env) : fs::path(o.secure));
+  std::vector<std::string> ids{kClockProcessId};
+  if (!o.no_spawn) {
+    for (const core::AgentSpec& spec : plan().agents) ids.push_back(spec.id);
+  }
+  const bool server = discovery_by_server() && !o.no_spawn;
+  if (server) ids.push_back(kDiscoveryServerProcessId);
+  if (const std::string fault = security_fault(key_material, ids); !fault.empty()) {
+    std::cerr << "covernet run: --secure " << key_material.string() << ": " << fault << "\n";
+    return kExitBadInput;
+  }
+  setenv(dds::kSecurityDirEnv, key_material.c_str(), 1);
+  if (server) {
+    // PKI-DH rewrites the server's GUID prefix from its certificate: its
+    // clients must name the prefix it will have.
+    secured_server.security_xml = security_properties_xml(key_material, kDiscoveryServerProcessId);
+    secured_server.prefix = dds::to_string(dds::authenticated_prefix(
+        certificate_of(key_material, kDiscoveryServerProcessId), dds::parse_participant_key(kDiscoveryServerPrefix)));
+  }
   return 0;
 }
 
@@ -302,6 +338,8 @@ int Launch::open_namespaces() {
     netns_options.discovery = discovery_by_server() ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
     netns_options.hosts = hosts;
+    netns_options.server_security_xml = secured_server.security_xml;
+    netns_options.server_prefix = secured_server.prefix;
     netns = std::make_unique<NetnsSession>(plan().agents, plan().links, out, netns_options);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
@@ -394,10 +432,17 @@ std::string Launch::stop_reason(RunSupervisor& supervisor) const {
 
 int Launch::run_clock() {
   dds::ParticipantOptions participant_options;
-  participant_options.name = "covernet-clock";
+  participant_options.name = dds::participant_name_for(kClockProcessId);
+  participant_options.security = dds::security_from_env(kClockProcessId);
   if (netns) participant_options.profile_file = netns->enter_clock_host();
   ClockBus bus;
-  bus.participant = std::make_unique<dds::Participant>(participant_options);
+  try {
+    bus.participant = std::make_unique<dds::Participant>(participant_options);
+  } catch (const dds::ConfigError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    children.finish(std::chrono::milliseconds(2000));
+    return kExitBadInput;
+  }
   FaultInjector faults(plan().faults, plan().dt, o.mode != "realtime", children);
   // 30 s: on a loaded machine discovery alone can take over 15 s.
   RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
@@ -470,6 +515,12 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   end.agents = result.status.counters;
   end.schedule_lag = result.schedule_lag;
+  // Only when the clock dropped something, so an honest run's summary is sim's.
+  if (!result.status.rejections.empty()) {
+    core::AgentCounters& clock = end.agents[kClockProcessId];
+    clock.rejections = result.status.rejections;
+    clock.rejected = core::total(clock.rejections);
+  }
   try {
     mission->write_run_results(out.string(), end);
   } catch (const core::StationOutputError& e) {
@@ -485,6 +536,7 @@ int Launch::run() {
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
+  if (const int bad = check_key_material(); bad != 0) return bad;
   prepare_run_folder();
   catch_interrupts();
   if (const int failed = open_namespaces(); failed != 0) return failed;
@@ -542,6 +594,11 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->excludes("--netns")
       ->excludes("--hosts")
       ->excludes("--restart");
+  run->add_option("--secure", o->secure,
+                  "DDS Security: every process authenticates with, and is allowed what, its files in DIR "
+                  "(written by `covernet security init`) say; traffic is encrypted. All files are checked "
+                  "before anything starts (default: $COVERNET_SECURITY_DIR, else plain; docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });

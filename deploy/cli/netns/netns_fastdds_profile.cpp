@@ -57,7 +57,7 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
   if (o.discovery == NetnsDiscovery::server) {
     x << "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
       << "            <discoveryServersList>\n"
-      << "              <RemoteServer prefix=\"" << kDiscoveryServerPrefix << "\">\n"
+      << "              <RemoteServer prefix=\"" << o.server_prefix << "\">\n"
       << "                <metatrafficUnicastLocatorList>"
       << udp_locator(o.server_address, kDiscoveryServerPort) << "</metatrafficUnicastLocatorList>\n"
       << "              </RemoteServer>\n"
@@ -83,7 +83,8 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
   return x.str();
 }
 
-std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes) {
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes,
+                                           const std::string& security_xml) {
   if (address.empty()) throw std::invalid_argument("discovery server profile: no address");
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -113,7 +114,7 @@ std::string netns_discovery_server_profile(const std::string& address, int socke
     << "</metatrafficUnicastLocatorList>\n"
     << "        </builtin>\n"
     << "        <defaultUnicastLocatorList>" << udp_locator(address) << "</defaultUnicastLocatorList>\n"
-    << "      </rtps>\n"
+    << security_xml << "      </rtps>\n"
     << "    </participant>\n"
     << "  </profiles>\n"
     << "</dds>\n";

@@ -21,6 +21,7 @@ struct NetnsProfileOptions {
   NetnsDiscovery discovery = NetnsDiscovery::peers;
   std::vector<std::string> peer_addresses;  // peers: every host's address (own included)
   std::string server_address;               // server: where fast-discovery-server listens
+  std::string server_prefix = kDiscoveryServerPrefix;  // server: its GUID prefix (another one when secured)
   // Packet loss also drops discovery traffic: a lease far above the
   // announcement period keeps a lossy peer from being declared gone.
   int lease_duration_s = 60;
@@ -45,6 +46,8 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& options);
 // Without it the tool adds shared memory and loopback, and a client in the
 // same namespace (the ground station) is answered on 127.0.0.1, where it does
 // not listen.
-std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes = 0);
+// `security_xml`: a <propertiesPolicy> for DDS Security, or empty.
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes = 0,
+                                           const std::string& security_xml = "");
 
 }  // namespace covernet::cli

@@ -1,0 +1,64 @@
+// SenderCheck in plain mode: a sample's claimed sender is genuine only from
+// the participant that announced that process's name (docs/security.md,
+// "Threat model"); the writer of each taken sample is its participant's key.
+
+#include "dds/sender_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <vector>
+
+#include "dds/participant.hpp"
+#include "dds/participant_key.hpp"
+#include "dds/qos.hpp"
+#include "dds/topic_names.hpp"
+#include "dds/typed_reader.hpp"
+#include "dds/typed_writer.hpp"
+
+namespace dds = covernet::dds;
+namespace msg = covernet::msg;
+using namespace std::chrono_literals;
+
+namespace {
+
+// Writes one probe sample from a participant named after `process`, and
+// returns the writer's participant key as the reader saw it.
+dds::ParticipantKey written_by(const dds::Participant& writer_participant, dds::Reader<msg::Telemetry>& reader) {
+  dds::Writer<msg::Telemetry> writer(writer_participant, dds::topic::probe, dds::reliable_stream());
+  EXPECT_TRUE(writer.wait_for_matched(1, 20s));
+  writer.write(msg::Telemetry{});
+  std::vector<msg::Telemetry> samples;
+  std::vector<dds::ParticipantKey> writers;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (samples.empty() && std::chrono::steady_clock::now() < deadline) {
+    reader.wait(20ms);
+    reader.take(samples, writers);
+  }
+  EXPECT_EQ(writers.size(), 1u);
+  return writers.empty() ? dds::ParticipantKey{} : writers.front();
+}
+
+}  // namespace
+
+TEST(SenderCheck, PlainModeBindsTheClaimToTheAnnouncedName) {
+  dds::Participant receiver({.name = dds::participant_name_for("gateway")});
+  dds::Reader<msg::Telemetry> reader(receiver, dds::topic::probe, dds::reliable_stream());
+  dds::Participant gn0({.name = dds::participant_name_for("gn0")});
+  dds::Participant rogue({.name = dds::participant_name_for("rogue")});
+  const dds::SenderCheck check(receiver);
+  const dds::ParticipantKey from_gn0 = written_by(gn0, reader);
+  const dds::ParticipantKey from_rogue = written_by(rogue, reader);
+  EXPECT_NE(from_gn0, from_rogue);
+  EXPECT_TRUE(check.genuine("gn0", from_gn0));
+  EXPECT_FALSE(check.genuine("gn0", from_rogue)) << "a rogue claiming gn0";
+  EXPECT_FALSE(check.genuine("gateway", from_gn0)) << "gn0 claiming the gateway";
+  EXPECT_TRUE(check.genuine("rogue", from_rogue));
+  EXPECT_FALSE(check.genuine("gn0", dds::ParticipantKey{})) << "an unknown participant";
+}
+
+TEST(SenderCheck, ParticipantKeysPrintAndParseAlike) {
+  const dds::ParticipantKey key = dds::parse_participant_key("44.53.00.5f.45.50.52.4f.53.49.4d.41");
+  EXPECT_EQ(dds::to_string(key), "44.53.00.5f.45.50.52.4f.53.49.4d.41");
+  EXPECT_THROW(dds::parse_participant_key("44.53"), std::invalid_argument);
+}
