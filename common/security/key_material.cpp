@@ -1,6 +1,10 @@
 #include "security/key_material.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <set>
 
@@ -25,31 +29,38 @@ fs::path folder_path(const fs::path& dir) {
   if (p.filename().empty()) p = p.parent_path();
   return p;
 }
+}  // namespace
 
-void require_new_or_empty(const fs::path& dir) {
+void require_new_or_empty_folder(const fs::path& dir) {
   std::error_code ec;
   const fs::path parent = folder_path(dir).parent_path();
   if (!fs::is_directory(parent, ec)) {
-    throw SecurityError(dir.string() + ": its parent folder " + parent.string() + " does not exist");
+    throw KeyMaterialInputError(dir.string() + ": its parent folder " + parent.string() + " does not exist");
   }
   if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw SecurityError(dir.string() + " exists and is not a folder");
+  if (!fs::is_directory(dir, ec)) throw KeyMaterialInputError(dir.string() + " exists and is not a folder");
   if (!fs::is_empty(dir, ec)) {
-    throw SecurityError(dir.string() + " is not empty: key material is never written over other files; " +
-                        "name a new or empty folder");
+    throw KeyMaterialInputError(dir.string() +
+                                " is not empty: key material is never written over other files; " +
+                                "name a new or empty folder");
   }
 }
 
+namespace {
 void require_valid_request(const KeyMaterialRequest& r) {
   if (r.days < 1 || r.days > kMaxValidityDays) {
-    throw SecurityError("--days " + std::to_string(r.days) + ": certificates last 1 to " +
-                        std::to_string(kMaxValidityDays) + " days");
+    throw KeyMaterialInputError("--days " + std::to_string(r.days) + ": certificates last 1 to " +
+                                std::to_string(kMaxValidityDays) + " days");
   }
-  if (r.processes.empty()) throw SecurityError("no process to make key material for");
+  if (r.processes.empty()) throw KeyMaterialInputError("no process to make key material for");
   std::set<std::string> ids;
   for (const KeyMaterialProcess& p : r.processes) {
-    subject_for(p.id);
-    if (!ids.insert(p.id).second) throw SecurityError("process id '" + p.id + "' appears twice");
+    try {
+      subject_for(p.id);
+    } catch (const SecurityError& e) {
+      throw KeyMaterialInputError(e.what());
+    }
+    if (!ids.insert(p.id).second) throw KeyMaterialInputError("process id '" + p.id + "' appears twice");
   }
 }
 
@@ -57,9 +68,11 @@ void require_valid_request(const KeyMaterialRequest& r) {
 class FolderWriter {
  public:
   explicit FolderWriter(fs::path root) : root_(std::move(root)) {}
-  void folder(const fs::path& path, fs::perms perms) {
-    fs::create_directory(path);
-    fs::permissions(path, perms);
+  // Created with its mode (less the umask), as the files are.
+  void folder(const fs::path& path, mode_t mode) {
+    if (::mkdir(path.c_str(), mode) != 0) {
+      throw SecurityError("cannot create " + path.string() + ": " + std::strerror(errno));
+    }
   }
   void file(const fs::path& path, const std::string& content, FileAccess access) {
     write_new_file(path, content, access);
@@ -82,9 +95,7 @@ void write_process(FolderWriter& w, const fs::path& root, const KeyMaterialProce
                    const CertificateAuthority& identity_ca, const CertificateAuthority& permissions_ca,
                    const KeyMaterialRequest& r, const Validity& validity) {
   const ProcessFiles files = layout::process_files(root, p.id);
-  w.folder(layout::process_folder(root, p.id), fs::perms::owner_all | fs::perms::group_read |
-                                                   fs::perms::group_exec | fs::perms::others_read |
-                                                   fs::perms::others_exec);
+  w.folder(layout::process_folder(root, p.id), 0755);
   const Identity identity = issue_identity(identity_ca, p.id, validity);
   w.file(files.private_key, private_key_pem(identity.key.get()), FileAccess::owner_only);
   w.file(files.identity_certificate, certificate_pem(identity.certificate.get()), FileAccess::world_readable);
@@ -103,7 +114,7 @@ Manifest manifest_of(const KeyMaterialRequest& r, const Validity& validity) {
 WrittenKeyMaterial write_folder(const fs::path& root, const KeyMaterialRequest& r) {
   const Validity validity = validity_for_days(r.now, r.days);
   FolderWriter w(root);
-  w.folder(layout::ca_folder(root), fs::perms::owner_all);
+  w.folder(layout::ca_folder(root), 0700);
   const CertificateAuthority identity_ca =
       create_certificate_authority("covernet identity CA", CertificateRole::identity_ca, validity);
   write_authority(w, identity_ca, layout::identity_ca_certificate(root), layout::identity_ca_key(root));
@@ -125,7 +136,7 @@ WrittenKeyMaterial write_folder(const fs::path& root, const KeyMaterialRequest& 
 
 WrittenKeyMaterial write_key_material(const fs::path& dir, const KeyMaterialRequest& request) {
   require_valid_request(request);
-  require_new_or_empty(dir);
+  require_new_or_empty_folder(dir);
   const fs::path target = folder_path(dir);
   const fs::path staging =
       target.parent_path() / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
