@@ -21,6 +21,7 @@ ParticipantKey parse_participant_key(std::string_view dotted);
 /// `candidate` with `certificate` (a Discovery Server's fixed prefix, which
 /// its clients must name as the server will have it). Throws DdsError if the
 /// certificate cannot be read.
-ParticipantKey authenticated_prefix(const std::filesystem::path& certificate, const ParticipantKey& candidate);
+ParticipantKey authenticated_prefix(const std::filesystem::path& certificate,
+                                    const ParticipantKey& candidate);
 
 }  // namespace covernet::dds

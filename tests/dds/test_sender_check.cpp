@@ -24,7 +24,8 @@ namespace {
 
 // Writes one probe sample from a participant named after `process`, and
 // returns the writer's participant key as the reader saw it.
-dds::ParticipantKey written_by(const dds::Participant& writer_participant, dds::Reader<msg::Telemetry>& reader) {
+dds::ParticipantKey written_by(const dds::Participant& writer_participant,
+                               dds::Reader<msg::Telemetry>& reader) {
   dds::Writer<msg::Telemetry> writer(writer_participant, dds::topic::probe, dds::reliable_stream());
   EXPECT_TRUE(writer.wait_for_matched(1, 20s));
   writer.write(msg::Telemetry{});

@@ -104,7 +104,8 @@ namespace covernet::dds {
 
 // adjust_participant_key's second half: the first 6 bytes of SHA-256 over
 // the candidate prefix and the participant's entity id (00.00.01.c1).
-ParticipantKey authenticated_prefix(const std::filesystem::path& certificate, const ParticipantKey& candidate) {
+ParticipantKey authenticated_prefix(const std::filesystem::path& certificate,
+                                    const ParticipantKey& candidate) {
   const detail::AuthenticatedPrefix head = detail::SubjectPrefixes(certificate).own();
   unsigned char key[16] = {};
   std::copy(candidate.begin(), candidate.end(), key);

@@ -37,6 +37,7 @@
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
 #include "process/launcher_death.hpp"
+#include "process/role_topics.hpp"
 #include "process/stop_signal.hpp"
 
 namespace covernet::cli {
@@ -257,7 +258,7 @@ struct Launch {
   std::vector<std::string> dashboard_args;
   int domain = 0;
   std::optional<HostPlan> hosts;
-  fs::path key_material;  // empty: plain mode
+  fs::path key_material;         // empty: plain mode
   SecuredServer secured_server;  // --secure with a Discovery Server
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
@@ -310,12 +311,12 @@ int Launch::check_key_material() {
   const char* env = std::getenv(dds::kSecurityDirEnv);
   if (o.secure.empty() && (env == nullptr || *env == '\0')) return 0;
   key_material = fs::absolute(o.secure.empty() ? fs::path(env) : fs::path(o.secure));
-  std::vector<std::string> ids{kClockProcessId};
+  std::vector<std::string> ids{process::kClockProcessId};
   if (!o.no_spawn) {
     for (const core::AgentSpec& spec : plan().agents) ids.push_back(spec.id);
   }
   const bool server = discovery_by_server() && !o.no_spawn;
-  if (server) ids.push_back(kDiscoveryServerProcessId);
+  if (server) ids.push_back(process::kDiscoveryServerProcessId);
   if (const std::string fault = security_fault(key_material, ids); !fault.empty()) {
     std::cerr << "covernet run: --secure " << key_material.string() << ": " << fault << "\n";
     return kExitBadInput;
@@ -324,9 +325,10 @@ int Launch::check_key_material() {
   if (server) {
     // PKI-DH rewrites the server's GUID prefix from its certificate: its
     // clients must name the prefix it will have.
-    secured_server.security_xml = security_properties_xml(key_material, kDiscoveryServerProcessId);
-    secured_server.prefix = dds::to_string(dds::authenticated_prefix(
-        certificate_of(key_material, kDiscoveryServerProcessId), dds::parse_participant_key(kDiscoveryServerPrefix)));
+    secured_server.security_xml = security_properties_xml(key_material, process::kDiscoveryServerProcessId);
+    secured_server.prefix = dds::to_string(
+        dds::authenticated_prefix(certificate_of(key_material, process::kDiscoveryServerProcessId),
+                                  dds::parse_participant_key(kDiscoveryServerPrefix)));
   }
   return 0;
 }
@@ -432,8 +434,8 @@ std::string Launch::stop_reason(RunSupervisor& supervisor) const {
 
 int Launch::run_clock() {
   dds::ParticipantOptions participant_options;
-  participant_options.name = dds::participant_name_for(kClockProcessId);
-  participant_options.security = dds::security_from_env(kClockProcessId);
+  participant_options.name = dds::participant_name_for(process::kClockProcessId);
+  participant_options.security = dds::security_from_env(process::kClockProcessId);
   if (netns) participant_options.profile_file = netns->enter_clock_host();
   ClockBus bus;
   try {
@@ -517,7 +519,7 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.schedule_lag = result.schedule_lag;
   // Only when the clock dropped something, so an honest run's summary is sim's.
   if (!result.status.rejections.empty()) {
-    core::AgentCounters& clock = end.agents[kClockProcessId];
+    core::AgentCounters& clock = end.agents[process::kClockProcessId];
     clock.rejections = result.status.rejections;
     clock.rejected = core::total(clock.rejections);
   }

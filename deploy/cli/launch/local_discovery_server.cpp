@@ -101,7 +101,8 @@ std::string localhost_server_profile(int port, const std::string& security_xml) 
     << "        <userTransports><transport_id>covernet_udp_localhost</transport_id></userTransports>\n"
     << "        <builtin>\n"
     << "          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>\n"
-    << "          <metatrafficUnicastLocatorList>" << server_locator(port) << "</metatrafficUnicastLocatorList>\n"
+    << "          <metatrafficUnicastLocatorList>" << server_locator(port)
+    << "</metatrafficUnicastLocatorList>\n"
     << "        </builtin>\n"
     << security_xml << "      </rtps>\n"
     << "    </participant>\n";
@@ -119,10 +120,12 @@ LocalDiscoveryServer::LocalDiscoveryServer(const fs::path& run_dir, const Secure
   const fs::path dir = run_dir / "fastdds";
   fs::create_directories(dir);
   client_profile_ = fs::absolute(dir / "client.xml");
-  write_file(client_profile_, localhost_client_profile(
-                                   port_, secured.prefix.empty() ? std::string(kDiscoveryServerPrefix) : secured.prefix));
+  write_file(client_profile_,
+             localhost_client_profile(
+                 port_, secured.prefix.empty() ? std::string(kDiscoveryServerPrefix) : secured.prefix));
   write_file(dir / "discovery-server.xml", localhost_server_profile(port_, secured.security_xml));
-  server_.start("discovery-server", {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
+  server_.start("discovery-server",
+                {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
                 (run_dir / "logs" / "discovery-server.log").string());
 }
 

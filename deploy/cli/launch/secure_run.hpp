@@ -10,11 +10,6 @@
 
 namespace covernet::cli {
 
-// The process id of the launcher's own participant(s) in the key material.
-inline constexpr const char* kClockProcessId = "clock";
-// The process id of a Discovery Server the launcher starts.
-inline constexpr const char* kDiscoveryServerProcessId = "discovery_server";
-
 // Empty if every process's files in `dir` pass security::check_process_files,
 // else what is wrong with the first that does not.
 std::string security_fault(const std::filesystem::path& dir, const std::vector<std::string>& process_ids);

@@ -19,8 +19,8 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 struct NetnsProfileOptions {
   std::string own_address;
   NetnsDiscovery discovery = NetnsDiscovery::peers;
-  std::vector<std::string> peer_addresses;  // peers: every host's address (own included)
-  std::string server_address;               // server: where fast-discovery-server listens
+  std::vector<std::string> peer_addresses;             // peers: every host's address (own included)
+  std::string server_address;                          // server: where fast-discovery-server listens
   std::string server_prefix = kDiscoveryServerPrefix;  // server: its GUID prefix (another one when secured)
   // Packet loss also drops discovery traffic: a lease far above the
   // announcement period keeps a lossy peer from being declared gone.

@@ -71,9 +71,8 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
   for (const NetnsHost& h : plan.hosts) profile.peer_addresses.push_back(h.address);
   if (options_.discovery == NetnsDiscovery::server) {
     profile.server_address = plan.host(ground_station).address;
-    std::ofstream(run_dir_ / "netns" / "discovery-server.xml")
-        << netns_discovery_server_profile(profile.server_address, profile.socket_buffer_bytes,
-                                          options_.server_security_xml);
+    std::ofstream(run_dir_ / "netns" / "discovery-server.xml") << netns_discovery_server_profile(
+        profile.server_address, profile.socket_buffer_bytes, options_.server_security_xml);
   }
   for (const NetnsHost& h : plan.hosts) {
     profile.own_address = h.address;
