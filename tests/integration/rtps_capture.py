@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Captures the RTPS messages seen on one network interface (a `covernet run
---netns` bridge) until SIGINT/SIGTERM, then says whether a known plaintext
+"""Captures the RTPS messages seen on one network interface, or on every
+interface of the namespace ("all": the ports of a `covernet run --netns`
+bridge, where forwarded frames pass; br0 itself sees none) until SIGINT/SIGTERM, then says whether a known plaintext
 occurs in any of them: prints "messages N", "found K" (messages holding it)
 and writes the count of messages to OUT (so a test can wait for traffic).
 Needs CAP_NET_RAW (netns_run.sh's user namespace gives it).
@@ -31,7 +32,8 @@ def main():
         sys.exit(__doc__)
     interface, needle, out = sys.argv[1], bytes.fromhex(sys.argv[2]), sys.argv[3]
     sock = socket.socket(socket.AF_PACKET, socket.SOCK_RAW, socket.ntohs(ETH_P_ALL))
-    sock.bind((interface, 0))
+    if interface != "all":
+        sock.bind((interface, 0))
     sock.settimeout(0.2)
     stop = []
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -42,7 +44,7 @@ def main():
             frame, addr = sock.recvfrom(65535)
         except (socket.timeout, InterruptedError):
             continue
-        if addr[2] == socket.PACKET_OUTGOING:  # a bridge forwards each frame: look once
+        if addr[2] == socket.PACKET_OUTGOING:  # a bridge forwards each frame: look at its entry only
             continue
         rtps = rtps_payload(frame)
         if rtps is None:

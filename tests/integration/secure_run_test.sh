@@ -97,7 +97,7 @@ capture_run() {
   local launcher=$! switch
   wait_while_running $launcher 60 "the switch namespace" bash -c "ip netns list | grep -q -- '-switch'"
   switch=$(ip netns list | sed -n 's/^\(covernet-[0-9]*-switch\).*/\1/p')
-  ip netns exec "$switch" python3 "$(dirname "${BASH_SOURCE[0]}")/rtps_capture.py" br0 "$needle" "$dir.count" \
+  ip netns exec "$switch" python3 "$(dirname "${BASH_SOURCE[0]}")/rtps_capture.py" all "$needle" "$dir.count" \
     > "$dir.capture" &
   local capture=$!
   status=0; wait $launcher || status=$?
