@@ -57,9 +57,3 @@ TEST(SenderCheck, PlainModeBindsTheClaimToTheAnnouncedName) {
   EXPECT_TRUE(check.genuine("rogue", from_rogue));
   EXPECT_FALSE(check.genuine("gn0", dds::ParticipantKey{})) << "an unknown participant";
 }
-
-TEST(SenderCheck, ParticipantKeysPrintAndParseAlike) {
-  const dds::ParticipantKey key = dds::parse_participant_key("44.53.00.5f.45.50.52.4f.53.49.4d.41");
-  EXPECT_EQ(dds::to_string(key), "44.53.00.5f.45.50.52.4f.53.49.4d.41");
-  EXPECT_THROW(dds::parse_participant_key("44.53"), std::invalid_argument);
-}

@@ -9,7 +9,8 @@
 #            sn0 certificate it may not write clock ticks, and its envelopes and
 #            step reports claiming gateway / gn0 are dropped and counted. In
 #            every case mscr.csv equals `covernet sim` byte for byte. Bad key
-#            material is refused (exit 2) before anything starts.
+#            material, and --secure with a Discovery Server (which Fast DDS 2.9
+#            cannot secure), are refused (exit 2) before anything starts.
 #   capture: on the bridge of `covernet run --netns`, a report coordinate's
 #            bytes appear in plain mode and never with --secure.
 set -euo pipefail
@@ -47,6 +48,11 @@ if [[ $kind == attacks ]]; then
   [[ $status -eq 2 ]] || fail "a readable private key: exit $status, expected 2"
   grep -q "gn0/identity.key" "$work/refused.err" || fail "the refusal does not name the key: $(cat "$work/refused.err")"
   [[ ! -d $work/refused/logs ]] || fail "a run folder was made although the key material was refused"
+
+  status=0; "$bin/covernet" run "$scenario" --out "$work/refused" --secure "$work/keys" --discovery server -q \
+    2> "$work/refused.err" || status=$?
+  [[ $status -eq 2 ]] || fail "--secure --discovery server: exit $status, expected 2 (Fast DDS 2.9 cannot secure it)"
+  grep -q "Discovery Server does not work with DDS Security" "$work/refused.err" || fail "no reason given for the refusal"
 
   echo "== plain: a rogue named 'rogue' claims gn0, gateway and the clock"
   run_with_rogue "$work/plain" "" --name rogue --claim gn0 --envelope-to gateway --tick-to sn0 --report-as gn0

@@ -10,7 +10,6 @@
 #include <memory>
 
 #include "dds/error.hpp"
-#include "dds/participant_key.hpp"
 
 namespace covernet::dds::detail {
 
@@ -99,24 +98,3 @@ AuthenticatedPrefix SubjectPrefixes::of(const std::string& process_id) const {
 }
 
 }  // namespace covernet::dds::detail
-
-namespace covernet::dds {
-
-// adjust_participant_key's second half: the first 6 bytes of SHA-256 over
-// the candidate prefix and the participant's entity id (00.00.01.c1).
-ParticipantKey authenticated_prefix(const std::filesystem::path& certificate,
-                                    const ParticipantKey& candidate) {
-  const detail::AuthenticatedPrefix head = detail::SubjectPrefixes(certificate).own();
-  unsigned char key[16] = {};
-  std::copy(candidate.begin(), candidate.end(), key);
-  key[14] = 0x01;
-  key[15] = 0xc1;
-  unsigned char md[EVP_MAX_MD_SIZE];
-  if (EVP_Digest(key, sizeof key, md, nullptr, EVP_sha256(), nullptr) != 1) throw DdsError("SHA-256 failed");
-  ParticipantKey out{};
-  std::copy(head.begin(), head.end(), out.begin());
-  std::copy(md, md + 6, out.begin() + 6);
-  return out;
-}
-
-}  // namespace covernet::dds

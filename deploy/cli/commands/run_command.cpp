@@ -19,7 +19,6 @@
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
-#include "dds/participant_key.hpp"
 #include "exit_codes.hpp"
 #include "kinds/mission_kind_registry.hpp"
 #include "launch/dashboard_options.hpp"
@@ -258,8 +257,7 @@ struct Launch {
   std::vector<std::string> dashboard_args;
   int domain = 0;
   std::optional<HostPlan> hosts;
-  fs::path key_material;         // empty: plain mode
-  SecuredServer secured_server;  // --secure with a Discovery Server
+  fs::path key_material;  // empty: plain mode
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
   std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
@@ -295,7 +293,7 @@ bool Launch::discovery_by_server() const {
 int Launch::start_discovery_server() {
   if (o.netns || !discovery_by_server()) return 0;
   try {
-    discovery_server = std::make_unique<LocalDiscoveryServer>(out, secured_server);
+    discovery_server = std::make_unique<LocalDiscoveryServer>(out);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";
     return kExitFailure;
@@ -311,25 +309,25 @@ int Launch::check_key_material() {
   const char* env = std::getenv(dds::kSecurityDirEnv);
   if (o.secure.empty() && (env == nullptr || *env == '\0')) return 0;
   key_material = fs::absolute(o.secure.empty() ? fs::path(env) : fs::path(o.secure));
+  if (discovery_by_server()) {
+    // Tried: the server loaded the discovery_server files and its clients
+    // named the prefix PKI-DH gives it, and still no agent became ready in
+    // 60 s (Fast DDS 2.9 then aborts in SecurityManager::encode_rtps_message).
+    std::cerr
+        << "covernet run: --secure: discovery through a Discovery Server does not work with DDS Security "
+           "in Fast DDS 2.9 (its authentication rewrites the server's GUID prefix, which the clients name); "
+           "run with --discovery peers\n";
+    return kExitBadInput;
+  }
   std::vector<std::string> ids{process::kClockProcessId};
   if (!o.no_spawn) {
     for (const core::AgentSpec& spec : plan().agents) ids.push_back(spec.id);
   }
-  const bool server = discovery_by_server() && !o.no_spawn;
-  if (server) ids.push_back(process::kDiscoveryServerProcessId);
   if (const std::string fault = security_fault(key_material, ids); !fault.empty()) {
     std::cerr << "covernet run: --secure " << key_material.string() << ": " << fault << "\n";
     return kExitBadInput;
   }
   setenv(dds::kSecurityDirEnv, key_material.c_str(), 1);
-  if (server) {
-    // PKI-DH rewrites the server's GUID prefix from its certificate: its
-    // clients must name the prefix it will have.
-    secured_server.security_xml = security_properties_xml(key_material, process::kDiscoveryServerProcessId);
-    secured_server.prefix = dds::to_string(
-        dds::authenticated_prefix(certificate_of(key_material, process::kDiscoveryServerProcessId),
-                                  dds::parse_participant_key(kDiscoveryServerPrefix)));
-  }
   return 0;
 }
 
@@ -340,8 +338,6 @@ int Launch::open_namespaces() {
     netns_options.discovery = discovery_by_server() ? NetnsDiscovery::server : NetnsDiscovery::peers;
     netns_options.lockstep = o.mode != "realtime";
     netns_options.hosts = hosts;
-    netns_options.server_security_xml = secured_server.security_xml;
-    netns_options.server_prefix = secured_server.prefix;
     netns = std::make_unique<NetnsSession>(plan().agents, plan().links, out, netns_options);
   } catch (const std::exception& e) {
     std::cerr << "covernet run: " << e.what() << "\n";

@@ -67,7 +67,7 @@ void write_file(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-std::string localhost_client_profile(int port, const std::string& server_prefix) {
+std::string localhost_client_profile(int port) {
   std::ostringstream p;
   p << "    <participant profile_name=\"covernet_participant\" is_default_profile=\"true\">\n"
     << "      <rtps>\n"
@@ -78,7 +78,7 @@ std::string localhost_client_profile(int port, const std::string& server_prefix)
     << "        <builtin>\n"
     << "          <discovery_config>\n"
     << "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
-    << "            <discoveryServersList><RemoteServer prefix=\"" << server_prefix << "\">\n"
+    << "            <discoveryServersList><RemoteServer prefix=\"" << kDiscoveryServerPrefix << "\">\n"
     << "              <metatrafficUnicastLocatorList>" << server_locator(port)
     << "</metatrafficUnicastLocatorList>\n"
     << "            </RemoteServer></discoveryServersList>\n"
@@ -92,7 +92,7 @@ std::string localhost_client_profile(int port, const std::string& server_prefix)
   return profile(p.str(), /*shm=*/true);
 }
 
-std::string localhost_server_profile(int port, const std::string& security_xml) {
+std::string localhost_server_profile(int port) {
   std::ostringstream p;
   p << "    <participant profile_name=\"covernet_discovery_server\" is_default_profile=\"true\">\n"
     << "      <rtps>\n"
@@ -101,15 +101,14 @@ std::string localhost_server_profile(int port, const std::string& security_xml) 
     << "        <userTransports><transport_id>covernet_udp_localhost</transport_id></userTransports>\n"
     << "        <builtin>\n"
     << "          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>\n"
-    << "          <metatrafficUnicastLocatorList>" << server_locator(port)
-    << "</metatrafficUnicastLocatorList>\n"
+    << "          <metatrafficUnicastLocatorList>" << server_locator(port) << "</metatrafficUnicastLocatorList>\n"
     << "        </builtin>\n"
-    << security_xml << "      </rtps>\n"
+    << "      </rtps>\n"
     << "    </participant>\n";
   return profile(p.str(), /*shm=*/false);
 }
 
-LocalDiscoveryServer::LocalDiscoveryServer(const fs::path& run_dir, const SecuredServer& secured) {
+LocalDiscoveryServer::LocalDiscoveryServer(const fs::path& run_dir) {
   const std::string tool = find_tool("fast-discovery-server");
   if (tool.empty()) {
     throw std::runtime_error(
@@ -120,12 +119,9 @@ LocalDiscoveryServer::LocalDiscoveryServer(const fs::path& run_dir, const Secure
   const fs::path dir = run_dir / "fastdds";
   fs::create_directories(dir);
   client_profile_ = fs::absolute(dir / "client.xml");
-  write_file(client_profile_,
-             localhost_client_profile(
-                 port_, secured.prefix.empty() ? std::string(kDiscoveryServerPrefix) : secured.prefix));
-  write_file(dir / "discovery-server.xml", localhost_server_profile(port_, secured.security_xml));
-  server_.start("discovery-server",
-                {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
+  write_file(client_profile_, localhost_client_profile(port_));
+  write_file(dir / "discovery-server.xml", localhost_server_profile(port_));
+  server_.start("discovery-server", {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
                 (run_dir / "logs" / "discovery-server.log").string());
 }
 

@@ -12,29 +12,21 @@
 #include <string>
 
 #include "launch/process_group.hpp"
-#include "netns/netns_fastdds_profile.hpp"
 
 namespace covernet::cli {
 
 // The missions from this many agents on use a Discovery Server by default.
 inline constexpr std::size_t kServerDiscoveryFromAgents = 24;
 
-// The client and server profiles for a server on 127.0.0.1:`port`; secured,
-// the server has `security_xml` (security_properties_xml) and the clients
-// name it by `server_prefix`, the prefix PKI-DH gives it.
-std::string localhost_client_profile(int port, const std::string& server_prefix = kDiscoveryServerPrefix);
-std::string localhost_server_profile(int port, const std::string& security_xml = "");
-
-struct SecuredServer {
-  std::string security_xml;
-  std::string prefix;
-};
+// The client and server profiles for a server on 127.0.0.1:`port`.
+std::string localhost_client_profile(int port);
+std::string localhost_server_profile(int port);
 
 class LocalDiscoveryServer {
  public:
   // Throws std::runtime_error if fast-discovery-server is missing or the
   // profiles cannot be written.
-  explicit LocalDiscoveryServer(const std::filesystem::path& run_dir, const SecuredServer& secured = {});
+  explicit LocalDiscoveryServer(const std::filesystem::path& run_dir);
   // The profile every process of the run loads ($COVERNET_FASTDDS_PROFILE).
   const std::filesystem::path& client_profile() const { return client_profile_; }
   int port() const { return port_; }

@@ -15,8 +15,8 @@ std::string udp_locator(const std::string& address, int port = 0) {
 
 std::string socket_buffers(int bytes) {
   if (bytes <= 0) return "";
-  return "        <sendBufferSize>" + std::to_string(bytes) +
-         "</sendBufferSize>\n        <receiveBufferSize>" + std::to_string(bytes) + "</receiveBufferSize>\n";
+  return "        <sendBufferSize>" + std::to_string(bytes) + "</sendBufferSize>\n        <receiveBufferSize>" +
+         std::to_string(bytes) + "</receiveBufferSize>\n";
 }
 
 }  // namespace
@@ -39,7 +39,8 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
     << "      <transport_descriptor>\n"
     << "        <transport_id>covernet_udp_host</transport_id>\n"
     << "        <type>UDPv4</type>\n"
-    << "        <interfaceWhiteList><address>" << o.own_address << "</address></interfaceWhiteList>\n"
+    << "        <interfaceWhiteList><address>" << o.own_address
+    << "</address></interfaceWhiteList>\n"
     << socket_buffers(o.socket_buffer_bytes)
     // One participant per host, unless a host plan says otherwise; a
     // restarted process may get the next id while the old one's ports linger.
@@ -56,7 +57,7 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
   if (o.discovery == NetnsDiscovery::server) {
     x << "            <discoveryProtocol>CLIENT</discoveryProtocol>\n"
       << "            <discoveryServersList>\n"
-      << "              <RemoteServer prefix=\"" << o.server_prefix << "\">\n"
+      << "              <RemoteServer prefix=\"" << kDiscoveryServerPrefix << "\">\n"
       << "                <metatrafficUnicastLocatorList>"
       << udp_locator(o.server_address, kDiscoveryServerPort) << "</metatrafficUnicastLocatorList>\n"
       << "              </RemoteServer>\n"
@@ -82,8 +83,7 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& o) {
   return x.str();
 }
 
-std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes,
-                                           const std::string& security_xml) {
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes) {
   if (address.empty()) throw std::invalid_argument("discovery server profile: no address");
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -95,7 +95,8 @@ std::string netns_discovery_server_profile(const std::string& address, int socke
     << "        <transport_id>covernet_udp_server</transport_id>\n"
     << "        <type>UDPv4</type>\n"
     << "        <interfaceWhiteList><address>" << address << "</address></interfaceWhiteList>\n"
-    << socket_buffers(socket_buffer_bytes) << "      </transport_descriptor>\n"
+    << socket_buffers(socket_buffer_bytes)
+    << "      </transport_descriptor>\n"
     << "    </transport_descriptors>\n"
     << "    <participant profile_name=\"covernet_discovery_server\" is_default_profile=\"true\">\n"
     << "      <rtps>\n"
@@ -112,7 +113,7 @@ std::string netns_discovery_server_profile(const std::string& address, int socke
     << "</metatrafficUnicastLocatorList>\n"
     << "        </builtin>\n"
     << "        <defaultUnicastLocatorList>" << udp_locator(address) << "</defaultUnicastLocatorList>\n"
-    << security_xml << "      </rtps>\n"
+    << "      </rtps>\n"
     << "    </participant>\n"
     << "  </profiles>\n"
     << "</dds>\n";

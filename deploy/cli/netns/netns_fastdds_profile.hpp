@@ -19,9 +19,8 @@ inline constexpr const char* kDiscoveryServerPrefix = "44.53.00.5f.45.50.52.4f.5
 struct NetnsProfileOptions {
   std::string own_address;
   NetnsDiscovery discovery = NetnsDiscovery::peers;
-  std::vector<std::string> peer_addresses;             // peers: every host's address (own included)
-  std::string server_address;                          // server: where fast-discovery-server listens
-  std::string server_prefix = kDiscoveryServerPrefix;  // server: its GUID prefix (another one when secured)
+  std::vector<std::string> peer_addresses;  // peers: every host's address (own included)
+  std::string server_address;               // server: where fast-discovery-server listens
   // Packet loss also drops discovery traffic: a lease far above the
   // announcement period keeps a lossy peer from being declared gone.
   int lease_duration_s = 60;
@@ -46,8 +45,6 @@ std::string netns_fastdds_profile(const NetnsProfileOptions& options);
 // Without it the tool adds shared memory and loopback, and a client in the
 // same namespace (the ground station) is answered on 127.0.0.1, where it does
 // not listen.
-// `security_xml`: a <propertiesPolicy> for DDS Security, or empty.
-std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes = 0,
-                                           const std::string& security_xml = "");
+std::string netns_discovery_server_profile(const std::string& address, int socket_buffer_bytes = 0);
 
 }  // namespace covernet::cli

@@ -63,7 +63,6 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
   fs::create_directories(run_dir_ / "netns");
   NetnsProfileOptions profile;
   profile.discovery = options_.discovery;
-  if (!options_.server_prefix.empty()) profile.server_prefix = options_.server_prefix;
   if (options_.hosts) {
     profile.max_initial_peers_range = static_cast<int>(kParticipantsPerHost);
     profile.socket_buffer_bytes = kPlannedHostSocketBufferBytes;
@@ -71,8 +70,8 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
   for (const NetnsHost& h : plan.hosts) profile.peer_addresses.push_back(h.address);
   if (options_.discovery == NetnsDiscovery::server) {
     profile.server_address = plan.host(ground_station).address;
-    std::ofstream(run_dir_ / "netns" / "discovery-server.xml") << netns_discovery_server_profile(
-        profile.server_address, profile.socket_buffer_bytes, options_.server_security_xml);
+    std::ofstream(run_dir_ / "netns" / "discovery-server.xml")
+        << netns_discovery_server_profile(profile.server_address, profile.socket_buffer_bytes);
   }
   for (const NetnsHost& h : plan.hosts) {
     profile.own_address = h.address;

@@ -34,10 +34,6 @@ struct NetnsSessionOptions {
   // processes (and the clock on the plan's clock host), instead of one per
   // process; links' impairments then apply between hosts (planned_host_links.hpp).
   std::optional<HostPlan> hosts;
-  // --secure: the Discovery Server's <propertiesPolicy> (security_properties_xml)
-  // and the prefix PKI-DH gives it, which the clients name (empty: plain).
-  std::string server_security_xml;
-  std::string server_prefix;
 };
 
 class NetnsSession {
