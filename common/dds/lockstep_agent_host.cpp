@@ -25,6 +25,7 @@
 #include "dds/impaired_outbox.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
+#include "dds/sender_check.hpp"
 #include "dds/topic_names.hpp"
 #include "dds/typed_reader.hpp"
 #include "dds/typed_writer.hpp"
@@ -39,7 +40,8 @@ struct LockstepAgentHost::Endpoints {
         ticks(p, topic::clock_tick_to(agent), reliable_stream()),
         inbox(p, topic::envelope_to(agent), reliable_stream()),
         outbox(p, kCloseTimeout),
-        done(p, topic::step_done, reliable_stream(), kCloseTimeout) {}
+        done(p, topic::step_done, reliable_stream(), kCloseTimeout),
+        senders(p) {}
   // At stop the clock already holds every report and the mission is over, so
   // waiting long for acknowledgements (e.g. from the ghost of a killed peer,
   // still matched until its lease ends) only delays the exit.
@@ -49,6 +51,7 @@ struct LockstepAgentHost::Endpoints {
   Reader<msg::Envelope> inbox;
   EnvelopeWriters outbox;
   Writer<msg::StepDone> done;
+  SenderCheck senders;
 };
 
 LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent& agent, ClockMode mode,
@@ -105,6 +108,8 @@ struct LockstepAgentHost::Session {
   bool answer_replayed_tick(const msg::ClockTick& tick);
   bool sits_out(const msg::ClockTick& tick);
   void collect_inbox();
+  std::size_t take_ticks(std::vector<msg::ClockTick>& ticks);
+  bool genuine(const std::string& claimed, const ParticipantKey& writer, const char* what);
   std::optional<std::vector<msg::Envelope>> await_expected_envelopes(const msg::ClockTick& tick);
   std::vector<msg::Envelope> take_arrived_envelopes(const msg::ClockTick& tick);
   core::StepInput step_input(const msg::ClockTick& tick, const std::vector<msg::Envelope>& raw);
@@ -126,8 +131,9 @@ struct LockstepAgentHost::Session {
   const std::uint64_t resumed_after;
   std::optional<msg::StepDone> logged_report;
   bool resume_reported = false;
-  std::uint64_t delayed_before = 0;  // the transport model's count goes on from the predecessor's
-  std::uint64_t forged_before = 0;   // so does the count of forged ticks
+  std::uint64_t delayed_before = 0;    // the transport model's count goes on from the predecessor's
+  std::uint64_t forged_before = 0;     // so does the count of forged ticks
+  std::uint64_t impostors_before = 0;  // and of impostors
   EnvelopeInbox inbox;
 };
 
@@ -170,6 +176,7 @@ void LockstepAgentHost::Session::republish_logged_steps() {
   delayed_before = logged_report->counters().transport_delayed();
   for (const msg::RejectionCount& r : logged_report->counters().rejections()) {
     if (r.reason() == core::rejection::kForgedTick) forged_before = r.count();
+    if (r.reason() == core::rejection::kImpostor) impostors_before = r.count();
   }
 }
 
@@ -194,7 +201,7 @@ void LockstepAgentHost::Session::report(msg::StepDone done) {
 // clock's MAC for us is a tick (a forged one is counted, never acted on).
 std::vector<msg::ClockTick> LockstepAgentHost::Session::take_authentic_ticks() {
   std::vector<msg::ClockTick> ticks;
-  io.ticks.take(ticks);
+  take_ticks(ticks);  // only those the clock's participant wrote
   const std::size_t before = ticks.size();
   std::erase_if(ticks, [this](const msg::ClockTick& t) { return !verify(t, me, host.clock_key_); });
   if (ticks.size() != before) {
@@ -251,10 +258,39 @@ bool LockstepAgentHost::Session::sits_out(const msg::ClockTick& tick) {
   return true;
 }
 
+// Neither the agent nor the inbox's accounting ever sees what the claimed
+// sender did not write: a forged envelope changes no count, only `impostors`.
+bool LockstepAgentHost::Session::genuine(const std::string& claimed, const ParticipantKey& writer,
+                                         const char* what) {
+  if (io.senders.genuine(claimed, writer)) return true;
+  if (stats.impostors++ % 1000 == 0) {
+    spdlog::warn("{}: dropped {} claiming to come from '{}', written by participant {} ({} impostors so far)",
+                 me, what, claimed, to_string(writer), stats.impostors);
+  }
+  return false;
+}
+
 void LockstepAgentHost::Session::collect_inbox() {
   std::vector<msg::Envelope> arrived;
-  io.inbox.take(arrived);
-  for (msg::Envelope& e : arrived) inbox.accept(std::move(e));
+  std::vector<ParticipantKey> writers;
+  io.inbox.take(arrived, writers);
+  for (std::size_t i = 0; i < arrived.size(); ++i) {
+    if (genuine(arrived[i].from(), writers[i], "an envelope")) inbox.accept(std::move(arrived[i]));
+  }
+}
+
+// The ticks the clock wrote, appended to `ticks`; how many.
+std::size_t LockstepAgentHost::Session::take_ticks(std::vector<msg::ClockTick>& ticks) {
+  std::vector<msg::ClockTick> arrived;
+  std::vector<ParticipantKey> writers;
+  io.ticks.take(arrived, writers);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < arrived.size(); ++i) {
+    if (!genuine(core::kClockSender, writers[i], "a clock tick")) continue;
+    ticks.push_back(std::move(arrived[i]));
+    ++n;
+  }
+  return n;
 }
 
 // Lockstep: exactly the envelopes the tick announces from the previous step.
@@ -325,6 +361,10 @@ msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& inp
     counters.rejections[core::rejection::kForgedTick] += forged;
     counters.rejected += forged;
   }
+  if (const std::uint64_t impostors = impostors_before + stats.impostors; impostors > 0) {
+    counters.rejections[core::rejection::kImpostor] = impostors;  // the agent never counts this reason
+    counters.rejected += impostors;
+  }
   done.counters(to_idl(counters));
   done.mscr(host.mscr_ ? host.mscr_() : 0.0);
   return done;
@@ -373,8 +413,8 @@ AgentHostStats LockstepAgentHost::run() {
     s.publish_step(input, agent_.step(input));
   }
   const AgentHostStats stats = s.counted();
-  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes)", s.me, stats.steps,
-               stats.malformed, stats.stale);
+  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes, {} impostors)", s.me,
+               stats.steps, stats.malformed, stats.stale, stats.impostors);
   return stats;
 }
 

@@ -82,7 +82,9 @@ msg::StepDone forged_report(const std::string& source, std::uint64_t step) {
 class Rogue {
  public:
   Rogue(const std::vector<std::string>& agents, std::uint64_t max_bursts)
-      : participant_({.name = "covernet-rogue"}),
+      // It takes the clock's participant name: in plain mode names are only
+      // announced, so the MAC is what must stop its ticks.
+      : participant_({.name = cdds::participant_name_for("clock")}),
         reports_in_(participant_, cdds::topic::step_done, cdds::reliable_stream()),
         reports_out_(participant_, cdds::topic::step_done, cdds::reliable_stream()),
         max_bursts_(max_bursts) {

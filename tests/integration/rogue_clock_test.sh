@@ -6,7 +6,9 @@
 # sends genuine earlier ticks again, and forges step reports in every agent's
 # name and in no agent's, at every step of a lockstep run. The run ends
 # normally, equals `covernet sim` byte for byte, delivers every report once at
-# MSCR 1, and summary.json counts the forgeries as forged_tick.
+# MSCR 1, and summary.json counts the forged ticks as forged_tick (the rogue
+# takes the clock's participant name, so only the MAC stops them) and the
+# step reports written in other agents' names as impostor.
 set -euo pipefail
 bin=$1; rogue=$2; scenario=$3; agents=$4
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -34,8 +36,8 @@ cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "the attacked run's mscr.c
 forged=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("rejections", {}).get("forged_tick", 0))' \
   "$work/run/summary.json")
 [[ $forged -gt 0 ]] || fail "summary.json counts no forged_tick"
-others=$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])).get("rejections", {}); r.pop("forged_tick", None); print(sum(r.values()))' \
+others=$(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])).get("rejections", {}); r.pop("forged_tick", None); r.pop("impostor", None); print(sum(r.values()))' \
   "$work/run/summary.json")
-[[ $others -eq 0 ]] || fail "the agents rejected $others other inputs: $(cat "$work/run/summary.json")"
+[[ $others -eq 0 ]] || fail "the agents rejected $others inputs for other reasons than forged_tick and impostor: $(cat "$work/run/summary.json")"
 echo "  attacked run: $bursts steps attacked, $forged forged clock messages counted, mscr.csv identical to sim"
 echo "PASS"

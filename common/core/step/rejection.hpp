@@ -32,6 +32,10 @@ inline const std::string kConflict = "conflict";
 // A clock tick or step report whose MAC under the run's clock key fails
 // (dds/clock_message_auth.hpp): no clock and no agent made it.
 inline const std::string kForgedTick = "forged_tick";
+// The claimed sender (an envelope's from, a step report's source, the clock
+// of a tick) is not the participant that wrote the sample: dropped by the
+// DDS host before the agent sees it (docs/security.md, "Threat model").
+inline const std::string kImpostor = "impostor";
 }  // namespace rejection
 
 // No agent sends 2^48 envelopes in a mission (that is ~10^14, over 10^6 per

@@ -14,6 +14,7 @@
 #include "core/mission/run_end.hpp"
 #include "core/mission/run_folder.hpp"
 #include "core/step/agent_roles.hpp"
+#include "core/step/rejection.hpp"
 #include "dds/error.hpp"
 #include "dds/heartbeat.hpp"
 #include "dds/lockstep_clock.hpp"
@@ -25,16 +26,18 @@
 #include "launch/fault_injector.hpp"
 #include "launch/host_plan.hpp"
 #include "launch/launch_plan.hpp"
+#include "launch/local_discovery_server.hpp"
 #include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
 #include "launch/readable_file_check.hpp"
 #include "launch/run_supervisor.hpp"
+#include "launch/secure_run.hpp"
 #include "launch/shm_janitor.hpp"
-#include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
 #include "process/clock_keys.hpp"
 #include "process/launcher_death.hpp"
+#include "process/role_topics.hpp"
 #include "process/stop_signal.hpp"
 
 namespace covernet::cli {
@@ -58,7 +61,8 @@ struct RunOptions {
   bool netns = false;
   bool no_spawn = false;
   std::string discovery = "auto";
-  std::string hosts;  // --hosts: a host plan file (launch/host_plan.hpp)
+  std::string hosts;   // --hosts: a host plan file (launch/host_plan.hpp)
+  std::string secure;  // --secure: a key-material folder (covernet security init)
 };
 
 // A killed participant leaves its shared-memory files in /dev/shm.
@@ -146,8 +150,9 @@ void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& 
   if (ms == dds::kDefaultHeartbeatMs) return;
   setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
   if (!o.quiet)
-    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
-                 ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
+    std::fprintf(
+        stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
+        ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
 }
 
 // Without real links the agents model the transport's loss and bandwidth
@@ -241,6 +246,7 @@ struct Launch {
   int run_clock();
   bool discovery_by_server() const;
   int start_discovery_server();
+  int check_key_material();
   void end_processes(ClockBus& bus, bool any_killed);
   int write_results(const dds::ClockResult& result) const;
   void print_pace(const dds::ClockResult& result) const;
@@ -253,6 +259,7 @@ struct Launch {
   std::vector<std::string> dashboard_args;
   int domain = 0;
   std::optional<HostPlan> hosts;
+  fs::path key_material;  // empty: plain mode
   std::unique_ptr<NetnsSession> netns;
   std::unique_ptr<DashboardRelay> relay;
   std::unique_ptr<LocalDiscoveryServer> discovery_server;  // declared before children: it stops after them
@@ -321,6 +328,35 @@ int Launch::start_discovery_server() {
     return kExitFailure;
   }
   setenv(dds::kProfileEnv, discovery_server->client_profile().c_str(), 1);
+  return 0;
+}
+
+// --secure DIR (or, with --no-spawn, $COVERNET_SECURITY_DIR as the agents
+// elsewhere have it): every process this launcher runs must find its files
+// in order before anything starts; the children inherit the folder.
+int Launch::check_key_material() {
+  const char* env = std::getenv(dds::kSecurityDirEnv);
+  if (o.secure.empty() && (env == nullptr || *env == '\0')) return 0;
+  key_material = fs::absolute(o.secure.empty() ? fs::path(env) : fs::path(o.secure));
+  if (discovery_by_server()) {
+    // Tried: the server loaded the discovery_server files and its clients
+    // named the prefix PKI-DH gives it, and still no agent became ready in
+    // 60 s (Fast DDS 2.9 then aborts in SecurityManager::encode_rtps_message).
+    std::cerr
+        << "covernet run: --secure: discovery through a Discovery Server does not work with DDS Security "
+           "in Fast DDS 2.9 (its authentication rewrites the server's GUID prefix, which the clients name); "
+           "run with --discovery peers\n";
+    return kExitBadInput;
+  }
+  std::vector<std::string> ids{process::kClockProcessId};
+  if (!o.no_spawn) {
+    for (const core::AgentSpec& spec : plan().agents) ids.push_back(spec.id);
+  }
+  if (const std::string fault = security_fault(key_material, ids); !fault.empty()) {
+    std::cerr << "covernet run: --secure " << key_material.string() << ": " << fault << "\n";
+    return kExitBadInput;
+  }
+  setenv(dds::kSecurityDirEnv, key_material.c_str(), 1);
   return 0;
 }
 
@@ -425,10 +461,17 @@ std::string Launch::stop_reason(RunSupervisor& supervisor) const {
 
 int Launch::run_clock() {
   dds::ParticipantOptions participant_options;
-  participant_options.name = "covernet-clock";
+  participant_options.name = dds::participant_name_for(process::kClockProcessId);
+  participant_options.security = dds::security_from_env(process::kClockProcessId);
   if (netns) participant_options.profile_file = netns->enter_clock_host();
   ClockBus bus;
-  bus.participant = std::make_unique<dds::Participant>(participant_options);
+  try {
+    bus.participant = std::make_unique<dds::Participant>(participant_options);
+  } catch (const dds::ConfigError& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+    children.finish(std::chrono::milliseconds(2000));
+    return kExitBadInput;
+  }
   FaultInjector faults(plan().faults, plan().dt, o.mode != "realtime", children);
   // 30 s: on a loaded machine discovery alone can take over 15 s.
   RunSupervisor supervisor(children, o.restarts, std::chrono::seconds(30), 3, isatty(STDERR_FILENO) != 0);
@@ -501,6 +544,12 @@ int Launch::write_results(const dds::ClockResult& result) const {
   end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   end.agents = result.status.counters;
   end.schedule_lag = result.schedule_lag;
+  // Only when the clock dropped something, so an honest run's summary is sim's.
+  if (!result.status.rejections.empty()) {
+    core::AgentCounters& clock = end.agents[process::kClockProcessId];
+    clock.rejections = result.status.rejections;
+    clock.rejected = core::total(clock.rejections);
+  }
   try {
     mission->write_run_results(out.string(), end);
   } catch (const core::StationOutputError& e) {
@@ -516,6 +565,7 @@ int Launch::run() {
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
+  if (const int bad = check_key_material(); bad != 0) return bad;
   prepare_run_folder();
   if (const int bad = make_clock_keys(); bad != 0) return bad;
   catch_interrupts();
@@ -574,6 +624,11 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->excludes("--netns")
       ->excludes("--hosts")
       ->excludes("--restart");
+  run->add_option("--secure", o->secure,
+                  "DDS Security: every process authenticates with, and is allowed what, its files in DIR "
+                  "(written by `covernet security init`) say; traffic is encrypted. All files are checked "
+                  "before anything starts (default: $COVERNET_SECURITY_DIR, else plain; docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });
