@@ -12,18 +12,9 @@
 
 namespace covernet::core {
 
-void run_area_sim(const AreaScenario& scenario, SimulationOptions options, const std::string& out,
-                  bool quiet) {
-  if (!quiet) {
-    options.progress = [last = -1.0](const RunProgress& p) mutable {
-      if (p.time - last < 2000.0) return;
-      last = p.time;
-      std::fprintf(stderr, "\r  sim t = %8.1f s  (%llu steps executed)", p.time,
-                   static_cast<unsigned long long>(p.steps_executed));
-    };
-  }
+void run_area_sim(const AreaScenario& scenario, const SimulationOptions& options, const std::string& out,
+                  bool) {
   const SimulationResult result = simulate_area(scenario, options);
-  if (!quiet) std::fprintf(stderr, "\n");
   write_run_folder(out, result.summary, result.timeline);
   print_area_summary(std::cout, result.summary, out);
 }
@@ -64,8 +55,10 @@ void finish_area_run(const AreaScenario& scenario, const std::string& out, const
   } catch (const std::exception& e) {
     std::cerr << "covernet run: warning: no link figures in the summary: " << e.what() << "\n";
   }
+  summary.error = summary_contradiction(summary);
   write_run_folder(out, summary, timeline, /*write_csv=*/false);
   print_area_summary(std::cout, summary, out);
+  if (!summary.error.empty()) throw StationOutputError(out + "/summary.json: " + summary.error);
 }
 
 }  // namespace covernet::core

@@ -12,9 +12,9 @@
 
 namespace covernet::core {
 
-// `covernet sim` of an area scenario into the emptied folder `out`, with a
-// progress line on stderr unless quiet.
-void run_area_sim(const AreaScenario& scenario, SimulationOptions options, const std::string& out,
+// `covernet sim` of an area scenario into the new folder `out` (the caller's
+// options carry the progress line, if any).
+void run_area_sim(const AreaScenario& scenario, const SimulationOptions& options, const std::string& out,
                   bool quiet);
 
 // After `covernet run`: reads <out>/mscr.csv, writes summary.json and

@@ -30,6 +30,12 @@ MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, con
   return s;
 }
 
+std::string summary_contradiction(const MissionSummary& s) {
+  if (s.delivered <= s.generated) return {};
+  return "delivered " + std::to_string(s.delivered) + " > generated " + std::to_string(s.generated) +
+         ": some hop's record of what it generated was lost (a store replaced or rolled back?)";
+}
+
 namespace {
 nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -73,6 +79,10 @@ nlohmann::json summary_json(const MissionSummary& s) {
 nlohmann::json to_json(const MissionSummary& s) {
   nlohmann::json j = summary_json(s);
   if (!s.links.is_null()) j["links"] = s.links;
+  if (!s.error.empty()) {
+    j["complete"] = false;
+    j["error"] = s.error;
+  }
   return j;
 }
 

@@ -37,7 +37,14 @@ struct MissionSummary : RunEndFields {
   // `covernet run` only: each link's measured figures (dashboard/links.json
   // with the --netns packet counts); null: none, and no "links" key.
   nlohmann::json links;
+  // Why these numbers cannot be trusted (empty if they can); then to_json
+  // writes "complete": false and this as "error".
+  std::string error;
 };
+
+// Why `summary` contradicts itself (more delivered than generated: a hop's
+// counters were lost), or empty.
+std::string summary_contradiction(const MissionSummary& summary);
 
 // Totals over the agents' counters and threshold times from the timeline.
 MissionSummary summarize(const std::map<std::string, AgentCounters>& agents, const MscrTimeline& timeline);

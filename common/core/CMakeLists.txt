@@ -1,6 +1,7 @@
 # The shared mechanisms, pure C++ with no DDS: one static library per folder,
 # each seeing only the folders it declares (cmake/CovernetLayers.cmake).
 # Bottom-up: a folder may use only those added before it.
+add_subdirectory(io)
 add_subdirectory(geometry)
 add_subdirectory(scenario)
 add_subdirectory(plot)

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/dtn/store_seal.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "kinds/mission_kind_registry.hpp"
 #include "process/agent_process_options.hpp"
@@ -44,6 +45,10 @@ int run_agent_process(int argc, char** argv, const char* role) {
   } catch (const WrongAgentError& e) {
     spdlog::error("{}", e.what());
     return 2;
+  } catch (const core::DamagedStoreError& e) {
+    // Its own exit code: the launcher must not restart it into the same loss.
+    spdlog::error("{}: store damaged: {}", options.id, e.what());
+    return core::kExitDamagedStore;
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", options.id, e.what());
     return 1;

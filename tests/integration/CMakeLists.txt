@@ -47,6 +47,9 @@ add_test(NAME area_run_transport_model
 add_test(NAME area_run_child_dies
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh child-dies ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-bfs-fixed.yaml)
+add_test(NAME area_run_damaged_store
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh damaged-store ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
 add_test(NAME area_run_restart
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh restart ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-xy-mobile.yaml)
@@ -109,7 +112,7 @@ add_test(NAME swarm_run_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh swarm ${CMAKE_BINARY_DIR}/bin
           ${AREA_SCENARIOS}/swarm-64sn.yaml)
 set(AREA_RUN_TESTS area_run_equals_sim swarm_run_equals_sim area_run_gn_count_equals_sim area_run_realtime
-    area_run_transport_model area_run_child_dies area_run_restart
+    area_run_transport_model area_run_child_dies area_run_restart area_run_damaged_store
     fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
     realtime_run_ends realtime_run_restart)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)

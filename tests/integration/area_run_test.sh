@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: area_run_test.sh equals-sim|swarm|gn-count|realtime|child-dies|restart|transport-model BIN_DIR SCENARIO...
+# Usage: area_run_test.sh equals-sim|swarm|gn-count|realtime|child-dies|restart|damaged-store|transport-model BIN_DIR SCENARIO...
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
@@ -16,6 +16,13 @@
 #               --netns the agents model them as delivery delays: lockstep
 #               `run` still equals `sim`, and summary.json counts the delayed
 #               envelopes (none in sim).
+#   damaged-store: with --restart, a hop's store is emptied (its -wal deleted)
+#               and the hop SIGKILLed mid-mission, once for the ground station's
+#               report log and once for the gateway's bundle store: the restarted
+#               hop must refuse the store (exit 3) and the launcher must stop
+#               without restarting it again, exit 1, with a summary.json naming
+#               the hop and what it lost; never finish with fewer reports (it
+#               used to end "delivered 494 / 1364", exit 0) nor hang.
 #   restart:    with --restart, SIGKILL of the GN, an SN and the ground station
 #               mid-mission: each resumes from its store, nothing is lost or
 #               counted twice, and the mission completes.
@@ -39,6 +46,31 @@ for scenario in "$@"; do
     grep -q "gn0 was killed by signal" "$work/err" || fail "launcher did not name the dead process"
     grep -q "log: .*logs/gn0.log" "$work/err" || fail "launcher did not name the log"
     wait_for 10 "every child to stop" no_agent_processes
+    continue
+  fi
+  if [[ $kind == damaged-store ]]; then
+    for hop in ground_station gateway; do
+      dir=$work/$name-damaged-$hop
+      store=$dir/stores/$hop.db exe=covernet-gateway
+      [[ $hop == ground_station ]] && store=$dir/stores/ground_station-reports.db exe=covernet-ground-station
+      timeout 200 "$bin/covernet" run "$scenario" --out "$dir" --restart 3 -q > /dev/null 2> "$work/err" &
+      launcher=$!
+      wait_while_running $launcher 120 "30 MSCR rows" at_least_rows "$dir" 30
+      # Frozen first, so that it writes nothing into the emptied file.
+      pkill -STOP -f "bin/$exe " || fail "no $exe to freeze"
+      : > "$store"
+      rm -f "$store-wal"
+      pkill -KILL -f "bin/$exe " || fail "no $exe to kill"
+      status=0; wait $launcher || status=$?
+      cat "$work/err"
+      [[ $status -eq 1 ]] || fail "$hop: launcher exited $status after the store was emptied, expected 1"
+      grep -q "$hop found its store damaged" "$work/err" || fail "$hop: launcher did not say which store was damaged"
+      grep -q '"complete": false' "$dir/summary.json" || fail "$hop: summary.json does not say the run is incomplete"
+      grep -q "\"hop\": \"$hop\"" "$dir/summary.json" || fail "$hop: summary.json does not name the hop"
+      grep -q "wiped or replaced" "$dir/summary.json" || fail "$hop: summary.json does not say what was lost"
+      [[ $(grep -c "restarting it" "$work/err") -eq 1 ]] || fail "$hop: a damaged store must not be restarted into"
+      wait_for 10 "every child to stop" no_agent_processes
+    done
     continue
   fi
   if [[ $kind == restart ]]; then
@@ -111,7 +143,7 @@ for scenario in "$@"; do
   done
 done
 leftover=$(ls /dev/shm | grep -c fastrtps || true)
-if [[ $kind == restart || $kind == child-dies ]]; then
+if [[ $kind == restart || $kind == child-dies || $kind == damaged-store ]]; then
   # After a SIGKILL the launcher removes the files no live process holds, as
   # far as it can tell (Fast DDS 2.9 can also hang deleting a participant whose
   # peer was killed, and is then killed itself); this namespace's private

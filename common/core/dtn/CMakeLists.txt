@@ -10,7 +10,8 @@ covernet_layer(NAME covernet_dtn DIR core/dtn
     rtt_estimator.cpp
     sqlite_bundle_store.cpp
     sqlite_database.cpp
+    store_seal.cpp
     store_batch.cpp
-  DEPS covernet_step covernet_geometry
+  DEPS covernet_step covernet_geometry covernet_io
   LIBS SQLite::SQLite3
 )

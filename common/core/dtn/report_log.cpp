@@ -64,16 +64,27 @@ ReportLog::~ReportLog() = default;
 
 bool ReportLog::append(const BundleId& id, const SensingReport& report, double arrived) {
   impl_->check_usable();
-  // One statement: atomic and, outside a batch, its own durable transaction.
-  impl_->insert.bind_text(1, id.origin)
-      .bind_uint64(2, id.seq)
-      .bind_double_bits(3, report.position.x)
-      .bind_double_bits(4, report.position.y)
-      .bind_double_bits(5, report.position.z)
-      .bind_double_bits(6, report.sensed_at)
-      .bind_double_bits(7, arrived)
-      .run();
-  if (impl_->db.changes() == 0) return false;  // the id was logged before
+  // Outside a batch its own transaction, through SqliteDatabase::commit so
+  // that the store's seal counts it.
+  const bool own_transaction = !in_batch();
+  if (own_transaction) impl_->db.begin();
+  std::int64_t inserted = 0;
+  try {
+    impl_->insert.bind_text(1, id.origin)
+        .bind_uint64(2, id.seq)
+        .bind_double_bits(3, report.position.x)
+        .bind_double_bits(4, report.position.y)
+        .bind_double_bits(5, report.position.z)
+        .bind_double_bits(6, report.sensed_at)
+        .bind_double_bits(7, arrived)
+        .run();
+    inserted = impl_->db.changes();  // before commit(), whose seal update changes a row too
+    if (own_transaction) impl_->db.commit();
+  } catch (...) {
+    if (own_transaction && !impl_->db.rollback()) impl_->broken = true;
+    throw;
+  }
+  if (inserted == 0) return false;  // the id was logged before
   ++impl_->count;
   return true;
 }

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -65,6 +66,8 @@ void SqliteDatabase::close() noexcept {
   begin_.reset();
   commit_.reset();
   rollback_.reset();
+  count_commit_.reset();
+  seal_.reset();
   // Statements must not outlive the database, so this closes at once; with
   // WAL in exclusive mode it checkpoints and removes the -wal file.
   sqlite3_close_v2(db_);
@@ -89,12 +92,22 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
     }
     const std::string message = message_for(db_, path_.string(), "cannot read it as a covernet " + kind, rc);
     sqlite3_finalize(stmt);
-    throw std::runtime_error(message);
+    // Locked is another process's store; anything else is an unreadable file.
+    if ((rc & 0xff) == SQLITE_BUSY) throw std::runtime_error(message);
+    throw DamagedStoreError(message);
   };
   const std::int64_t application_id = read_int("PRAGMA application_id");
   const std::int64_t version = read_int("PRAGMA user_version");
   const std::int64_t objects = read_int("SELECT count(*) FROM sqlite_master");
   const bool fresh = application_id == 0 && version == 0 && objects == 0;
+  // Before anything is written: a wiped store must be left as it was found.
+  const std::optional<SealRecord> expected = StoreSeal::read(StoreSeal::path_for(path_));
+  if (expected && fresh) {
+    throw DamagedStoreError(path_.string() + ": covernet " + kind + " is empty, but its seal " +
+                            StoreSeal::path_for(path_).string() + " says store " + expected->store_id +
+                            " had made " + std::to_string(expected->commits) +
+                            " commit(s): the store was wiped or replaced, everything it held is lost");
+  }
   if (!fresh) {
     if (application_id != schema.application_id) {
       throw std::runtime_error(path_.string() + ": not a covernet " + kind + " (SQLite application_id " +
@@ -121,18 +134,83 @@ void SqliteDatabase::open_checked(const SqliteSchema& schema) {
   commit_ = std::make_unique<SqliteStatement>(*this, "COMMIT");
   rollback_ = std::make_unique<SqliteStatement>(*this, "ROLLBACK");
 
+  if (!fresh) check_integrity(kind);
   if (fresh) {
+    // The seal row goes in with the schema: a file without it was made elsewhere.
     begin();
     try {
       exec(schema.create_sql);
+      exec("CREATE TABLE covernet_seal (store_id TEXT NOT NULL, commits INTEGER NOT NULL)");
+      exec("INSERT INTO covernet_seal VALUES ('" + StoreSeal::new_store_id() + "', 0)");
       exec("PRAGMA application_id=" + std::to_string(schema.application_id));
       exec("PRAGMA user_version=" + std::to_string(schema.version));
-      commit();
+      commit_->run();
     } catch (...) {
       rollback();
       throw;
     }
   }
+  open_seal(fresh, expected, kind);
+}
+
+void SqliteDatabase::check_integrity(const std::string& kind) {
+  // After a crash this is where a torn or overwritten page shows up, before
+  // the store is resumed from.
+  std::string problems;
+  try {
+    SqliteStatement check(*this, "PRAGMA integrity_check(5)");
+    check.each_row([&](const SqliteStatement& row) {
+      const std::string line = row.column_text(0);
+      if (line != "ok") problems += (problems.empty() ? "" : "; ") + line;
+    });
+  } catch (const std::runtime_error& e) {  // e.g. "database disk image is malformed"
+    throw DamagedStoreError(e.what());
+  }
+  if (!problems.empty()) {
+    throw DamagedStoreError(path_.string() + ": covernet " + kind +
+                            " fails SQLite's integrity check: " + problems);
+  }
+}
+
+void SqliteDatabase::open_seal(bool fresh, const std::optional<SealRecord>& expected,
+                               const std::string& kind) {
+  const std::filesystem::path seal_path = StoreSeal::path_for(path_);
+  const std::string store = path_.string() + ": covernet " + kind;
+  std::optional<SealRecord> held;
+  {
+    SqliteStatement table(*this, "SELECT count(*) FROM sqlite_master WHERE name = 'covernet_seal'");
+    if (table.query_int64() > 0) {
+      SqliteStatement row(*this, "SELECT store_id, commits FROM covernet_seal");
+      row.each_row([&](const SqliteStatement& r) {
+        held = SealRecord{r.column_text(0), r.column_uint64(1)};
+      });
+    }
+  }
+  if (expected && !held) {
+    throw DamagedStoreError(store + " carries no seal, but " + seal_path.string() +
+                            " says it should be store " + expected->store_id + " with " +
+                            std::to_string(expected->commits) +
+                            " commit(s): it was replaced by another file");
+  }
+  // A store with no commit yet may have been cut off before its seal was written.
+  if (!expected && !fresh && !(held && held->commits == 0)) {
+    throw DamagedStoreError(store + " has no seal beside it (" + seal_path.string() +
+                            " is missing): cannot tell whether it is the store this run folder made");
+  }
+  if (expected && held->store_id != expected->store_id) {
+    throw DamagedStoreError(store + " is store " + held->store_id + ", but its seal " + seal_path.string() +
+                            " says store " + expected->store_id + ": it was replaced by another store");
+  }
+  if (expected && held->commits < expected->commits) {
+    throw DamagedStoreError(store + " holds " + std::to_string(held->commits) + " commit(s), but its seal " +
+                            seal_path.string() + " says " + std::to_string(expected->commits) +
+                            ": the last " + std::to_string(expected->commits - held->commits) +
+                            " commit(s) were lost (truncated, or an older copy put back)");
+  }
+  commits_ = held->commits;
+  // One commit ahead of the seal is a kill between COMMIT and the seal's update.
+  seal_ = std::make_unique<StoreSeal>(seal_path, SealRecord{held->store_id, commits_});
+  count_commit_ = std::make_unique<SqliteStatement>(*this, "UPDATE covernet_seal SET commits = commits + 1");
 }
 
 void SqliteDatabase::exec(std::string_view sql) {
@@ -142,7 +220,11 @@ void SqliteDatabase::exec(std::string_view sql) {
 }
 
 void SqliteDatabase::begin() { begin_->run(); }
-void SqliteDatabase::commit() { commit_->run(); }
+void SqliteDatabase::commit() {
+  count_commit_->run();
+  commit_->run();
+  seal_->update(++commits_);
+}
 
 bool SqliteDatabase::rollback() noexcept {
   if (!in_transaction()) return true;  // e.g. a failed COMMIT that SQLite already undid

@@ -18,13 +18,22 @@
 //    second opener fails with "database is locked"), and no -shm file is used.
 //    The OS drops the lock when the owner dies, so a restart reopens cleanly.
 //
+// Every store is sealed (store_seal.hpp): a covernet_seal table inside it and
+// a <file>.seal beside it hold the store's identity and its commit count, and
+// an existing store is integrity-checked on open. A store that is empty,
+// replaced, truncated or rolled back while its seal says otherwise throws
+// DamagedStoreError naming what was lost, instead of being resumed.
+//
 // Not thread-safe: one connection belongs to one thread at a time.
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include "core/dtn/store_seal.hpp"
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -46,7 +55,8 @@ class SqliteDatabase {
   // Opens `path`, creating it if absent. A new or empty file gets the schema;
   // an existing one must carry schema.application_id and schema.version.
   // Throws std::runtime_error if the file cannot be opened or locked, is not a
-  // SQLite database, is some other database, or has another schema version.
+  // SQLite database, is some other database, or has another schema version;
+  // DamagedStoreError if it does not match its seal or fails integrity_check.
   SqliteDatabase(std::filesystem::path path, const SqliteSchema& schema);
   ~SqliteDatabase();
   SqliteDatabase(const SqliteDatabase&) = delete;
@@ -75,6 +85,9 @@ class SqliteDatabase {
 
  private:
   void open_checked(const SqliteSchema& schema);
+  void check_integrity(const std::string& kind);
+  // Checks the file against its seal (creating both for a new file).
+  void open_seal(bool fresh, const std::optional<SealRecord>& expected, const std::string& kind);
   void close() noexcept;
 
   std::filesystem::path path_;
@@ -82,6 +95,9 @@ class SqliteDatabase {
   std::unique_ptr<SqliteStatement> begin_;
   std::unique_ptr<SqliteStatement> commit_;
   std::unique_ptr<SqliteStatement> rollback_;
+  std::unique_ptr<SqliteStatement> count_commit_;
+  std::unique_ptr<StoreSeal> seal_;
+  std::uint64_t commits_ = 0;
 };
 
 // A prepared statement, compiled once and reused: bind parameters (1-based, as

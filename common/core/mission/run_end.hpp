@@ -50,7 +50,8 @@ void add_run_end_json(nlohmann::json& summary, const RunEndFields& end);
 std::string run_end_lines(const RunEndFields& end);
 
 // A finished distributed run whose ground station left no readable result
-// file: the run folder cannot be written.
+// file (the run folder cannot be written), or whose results contradict
+// themselves (written, marked incomplete): either way the run failed.
 class StationOutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

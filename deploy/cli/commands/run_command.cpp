@@ -11,6 +11,8 @@
 #include <map>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "core/mission/run_end.hpp"
 #include "core/mission/run_folder.hpp"
 #include "core/step/agent_roles.hpp"
@@ -25,12 +27,13 @@
 #include "launch/fault_injector.hpp"
 #include "launch/host_plan.hpp"
 #include "launch/launch_plan.hpp"
+#include "launch/local_discovery_server.hpp"
 #include "launch/one_host_limit.hpp"
 #include "launch/process_group.hpp"
+#include "launch/progress_line.hpp"
 #include "launch/readable_file_check.hpp"
 #include "launch/run_supervisor.hpp"
 #include "launch/shm_janitor.hpp"
-#include "launch/local_discovery_server.hpp"
 #include "netns/link_heartbeat.hpp"
 #include "netns/netns_session.hpp"
 #include "process/launcher_death.hpp"
@@ -56,6 +59,7 @@ struct RunOptions {
   DashboardOptions dashboard;
   bool netns = false;
   bool no_spawn = false;
+  bool force = false;  // replace an existing --out (an earlier run folder)
   std::string discovery = "auto";
   std::string hosts;  // --hosts: a host plan file (launch/host_plan.hpp)
 };
@@ -145,8 +149,9 @@ void slow_heartbeat_for_links(const RunOptions& o, const std::vector<HostLink>& 
   if (ms == dds::kDefaultHeartbeatMs) return;
   setenv(dds::kHeartbeatEnv, std::to_string(ms).c_str(), 1);
   if (!o.quiet)
-    std::fprintf(stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
-                 ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
+    std::fprintf(
+        stderr, "covernet run: DDS heartbeat %u ms (%s)\n", ms,
+        ms == kHostPlanHeartbeatMs ? "many processes per host" : "the links' smallest bandwidth cap");
 }
 
 // Without real links the agents model the transport's loss and bandwidth
@@ -169,22 +174,6 @@ std::string exact_number(double v) {
   return text;
 }
 
-// One line of progress: on a terminal it updates in place; in a log, a line
-// every few seconds.
-class ProgressLine {
- public:
-  ProgressLine(const LaunchPlan& mission, std::chrono::steady_clock::time_point wall_start)
-      : mission_(mission), wall_start_(wall_start) {}
-  void print(const dds::ClockStatus& s);
-
- private:
-  const LaunchPlan& mission_;
-  const std::chrono::steady_clock::time_point wall_start_;
-  const bool tty_ = isatty(STDERR_FILENO) != 0;
-  const std::chrono::milliseconds interval_{tty_ ? 250 : 3000};
-  std::chrono::steady_clock::time_point last_print_ = std::chrono::steady_clock::now();
-};
-
 // Real time: how late the newest step was done.
 std::string lag_note(const dds::ClockStatus& s) {
   if (!s.lag_s) return "";
@@ -193,23 +182,31 @@ std::string lag_note(const dds::ClockStatus& s) {
   return text;
 }
 
-void ProgressLine::print(const dds::ClockStatus& s) {
-  const auto now = std::chrono::steady_clock::now();
-  if (now - last_print_ < interval_) return;
-  last_print_ = now;
+// The clock's status on the progress line.
+void print_progress(ProgressLine& line, const dds::ClockStatus& s) {
   std::uint64_t generated = 0;
   std::uint64_t delivered = 0;
   for (const auto& [id, c] : s.counters) {
     generated += c.generated;
     delivered += c.delivered;
   }
-  const double wall = std::chrono::duration<double>(now - wall_start_).count();
-  const double rate = static_cast<double>(s.steps_executed) / std::max(wall, 1e-9);
-  const char* start = tty_ ? "\r" : "";
-  const char* end = tty_ ? "" : "\n";
-  std::fprintf(stderr, "%s  t = %8.1f s   %s   %6.0f steps/s%s %s", start, s.time,
-               mission_.progress_figures(s.mscr, delivered, generated).c_str(), rate, lag_note(s).c_str(),
-               end);
+  line.print(s.time, s.mscr, delivered, generated, s.steps_executed, lag_note(s));
+}
+
+// What a stopped mission leaves instead of its results: summary.json says why
+// and, for a damaged store, which hop lost what, so that no reader takes the
+// partial mscr.csv for a finished run.
+void write_stopped_summary(const fs::path& out, const RunOptions& o, const std::string& reason,
+                           const std::optional<DamagedStore>& damaged) {
+  nlohmann::json summary = {
+      {"scenario", o.scenario}, {"mode", o.mode}, {"complete", false}, {"error", reason}};
+  if (damaged)
+    summary["damaged_store"] = {{"hop", damaged->hop}, {"what", damaged->what}, {"log", damaged->log}};
+  try {
+    core::write_text_file(out / "summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "covernet run: " << e.what() << "\n";
+  }
 }
 
 // The launcher's side of the bus. Our own participant maps the segments of
@@ -230,7 +227,7 @@ struct ClockBus {
 struct Launch {
   explicit Launch(const RunOptions& options) : o(options), out(options.out) {}
   int run();
-  void prepare_run_folder() const;
+  int prepare_run_folder() const;
   int open_namespaces();
   int relay_dashboard();
   int spawn_agents();
@@ -259,15 +256,33 @@ struct Launch {
   ProcessGroup children;
 };
 
-void Launch::prepare_run_folder() const {
-  // Agents started elsewhere may already have their stores in the folder.
-  if (!o.no_spawn) core::reset_run_folder(o.out);
-  fs::create_directories(out / "logs");
-  fs::create_directories(out / "stores");
+// Agent ids name each agent's log and stores: none may lead out of --out.
+bool agent_ids_name_files(const RunOptions& o, const core::MissionPlan& plan) {
+  for (const core::AgentSpec& spec : plan.agents) {
+    if (core::is_safe_file_name(spec.id)) continue;
+    std::cerr << "covernet run: " << o.scenario << ": agent id '" << spec.id
+              << "' cannot name a file (letters, digits and ._-=,+ only, not starting with '.')\n";
+    return false;
+  }
+  return true;
+}
+
+int Launch::prepare_run_folder() const {
+  if (!agent_ids_name_files(o, plan())) return kExitBadInput;
+  try {
+    // Agents started elsewhere may already have their stores in the folder.
+    if (!o.no_spawn) core::prepare_run_folder(out, o.force);
+    fs::create_directories(out / "logs");
+    fs::create_directories(out / "stores");
+  } catch (const std::exception& e) {  // RunFolderError, or filesystem_error under --no-spawn
+    std::cerr << "covernet run: --out " << e.what() << "\n";
+    return kExitBadInput;
+  }
   setenv("COVERNET_DOMAIN", std::to_string(domain).c_str(), 1);
   // Every child, the agents and the Discovery Server, dies with the launcher
   // (start_child); agents arm the same signal again themselves (launcher_death.hpp).
   setenv(process::kLauncherPidEnv, std::to_string(getpid()).c_str(), 1);
+  return 0;
 }
 
 // auto: peers suffice for small missions; from kServerDiscoveryFromAgents on,
@@ -407,7 +422,7 @@ int Launch::run_clock() {
   auto progress = [&](const dds::ClockStatus& s) {
     dashboard.poll(std::cerr);
     if (netns) netns->at_sim_time(s.time);
-    if (!o.quiet) line.print(s);
+    if (!o.quiet) print_progress(line, s);
   };
   dds::ClockResult result;
   try {
@@ -418,9 +433,10 @@ int Launch::run_clock() {
     bus.clock->stop_agents();
     children.finish(std::chrono::milliseconds(2000));
     bus.close(true);
+    write_stopped_summary(out, o, e.what(), supervisor.damaged_store());
     return kExitFailure;
   }
-  if (!o.quiet && isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\n");
+  line.finish();
   if (!o.quiet) print_pace(result);
   dashboard.poll(std::cerr);
   faults.finish();
@@ -485,7 +501,7 @@ int Launch::run() {
   const std::optional<int> chosen = choose_domain(o);
   if (!chosen) return kExitBadInput;
   domain = *chosen;
-  prepare_run_folder();
+  if (const int bad = prepare_run_folder(); bad != 0) return bad;
   catch_interrupts();
   if (const int failed = open_namespaces(); failed != 0) return failed;
   model_transport = !netns && agents_model_transport(plan().links);
@@ -544,6 +560,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
       ->excludes("--restart");
   run->add_flag("--every-step", o->every_step, "Execute every step instead of skipping idle stretches");
   run->add_flag("-q,--quiet", o->quiet, "No progress line");
+  run->add_flag("--force", o->force,
+                "Replace --out if it is an earlier run folder (else an existing one is refused)")
+      ->excludes("--no-spawn");
   run->callback([o, &exit_code] { exit_code = run_mission(*o); });
 }
 

@@ -116,7 +116,9 @@ std::string ProcessGroup::describe(const Child& c) {
 std::optional<ProcessGroup::Failure> ProcessGroup::first_failure() {
   reap(false);
   for (const Child& c : children_) {
-    if (!c.running && !c.down_on_purpose) return Failure{c.name, describe(c)};
+    if (!c.running && !c.down_on_purpose) {
+      return Failure{c.name, describe(c), WIFEXITED(c.status) ? WEXITSTATUS(c.status) : -1, c.log_path};
+    }
   }
   return std::nullopt;
 }

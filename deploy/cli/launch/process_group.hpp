@@ -26,6 +26,8 @@ class ProcessGroup {
   struct Failure {
     std::string name;
     std::string description;  // "name exited with code N; log: PATH"
+    int exit_code = -1;       // -1 if it did not exit (killed by a signal)
+    std::string log_path;
   };
   // The first child that ended before finish() was called, or nullopt while all run.
   std::optional<Failure> first_failure();

@@ -1,6 +1,9 @@
 #include "launch/run_supervisor.hpp"
 
 #include <cstdio>
+#include <fstream>
+
+#include "core/dtn/store_seal.hpp"
 
 namespace covernet::cli {
 
@@ -18,9 +21,31 @@ std::string RunSupervisor::check() {
   return restart_late_rejoiners();
 }
 
+namespace {
+
+// The last error line a child logged ("[error] ..."), or empty.
+std::string last_logged_error(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line;
+  std::string last;
+  while (std::getline(in, line)) {
+    if (const auto at = line.find("[error] "); at != std::string::npos) last = line.substr(at + 8);
+  }
+  return last;
+}
+
+}  // namespace
+
 std::string RunSupervisor::restart_failed_child() {
   const auto failure = children_.first_failure();
   if (!failure) return {};
+  // Restarting would only resume from the same loss.
+  if (failure->exit_code == core::kExitDamagedStore) {
+    damaged_ = DamagedStore{failure->name, last_logged_error(failure->log_path), failure->log_path};
+    return failure->name + " found its store damaged and stopped (" +
+           (damaged_->what.empty() ? std::string("see its log") : damaged_->what) +
+           "); log: " + failure->log_path;
+  }
   if (restarts_left_ == 0) return failure->description;
   --restarts_left_;
   std::fprintf(stderr, "%scovernet run: %s; restarting it (%d restart%s left)\n", tty_ ? "\n" : "",

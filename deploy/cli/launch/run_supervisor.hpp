@@ -2,14 +2,23 @@
 // Decides, each time the clock polls while a mission runs, whether it goes on:
 // a child that died is started again while --restart allows, and a restarted
 // one that does not rejoin in time is started once more, a few times at most.
+// A child that found its store damaged is never restarted: it stops the mission.
 
 #include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "launch/process_group.hpp"
 
 namespace covernet::cli {
+
+// A hop that exited because its store is not what its seal says (exit 3).
+struct DamagedStore {
+  std::string hop;
+  std::string what;  // the hop's last logged error: which store, what was lost
+  std::string log;
+};
 
 class RunSupervisor {
  public:
@@ -25,6 +34,8 @@ class RunSupervisor {
   // The agent announced itself to the clock after its restart.
   void rejoined(const std::string& agent) { rejoining_.erase(agent); }
   bool restarted_any() const { return restarts_left_ != restarts_; }
+  // The hop whose damaged store stopped the mission, if one did.
+  const std::optional<DamagedStore>& damaged_store() const { return damaged_; }
 
  private:
   std::string restart_failed_child();
@@ -38,6 +49,7 @@ class RunSupervisor {
   const bool tty_;
   // Processes restarted after a death, until they announce themselves.
   std::map<std::string, Clock::time_point> rejoining_;
+  std::optional<DamagedStore> damaged_;
 };
 
 }  // namespace covernet::cli

@@ -159,7 +159,7 @@ TEST(SqliteBundleStore, CorruptTablesAreRejected) {
   write_bytes(path, bytes);
   const std::string error = open_error(path);
   EXPECT_THAT(error, HasSubstr(path.string()));
-  EXPECT_THAT(error, HasSubstr("malformed"));
+  EXPECT_THAT(error, HasSubstr("fails SQLite's integrity check"));
 }
 
 TEST(SqliteBundleStore, ForeignDatabaseIsRejectedAndLeftAlone) {
