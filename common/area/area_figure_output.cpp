@@ -27,7 +27,7 @@ std::vector<std::filesystem::path> write_area_figure(const std::filesystem::path
 
   for (const AreaFigureRun& run : runs) {
     const std::string folder = (dir / run.name).string();
-    reset_run_folder(folder);
+    prepare_run_folder(folder, /*force=*/true);
     write_run_folder(folder, run.result.summary, run.result.timeline);
   }
   return written;

@@ -1,4 +1,5 @@
-// The run folder: what a new run clears of the previous one.
+// The area summary: what summary.json says of a run.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -10,21 +11,25 @@
 
 namespace fs = std::filesystem;
 
-TEST(RunFolder, AResetClearsEveryKindsOutputsAndStoresButNothingElse) {
-  const fs::path dir = fs::temp_directory_path() / ("covernet-run-folder-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir / "stores");
-  fs::create_directories(dir / "netns");
-  const char* outputs[] = {"mscr.csv", "summary.json", "scatter_run.csv", "coverage.csv", "coverage.json"};
-  for (const char* f : outputs) std::ofstream(dir / f) << "old\n";
-  std::ofstream(dir / "stores" / "gn0.db") << "old\n";
-  std::ofstream(dir / "notes.txt") << "the user's own\n";
-  covernet::core::reset_run_folder(dir.string());
-  for (const char* f : outputs) EXPECT_FALSE(fs::exists(dir / f)) << f << " survived the reset";
-  EXPECT_FALSE(fs::exists(dir / "stores")) << "old stores would be resumed";
-  EXPECT_FALSE(fs::exists(dir / "netns"));
-  EXPECT_TRUE(fs::exists(dir / "notes.txt")) << "a reset removes only what runs write";
-  fs::remove_all(dir);
+// Why #1: the gateway's wiped store once gave "generated 1023, delivered 1364".
+TEST(MissionSummary, MoreDeliveredThanGeneratedIsAnExplainedError) {
+  covernet::core::MissionSummary s;
+  s.generated = 1023;
+  s.delivered = 1364;
+  const std::string why = covernet::core::summary_contradiction(s);
+  EXPECT_THAT(why, ::testing::HasSubstr("delivered 1364 > generated 1023"));
+  s.error = why;
+  const nlohmann::json j = covernet::core::to_json(s);
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["error"], why);
+}
+
+TEST(MissionSummary, AConsistentSummaryHasNoError) {
+  covernet::core::MissionSummary s;
+  s.generated = 10;
+  s.delivered = 10;
+  EXPECT_EQ(covernet::core::summary_contradiction(s), "");
+  EXPECT_FALSE(covernet::core::to_json(s).contains("error"));
 }
 
 namespace {

@@ -3,6 +3,7 @@ add_executable(covernet_cli_tests
   commands/test_coverage_command.cpp
   commands/test_experiment_command.cpp
   commands/test_figure_command.cpp
+  commands/test_hostile_inputs.cpp
   commands/test_plan_ropes_command.cpp
   commands/test_plan_scatter_command.cpp
   commands/test_replay_command.cpp

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include <yaml-cpp/yaml.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "area/experiment_chart.hpp"
 #include "area/experiment_table.hpp"
 #include "area/mission_summary.hpp"
+#include "core/mission/run_folder.hpp"
 #include "core/scenario/scenario_error.hpp"
 #include "core/scenario/scenario_sweep.hpp"
 #include "exit_codes.hpp"
@@ -37,6 +39,7 @@ struct ExperimentOptions {
   bool netns = false;
   std::string out;
   bool quiet = false;
+  bool force = false;
 };
 
 // For the chart's title: an effect measured in real time over real packets
@@ -64,9 +67,27 @@ int run_child(const std::vector<std::string>& argv, const fs::path& log) {
 struct PreparedRun {
   std::size_t setting = 0;
   int repeat = 0;
-  fs::path dir;
-  fs::path scenario;
+  fs::path dir;       // the run's folder, made by the `covernet` child
+  fs::path scenario;  // beside it: the child refuses a folder it did not make
+  fs::path log;
+  std::string scenario_text;
 };
+
+// A setting's label names its folder; its values come from the command line,
+// so they pass safe_file_name ("x/../../victim" stays inside --out). Two
+// settings whose folders would be one are refused. Empty, or why not.
+std::string folder_clash(const std::vector<core::SweepSetting>& grid) {
+  std::map<std::string, std::string> label_of_folder;
+  for (const core::SweepSetting& setting : grid) {
+    const std::string folder = core::safe_file_name(setting.label());
+    const auto [it, fresh] = label_of_folder.emplace(folder, setting.label());
+    if (!fresh) {
+      return "--sweep settings '" + it->second + "' and '" + setting.label() + "' would share the folder '" +
+             folder + "'; choose values that differ in letters or digits";
+    }
+  }
+  return {};
+}
 
 int run_experiment(const ExperimentOptions& o) {
   const char* me = "covernet experiment";
@@ -94,6 +115,10 @@ int run_experiment(const ExperimentOptions& o) {
     std::cerr << me << ": " << e.located(o.scenario) << "\n";
     return kExitBadInput;
   }
+  if (const std::string clash = folder_clash(grid); !clash.empty()) {
+    std::cerr << me << ": " << clash << "\n";
+    return kExitBadInput;
+  }
   const fs::path out(o.out);
   std::vector<PreparedRun> runs;
   std::string scenario_name;
@@ -118,14 +143,28 @@ int run_experiment(const ExperimentOptions& o) {
         scenario_name = scenario.name.empty() ? fs::path(o.scenario).stem().string() : scenario.name;
       }
       if (!doc["name"]) doc["name"] = scenario_name;
-      PreparedRun run{s, r, out / grid[s].label() / std::to_string(r), {}};
-      fs::create_directories(run.dir);
-      run.scenario = run.dir / "scenario.yaml";
+      const fs::path setting_dir = out / core::safe_file_name(grid[s].label());
+      const std::string repeat = std::to_string(r);
+      PreparedRun run{s, r, setting_dir / repeat, setting_dir / (repeat + ".scenario.yaml"),
+                      setting_dir / (repeat + ".log")};
       YAML::Emitter emitter;
       emitter << doc;
-      core::write_text_file(run.scenario, std::string(emitter.c_str()) + "\n");
+      run.scenario_text = std::string(emitter.c_str()) + "\n";
       runs.push_back(run);
     }
+  }
+  // Only now that every setting is valid: a refused sweep leaves --out as it was.
+  try {
+    core::prepare_run_folder(out, o.force);
+  } catch (const core::RunFolderError& e) {
+    std::cerr << me << ": --out " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    for (const PreparedRun& run : runs) core::write_text_file(run.scenario, run.scenario_text);
+  } catch (const std::runtime_error& e) {
+    std::cerr << me << ": " << e.what() << "\n";
+    return kExitFailure;
   }
 
   const std::string loss_kind = o.netns ? "netns" : "emulated";
@@ -145,7 +184,7 @@ int run_experiment(const ExperimentOptions& o) {
                    grid[run.setting].label().c_str(), run.repeat);
       std::fflush(stderr);
     }
-    const fs::path log = run.dir / "experiment.log";
+    const fs::path& log = run.log;
     const int status = run_child(argv, log);
     if (status != 0) {
       if (!o.quiet) std::fprintf(stderr, "failed\n");
@@ -219,6 +258,8 @@ void register_experiment_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--netns", o->netns, "Pass --netns to `covernet run` (real packet loss on the transport)");
   cmd->add_option("--out", o->out, "Experiment folder to write")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+  cmd->add_flag("--force", o->force,
+                "Replace --out if it is an earlier experiment folder (else an existing one is refused)");
   cmd->callback([o, &exit_code] { exit_code = run_experiment(*o); });
 }
 

@@ -3,12 +3,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/mission/run_folder.hpp"
-
 namespace covernet::cli {
 
 core::SimulationOptions prepare_simulation(const SimOptions& o) {
-  core::reset_run_folder(o.out);
   core::SimulationOptions options;
   if (!o.memory_stores) options.store_dir = std::filesystem::path(o.out) / "stores";
   options.skip_idle = !o.every_step;

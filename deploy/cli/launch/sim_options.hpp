@@ -15,9 +15,10 @@ struct SimOptions {
   bool every_step = false;
   bool memory_stores = false;
   bool quiet = false;
+  bool force = false;  // replace an existing --out (an earlier run folder)
 };
 
-// Empties the run folder and says where the agents' stores go (<out>/stores,
+// Says where the agents' stores go (<out>/stores,
 // or memory) and whether idle steps are skipped.
 core::SimulationOptions prepare_simulation(const SimOptions& options);
 

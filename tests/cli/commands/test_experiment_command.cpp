@@ -61,11 +61,12 @@ TEST(ExperimentCommand, SweepsWithSimAndWritesTheTables) {
       const auto dir = out / setting / repeat;
       EXPECT_TRUE(std::filesystem::exists(dir / "summary.json")) << dir;
       EXPECT_TRUE(std::filesystem::exists(dir / "mscr.csv")) << dir;
-      EXPECT_THAT(text_of(dir / "scenario.yaml"), HasSubstr("loss: " + std::string(setting).substr(17)));
+      EXPECT_THAT(text_of(out / setting / (std::string(repeat) + ".scenario.yaml")),
+                  HasSubstr("loss: " + std::string(setting).substr(17)));
     }
   }
   // Repeats differ in their seed.
-  EXPECT_THAT(text_of(out / "links.sn_gn.loss=0" / "1" / "scenario.yaml"), HasSubstr("seed: 8"));
+  EXPECT_THAT(text_of(out / "links.sn_gn.loss=0" / "1.scenario.yaml"), HasSubstr("seed: 8"));
 
   const std::vector<std::string> csv = lines_of(out / "experiment.csv");
   ASSERT_EQ(csv.size(), 3u);
