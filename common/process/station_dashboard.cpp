@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/dashboard/event_log.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace covernet::process {
 
@@ -29,8 +30,7 @@ StationDashboard::~StationDashboard() {
 }
 
 void StationDashboard::start(const dds::Participant& participant, const std::vector<std::string>& agents,
-                             core::MissionDashboardFeed& feed,
-                             const std::optional<core::HttpAddress>& http) {
+                             core::MissionDashboardFeed& feed, const std::optional<core::HttpAddress>& http) {
   feed_ = &feed;
   dds::MissionMonitorCallbacks callbacks;
   callbacks.telemetry = [&feed](const std::string& agent, const core::Telemetry& tel, double t) {
@@ -45,7 +45,7 @@ void StationDashboard::start(const dds::Participant& participant, const std::vec
   server_ = std::make_unique<web::DashboardServer>(hub_);
   // The default port may be taken (another mission): any free one will do, it is printed.
   const core::HttpAddress bound = server_->start(*http, /*fallback_to_any_port=*/true);
-  std::ofstream(run_dir_ / "dashboard" / "address") << bound.url() << "\n";
+  core::write_file_atomically(run_dir_ / "dashboard" / "address", bound.url() + "\n");
   spdlog::info("dashboard: {}", bound.url());
 }
 

@@ -22,6 +22,8 @@ add_executable(covernet_core_tests
   dtn/test_retransmission_timer.cpp
   dtn/test_rtt_estimator.cpp
   dtn/test_sqlite_bundle_store.cpp
+  dtn/test_store_seal.cpp
+  io/test_atomic_file.cpp
   lockstep/test_lockstep_scheduler.cpp
   lockstep/test_loss_announcer.cpp
   lockstep/test_published_steps_log.cpp
@@ -31,6 +33,7 @@ add_executable(covernet_core_tests
   lockstep/test_transport_delay.cpp
   mission/test_fault.cpp
   mission/test_fault_schedule.cpp
+  mission/test_run_folder.cpp
   mscr/test_block_grid.cpp
   mscr/test_mscr_accumulator.cpp
   mscr/test_mscr_timeline.cpp
@@ -42,7 +45,7 @@ add_executable(covernet_core_tests
   scenario/test_yaml_reader.cpp
 )
 target_include_directories(covernet_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
-target_link_libraries(covernet_core_tests PRIVATE covernet_step covernet_dtn covernet_lockstep covernet_mscr covernet_coverage covernet_dashboard covernet_mission covernet_scenario covernet_plot covernet_ropeway_planner covernet_relay covernet_area GTest::gtest_main GTest::gmock)
+target_link_libraries(covernet_core_tests PRIVATE covernet_io covernet_step covernet_dtn covernet_lockstep covernet_mscr covernet_coverage covernet_dashboard covernet_mission covernet_scenario covernet_plot covernet_ropeway_planner covernet_relay covernet_area GTest::gtest_main GTest::gmock)
 covernet_target_options(covernet_core_tests)
 target_compile_definitions(covernet_core_tests PRIVATE COVERNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(covernet_core_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -27,18 +27,26 @@ namespace fs = std::filesystem;
 // so a killed station leaves everything up to its last step on disk.
 class TimelineFile {
  public:
-  TimelineFile(const fs::path& path, const core::MscrTimeline& restored) : out_(path, std::ios::trunc) {
+  TimelineFile(const fs::path& path, const core::MscrTimeline& restored)
+      : path_(path), out_(path, std::ios::trunc) {
     if (!out_) throw std::runtime_error("cannot write " + path.string());
     out_ << restored.csv_header();
     for (const core::MscrRow& row : restored.rows()) out_ << core::MscrTimeline::csv_row(row);
-    out_.flush();
+    flush();
   }
   void append(const std::vector<core::MscrRow>& rows) {
     for (const core::MscrRow& row : rows) out_ << core::MscrTimeline::csv_row(row);
-    if (!rows.empty()) out_.flush();
+    if (!rows.empty()) flush();
   }
 
  private:
+  // A full disk must stop the station, not leave a timeline with holes.
+  void flush() {
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + path_.string() + " (disk full?)");
+  }
+
+  fs::path path_;
   std::ofstream out_;
 };
 }  // namespace

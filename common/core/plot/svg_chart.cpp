@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "core/io/atomic_file.hpp"
+
 namespace covernet::core {
 
 namespace {
@@ -302,7 +304,13 @@ std::string xml_escape(const std::string& text) {
         out += "&apos;";
         break;
       default:
-        out += c;
+        // XML 1.0 allows no control characters but tab and newlines, not even
+        // escaped: a NUL in a scenario name would make the whole file invalid.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+          out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
+        } else {
+          out += c;
+        }
     }
   }
   return out;
@@ -516,12 +524,6 @@ std::string LineChart::to_svg() const {
   return o;
 }
 
-void LineChart::save_svg(const std::string& path) const {
-  const std::string svg = to_svg();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << svg;
-  out.close();
-  if (!out) throw std::runtime_error("svg chart: cannot write " + path);
-}
+void LineChart::save_svg(const std::string& path) const { write_file_atomically(path, to_svg()); }
 
 }  // namespace covernet::core

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/io/atomic_file.hpp"
 #include "ropeway/planner/monitoring_points_csv.hpp"
 #include "ropeway/planner/plan_svg.hpp"
 #include "ropeway/planner/ropeway_maps.hpp"
@@ -45,9 +46,7 @@ std::string plan_stem(const RopewayFigureRow& r) {
 }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  write_file_atomically(path, text);
 }
 }  // namespace
 

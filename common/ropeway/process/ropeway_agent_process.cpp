@@ -42,6 +42,7 @@ void run_ropeway_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
     for (const core::CoverageRow& row : rows) out << core::coverage_csv_row(row);
     if (!rows.empty()) {
       out.flush();
+      if (!out) throw std::runtime_error("cannot write " + csv.string() + " (disk full?)");
       const double until = std::min(in.time, mission.scenario().horizon);
       status.publish(in.time, station.coverage().ratios(0.0, until), rows.back().scores);
     }

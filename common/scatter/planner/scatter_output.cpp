@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/io/atomic_file.hpp"
+
 namespace covernet::core {
 
 namespace {
@@ -69,17 +71,9 @@ std::vector<std::filesystem::path> write_scatter_outputs(const std::filesystem::
                                                          const ScatterResult& result) {
   std::filesystem::create_directories(dir);
   const auto csv = dir / "scatter.csv";
-  {
-    std::ofstream out(csv);
-    out << scatter_csv(result);
-    if (!out) throw std::runtime_error("cannot write " + csv.string());
-  }
+  write_file_atomically(csv, scatter_csv(result));
   const auto trials = dir / "trials.csv";
-  {
-    std::ofstream out(trials);
-    out << scatter_trials_csv(result);
-    if (!out) throw std::runtime_error("cannot write " + trials.string());
-  }
+  write_file_atomically(trials, scatter_trials_csv(result));
   const auto svg = dir / "scatter.svg";
   scatter_chart(result).save_svg(svg.string());
   return {csv, trials, svg};

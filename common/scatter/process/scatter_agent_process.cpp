@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 void append(std::ofstream& out, const std::vector<core::ScatterDrop>& drops) {
   for (const core::ScatterDrop& d : drops) out << core::scatter_drop_csv_row(d);
   if (!drops.empty()) out.flush();
+  if (!out) throw std::runtime_error("cannot write scatter_run.csv (disk full?)");
 }
 }  // namespace
 

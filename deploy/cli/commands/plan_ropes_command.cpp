@@ -1,5 +1,7 @@
 #include "commands/plan_ropes_command.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -9,7 +11,9 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "core/io/atomic_file.hpp"
 #include "exit_codes.hpp"
 #include "launch/readable_file_check.hpp"
 #include "ropeway/planner/monitoring_points_csv.hpp"
@@ -46,11 +50,45 @@ std::string flag_problem(const PlanRopesOptions& o) {
   return m.str();
 }
 
+// Bounds on the work one plan takes on. Ropes are at most --lmax long, so a
+// map spanning S metres needs about S / lmax of them along each axis: two
+// points 10,000 km apart at 10 m ropes made a million ropes and a 190 MB plan,
+// and points at +-1e308 hung (their squared distances overflow). The
+// planners' work grows with the square of the points.
+constexpr double kMaxCoordinate = 1e6;  // +-1000 km
+constexpr std::size_t kMaxPoints = 200000;
+constexpr double kMaxRopes = 100000;
+
+std::string work_problem(const std::vector<core::Vec3>& points, const PlanRopesOptions& o) {
+  std::ostringstream m;
+  if (points.size() > kMaxPoints) {
+    m << points.size() << " monitoring points, more than the " << kMaxPoints
+      << " this command plans (the planners' work grows with their square)";
+    return m.str();
+  }
+  core::Vec3 lo = points.front();
+  core::Vec3 hi = points.front();
+  for (const core::Vec3& p : points) {
+    for (const double v : {p.x, p.y, p.z}) {
+      if (std::abs(v) <= kMaxCoordinate) continue;
+      m << "a point at (" << p.x << ", " << p.y << ", " << p.z << ") is beyond +-"
+        << static_cast<long>(kMaxCoordinate / 1000.0) << " km; no map is that large";
+      return m.str();
+    }
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double span = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const double ropes = span / std::min(o.lmax, o.rd);
+  if (ropes <= kMaxRopes) return {};
+  m << "the points span " << span << " m; at --lmax " << o.lmax << " m and --rd " << o.rd
+    << " m that is about " << static_cast<long long>(ropes) << " ropes, more than the "
+    << static_cast<long long>(kMaxRopes) << " this command plans (use longer ropes or a smaller map)";
+  return m.str();
+}
+
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  core::write_file_atomically(path, text);
 }
 
 int run_plan_ropes(const PlanRopesOptions& o) {
@@ -63,6 +101,10 @@ int run_plan_ropes(const PlanRopesOptions& o) {
     points = core::read_monitoring_points(o.points);
   } catch (const core::PointsCsvError& e) {
     std::cerr << "covernet plan-ropes: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = work_problem(points, o); !why.empty()) {
+    std::cerr << "covernet plan-ropes: " << o.points << ": " << why << "\n";
     return kExitBadInput;
   }
   core::RopeParameters params;

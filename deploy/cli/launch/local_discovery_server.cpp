@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/io/atomic_file.hpp"
 #include "launch/system_tool.hpp"
 #include "netns/netns_fastdds_profile.hpp"
 
@@ -59,11 +60,7 @@ int free_udp_port() {
   return ntohs(a.sin_port);
 }
 
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
-}
+void write_file(const fs::path& path, const std::string& text) { core::write_file_atomically(path, text); }
 
 }  // namespace
 
@@ -101,7 +98,8 @@ std::string localhost_server_profile(int port) {
     << "        <userTransports><transport_id>covernet_udp_localhost</transport_id></userTransports>\n"
     << "        <builtin>\n"
     << "          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol></discovery_config>\n"
-    << "          <metatrafficUnicastLocatorList>" << server_locator(port) << "</metatrafficUnicastLocatorList>\n"
+    << "          <metatrafficUnicastLocatorList>" << server_locator(port)
+    << "</metatrafficUnicastLocatorList>\n"
     << "        </builtin>\n"
     << "      </rtps>\n"
     << "    </participant>\n";
@@ -121,7 +119,8 @@ LocalDiscoveryServer::LocalDiscoveryServer(const fs::path& run_dir) {
   client_profile_ = fs::absolute(dir / "client.xml");
   write_file(client_profile_, localhost_client_profile(port_));
   write_file(dir / "discovery-server.xml", localhost_server_profile(port_));
-  server_.start("discovery-server", {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
+  server_.start("discovery-server",
+                {tool, "-i", "0", "-x", fs::absolute(dir / "discovery-server.xml").string()},
                 (run_dir / "logs" / "discovery-server.log").string());
 }
 

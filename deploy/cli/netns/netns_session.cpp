@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "core/io/atomic_file.hpp"
 #include "core/step/agent_roles.hpp"
 #include "launch/one_host_limit.hpp"
 #include "launch/system_tool.hpp"
@@ -70,12 +71,13 @@ NetnsSession::NetnsSession(const std::vector<core::AgentSpec>& mission_agents, s
   for (const NetnsHost& h : plan.hosts) profile.peer_addresses.push_back(h.address);
   if (options_.discovery == NetnsDiscovery::server) {
     profile.server_address = plan.host(ground_station).address;
-    std::ofstream(run_dir_ / "netns" / "discovery-server.xml")
-        << netns_discovery_server_profile(profile.server_address, profile.socket_buffer_bytes);
+    core::write_file_atomically(
+        run_dir_ / "netns" / "discovery-server.xml",
+        netns_discovery_server_profile(profile.server_address, profile.socket_buffer_bytes));
   }
   for (const NetnsHost& h : plan.hosts) {
     profile.own_address = h.address;
-    std::ofstream(run_dir_ / "netns" / (h.name + ".xml")) << netns_fastdds_profile(profile);
+    core::write_file_atomically(run_dir_ / "netns" / (h.name + ".xml"), netns_fastdds_profile(profile));
   }
 
   counted_ = counted_peers(links_, address_of_);

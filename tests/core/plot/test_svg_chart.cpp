@@ -303,3 +303,17 @@ TEST(SvgChart, LargeStepSeriesStaysSmall) {
   EXPECT_EQ(xml_problem(svg), "");
   EXPECT_LT(svg.size(), 60'000u);
 }
+
+// Why #6: a NUL in the scenario name made mscr.svg invalid XML.
+TEST(SvgChart, ControlCharactersNeverReachTheXml) {
+  LineChart chart;
+  chart.title = std::string("area\0name\x01", 10);
+  chart.add_series("MSCR", {0.0, 1.0}, {0.0, 1.0}, Interpolation::step);
+  const std::string svg = chart.to_svg();
+  for (char c : svg) {
+    EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r')
+        << "control character " << static_cast<int>(c);
+  }
+  EXPECT_NE(svg.find("area\xEF\xBF\xBDname"), std::string::npos);
+  EXPECT_EQ(xml_problem(svg), "");
+}
