@@ -5,5 +5,6 @@ covernet_layer(NAME covernet_scenario DIR core/scenario
     scenario_sweep.cpp
     value_range.cpp
     yaml_reader.cpp
+  DEPS covernet_io
   LIBS yaml-cpp
 )

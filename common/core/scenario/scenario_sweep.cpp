@@ -49,6 +49,16 @@ std::vector<PathStep> parse_path(const std::string& key) {
   return steps;
 }
 
+// A swept value as YAML ("0.1", "[1, 2]", "{loss: 0.5}"); a malformed one is
+// bad input named by its key, not yaml-cpp's text alone.
+YAML::Node load_value(const std::string& key, const std::string& value) {
+  try {
+    return YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(key, "--sweep " + key + ": value '" + value + "' is not valid YAML (" + e.msg + ")");
+  }
+}
+
 }  // namespace
 
 SweepAxis parse_sweep_axis(const std::string& text) {
@@ -111,7 +121,7 @@ void apply_override(YAML::Node root, const std::string& key, const std::string& 
       }
       path += "[" + std::to_string(step.index) + "]";
       if (last) {
-        node[step.index] = YAML::Load(value);
+        node[step.index] = load_value(key, value);
         return;
       }
       node.reset(node[step.index]);
@@ -124,7 +134,7 @@ void apply_override(YAML::Node root, const std::string& key, const std::string& 
       }
       path += (path.empty() ? "" : ".") + step.key;
       if (last) {
-        node[step.key] = YAML::Load(value);
+        node[step.key] = load_value(key, value);
         return;
       }
       YAML::Node child = node[step.key];

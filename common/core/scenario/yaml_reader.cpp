@@ -6,9 +6,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
+
+#include "core/io/bounded_read.hpp"
 
 namespace covernet::core {
 
@@ -104,12 +108,55 @@ YamlReader::YamlReader(YAML::Node root) : doc_(std::make_shared<Document>()) {
 YamlReader::YamlReader(std::shared_ptr<Document> doc, std::size_t entry)
     : doc_(std::move(doc)), entry_(entry) {}
 
+namespace {
+
+// yaml-cpp 0.7 keeps the first of two equal keys and drops the second without
+// a word; a scenario must never mean something other than what it says.
+// `visited` holds the source offsets of the collections already walked, so an
+// alias is walked once (an alias bomb stays linear).
+void reject_duplicate_keys(const YAML::Node& node, const std::string& path,
+                           std::unordered_set<int>& visited) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  const int pos = node.Mark().pos;
+  if (pos >= 0 && !visited.insert(pos).second) return;
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const YAML::Node& item : node)
+      reject_duplicate_keys(item, path + "[" + std::to_string(i++) + "]", visited);
+    return;
+  }
+  std::unordered_map<std::string, int> first_line;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+    const int line = entry.first.Mark().line + 1;
+    const std::string key_path = join_key(path, key);
+    if (entry.first.IsScalar()) {
+      const auto [it, fresh] = first_line.emplace(key, line);
+      if (!fresh) {
+        throw ScenarioError(key_path,
+                            "duplicate key '" + key_path + "' at lines " + std::to_string(it->second) +
+                                " and " + std::to_string(line) + " (keep one)",
+                            line);
+      }
+    }
+    reject_duplicate_keys(entry.second, key_path, visited);
+  }
+}
+
+}  // namespace
+
 YamlReader YamlReader::parse(const std::string& text) {
+  YAML::Node root;
   try {
-    return YamlReader(YAML::Load(text));
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError("", "invalid YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("", "invalid YAML: " + e.msg, e.mark.line >= 0 ? e.mark.line + 1 : 0);
   }
+  std::unordered_set<int> visited;
+  reject_duplicate_keys(root, "", visited);
+  return YamlReader(root);
 }
 
 YamlReader YamlReader::load_file(const std::string& path) {
@@ -117,13 +164,22 @@ YamlReader YamlReader::load_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw ScenarioError("", "cannot read scenario file: it is a directory");
   }
-  std::ifstream in(path);
-  if (!in) {
+  // A scenario is a few kB: reading /dev/zero or a multi-GB file must stop.
+  std::optional<std::string> read;
+  try {
+    read = read_file_bounded(path, kMaxScenarioBytes);
+  } catch (const std::runtime_error&) {
     throw ScenarioError("", std::string("cannot read scenario file: ") + std::strerror(errno));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str());
+  if (!read) {
+    throw ScenarioError("", "scenario file is larger than " + std::to_string(kMaxScenarioBytes >> 20) +
+                                " MiB (scenarios are a few kB); refusing to read it");
+  }
+  const std::string& text = *read;
+  if (text.find('\0') != std::string::npos) {
+    throw ScenarioError("", "scenario file contains a NUL byte: it is not a YAML text file");
+  }
+  return parse(text);
 }
 
 const std::string& YamlReader::path() const { return doc_->entries[entry_].path; }

@@ -48,8 +48,11 @@ class YamlReader {
   explicit YamlReader(YAML::Node root);
   // Throws ScenarioError for malformed YAML (with its line).
   static YamlReader parse(const std::string& text);
-  // Throws ScenarioError if the file cannot be read or is malformed.
+  // Throws ScenarioError if the file cannot be read or is malformed. Two
+  // equal keys in one map are an error naming both lines (parse too).
   static YamlReader load_file(const std::string& path);
+  // Larger scenario files are refused unread past this size.
+  static constexpr std::size_t kMaxScenarioBytes = std::size_t{16} << 20;
 
   // Dotted key path from the root ("" for the root itself).
   const std::string& path() const;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "core/io/bounded_read.hpp"
 #include "core/scenario/file_readability.hpp"
 
 namespace covernet::core {
@@ -86,11 +88,18 @@ std::vector<Vec3> parse_monitoring_points(const std::string& text, const std::st
 
 std::vector<Vec3> read_monitoring_points(const std::filesystem::path& path) {
   if (const std::string reason = unreadable_file_reason(path); !reason.empty()) throw PointsCsvError(reason);
-  std::ifstream in(path);
-  if (!in) throw PointsCsvError("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_monitoring_points(text.str(), path.string());
+  // Bounded, so that /dev/zero or a huge file is refused instead of read.
+  std::optional<std::string> text;
+  try {
+    text = read_file_bounded(path, kMaxPointsCsvBytes);
+  } catch (const std::runtime_error& e) {
+    throw PointsCsvError(e.what());
+  }
+  if (!text) {
+    throw PointsCsvError(path.string() + ": larger than " + std::to_string(kMaxPointsCsvBytes >> 20) +
+                         " MiB; refusing to read it");
+  }
+  return parse_monitoring_points(*text, path.string());
 }
 
 std::string monitoring_points_csv(const std::vector<Vec3>& points) {

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,37 @@ struct PlanScatterOptions {
   std::string out;
 };
 
+// Bounds on the work one command takes on, so that a typo cannot take hours
+// or all memory: the GP's work grows with the cube of the grid's candidates
+// and its memory with their square (--grid 100 ran out of memory), every
+// trial's result is kept (--trials 1e9 allocated it all up front), and the
+// lattice's points are evaluated for every candidate.
+constexpr int kMaxGrid = 20;
+constexpr int kMaxTrials = 100000;
+constexpr int kMaxLattice = 1000000;
+
+std::string work_problem(const PlanScatterOptions& o) {
+  if (o.grid > kMaxGrid) {
+    return "--grid " + std::to_string(o.grid) + " exceeds " + std::to_string(kMaxGrid) + " (" +
+           std::to_string(kMaxGrid * kMaxGrid) + " candidates; the work grows with their cube)";
+  }
+  if (o.trials > kMaxTrials) {
+    return "--trials " + std::to_string(o.trials) + " exceeds " + std::to_string(kMaxTrials) +
+           " (every trial's result is kept in memory)";
+  }
+  if (o.lattice > kMaxLattice) {
+    return "--lattice " + std::to_string(o.lattice) + " exceeds " + std::to_string(kMaxLattice) + " points";
+  }
+  return {};
+}
+
 int run_plan_scatter(const PlanScatterOptions& o) {
   if (o.alpha.size() != 2) {
     std::cerr << "covernet plan-scatter: --alpha needs two numbers AX,AY, got " << o.alpha.size() << "\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = work_problem(o); !why.empty()) {
+    std::cerr << "covernet plan-scatter: " << why << "\n";
     return kExitBadInput;
   }
   core::ScatterConfig config;
@@ -54,13 +83,23 @@ int run_plan_scatter(const PlanScatterOptions& o) {
 
   const auto started = std::chrono::steady_clock::now();
   const int step = std::max(1, config.trials / 10);
-  const auto result = core::run_scatter_experiment(config, [&](int done, int total) {
-    // A line per tenth keeps long runs visibly alive without flooding logs.
-    if (done % step == 0 || done == total) {
-      std::printf("trials %d/%d\n", done, total);
-      std::fflush(stdout);
-    }
-  });
+  core::ScatterResult result;
+  try {
+    result = core::run_scatter_experiment(config, [&](int done, int total) {
+      // A line per tenth keeps long runs visibly alive without flooding logs.
+      if (done % step == 0 || done == total) {
+        std::printf("trials %d/%d\n", done, total);
+        std::fflush(stdout);
+      }
+    });
+  } catch (const std::domain_error&) {
+    // The candidates' covariance: what the user chose, not an internal fault.
+    std::cerr << "covernet plan-scatter: --grid " << o.grid << " with --alpha " << o.alpha[0] << ","
+              << o.alpha[1]
+              << ": the landing model's covariance is numerically singular (candidates too many or too "
+                 "close for the kernel, or the scatter too large); choose a smaller --grid or --alpha\n";
+    return kExitBadInput;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   std::printf("\n(alpha_x, alpha_y) = (%g, %g), %d trials, seed %llu, %.2f s\n", config.alpha_x,

@@ -78,3 +78,8 @@ TEST(ScenarioSweep, BadKeysAndValuesFailWithTheScenariosMessage) {
   EXPECT_THAT(override_error("area.side.x", "1"), HasSubstr("area.side"));
   EXPECT_THAT(override_error("faults[3].at", "1"), HasSubstr("no list item [3]"));
 }
+
+// Why #5: `--sweep 'sn=[1'` gave yaml-cpp's raw message.
+TEST(ScenarioSweep, AMalformedValueNamesTheSweptKey) {
+  EXPECT_THAT(override_error("sn", "[1"), HasSubstr("sn | --sweep sn: value '[1' is not valid YAML"));
+}

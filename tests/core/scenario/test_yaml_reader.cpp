@@ -223,3 +223,42 @@ TEST(YamlReader, MissingKeyHintsAtAMisspelling) {
   const auto e = scenario_error_from([&] { cam.require<double>("range"); });
   EXPECT_STREQ(e.what(), "missing required key 'range' in cam (is 'rnage' a typo?)");
 }
+
+// Why #4: a second `links:` block was ignored silently (yaml-cpp keeps the first).
+TEST(YamlReader, DuplicateKeysAreRejectedNamingBothLines) {
+  try {
+    YamlReader::parse("name: a\nlinks:\n  sn_gn: {loss: 0}\nseed: 1\nlinks:\n  sn_gn: {loss: 0.5}\n");
+    ADD_FAILURE() << "duplicate key accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key_path(), "links");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_THAT(e.what(), HasSubstr("duplicate key 'links' at lines 2 and 5"));
+  }
+  try {
+    YamlReader::parse("cameras:\n  - id: a\n    range: 1\n    range: 2\n");
+    ADD_FAILURE() << "duplicate nested key accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("duplicate key 'cameras[0].range' at lines 3 and 4"));
+  }
+  EXPECT_THROW(YamlReader::parse("a: {x: 1, x: 2}\n"), ScenarioError);
+}
+
+TEST(YamlReader, AliasesAreWalkedOnceNotExpanded) {
+  // Twenty levels of doubling: 2^20 leaves if walked naively.
+  std::string doc = "l0: &l0 [x, x]\n";
+  for (int i = 1; i <= 20; ++i) {
+    doc += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*l" + std::to_string(i - 1) + ", *l" +
+           std::to_string(i - 1) + "]\n";
+  }
+  EXPECT_NO_THROW(YamlReader::parse(doc));
+}
+
+// Why #3: `/dev/zero` as a scenario was read without bound.
+TEST(YamlReader, AnEndlessFileIsRefusedAtTheSizeBound) {
+  try {
+    YamlReader::load_file("/dev/zero");
+    ADD_FAILURE() << "/dev/zero accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("larger than 16 MiB"));
+  }
+}
