@@ -8,7 +8,8 @@
 
 namespace covernet::core {
 
-std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path) {
+std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path, std::size_t* torn_line) {
+  if (torn_line != nullptr) *torn_line = 0;
   require_readable_file(path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read the dashboard event log " + path.string());
@@ -21,7 +22,10 @@ std::vector<DashboardEvent> read_event_log(const std::filesystem::path& path) {
     try {
       events.push_back(event_from_json_line(line));
     } catch (const std::invalid_argument& e) {
-      if (in.eof()) break;  // the last line, cut short by a kill
+      if (in.eof()) {  // the last line, cut short by a kill
+        if (torn_line != nullptr) *torn_line = number;
+        break;
+      }
       throw std::runtime_error(path.string() + ":" + std::to_string(number) +
                                ": not a dashboard event: " + e.what());
     }

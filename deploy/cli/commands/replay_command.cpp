@@ -47,8 +47,14 @@ int replay(const ReplayOptions& o) {
     return kExitBadInput;
   }
   std::vector<core::DashboardEvent> events;
+  std::size_t torn_line = 0;
   try {
-    events = core::read_event_log(log);
+    events = core::read_event_log(log, &torn_line);
+    if (torn_line != 0) {
+      std::cerr << "covernet replay: note: " << log.string() << ":" << torn_line
+                << ": the last line is cut short (the station was killed while writing it?); replaying the "
+                << events.size() << " events before it\n";
+    }
   } catch (const std::exception& e) {
     std::cerr << "covernet replay: " << e.what() << "\n";
     return kExitBadInput;

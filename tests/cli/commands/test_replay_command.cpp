@@ -53,3 +53,12 @@ TEST(ReplayCommand, ServesAGoodLogAndStopsWhenTold) {
               ::testing::MatchesRegex("covernet replay: dashboard at http://127\\.0\\.0\\.1:[0-9]+/\n"));
   EXPECT_THAT(r.err, HasSubstr("1 events from"));
 }
+
+// Why #6: a half-truncated events.jsonl was replayed without a word.
+TEST(ReplayCommand, ATornLastLineIsReplayedUpToItWithANote) {
+  const auto dir = run_folder("torn", "{\"seq\":1,\"kind\":\"end\",\"t\":0}\n{\"seq\":2,\"kind\":\"en");
+  const auto r = run_cli("replay '" + dir.string() + "' --http 127.0.0.1:0 --for 0.1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("events.jsonl:2: the last line is cut short"));
+  EXPECT_THAT(r.err, HasSubstr("1 events from"));
+}

@@ -20,3 +20,11 @@ TEST(HttpAddress, RejectsWhatIsNotAddrPort) {
     EXPECT_THROW(parse_http_address(bad), std::invalid_argument) << bad;
   }
 }
+
+// Why #5: `run --http 999.1.1.1:80` started 7 processes before failing.
+TEST(HttpAddress, RejectsANumericHostThatIsNoAddress) {
+  for (const char* bad : {"999.1.1.1:80", "1.2.3:80", "[::g]:80"}) {
+    EXPECT_THROW(parse_http_address(bad), std::invalid_argument) << bad;
+  }
+  EXPECT_EQ(parse_http_address("0.0.0.0:80").host, "0.0.0.0");
+}
