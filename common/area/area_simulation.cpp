@@ -12,11 +12,18 @@
 
 namespace covernet::core {
 
-SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOptions& options) {
+SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOptions& given) {
   const auto wall_start = std::chrono::steady_clock::now();
   const AreaMission mission(scenario);
   std::unique_ptr<ReportLog> report_log;  // outlives the station that writes it
   const GroundStationAgent* ground = nullptr;
+  SimulationOptions options = given;
+  if (given.progress) {  // the progress line shows the station's MSCR, as `run`'s does
+    options.progress = [&given, &ground](RunProgress p) {
+      if (ground != nullptr) p.mscr = ground->mscr().mscr();
+      given.progress(p);
+    };
+  }
   const SimulatedAgents agents(mission.agents(), options, [&](const AgentSpec& spec, BundleStore& store) {
     if (spec.role != kGroundStationRole) return mission.make_agent(spec.id, store);
     if (options.store_dir)

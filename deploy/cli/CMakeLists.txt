@@ -41,6 +41,7 @@ add_executable(covernet
   commands/sim_command.cpp
   launch/dashboard_options.cpp
   launch/launch_plan.cpp
+  launch/progress_line.cpp
   launch/shm_janitor.cpp
   launch/sim_options.cpp
   main.cpp

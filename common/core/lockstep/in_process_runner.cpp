@@ -54,7 +54,7 @@ RunResult InProcessRunner::run(const ProgressFn& progress) {
     inboxes = std::move(next_inboxes);
     ++result.steps_executed;
     result.last_step = step;
-    if (progress) progress(RunProgress{step, input.time, result.steps_executed});
+    if (progress) progress(RunProgress{step, input.time, result.steps_executed, &result.counters});
     const std::optional<std::uint64_t> next = scheduler_.next_step();
     if (!next) break;
     step = *next;

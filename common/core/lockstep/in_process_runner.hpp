@@ -17,6 +17,9 @@ struct RunProgress {
   std::uint64_t step = 0;
   double time = 0.0;
   std::uint64_t steps_executed = 0;
+  // Every agent's counters after its latest step; valid during the call.
+  const std::map<std::string, AgentCounters>* counters = nullptr;
+  double mscr = 0.0;  // the area mission's, filled in by its simulation; 0 for other kinds
 };
 
 struct RunResult {
