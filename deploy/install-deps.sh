@@ -11,6 +11,8 @@ PACKAGES=(
   libsqlite3-dev libcpp-httplib-dev
   iproute2 util-linux nftables systemd
   chromium chromium-driver
+  # clang and its libFuzzer/sanitizer runtimes: the fuzz targets in tests/fuzz
+  clang libclang-rt-14-dev
 )
 
 missing=()

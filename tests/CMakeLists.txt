@@ -13,3 +13,15 @@ add_subdirectory(layers)
 if(COVERNET_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# A short fuzz pass (tests/fuzz, docs/fuzzing.md): builds the libFuzzer targets
+# with clang in a build tree of their own and runs each for 12 s on its
+# committed corpus. Off by default (it builds the core again with clang and
+# sanitizers): -DCOVERNET_FUZZ_TEST=ON. deploy/install-deps.sh installs clang.
+option(COVERNET_FUZZ_TEST "Define the fuzz_short ctest (needs clang++)" OFF)
+find_program(COVERNET_CLANGXX clang++)
+if(COVERNET_FUZZ_TEST AND COVERNET_CLANGXX)
+  add_test(NAME fuzz_short
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 12)
+  set_tests_properties(fuzz_short PROPERTIES LABELS "fuzz" TIMEOUT 900)
+endif()
