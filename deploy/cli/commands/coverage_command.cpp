@@ -118,9 +118,19 @@ void print_table(const CameraScenario& s, const CoverageResult& r, std::ostream&
   }
 }
 
+// Above this many point-camera pairs the evaluation takes seconds or more: it
+// says so first, so that no run is silent for a minute (10^6 points took one).
+constexpr std::size_t kNoticeablePairs = 200000;
+
 int run_coverage(const CoverageOptions& options, std::ostream& out, std::ostream& err) {
   try {
     const CameraScenario scenario = core::load_camera_scenario(options.file);
+    if (const std::size_t pairs = scenario.points.size() * scenario.cameras.size();
+        pairs > kNoticeablePairs) {
+      err << "covernet coverage: " << options.file << ": " << scenario.points.size() << " points x "
+          << scenario.cameras.size() << " cameras; evaluating (this takes a while) ...\n";
+      err.flush();
+    }
     const CoverageResult result = core::evaluate_camera_scenario(scenario);
     if (options.json) {
       print_json(options.file, scenario, result, out);

@@ -145,11 +145,14 @@ int run_experiment(const ExperimentOptions& o) {
       if (!doc["name"]) doc["name"] = scenario_name;
       const fs::path setting_dir = out / core::safe_file_name(grid[s].label());
       const std::string repeat = std::to_string(r);
-      PreparedRun run{s, r, setting_dir / repeat, setting_dir / (repeat + ".scenario.yaml"),
-                      setting_dir / (repeat + ".log")};
       YAML::Emitter emitter;
       emitter << doc;
-      run.scenario_text = std::string(emitter.c_str()) + "\n";
+      PreparedRun run{s,
+                      r,
+                      setting_dir / repeat,
+                      setting_dir / (repeat + ".scenario.yaml"),
+                      setting_dir / (repeat + ".log"),
+                      std::string(emitter.c_str()) + "\n"};
       runs.push_back(run);
     }
   }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -110,9 +111,15 @@ int run_plan_scatter(const PlanScatterOptions& o) {
     std::printf("%-7s %7d %11.4f %9.4f %+12.4f %10.4f\n", core::to_string(r.method).c_str(), r.sensors,
                 r.mean, r.sem, r.paired_diff_vs_mi, r.paired_sem_vs_mi);
   }
-  for (const auto& path : core::write_scatter_outputs(o.out, result)) {
-    std::cout << "wrote    " << path.string() << "\n";
+  std::vector<std::filesystem::path> written;
+  try {
+    written = core::write_scatter_outputs(o.out, result);
+  } catch (const std::filesystem::filesystem_error& e) {  // the folder itself (a file, under /proc)
+    std::cerr << "covernet plan-scatter: --out " << o.out << ": cannot create it: " << e.code().message()
+              << "\n";
+    return kExitBadInput;
   }
+  for (const auto& path : written) std::cout << "wrote    " << path.string() << "\n";
   return kExitOk;
 }
 }  // namespace

@@ -178,3 +178,11 @@ TEST(HostileInputs, SimShowsTheProgressLineUnlessQuiet) {
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_THAT(quiet.err, Not(HasSubstr("steps/s")));
 }
+
+// Why #5: `--out` under /proc gave "filesystem error: ..." with exit 1.
+TEST(HostileInputs, PlanScatterOutWhereNoFolderCanBeIsBadInputNamingIt) {
+  const auto r = cli("plan-scatter --trials 2 --out /proc/covernet-test");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--out /proc/covernet-test: cannot create it"));
+  EXPECT_THAT(r.err, Not(HasSubstr("filesystem error")));
+}
