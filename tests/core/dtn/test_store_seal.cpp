@@ -23,7 +23,8 @@ using ::testing::HasSubstr;
 void append_reports(const fs::path& path, std::uint64_t first, std::uint64_t count) {
   core::ReportLog log(path);
   for (std::uint64_t s = first; s < first + count; ++s) {
-    ASSERT_TRUE(log.append({"sn0", s}, {{1.0 * s, 2.0, 0.0}, 0.5 * s}, 1.0 * s));
+    const double d = static_cast<double>(s);
+    ASSERT_TRUE(log.append({"sn0", s}, {{1.0 * d, 2.0, 0.0}, 0.5 * d}, 1.0 * d));
   }
 }
 
