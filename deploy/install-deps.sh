@@ -13,6 +13,8 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   iproute2 util-linux nftables systemd
   chromium chromium-driver
+  # clang and its libFuzzer/sanitizer runtimes: the fuzz targets in tests/fuzz
+  clang libclang-rt-14-dev
 )
 
 missing=()
