@@ -35,6 +35,7 @@ void DiscoveredNames::on_participant_discovery(eprosima::fastdds::dds::DomainPar
 void DiscoveredNames::add(const ParticipantKey& key, const std::string& name) {
   std::lock_guard lock(mutex_);
   const auto [it, inserted] = names_.emplace(key, name);
+  added_.notify_all();
   if (!inserted) {
     it->second = name;
     return;
@@ -56,8 +57,14 @@ void DiscoveredNames::remove(const ParticipantKey& key) {
 }
 
 bool DiscoveredNames::announced(const ParticipantKey& key, const std::string& name) const {
-  std::lock_guard lock(mutex_);
-  const auto it = names_.find(key);
+  std::unique_lock lock(mutex_);
+  auto it = names_.find(key);
+  if (it == names_.end() && !unreported_.contains(key)) {
+    if (!added_.wait_for(lock, kLateDiscovery, [&] { return names_.contains(key); })) {
+      unreported_.insert(key);
+    }
+    it = names_.find(key);
+  }
   return it != names_.end() && it->second == name;
 }
 
