@@ -1,6 +1,8 @@
 #include "dds/agent_liveliness.hpp"
 
+#include <map>
 #include <thread>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
@@ -111,6 +113,10 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   mutable std::condition_variable changed;
   std::map<std::string, std::string> agent_of;  // writer handle -> agent
   std::set<std::string> lost_handles;           // lost before their sample was read
+  // Writer handle -> the agent its beacon claimed, not confirmed yet: Fast DDS
+  // can hand over a beacon before it reports the participant that wrote it,
+  // so the claim is checked again when that writer's liveliness is lost.
+  std::map<std::string, std::pair<ParticipantKey, std::string>> unconfirmed;
   std::set<std::string> lost;
 
   void on_data_available(fdds::DataReader* r) override {
@@ -120,13 +126,14 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       // A beacon claiming another agent would let its writer's death
       // declare that agent lost.
-      if (!core->genuine(h.source(), writer_key(info.publication_handle))) {
-        spdlog::warn("clock: ignored a liveliness beacon claiming to be '{}' from another participant",
-                     h.source());
+      const ParticipantKey writer = writer_key(info.publication_handle);
+      const std::string key = handle_key(info.publication_handle);
+      if (!core->genuine(h.source(), writer)) {
+        std::lock_guard<std::mutex> lock(mutex);
+        unconfirmed[key] = {writer, h.source()};
         continue;
       }
       std::lock_guard<std::mutex> lock(mutex);
-      const std::string key = handle_key(info.publication_handle);
       agent_of[key] = h.source();
       if (lost_handles.erase(key)) mark_lost(h.source());
     }
@@ -137,11 +144,23 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex);
     const std::string key = handle_key(status.last_publication_handle);
     auto agent = agent_of.find(key);
-    if (agent == agent_of.end()) {
-      lost_handles.insert(key);
+    if (agent != agent_of.end()) {
+      mark_lost(agent->second);
       return;
     }
-    mark_lost(agent->second);
+    if (auto claim = unconfirmed.find(key); claim != unconfirmed.end()) {
+      const auto [writer, claimed] = claim->second;
+      unconfirmed.erase(claim);
+      if (core->genuine(claimed, writer)) {
+        mark_lost(claimed);
+      } else {
+        spdlog::warn(
+            "clock: ignored the loss of a liveliness beacon claiming to be '{}' from another participant",
+            claimed);
+      }
+      return;
+    }
+    lost_handles.insert(key);
   }
 
   void mark_lost(const std::string& agent) {

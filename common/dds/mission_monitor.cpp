@@ -39,7 +39,10 @@ void keep_genuine(std::vector<T>& samples, const std::vector<ParticipantKey>& wr
                   const SenderCheck& senders, ClaimedSender claimed) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (senders.genuine(claimed(samples[i]), writers[i])) samples[kept++] = std::move(samples[i]);
+    if (!senders.genuine(claimed(samples[i]), writers[i])) continue;
+    // Never a self-move: a generated type's move assignment empties its target.
+    if (kept != i) samples[kept] = std::move(samples[i]);
+    ++kept;
   }
   samples.resize(kept);
 }

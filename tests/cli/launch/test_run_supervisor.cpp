@@ -15,12 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-// A child whose first life exits with code 3 and whose later lives run until killed.
+// A child whose first life exits with code 4 (3 would say its store is damaged, which is never restarted) and
+// whose later lives run until killed.
 struct DiesOnce {
   DiesOnce() {
     fs::create_directories(dir);
     group.start("gn",
-                {"/bin/sh", "-c", "test -e \"$0\" && exec sleep 60; touch \"$0\"; exit 3", flag.string()},
+                {"/bin/sh", "-c", "test -e \"$0\" && exec sleep 60; touch \"$0\"; exit 4", flag.string()},
                 (dir / "gn.log").string());
   }
   ~DiesOnce() {
@@ -45,7 +46,7 @@ TEST(RunSupervisor, WithoutRestartsADeathStopsTheMissionNamingTheChild) {
   DiesOnce child;
   RunSupervisor supervisor(child.group, 0, 30s, 3, false);
   const std::string stop = child.check_until_death_handled(supervisor);
-  EXPECT_NE(stop.find("gn exited with code 3"), std::string::npos) << stop;
+  EXPECT_NE(stop.find("gn exited with code 4"), std::string::npos) << stop;
   EXPECT_FALSE(supervisor.restarted_any());
 }
 
