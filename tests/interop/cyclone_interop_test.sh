@@ -20,15 +20,19 @@ echo "== Cyclone DDS reads covernet/mscr_status of a lockstep run"
 CYCLONEDDS_URI="file://$config" "$reader" $domain > "$work/read.csv" 2> "$work/reader.err" &
 cyclone=$!
 wait_while_running $cyclone 30 "the Cyclone reader's start" count_in "reading covernet/mscr_status" "$work/reader.err" 1
+# The ground station keeps its status writer while it lingers, so a reader
+# whose discovery of it completes only after a short mission still gets the
+# final value (transient local); run == sim makes sim's last row the one due.
+"$bin/covernet" run "$scenario" --domain $domain --out "$work/run" --dashboard-linger 20 -q > /dev/null \
+  2> "$work/run.err" &
+launcher=$!
+last=$(tail -n 1 "$work/sim/mscr.csv")
+wait_while_running $cyclone 60 "the final MSCR row ($last) at the Cyclone reader" grep -Fqx -- "$last" "$work/read.csv"
 status=0
-"$bin/covernet" run "$scenario" --domain $domain --out "$work/run" -q > /dev/null 2> "$work/run.err" || status=$?
+wait $launcher || status=$?
 [[ $status -eq 0 ]] || { cat "$work/run.err"; fail "run exited $status"; }
 check_delivery "$work/run"
 cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run's mscr.csv differs from sim's"
-last=$(tail -n 1 "$work/run/mscr.csv")
-# Reliable delivery: the final value reaches the reader (the writer is gone by now;
-# what it sent is in flight or read already).
-wait_while_running $cyclone 30 "the final MSCR row ($last) at the Cyclone reader" grep -Fqx -- "$last" "$work/read.csv"
 kill -TERM $cyclone
 wait $cyclone || fail "the Cyclone reader exited $?: $(cat "$work/reader.err")"
 
