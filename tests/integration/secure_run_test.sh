@@ -101,7 +101,7 @@ capture_run() {
   shift
   "$bin/covernet" run "$scenario" --netns --out "$dir" -q "$@" > /dev/null 2> "$dir.err" &
   local launcher=$! switch
-  wait_while_running $launcher 60 "the switch namespace" bash -c "ip netns list | grep -q -- '-switch'"
+  wait_while_running $launcher 60 "the switch namespace" bash -c "ip netns list | grep -- '-switch' > /dev/null"
   switch=$(ip netns list | sed -n 's/^\(covernet-[0-9]*-switch\).*/\1/p')
   ip netns exec "$switch" python3 "$(dirname "${BASH_SOURCE[0]}")/rtps_capture.py" all "$needle" "$dir.count" \
     > "$dir.capture" &
