@@ -6,8 +6,6 @@
 // on the 98-point map and the 1,000-point grid.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <random>
 #include <vector>
 
 #include "ropeway/planner/kmeans_planner.hpp"
@@ -18,17 +16,7 @@ namespace {
 using namespace covernet::core;
 
 std::vector<Vec3> bench_points(std::size_t n) {
-  if (n == 98) return ropeway_grid_map();
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
-  const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
-  std::vector<Vec3> points;
-  for (std::size_t i = 0; points.size() < n; ++i) {
-    const double x = 4.0 * static_cast<double>(i % side) + jitter(rng);
-    const double y = 4.0 * static_cast<double>(i / side) + jitter(rng);
-    points.push_back({x, y, 10.5 * y / 32.0});
-  }
-  return points;
+  return n == 98 ? ropeway_grid_map() : ropeway_jittered_grid(n);
 }
 
 template <ProposedPlan (*Plan)(const std::vector<Vec3>&, const RopeParameters&, unsigned)>
