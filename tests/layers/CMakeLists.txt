@@ -39,10 +39,19 @@ layer_probe(kinds_see_each_kind covernet_kinds scatter/process/scatter_kind.hpp 
 # The key material is OpenSSL only: no Fast DDS header, no mission.
 layer_probe(security_cannot_see_dds covernet_security dds/topic_names.hpp FORBIDDEN)
 layer_probe(security_cannot_see_area covernet_security area/area_scenario.hpp FORBIDDEN)
-add_test(NAME layers_security_includes_no_fast_dds
-  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/common/security
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fast_dds.cmake)
-set_tests_properties(layers_security_includes_no_fast_dds PROPERTIES LABELS "layers")
+# Outside common/dds nothing includes Fast DDS: not the other layers, not the
+# thin mains, not the front door, not the tests (a test of what Fast DDS
+# accepts goes through dds::Participant, as the processes do).
+set(NO_FAST_DDS_DIRS "")
+foreach(dir core area ropeway scatter security kinds process web)
+  list(APPEND NO_FAST_DDS_DIRS ${PROJECT_SOURCE_DIR}/common/${dir})
+endforeach()
+foreach(dir agents gateway ground_station deploy tests)
+  list(APPEND NO_FAST_DDS_DIRS ${PROJECT_SOURCE_DIR}/${dir})
+endforeach()
+add_test(NAME layers_only_dds_includes_fast_dds
+  COMMAND ${CMAKE_COMMAND} "-DSOURCE=${NO_FAST_DDS_DIRS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fast_dds.cmake)
+set_tests_properties(layers_only_dds_includes_fast_dds PROPERTIES LABELS "layers")
 
 # Every #include "<folder>/..." in common/ names a folder its layer declares
 # (also catches header-only uses, and relative paths that would bypass the roots).

@@ -19,10 +19,11 @@ covernet_target_options(covernet_security_tests)
 set_target_properties(covernet_security_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(covernet_security_tests)
 
-# Fast DDS 2.9 itself takes init's folder: secure participants, granted and
-# refused endpoints. Starts participants, so it runs inside netns_run.sh.
+# Fast DDS 2.9 takes init's folder through covernet's DDS layer: secure
+# participants, granted and refused endpoints. Starts participants, so it
+# runs inside netns_run.sh.
 add_executable(covernet_security_fastdds_tests test_fastdds_acceptance.cpp)
-target_link_libraries(covernet_security_fastdds_tests PRIVATE covernet_security covernet_idl fastrtps GTest::gtest)
+target_link_libraries(covernet_security_fastdds_tests PRIVATE covernet_dds covernet_security GTest::gtest_main)
 covernet_target_options(covernet_security_fastdds_tests)
 set_target_properties(covernet_security_fastdds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME security_fastdds_acceptance
