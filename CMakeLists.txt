@@ -8,6 +8,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# RelWithDebInfo (the default) with line tables only, -g1 instead of CMake's
+# -g: backtraces keep function names, files and lines, and a build from
+# scratch compiles ~30 % faster (one file measured: 20.6 s -> 14.2 s). Debug
+# keeps the full debug information; other RelWithDebInfo flags given on the
+# command line are kept.
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo builds" FORCE)
+endif()
 
 option(COVERNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Off by default so that a user's build with another build type or compiler
