@@ -6,8 +6,8 @@
     192.0.2.10  the ground station machine's address, where fast-discovery-server listens.
   UDPv4 only, bound to that one interface, no multicast, discovery through the
   Discovery Server (server id 0, hence the prefix below), port 11811.
-  This is the same profile `covernet run --netns --discovery server` generates for
-  each namespace (see <run>/netns/*.xml). QoS stays in code (common/dds/qos.cpp).
+  This is the same profile `covernet run` generates for each namespace when it
+  runs with network namespaces and a Discovery Server (see <run>/netns/*.xml). QoS stays in code (common/dds/qos.cpp).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -71,7 +71,8 @@ echo "## $name with area.split $split ($sns SNs): the page open during the whole
 echo
 for mode in without with; do
   out=$work/big-$mode
-  flags=(--http 127.0.0.1:0)
+  # Lingering, the station still serves the end to a page that is slow to load.
+  flags=(--http 127.0.0.1:0 --dashboard-linger 10)
   [[ $mode == without ]] && flags=(--no-dashboard)
   t0=$(date +%s.%N)
   "$bin/covernet" run "$big" --out "$out" -q "${flags[@]}" > /dev/null 2> "$out.err" &

@@ -14,12 +14,6 @@ const runDir = process.argv[2];
 const sleep = ms => new Promise(r => setTimeout(r, ms));
 
 (async () => {
-  const addressFile = path.join(runDir, 'dashboard', 'address');
-  for (let i = 0; !fs.existsSync(addressFile) || !fs.readFileSync(addressFile, 'utf8').trim(); ++i) {
-    if (i > 6000) throw new Error('the ground station never wrote ' + addressFile);
-    await sleep(100);
-  }
-  const url = fs.readFileSync(addressFile, 'utf8').trim();
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'covernet-bench-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: '/usr/bin/chromium', headless: true, viewport: { width: 1280, height: 860 },
@@ -27,7 +21,14 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
   });
   try {
     const page = context.pages()[0] || await context.newPage();
-    await page.goto(url);
+    // The browser first, then the address: chromium's start on a loaded
+    // machine can take longer than a short mission's start-up.
+    const addressFile = path.join(runDir, 'dashboard', 'address');
+    for (let i = 0; !fs.existsSync(addressFile) || !fs.readFileSync(addressFile, 'utf8').trim(); ++i) {
+      if (i > 6000) throw new Error('the ground station never wrote ' + addressFile);
+      await sleep(50);
+    }
+    await page.goto(fs.readFileSync(addressFile, 'utf8').trim());
     // The end event, or the run folder's summary (the station closed before the page saw the end).
     const summary = path.join(runDir, 'summary.json');
     for (let gone = 0; ; await sleep(200)) {

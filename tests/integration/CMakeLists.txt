@@ -177,6 +177,13 @@ add_test(NAME deploy_several_hosts
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.sh ${CMAKE_BINARY_DIR}/bin
           ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml)
 set_tests_properties(deploy_several_hosts PROPERTIES LABELS "dds;integration;netns" TIMEOUT 180 RUN_SERIAL TRUE)
+# The same drill as docs/security.md deploys a secure mission: exported
+# bundles per machine, initial peers instead of the Discovery Server, the
+# clock's `run --no-spawn --secure`.
+add_test(NAME deploy_several_hosts_secure
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/several_hosts_test.sh ${CMAKE_BINARY_DIR}/bin
+          ${PROJECT_SOURCE_DIR} ${AREA_SCENARIOS}/small-bfs-mobile.yaml --secure)
+set_tests_properties(deploy_several_hosts_secure PROPERTIES LABELS "dds;integration;netns;security" TIMEOUT 180 RUN_SERIAL TRUE)
 
 # The multi-host drill (docs/deploy.md "Host plans"): `covernet run --netns
 # --hosts` places the processes on four namespace "machines" of a host plan,

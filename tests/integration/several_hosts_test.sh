@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: several_hosts_test.sh BIN_DIR SOURCE_DIR SCENARIO
+# Usage: several_hosts_test.sh BIN_DIR SOURCE_DIR SCENARIO [--secure]
 # Must run inside netns_run.sh as root. A drill of docs/deploy.md "Several
 # machines", step by step, with one network namespace standing in for each
 # machine (joined by a bridge, addresses from the doc's examples):
@@ -14,8 +14,15 @@
 #     ExecStart (what Restart=on-failure does), and resumes from its store;
 #   - the mission gives sim's timeline, delivers every report once, uses the
 #     UDP ports the doc lists and no shared memory.
+# With --secure, docs/security.md's deployment: `covernet security init`, one
+# `security export --id` bundle per machine (checked there with `security
+# check`), COVERNET_SECURITY_DIR in each env file, discovery by initial peers
+# (deploy/fastdds/covernet-lan-peers.xml) and no Discovery Server, and the
+# clock's `covernet run --no-spawn --secure`.
 set -euo pipefail
 bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd); scenario=$(cd "$(dirname "$3")" && pwd)/$(basename "$3")
+secure=${4:-}
+[[ -z $secure || $secure == --secure ]] || { echo "unknown option $secure" >&2; exit 2; }
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 PATH="$PATH:/usr/sbin:/sbin"
 units=$src/deploy/systemd
@@ -74,16 +81,46 @@ for i in "${!hosts[@]}"; do
   ip -n "m-$h" link set lo up
 done
 
+# The peers profile's example list, replaced by one locator per machine.
+peers_profile() {  # HOST
+  local peers="" h
+  for h in "${hosts[@]}"; do peers+="            <locator><udpv4><address>$(address_of "$h")</address></udpv4></locator>\n"; done
+  sed -e '/^ *<initialPeersList>/,/^ *<\/initialPeersList>/{/<locator>/d}' \
+      -e "s|^\( *\)<initialPeersList>|\1<initialPeersList>\n${peers%\\n}|" \
+      -e "s/192\.0\.2\.21/$(address_of "$1")/g" "$src/deploy/fastdds/covernet-lan-peers.xml"
+}
+
+if [[ -n $secure ]]; then
+  echo "== key material: init once, one exported bundle per machine (docs/security.md)"
+  "$bin/covernet" security init "$work/keys" --scenario "$etc/mission.yaml" > /dev/null
+  for h in "${hosts[@]}"; do
+    ids=(--id "$h"); [[ $h == ground_station ]] && ids+=(--id clock)
+    mkdir -p "$etc/$h"
+    "$bin/covernet" security export "$work/keys" "$etc/$h/security" "${ids[@]}" > /dev/null
+    "$bin/covernet" security check "$etc/$h/security" "${ids[@]}" > /dev/null ||
+      fail "$h: security check refused its exported bundle"
+    [[ ! -e $etc/$h/security/ca/identity_ca.key ]] || fail "$h: an exported bundle holds a CA key"
+  done
+fi
+
 echo "== profiles and env files, as docs/deploy.md steps 2-3 say"
 for h in "${hosts[@]}"; do
   mkdir -p "$etc/$h"
-  sed -e "s/192\.0\.2\.21/$(address_of "$h")/g; s/192\.0\.2\.10/$gs_address/g" \
-    "$src/deploy/fastdds/covernet-lan-client.xml" > "$etc/$h/fastdds.xml"
+  if [[ -n $secure ]]; then
+    peers_profile "$h" > "$etc/$h/fastdds.xml"
+    [[ $(grep -c "<address>" "$etc/$h/fastdds.xml") -eq $((3 + ${#hosts[@]})) ]] || fail "$h: peers profile wrong"
+  else
+    sed -e "s/192\.0\.2\.21/$(address_of "$h")/g; s/192\.0\.2\.10/$gs_address/g" \
+      "$src/deploy/fastdds/covernet-lan-client.xml" > "$etc/$h/fastdds.xml"
+  fi
   [[ $(grep -c "$(address_of "$h")" "$etc/$h/fastdds.xml") -ge 3 ]] || fail "$h: own address not in 3 places"
   # Clock keys: where the clock writes them (one file system stands for copying
   # each <id>.key to its machine, docs/security.md).
   sed -e "s|/etc/covernet/fastdds.xml|$etc/$h/fastdds.xml|; s|/etc/covernet/clock-keys|$var/run/clock-keys|" \
+      -e "s|^#COVERNET_SECURITY_DIR=.*|${secure:+COVERNET_SECURITY_DIR=$etc/$h/security}|" \
     "$units/covernet.env.example" > "$etc/$h/covernet.env"
+  [[ -z $secure ]] || grep -q "^COVERNET_SECURITY_DIR=$etc/$h/security$" "$etc/$h/covernet.env" ||
+    fail "$h: env file names no security folder"
 done
 sed -e "s/192\.0\.2\.10/$gs_address/g" "$src/deploy/fastdds/covernet-lan-server.xml" > "$etc/discovery-server.xml"
 domain=$(sed -n 's/^COVERNET_DOMAIN=//p' "$etc/ground_station/covernet.env")
@@ -98,9 +135,12 @@ echo "== sim (the reference)"
 
 echo "== Discovery Server, agents and ground station from the units' ExecStart (steps 3-4)"
 mkdir -p "$work/logs"
-server_cmd=$(exec_start "$units/covernet-discovery-server.service" "")
-on ground_station sh -c "$server_cmd" > "$work/logs/discovery-server.log" 2>&1 &
-pids=($!)
+pids=()
+if [[ -z $secure ]]; then
+  server_cmd=$(exec_start "$units/covernet-discovery-server.service" "")
+  on ground_station sh -c "$server_cmd" > "$work/logs/discovery-server.log" 2>&1 &
+  pids+=($!)
+fi
 for h in "${hosts[@]}"; do
   if [[ $h == ground_station ]]; then
     cmd=$(exec_start "$units/covernet-ground-station.service" "$h"); mkdir -p "$var/run"
@@ -114,7 +154,7 @@ done
 echo "== the clock on the ground station's machine (step 5)"
 status=0
 on ground_station "$bin/covernet" run "$etc/mission.yaml" --no-spawn --out "$var/run" -q \
-  > /dev/null 2> "$work/clock.err" &
+  ${secure:+--secure "$etc/ground_station/security"} > /dev/null 2> "$work/clock.err" &
 clock=$!
 ports_ok=""
 for _ in $(seq 300); do  # while it runs (up to 30 s): the ports of docs/deploy.md step 1
@@ -145,7 +185,10 @@ if [[ $status -ne 0 ]]; then
 fi
 [[ -n $ports_ok ]] || fail "sn0 did not listen on UDP $((7400 + 250 * domain + 10))/$((7400 + 250 * domain + 11)) (domain $domain): $ports"
 echo "  sn0 listens on UDP ports: $ports_ok(domain $domain)"
-grep -q . "$work/logs/discovery-server.log" || fail "the Discovery Server wrote nothing"
+[[ -n $secure ]] || grep -q . "$work/logs/discovery-server.log" || fail "the Discovery Server wrote nothing"
+# The clock joined with --secure, and a plain participant authenticates with no
+# one: a mission that ran means every machine joined with its bundle.
+[[ -z $secure ]] || echo "  every machine joined with its exported bundle, no Discovery Server"
 [[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "shared memory was used: $(ls /dev/shm)"
 [[ $killed_at -lt $(wc -l < "$work/sim/mscr.csv") ]] || fail "the mission ended before gn0 was killed"
 grep -q "holds [1-9][0-9]* bundles\|resum" "$work/logs/gn0-restarted.log" ||
@@ -153,5 +196,5 @@ grep -q "holds [1-9][0-9]* bundles\|resum" "$work/logs/gn0-restarted.log" ||
 echo "  gn0 killed at mscr.csv row $killed_at and restarted: $(grep -m1 "holds" "$work/logs/gn0-restarted.log" | sed 's/.*gn0: //')"
 check_delivery "$var/run"
 cmp "$work/sim/mscr.csv" "$var/run/mscr.csv" || fail "timeline differs from sim"
-echo "  mscr.csv identical to sim, across 7 machines over UDP"
+echo "  mscr.csv identical to sim, across 7 machines over UDP${secure:+, DDS Security on}"
 echo "PASS"
