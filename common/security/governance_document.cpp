@@ -2,25 +2,47 @@
 
 #include <sstream>
 
+#include "security/security_error.hpp"
 #include "security/xml_text.hpp"
 
 namespace covernet::security {
 
-Governance covernet_governance(const DomainRange& domains) {
+ProtectionProfile protection_profile_named(const std::string& name) {
+  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::sign, ProtectionProfile::payload}) {
+    if (to_string(p) == name) return p;
+  }
+  throw SecurityError("protection profile '" + name + "' is not one of encrypt, sign, payload");
+}
+
+std::string to_string(ProtectionProfile profile) {
+  switch (profile) {
+    case ProtectionProfile::encrypt:
+      return "encrypt";
+    case ProtectionProfile::sign:
+      return "sign";
+    case ProtectionProfile::payload:
+      return "payload";
+  }
+  return "encrypt";
+}
+
+Governance covernet_governance(const DomainRange& domains, ProtectionProfile profile) {
+  const ProtectionKind all = profile == ProtectionProfile::sign ? ProtectionKind::sign : ProtectionKind::encrypt;
+  const ProtectionKind messages = profile == ProtectionProfile::payload ? ProtectionKind::none : all;
   Governance g;
   g.domains = domains;
   g.allow_unauthenticated_participants = false;
   g.enable_join_access_control = true;
-  g.discovery_protection_kind = ProtectionKind::encrypt;
-  g.liveliness_protection_kind = ProtectionKind::encrypt;
-  g.rtps_protection_kind = ProtectionKind::encrypt;
+  g.discovery_protection_kind = all;
+  g.liveliness_protection_kind = all;
+  g.rtps_protection_kind = messages;
   g.covernet_topics.topic_expression = "covernet/*";
   g.covernet_topics.enable_discovery_protection = true;
   g.covernet_topics.enable_liveliness_protection = true;
   g.covernet_topics.enable_read_access_control = true;
   g.covernet_topics.enable_write_access_control = true;
-  g.covernet_topics.metadata_protection_kind = ProtectionKind::encrypt;
-  g.covernet_topics.data_protection_kind = ProtectionKind::encrypt;
+  g.covernet_topics.metadata_protection_kind = messages;
+  g.covernet_topics.data_protection_kind = all;
   return g;
 }
 

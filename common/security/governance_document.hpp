@@ -31,10 +31,24 @@ struct Governance {
   TopicRule covernet_topics;  // the rule for every covernet topic
 };
 
-// Only authenticated participants join; discovery, liveliness, RTPS messages
-// and every covernet topic's metadata and data are encrypted; reading and
-// writing a topic needs a permissions grant.
-Governance covernet_governance(const DomainRange& domains);
+// What a deployment's governance protects beyond authentication and access
+// control (which every profile keeps): `encrypt` (the default) encrypts
+// RTPS messages, discovery, liveliness and every topic's metadata and data;
+// `sign` signs all of them (authentic, tamper-evident, readable by anyone on
+// the wire); `payload` encrypts discovery, liveliness and the data of every
+// sample but leaves RTPS messages and submessage metadata (heartbeats,
+// acknacks, gaps) unprotected, which a rogue on the wire can then forge.
+enum class ProtectionProfile { encrypt, sign, payload };
+
+// The profile named `name` ("encrypt", "sign", "payload"); throws
+// SecurityError naming the value and the choices otherwise.
+ProtectionProfile protection_profile_named(const std::string& name);
+std::string to_string(ProtectionProfile profile);
+
+// Only authenticated participants join; reading and writing a topic needs a
+// permissions grant; what is encrypted or signed is `profile`'s.
+Governance covernet_governance(const DomainRange& domains,
+                               ProtectionProfile profile = ProtectionProfile::encrypt);
 
 std::string governance_xml(const Governance& governance);
 

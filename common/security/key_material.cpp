@@ -122,7 +122,7 @@ WrittenKeyMaterial write_folder(const fs::path& root, const KeyMaterialRequest& 
       create_certificate_authority("covernet permissions CA", CertificateRole::permissions_ca, validity);
   write_authority(w, permissions_ca, layout::permissions_ca_certificate(root),
                   layout::permissions_ca_key(root));
-  const std::string governance = governance_xml(covernet_governance(r.domains));
+  const std::string governance = governance_xml(covernet_governance(r.domains, r.protection));
   w.file(layout::governance_xml(root), governance, FileAccess::world_readable);
   w.file(layout::governance_signed(root), sign_document(governance, permissions_ca),
          FileAccess::world_readable);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "security/domain_range.hpp"
+#include "security/governance_document.hpp"
 #include "security/permissions_document.hpp"
 #include "security/security_error.hpp"
 #include "security/validity.hpp"
@@ -36,6 +37,7 @@ struct KeyMaterialRequest {
   int days = 30;
   std::time_t now = 0;
   std::vector<KeyMaterialProcess> processes;
+  ProtectionProfile protection = ProtectionProfile::encrypt;  // what the governance protects how
 };
 
 struct WrittenKeyMaterial {

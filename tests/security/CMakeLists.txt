@@ -7,6 +7,7 @@ if(NOT COVERNET_OPENSSL_PROGRAM)
 endif()
 add_executable(covernet_security_tests
   test_domain_range.cpp
+  test_governance_document.cpp
   test_key_material.cpp
   test_new_file.cpp
   test_permissions_document.cpp

@@ -42,9 +42,12 @@ class KeyMaterialTest : public ::testing::Test {
     std::filesystem::remove_all(scratch_, ec);
   }
   // A fresh folder <scratch>/<name> from three_process_request().
-  std::filesystem::path init(const std::string& name = "keys") {
+  std::filesystem::path init(const std::string& name = "keys",
+                             ProtectionProfile protection = ProtectionProfile::encrypt) {
     const std::filesystem::path dir = scratch_ / name;
-    write_key_material(dir, three_process_request());
+    KeyMaterialRequest request = three_process_request();
+    request.protection = protection;
+    write_key_material(dir, request);
     return dir;
   }
   std::filesystem::path scratch_;

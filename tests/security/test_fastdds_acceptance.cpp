@@ -71,6 +71,23 @@ TEST_F(KeyMaterialTest, ParticipantsOfOneFolderAuthenticateAndTalkWhereGranted) 
   EXPECT_EQ(first_sample(done), "sn0-step-report");
 }
 
+// Fast DDS takes the governance of every protection profile, and its
+// participants still authenticate and talk.
+TEST_F(KeyMaterialTest, EveryProtectionProfileAuthenticatesAndTalks) {
+  for (ProtectionProfile profile : {ProtectionProfile::sign, ProtectionProfile::payload}) {
+    const fs::path dir = init(to_string(profile), profile);
+    dds::Participant clock = secure_participant(dir, "clock");
+    dds::Participant sn0 = secure_participant(dir, "sn0");
+    HeaderReader done(clock, "covernet/step_done", dds::reliable_stream());
+    HeaderWriter report(sn0, "covernet/step_done", dds::reliable_stream());
+    ASSERT_TRUE(report.wait_for_matched(1, 30s)) << to_string(profile);
+    msg::Header h;
+    h.source("report-" + to_string(profile));
+    report.write(h);
+    EXPECT_EQ(first_sample(done), "report-" + to_string(profile));
+  }
+}
+
 TEST_F(KeyMaterialTest, FastDdsRefusesEndpointsOutsideAGrant) {
   const fs::path dir = init();
   dds::Participant sn0 = secure_participant(dir, "sn0");

@@ -29,6 +29,7 @@ struct SecurityInitOptions {
   std::string scenario;
   int days = 30;
   std::string domain_range = "0-" + std::to_string(security::kHighestDomainId);
+  std::string protection = "encrypt";
 };
 
 struct SecurityCheckOptions {
@@ -85,11 +86,13 @@ int run_security_init(const SecurityInitOptions& o) {
   if (!processes) return kExitBadInput;
   request.days = o.days;
   request.now = std::time(nullptr);
+  request.protection = security::protection_profile_named(o.protection);
   for (const process::MissionProcess& p : *processes) {
     request.processes.push_back({p.id, p.role, {p.topics.publish, p.topics.subscribe}});
   }
   try {
     print_written(o.dir, security::write_key_material(o.dir, request));
+    std::cout << "governance: protection " << to_string(request.protection) << " (docs/security.md)\n";
   } catch (const security::KeyMaterialInputError& e) {
     std::cerr << command << e.what() << "\n";
     return kExitBadInput;
@@ -170,6 +173,11 @@ void register_security_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, security::kMaxValidityDays));
   init->add_option("--domain-range", init_options->domain_range,
                    "DDS domain ids the governance and grants cover, A-B (default 0-232)");
+  init->add_option("--protection", init_options->protection,
+                   "What the governance protects: encrypt (default: everything encrypted), sign "
+                   "(everything signed, nothing secret), payload (samples' data, discovery and "
+                   "liveliness encrypted; RTPS messages and heartbeats/acknacks unprotected)")
+      ->check(CLI::IsMember({"encrypt", "sign", "payload"}));
   init->callback([init_options, &exit_code] { exit_code = run_security_init(*init_options); });
 
   auto check_options = std::make_shared<SecurityCheckOptions>();
