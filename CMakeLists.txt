@@ -1,4 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo (the default build type) with line tables only, -g1 instead
+# of CMake's -g: backtraces keep function names, files and lines, and a build
+# from scratch compiles ~30 % faster (one file measured: 20.6 s -> 14.2 s).
+# Set before project(), so a -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=... of the user's
+# wins; Debug keeps the full debug information.
+if(NOT DEFINED CACHE{CMAKE_CXX_FLAGS_RELWITHDEBINFO})
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo builds")
+endif()
 project(covernet VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -7,14 +15,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
-endif()
-# RelWithDebInfo (the default) with line tables only, -g1 instead of CMake's
-# -g: backtraces keep function names, files and lines, and a build from
-# scratch compiles ~30 % faster (one file measured: 20.6 s -> 14.2 s). Debug
-# keeps the full debug information; other RelWithDebInfo flags given on the
-# command line are kept.
-if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
-  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo builds" FORCE)
 endif()
 
 option(COVERNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
