@@ -8,18 +8,16 @@
 namespace covernet::security {
 
 ProtectionProfile protection_profile_named(const std::string& name) {
-  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::sign, ProtectionProfile::payload}) {
+  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::payload}) {
     if (to_string(p) == name) return p;
   }
-  throw SecurityError("protection profile '" + name + "' is not one of encrypt, sign, payload");
+  throw SecurityError("protection profile '" + name + "' is not one of encrypt, payload");
 }
 
 std::string to_string(ProtectionProfile profile) {
   switch (profile) {
     case ProtectionProfile::encrypt:
       return "encrypt";
-    case ProtectionProfile::sign:
-      return "sign";
     case ProtectionProfile::payload:
       return "payload";
   }
@@ -27,7 +25,7 @@ std::string to_string(ProtectionProfile profile) {
 }
 
 Governance covernet_governance(const DomainRange& domains, ProtectionProfile profile) {
-  const ProtectionKind all = profile == ProtectionProfile::sign ? ProtectionKind::sign : ProtectionKind::encrypt;
+  const ProtectionKind all = ProtectionKind::encrypt;
   const ProtectionKind messages = profile == ProtectionProfile::payload ? ProtectionKind::none : all;
   Governance g;
   g.domains = domains;

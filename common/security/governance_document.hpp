@@ -34,13 +34,13 @@ struct Governance {
 // What a deployment's governance protects beyond authentication and access
 // control (which every profile keeps): `encrypt` (the default) encrypts
 // RTPS messages, discovery, liveliness and every topic's metadata and data;
-// `sign` signs all of them (authentic, tamper-evident, readable by anyone on
-// the wire); `payload` encrypts discovery, liveliness and the data of every
-// sample but leaves RTPS messages and submessage metadata (heartbeats,
-// acknacks, gaps) unprotected, which a rogue on the wire can then forge.
-enum class ProtectionProfile { encrypt, sign, payload };
+// `payload` encrypts discovery, liveliness and the data of every sample but
+// leaves RTPS messages and submessage metadata (heartbeats, acknacks, gaps)
+// unprotected, which a rogue on the wire can then forge. (SIGN everywhere
+// was tried: Fast DDS 2.9 fails to decode the signed payloads of a mission.)
+enum class ProtectionProfile { encrypt, payload };
 
-// The profile named `name` ("encrypt", "sign", "payload"); throws
+// The profile named `name` ("encrypt", "payload"); throws
 // SecurityError naming the value and the choices otherwise.
 ProtectionProfile protection_profile_named(const std::string& name);
 std::string to_string(ProtectionProfile profile);

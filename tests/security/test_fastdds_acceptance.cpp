@@ -74,7 +74,7 @@ TEST_F(KeyMaterialTest, ParticipantsOfOneFolderAuthenticateAndTalkWhereGranted) 
 // Fast DDS takes the governance of every protection profile, and its
 // participants still authenticate and talk.
 TEST_F(KeyMaterialTest, EveryProtectionProfileAuthenticatesAndTalks) {
-  for (ProtectionProfile profile : {ProtectionProfile::sign, ProtectionProfile::payload}) {
+  for (ProtectionProfile profile : {ProtectionProfile::encrypt, ProtectionProfile::payload}) {
     const fs::path dir = init(to_string(profile), profile);
     dds::Participant clock = secure_participant(dir, "clock");
     dds::Participant sn0 = secure_participant(dir, "sn0");

@@ -34,14 +34,12 @@ TEST(Governance, EncryptProfileEncryptsEverything) {
       << "encrypt is the default";
 }
 
-TEST(Governance, SignProfileSignsEverything) { expect_kinds(xml_of(ProtectionProfile::sign), "SIGN", "SIGN"); }
-
 TEST(Governance, PayloadProfileLeavesMessagesAndMetadataUnprotected) {
   expect_kinds(xml_of(ProtectionProfile::payload), "ENCRYPT", "NONE");
 }
 
 TEST(Governance, EveryProfileKeepsAuthenticationAndAccessControl) {
-  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::sign, ProtectionProfile::payload}) {
+  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::payload}) {
     const std::string xml = xml_of(p);
     EXPECT_THAT(xml, HasSubstr(element("allow_unauthenticated_participants", "false"))) << to_string(p);
     EXPECT_THAT(xml, HasSubstr(element("enable_join_access_control", "true"))) << to_string(p);
@@ -51,7 +49,7 @@ TEST(Governance, EveryProfileKeepsAuthenticationAndAccessControl) {
 }
 
 TEST(Governance, ProfilesAreNamedAndUnknownNamesRefused) {
-  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::sign, ProtectionProfile::payload}) {
+  for (ProtectionProfile p : {ProtectionProfile::encrypt, ProtectionProfile::payload}) {
     EXPECT_EQ(protection_profile_named(to_string(p)), p);
   }
   try {
@@ -59,7 +57,7 @@ TEST(Governance, ProfilesAreNamedAndUnknownNamesRefused) {
     ADD_FAILURE() << "an unknown profile was accepted";
   } catch (const SecurityError& e) {
     EXPECT_THAT(e.what(), HasSubstr("'ENCRYPT'"));
-    EXPECT_THAT(e.what(), HasSubstr("encrypt, sign, payload"));
+    EXPECT_THAT(e.what(), HasSubstr("encrypt, payload"));
   }
 }
 

@@ -174,10 +174,10 @@ void register_security_command(CLI::App& app, int& exit_code) {
   init->add_option("--domain-range", init_options->domain_range,
                    "DDS domain ids the governance and grants cover, A-B (default 0-232)");
   init->add_option("--protection", init_options->protection,
-                   "What the governance protects: encrypt (default: everything encrypted), sign "
-                   "(everything signed, nothing secret), payload (samples' data, discovery and "
-                   "liveliness encrypted; RTPS messages and heartbeats/acknacks unprotected)")
-      ->check(CLI::IsMember({"encrypt", "sign", "payload"}));
+                   "What the governance protects: encrypt (default: everything encrypted), payload "
+                   "(samples' data, discovery and liveliness encrypted; RTPS messages and "
+                   "heartbeats/acknacks unprotected)")
+      ->check(CLI::IsMember({"encrypt", "payload"}));
   init->callback([init_options, &exit_code] { exit_code = run_security_init(*init_options); });
 
   auto check_options = std::make_shared<SecurityCheckOptions>();

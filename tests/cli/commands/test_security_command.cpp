@@ -128,21 +128,21 @@ TEST(SecurityCommand, DaysOutsideOneToTenYearsAreBadInput) {
 }
 
 TEST(SecurityCommand, ProtectionProfileGoesIntoTheGovernanceAndIsPrinted) {
-  const fs::path dir = scratch() / "sign";
+  const fs::path dir = scratch() / "payload";
   fs::remove_all(dir);
-  const auto r = run_cli("security init " + q(dir) + " --scenario " + q(kScenario) + " --protection sign");
+  const auto r = run_cli("security init " + q(dir) + " --scenario " + q(kScenario) + " --protection payload");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("governance: protection sign"));
+  EXPECT_THAT(r.out, HasSubstr("governance: protection payload"));
   std::ifstream governance(dir / "governance.xml");
   std::string text((std::istreambuf_iterator<char>(governance)), std::istreambuf_iterator<char>());
-  EXPECT_THAT(text, HasSubstr("<rtps_protection_kind>SIGN</rtps_protection_kind>"));
-  EXPECT_THAT(text, HasSubstr("<data_protection_kind>SIGN</data_protection_kind>"));
+  EXPECT_THAT(text, HasSubstr("<rtps_protection_kind>NONE</rtps_protection_kind>"));
+  EXPECT_THAT(text, HasSubstr("<data_protection_kind>ENCRYPT</data_protection_kind>"));
   EXPECT_EQ(run_cli("security check " + q(dir)).exit_code, 0);
 }
 
 TEST(SecurityCommand, AnUnknownProtectionProfileIsBadInput) {
   const auto r = run_cli("security init " + q(scratch() / "bogus") + " --scenario " + q(kScenario) +
-                         " --protection none");
+                         " --protection sign");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--protection"));
   EXPECT_FALSE(fs::exists(scratch() / "bogus"));
