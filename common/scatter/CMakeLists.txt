@@ -6,6 +6,7 @@ covernet_layer(NAME covernet_scatter DIR scatter
     scatter_map.cpp
     scatter_mission.cpp
     scatter_planner_agent.cpp
+    replan_latency.cpp
     scatter_run_output.cpp
     scatter_scenario.cpp
     scatter_simulation.cpp

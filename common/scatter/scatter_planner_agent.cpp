@@ -1,9 +1,11 @@
 #include "scatter/scatter_planner_agent.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <utility>
 
 #include "core/step/agent_state_json.hpp"
+#include "scatter/replan_latency.hpp"
 #include "scatter/scatter_drone_agent.hpp"
 
 namespace covernet::core {
@@ -53,7 +55,9 @@ void ScatterPlannerAgent::command_waiting_drones(double t) {
     if (!waiting_.contains(drone) || assigned_.contains(drone)) continue;
     std::set<std::size_t> pending;
     for (const auto& [other, a] : assigned_) pending.insert(a.target);
+    const auto started = std::chrono::steady_clock::now();
     const std::size_t target = chooser_.next(gp_, drone_index_.at(drone), next_sensor_, pending);
+    replan_ms_.push_back(elapsed_ms(started));
     const ScatterPoint& p = config_.candidates[target];
     outbox_.send(drone, t, ScatterCommand{next_sensor_, target, Vec3{p.x(), p.y(), 0.0}});
     assigned_[drone] = Assignment{next_sensor_, target};

@@ -50,6 +50,9 @@ class ScatterPlannerAgent : public Agent {
   // Drops recorded since the last call (the process appends them to scatter_run.csv).
   std::vector<ScatterDrop> take_new_drops();
   bool complete() const { return drops_.size() == static_cast<std::size_t>(config_.sensors); }
+  // Wall time of each target choice since this agent started, in ms (not
+  // part of its saved state: a restarted station measures afresh).
+  const std::vector<double>& replan_ms() const { return replan_ms_; }
 
  private:
   struct Assignment {
@@ -72,6 +75,7 @@ class ScatterPlannerAgent : public Agent {
   std::uint64_t next_sensor_ = 0;
   std::vector<ScatterDrop> drops_;
   std::size_t new_drops_from_ = 0;
+  std::vector<double> replan_ms_;
   std::uint64_t rejected_ = 0;
   std::optional<std::uint64_t> resumed_after_;
 };

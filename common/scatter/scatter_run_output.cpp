@@ -24,11 +24,23 @@ std::vector<ScatterDrop> station_drops(const std::string& out) {
     throw StationOutputError(std::string("cannot read the ground station's drops: ") + e.what());
   }
 }
+
+// The station's re-plan latencies; none if it made no re-plan in its last life.
+ReplanLatency station_replan_latency(const std::string& out) {
+  const std::filesystem::path file = std::filesystem::path(out) / kReplanLatencyFile;
+  if (!std::filesystem::exists(file)) return {};
+  try {
+    return summarize_replan_latency(replan_samples_from_json(read_text_file(file)));
+  } catch (const std::exception& e) {
+    throw StationOutputError(std::string("cannot read the ground station's re-plan latencies: ") + e.what());
+  }
+}
 }  // namespace
 
 void finish_scatter_run(const ScatterScenario& scenario, const std::string& out, const RunEnd& end) {
   const std::vector<ScatterDrop> drops = station_drops(out);
   ScatterSummary summary = summarize_scatter(scenario, end.agents, drops);
+  summary.replan = station_replan_latency(out);
   stamp_run_end(summary, end);
   write_scatter_run_folder(out, scenario, summary, drops, /*write_csv=*/false);
   print_scatter_summary(std::cout, summary, drops, out);

@@ -18,8 +18,10 @@ ScatterSimulationResult simulate_scatter(const ScatterScenario& scenario, const 
 
   ScatterSimulationResult result;
   result.run = agents.run(scenario.dt, scenario.limit_step());
-  result.drops = dynamic_cast<const ScatterPlannerAgent&>(agents.agent(kGroundStationId)).drops();
+  const auto& planner = dynamic_cast<const ScatterPlannerAgent&>(agents.agent(kGroundStationId));
+  result.drops = planner.drops();
   result.summary = summarize_scatter(scenario, result.run.counters, result.drops);
+  result.summary.replan = summarize_replan_latency(planner.replan_ms());
   stamp_run_end(result.summary, simulated_run_end(result.run, scenario.dt, wall_start));
   return result;
 }

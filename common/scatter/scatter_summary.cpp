@@ -40,6 +40,7 @@ nlohmann::json to_json(const ScatterSummary& s) {
                    {"cumulative_delta", s.cumulative_delta},
                    {"agents", agents}};
   add_run_end_json(j, s);
+  add_replan_latency_json(j, s.replan);
   return j;
 }
 

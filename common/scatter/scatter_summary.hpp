@@ -16,6 +16,7 @@
 #include "core/mission/run_end.hpp"
 #include "core/step/agent.hpp"
 #include "scatter/planner/scatter_drop.hpp"
+#include "scatter/replan_latency.hpp"
 #include "scatter/scatter_scenario.hpp"
 
 namespace covernet::core {
@@ -31,6 +32,7 @@ struct ScatterSummary : RunEndFields {
   std::uint64_t rejected = 0;
   double cumulative_delta = 0.0;
   std::map<std::string, AgentCounters> agents;
+  ReplanLatency replan;  // the ground station's target choices (wall time)
 };
 
 ScatterSummary summarize_scatter(const ScatterScenario& scenario,

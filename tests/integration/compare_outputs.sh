@@ -41,7 +41,7 @@ produce() {
 # Drops the wall-clock figures and names the run folder alike, the only things
 # that differ between two runs of one binary into two folders.
 without_wall_time() {
-  grep -v -E '"wall_s"|^wall ' "$1" | sed -E -e "s#$work/(reference|candidate)#RUN#g" \
+  grep -v -E '"wall_s"|"replan_[a-z0-9_]+"|^wall ' "$1" | sed -E -e "s#$work/(reference|candidate)#RUN#g" \
     -e 's/wall [0-9.]+ s/wall X s/' || true
 }
 

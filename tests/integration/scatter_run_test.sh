@@ -6,7 +6,8 @@
 # For each scatter scenario, `covernet run` (lockstep, one process per drone
 # plus the ground station) must record every drop and write the same
 # scatter_run.csv and summary.json as `covernet sim`, byte for byte, except the
-# three lines that describe the execution itself (mode, processes, wall_s).
+# lines that describe the execution itself (mode, processes, wall_s and the
+# ground station's re-plan wall times, replan_*).
 # A scenario with kill faults must also have each target killed, restarted and
 # resumed from its store.
 # The run has its dashboard on (the default): results unchanged, and its
@@ -17,7 +18,7 @@ run_flags=()
 if [[ ${1:-} == --netns ]]; then run_flags=(--netns); shift; fi
 bin=$1; shift
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-execution_lines='^  "(mode|processes|wall_s)": '
+execution_lines='^  "(mode|processes|wall_s|replan_[a-z0-9_]+)": '
 
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
@@ -35,6 +36,11 @@ for scenario in "$@"; do
   [[ "$(field "$work/$name-run" drops_recorded)" == "$sensors" ]] || fail "$name: not every drop recorded"
   [[ "$(field "$work/$name-run" drops_made)" == "$sensors" ]] || fail "$name: drones made $(field "$work/$name-run" drops_made) drops"
   [[ "$(field "$work/$name-run" mode)" == '"lockstep"' ]] || fail "$name: mode not recorded"
+  # The station's re-plans reach summary.json: at least one (a restarted
+  # station counts its own), each a positive, finite wall time.
+  awk -v n="$(field "$work/$name-run" replan_plans)" -v m="$(field "$work/$name-run" replan_max_ms)" \
+    -v s="$sensors" 'BEGIN { exit !(n >= 1 && n <= s && m > 0 && m < 1e9) }' ||
+    fail "$name: re-plan latency missing or implausible in summary.json"
   [[ $(($(wc -l < "$work/$name-run/scatter_run.csv") - 1)) -eq "$sensors" ]] || fail "$name: scatter_run.csv rows"
   cmp "$work/$name-sim/scatter_run.csv" "$work/$name-run/scatter_run.csv" || fail "$name: run and sim drops differ"
   cmp <(grep -Ev "$execution_lines" "$work/$name-sim/summary.json") \

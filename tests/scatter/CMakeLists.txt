@@ -11,6 +11,7 @@ add_executable(covernet_scatter_tests
   test_scatter_drone_agent.cpp
   test_scatter_mission.cpp
   test_scatter_planner_agent.cpp
+  test_replan_latency.cpp
 )
 target_include_directories(covernet_scatter_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(covernet_scatter_tests PRIVATE covernet_scatter GTest::gtest_main GTest::gmock)

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -59,6 +60,14 @@ TEST(ScatterSimCommand, PaperScenarioWritesTheRunFolder) {
   EXPECT_EQ(summary.at("drops_made"), 12);
   EXPECT_EQ(summary.at("mode"), "sim");
   EXPECT_GT(summary.at("cumulative_delta").get<double>(), 0.0);
+  // One re-plan per drop commanded, each a measured, finite wall time within the run's.
+  EXPECT_EQ(summary.at("replan_plans"), 12);
+  for (const char* key : {"replan_p50_ms", "replan_max_ms", "replan_mean_ms", "replan_total_ms"}) {
+    const double ms = summary.at(key).get<double>();
+    EXPECT_TRUE(std::isfinite(ms) && ms > 0.0) << key << " = " << ms;
+  }
+  EXPECT_LE(summary.at("replan_p50_ms").get<double>(), summary.at("replan_max_ms").get<double>());
+  EXPECT_LE(summary.at("replan_total_ms").get<double>(), 1000.0 * summary.at("wall_s").get<double>());
 
   std::ifstream svg(out / "scatter_map.svg");
   const std::string text{std::istreambuf_iterator<char>(svg), {}};
