@@ -101,7 +101,9 @@ StepOutput RopeCameraAgent::step(const StepInput& input) {
   // A replanned leg may already be over (a hover whose new dwell has passed).
   advance_to(t);
   if (telemetry_dirty_) {
-    const char* activity = closed_ ? "done" : leg_.hover ? (guarding_.empty() ? "dwell" : "guard") : "patrol";
+    const char* activity = closed_      ? "done"
+                           : leg_.hover ? (guarding_.empty() ? "dwell" : kRopeCameraGuarding)
+                                        : "patrol";
     outbox_.send(config_.ground_station, t, Telemetry{kRopeCameraRole, leg_.motion, activity});
     telemetry_dirty_ = false;
   }

@@ -26,6 +26,10 @@
 
 namespace covernet::core {
 
+// The telemetry activity of a camera hovering while it guards a point a dead
+// camera left (the ground station times the re-plan after a loss by it).
+inline constexpr const char* kRopeCameraGuarding = "guard";
+
 struct RopeCameraConfig {
   std::string id;
   std::array<std::size_t, 2> merged{0, 0};  // the merged points at the rope's ends

@@ -70,7 +70,14 @@ nlohmann::json coverage_json(const RopewayScenario& scenario, const RopewayStati
         {{"point", u}, {"position", {p.x, p.y, p.z}}, {"quota", scenario.quotas[u]}, {"coverage", c[u]}});
   }
   nlohmann::json lost = nlohmann::json::array();
-  for (const CameraLoss& l : station.lost()) lost.push_back({{"camera", l.camera}, {"t", l.t}});
+  for (std::size_t i = 0; i < station.lost().size(); ++i) {
+    const CameraLoss& l = station.lost()[i];
+    nlohmann::json entry{{"camera", l.camera}, {"t", l.t}};
+    // Sim time, so run and sim agree; absent if no camera ever guarded after it.
+    if (const std::optional<double> guarded = station.guarded_at(i))
+      entry["guard_latency_s"] = *guarded - l.t;
+    lost.push_back(entry);
+  }
   nlohmann::json out{{"horizon", T},
                      {"observations", station.observations()},
                      {"scores", scores_json(coverage.scores(c))},

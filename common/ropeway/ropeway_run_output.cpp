@@ -66,8 +66,11 @@ void print_ropeway_summary(std::ostream& out, const nlohmann::json& s, const std
       << s.at("observations_made").get<std::uint64_t>() << " made\n";
   out << "coverage [0, " << c.at("horizon").get<double>() << " s]  " << scores_line(c.at("scores")) << "\n";
   for (const nlohmann::json& l : c.at("lost")) {
-    out << "lost     " << l.at("camera").get<std::string>() << " at t = " << l.at("t").get<double>()
-        << " s\n";
+    out << "lost     " << l.at("camera").get<std::string>() << " at t = " << l.at("t").get<double>() << " s";
+    if (l.contains("guard_latency_s")) {
+      out << ", a neighbour guards its points " << l.at("guard_latency_s").get<double>() << " s later";
+    }
+    out << "\n";
   }
   if (c.contains("failure")) {
     const nlohmann::json& f = c.at("failure");

@@ -1,6 +1,7 @@
 #include "ropeway/ropeway_station_agent.hpp"
 
 #include "core/dtn/dtn_step_end.hpp"
+#include "ropeway/rope_camera_agent.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,12 @@ bool RopewayStationAgent::valid(const Bundle& b) const {
          finite(m.from) && finite(m.to) && b.observation->range > 0.0 && std::isfinite(b.observation->range);
 }
 
+void RopewayStationAgent::note_guarding(const std::string& camera, double t) {
+  for (std::size_t i = 0; i < lost_.size(); ++i) {
+    if (!guarded_t_[i] && lost_[i].camera != camera && t >= lost_[i].t) guarded_t_[i] = t;
+  }
+}
+
 StepOutput RopewayStationAgent::step(const StepInput& input) {
   const double t = input.time;
   now_ = t;
@@ -45,13 +52,17 @@ StepOutput RopewayStationAgent::step(const StepInput& input) {
     if (const auto* lost = std::get_if<AgentLost>(&e.payload)) {
       if (e.from == kClockSender && config_.cameras.count(lost->agent)) {
         lost_.push_back({lost->agent, t});
+        guarded_t_.push_back(std::nullopt);
       } else {
         ++rejected_;
       }
       continue;
     }
     if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
-      if (config_.cameras.count(e.from)) cameras_[e.from] = *tel;
+      if (config_.cameras.count(e.from)) {
+        cameras_[e.from] = *tel;
+        if (tel->activity == kRopeCameraGuarding) note_guarding(e.from, t);
+      }
       continue;
     }
     std::optional<Bundle> b = dtn_.receive(e);

@@ -71,11 +71,16 @@ class RopewayStationAgent : public Agent {
   const std::vector<CoverageRow>& rows() const { return rows_; }
   std::vector<CoverageRow> take_new_rows();
   const std::vector<CameraLoss>& lost() const { return lost_; }
+  // For lost()[i]: the sim time of the first telemetry at or after its t in
+  // which a surviving camera reports guarding (hovering under its re-planned
+  // schedule), i.e. when the cameras' re-plan shows here; nullopt until then.
+  std::optional<double> guarded_at(std::size_t i) const { return guarded_t_.at(i); }
   std::uint64_t observations() const { return observations_; }
   RopewayState state() const;
 
  private:
   bool valid(const Bundle& b) const;
+  void note_guarding(const std::string& camera, double t);
 
   RopewayStationConfig config_;
   DtnNode dtn_;
@@ -84,6 +89,7 @@ class RopewayStationAgent : public Agent {
   std::vector<CoverageRow> rows_;
   std::size_t rows_taken_ = 0;
   std::vector<CameraLoss> lost_;
+  std::vector<std::optional<double>> guarded_t_;  // by lost_ index
   std::map<std::string, Telemetry> cameras_;
   std::uint64_t observations_ = 0;
   std::uint64_t rejected_ = 0;

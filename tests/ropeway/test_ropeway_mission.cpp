@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -141,6 +142,12 @@ TEST(RopewayMission, AKilledCamerasPointsStayCoveredByItsNeighbours) {
   EXPECT_EQ(f.at("camera"), "cam3");
   EXPECT_EQ(f.at("t").get<double>(), 40.0);
   ASSERT_EQ(r.coverage.at("lost").size(), 1u);
+  // The neighbours' re-plan reaches the station: a guarding report after the
+  // loss, within the horizon (one step's delivery at the least).
+  const double guard_latency = r.coverage.at("lost")[0].at("guard_latency_s").get<double>();
+  EXPECT_TRUE(std::isfinite(guard_latency));
+  EXPECT_GT(guard_latency, 0.0);
+  EXPECT_LT(guard_latency, 200.0 - 40.0);
   const std::vector<std::size_t> watched = points_watched_by(s, "cam3");
   ASSERT_FALSE(watched.empty());
   ASSERT_EQ(f.at("after").at("dead_camera_points").size(), watched.size());
