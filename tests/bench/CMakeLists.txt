@@ -8,5 +8,5 @@ add_executable(covernet-bench
   bench_scatter.cpp
   bench_scatter_greedy.cpp
 )
-target_link_libraries(covernet-bench PRIVATE covernet_dds covernet_dtn covernet_coverage covernet_mscr covernet_ropeway_planner covernet_scatter_planner benchmark::benchmark)
+target_link_libraries(covernet-bench PRIVATE covernet_dds covernet_dtn covernet_coverage covernet_mscr covernet_ropeway_planner covernet_ropeway covernet_scatter_planner benchmark::benchmark)
 covernet_target_options(covernet-bench)

@@ -3,10 +3,15 @@
 // method (restarts deduplicated by their first merged point, stopped once
 // they cannot win) against growing every restart in full, the reference, in
 // the same run; each with one and two worker threads. The k-means baseline
-// on the 98-point map and the 1,000-point grid.
+// on the 98-point map and the 1,000-point grid. A rope camera's re-plan step
+// after a neighbour's loss.
 #include <benchmark/benchmark.h>
 
 #include <vector>
+
+#include "core/dtn/memory_bundle_store.hpp"
+#include "core/step/agent_roles.hpp"
+#include "ropeway/rope_camera_agent.hpp"
 
 #include "ropeway/planner/kmeans_planner.hpp"
 #include "ropeway/planner/proposed_planner.hpp"
@@ -74,4 +79,36 @@ BENCHMARK(BM_RopesKmeans)
     ->ArgNames({"points", "q_percent"})
     ->Unit(benchmark::kMillisecond);
 
+}  // namespace
+
+namespace {
+// A rope camera's re-plan after a neighbour's loss, where it happens (the
+// camera's step that receives the clock's AgentLost: the shared end's dwell
+// raised, the leg under way cut and continued), against the same step
+// without the loss. The ground station reports when the re-plan shows there
+// (coverage.json's lost[].guard_latency_s, sim time).
+void BM_RopeCameraLossStep(benchmark::State& state) {
+  const bool lose = state.range(0) != 0;
+  RopeCameraConfig c;
+  c.id = "cam0";
+  c.merged = {0, 1};
+  c.ends = {Vec3{0, 0, 0}, Vec3{10, 0, 0}};
+  c.range = 5.0;
+  c.recovery_dwell = 7.0;
+  c.ropes = {{"cam0", {0, 1}}, {"cam1", {1, 2}}, {"cam2", {2, 3}}};
+  c.horizon = 45.0;
+  const ContactModel contacts(1);
+  for (auto _ : state) {
+    state.PauseTiming();
+    MemoryBundleStore store;
+    RopeCameraAgent agent(c, store, contacts);
+    for (std::uint64_t step = 0; step < 10; ++step)
+      agent.step(StepInput{step, 0.5 * static_cast<double>(step), {}});
+    StepInput in{10, 5.0, {}};
+    if (lose) in.inbox.push_back(Envelope{kClockSender, "cam0", 0, in.time, AgentLost{"cam1"}});
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(agent.step(in));
+  }
+}
+BENCHMARK(BM_RopeCameraLossStep)->Arg(0)->Arg(1)->ArgNames({"loss"})->Unit(benchmark::kMicrosecond);
 }  // namespace

@@ -4,8 +4,11 @@
 // against the plain argmax over every open target, and MI lazy against
 // plain greedy, in the same run; the counters give the targets evaluated.
 // Large sets use floor 0 (the floored kernel is indefinite beyond 5 x 5).
+// Also the shared floor of both (the candidates' factorisation) and the
+// scatter ground station's per-drop re-plan.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 #include <random>
 #include <vector>
@@ -13,6 +16,7 @@
 #include "scatter/planner/mi_greedy.hpp"
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_gp.hpp"
+#include "scatter/planner/scatter_target_chooser.hpp"
 #include "scatter/planner/smi_planner.hpp"
 
 namespace {
@@ -104,4 +108,62 @@ BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
     ->Args({50, 12})
     ->ArgNames({"grid", "sensors"})
     ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+namespace {
+// The floor of every exact greedy run on `grid` x `grid` candidates: the
+// ScatterGp of the candidates (one Cholesky factorisation of K_VV, n^3/3
+// flops), which the naive and the lazy planners share.
+void BM_ScatterGpSetup(benchmark::State& state) {
+  const int grid = static_cast<int>(state.range(0));
+  const auto v = scatter_grid(grid, 1.0);
+  for (auto _ : state) {
+    ScatterGp gp(v, kernel_for(grid));
+    benchmark::DoNotOptimize(gp.unselected().data());
+  }
+  state.counters["candidates"] = static_cast<double>(v.size());
+}
+
+// The scatter ground station's re-plan: ScatterTargetChooser::next, what
+// ScatterPlannerAgent times per commanded drop (summary.json's replan_*),
+// over a whole run of `sensors` drops; the landings between re-plans are not
+// timed. ms_per_replan is the mean over the run's re-plans.
+void BM_ScatterStationReplan(benchmark::State& state, ScatterMethod method) {
+  const int grid = static_cast<int>(state.range(0));
+  const int sensors = static_cast<int>(state.range(1));
+  const auto v = scatter_grid(grid, 1.0);
+  const LandingModel landing = landing_for(grid);
+  const auto z = draws(sensors);
+  double replan_s = 0.0;
+  std::size_t replans = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    ScatterGp gp(v, kernel_for(grid));
+    state.ResumeTiming();
+    ScatterTargetChooser chooser(method, v, kernel_for(grid), {landing}, kDefaultSmiQuadratureOrder, 1);
+    for (int k = 0; k < sensors; ++k) {
+      const auto started = std::chrono::steady_clock::now();
+      const std::size_t target = chooser.next(gp, 0, static_cast<std::size_t>(k), {});
+      replan_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      ++replans;
+      state.PauseTiming();
+      gp.place(landing.landing(v[target], z[static_cast<std::size_t>(k)]));
+      state.ResumeTiming();
+    }
+  }
+  state.counters["candidates"] = static_cast<double>(v.size());
+  state.counters["ms_per_replan"] = 1e3 * replan_s / static_cast<double>(replans);
+}
+}  // namespace
+
+BENCHMARK(BM_ScatterGpSetup)->Arg(5)->Arg(20)->Arg(50)->ArgNames({"grid"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScatterStationReplan, smi, ScatterMethod::smi)
+    ->Args({5, 12})
+    ->Args({10, 50})
+    ->ArgNames({"grid", "sensors"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ScatterStationReplan, mi, ScatterMethod::mi)
+    ->Args({5, 12})
+    ->Args({10, 50})
+    ->ArgNames({"grid", "sensors"})
     ->Unit(benchmark::kMillisecond);
