@@ -1,6 +1,7 @@
 #include "scatter/planner/incremental_cholesky.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -68,23 +69,35 @@ void IncrementalCholesky::remove(Eigen::Index i) {
   const Eigen::Index tail = n_ - i - 1;
   if (tail > 0) {
     // Dropping row i leaves L33 L33^T + l32 l32^T for the trailing block:
-    // a rank-one update, done in place with Givens-like rotations.
+    // a rank-one update with Givens-like rotations. Each updated column k of
+    // L33 is written straight to its place one row up and one column left
+    // (column i + k, whose old values column k - 1's update has already
+    // read), so no pass copies the block and no temporary holds it.
     Eigen::VectorXd x = storage_.block(i + 1, i, tail, 1);
-    auto l33 = storage_.block(i + 1, i + 1, tail, tail);
+    double* const base = storage_.data();
+    const Eigen::Index ld = storage_.rows();
     for (Eigen::Index k = 0; k < tail; ++k) {
-      const double lkk = l33(k, k);
+      const double* const src = base + (i + 1 + k) * ld + (i + 1);  // column k of L33
+      double* const dst = base + (i + k) * ld + i;                  // where it moves to
+      const double lkk = src[k];
       const double r = std::hypot(lkk, x(k));
       const double c = r / lkk;
       const double s = x(k) / lkk;
-      l33(k, k) = r;
+      // Rows above the diagonal of the moved column are zero in a lower factor.
+      dst[k] = r;
       for (Eigen::Index j = k + 1; j < tail; ++j) {
-        l33(j, k) = (l33(j, k) + s * x(j)) / c;
-        x(j) = c * x(j) - s * l33(j, k);
+        const double l = (src[j] + s * x(j)) / c;
+        x(j) = c * x(j) - s * l;
+        dst[j] = l;
       }
+      if (k > 0) dst[k - 1] = 0.0;
     }
-    // Shift the trailing rows up and the trailing columns left by one.
-    storage_.block(i, 0, tail, i) = storage_.block(i + 1, 0, tail, i).eval();
-    storage_.block(i, i, tail, tail) = storage_.block(i + 1, i + 1, tail, tail).eval();
+    // Shift the trailing rows of the leading columns up by one (within each
+    // column: contiguous, moving towards lower addresses).
+    for (Eigen::Index col = 0; col < i; ++col) {
+      double* const column = base + col * ld;
+      std::copy(column + i + 1, column + n_, column + i);
+    }
   }
   storage_.row(n_ - 1).head(n_).setZero();
   storage_.col(n_ - 1).head(n_).setZero();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace covernet::core {
 
@@ -30,6 +31,25 @@ std::size_t greedy_mi_target(const ScatterGp& gp) {
   return ids[argmax_lowest_id(ids, values)];
 }
 
+namespace {
+// Below this many candidates a thread costs more than the deltas it shares.
+constexpr std::size_t kParallelFirstStep = 512;
+
+// delta_y of every id, the ids split in two interleaved halves on two threads
+// (interleaved because a low slot's solve is the longest); each value is the
+// same call as one at a time, so the results do not depend on the split.
+std::vector<double> deltas_on_two_threads(const ScatterGp& gp, const std::vector<std::size_t>& ids) {
+  std::vector<double> out(ids.size());
+  const auto half = [&](std::size_t first) {
+    for (std::size_t i = first; i < ids.size(); i += 2) out[i] = gp.delta_at_candidate(ids[i]);
+  };
+  std::thread other(half, 1);
+  half(0);
+  other.join();
+  return out;
+}
+}  // namespace
+
 std::size_t LazyGreedyMi::next(const ScatterGp& gp) {
   constexpr double kUnknown = std::numeric_limits<double>::infinity();
   if (bound_.empty()) bound_.assign(gp.candidates().size(), kUnknown);
@@ -37,6 +57,18 @@ std::size_t LazyGreedyMi::next(const ScatterGp& gp) {
   if (ids.empty()) throw std::logic_error("LazyGreedyMi: every candidate is selected");
   std::vector<bool> fresh(gp.candidates().size(), false);
   double best_fresh = -std::numeric_limits<double>::infinity();
+  // Every bound unknown (the first call): the loop below would evaluate every
+  // candidate, so evaluate them all at once, on two threads when it pays.
+  if (ids.size() >= kParallelFirstStep &&
+      std::all_of(ids.begin(), ids.end(), [&](std::size_t c) { return bound_[c] == kUnknown; })) {
+    const std::vector<double> deltas = deltas_on_two_threads(gp, ids);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      bound_[ids[i]] = deltas[i];
+      fresh[ids[i]] = true;
+      best_fresh = std::max(best_fresh, deltas[i]);
+    }
+    evaluations_ += ids.size();
+  }
   for (;;) {
     // The stale candidate with the largest bound, lowest index on ties.
     std::size_t top = gp.candidates().size();

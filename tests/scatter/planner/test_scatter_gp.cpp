@@ -77,6 +77,54 @@ TEST(ScatterCholesky, AppendAndRemoveMatchRefactorising) {
   EXPECT_THROW(chol.append(Eigen::VectorXd(0), 1.0), std::invalid_argument);
 }
 
+// The removal as first written (rotations in place, then the trailing block
+// copied one row up and one column left through a temporary): remove() moves
+// each column as it rotates it and must give the same factor bit for bit.
+Eigen::MatrixXd removed_by_block_copy(Eigen::MatrixXd l, Eigen::Index i) {
+  const Eigen::Index n = l.rows();
+  const Eigen::Index tail = n - i - 1;
+  if (tail > 0) {
+    Eigen::VectorXd x = l.block(i + 1, i, tail, 1);
+    auto l33 = l.block(i + 1, i + 1, tail, tail);
+    for (Eigen::Index k = 0; k < tail; ++k) {
+      const double lkk = l33(k, k);
+      const double r = std::hypot(lkk, x(k));
+      const double c = r / lkk;
+      const double s = x(k) / lkk;
+      l33(k, k) = r;
+      for (Eigen::Index j = k + 1; j < tail; ++j) {
+        l33(j, k) = (l33(j, k) + s * x(j)) / c;
+        x(j) = c * x(j) - s * l33(j, k);
+      }
+    }
+    l.block(i, 0, tail, i) = l.block(i + 1, 0, tail, i).eval();
+    l.block(i, i, tail, tail) = l.block(i + 1, i + 1, tail, tail).eval();
+  }
+  return l.topLeftCorner(n - 1, n - 1);
+}
+
+TEST(ScatterCholesky, RemoveGivesTheBlockCopysFactorBitForBit) {
+  const RbfKernel k{1.0, 0.0};
+  const auto pts = scatter_grid(7, 0.8);
+  const auto n = static_cast<Eigen::Index>(pts.size());
+  Eigen::MatrixXd m(n, n);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b) m(a, b) = k(pts[a], pts[b]);
+  IncrementalCholesky chol(m);
+  std::mt19937_64 rng(11);
+  // First, last, and random rows, down to one variable.
+  for (Eigen::Index left = n; left > 1; --left) {
+    const Eigen::Index i = left == n ? 0 : left == n - 1 ? left - 1 : static_cast<Eigen::Index>(rng() % left);
+    const Eigen::MatrixXd expected = removed_by_block_copy(chol.factor(), i);
+    chol.remove(i);
+    ASSERT_EQ(chol.size(), left - 1);
+    ASSERT_TRUE(chol.factor() == expected) << "removing row " << i << " of " << left;
+    // The upper triangle stays zero (solves read only the lower one, but
+    // later removals move these entries).
+    ASSERT_TRUE(chol.factor().triangularView<Eigen::StrictlyUpper>().toDenseMatrix().isZero(0.0));
+  }
+}
+
 TEST(ScatterCholesky, FlooredKernelIsPositiveDefiniteOnThePaperGrid) {
   // max(K, eps) is not a kernel in general: it factorises on the paper's 5x5
   // grid but not on 10x10 (the many far pairs raised to eps make it

@@ -112,6 +112,22 @@ TEST(ScatterMi, LazyGreedyPicksWhatPlainGreedyPicks) {
   }
 }
 
+TEST(ScatterMi, LazyGreedyOnTwoThreadsFirstPicksWhatPlainGreedyPicks) {
+  // 24 x 24 = 576 candidates: the first call evaluates them all on two threads.
+  const auto v = scatter_grid(24, 1.0);
+  ScatterGp gp(v, RbfKernel{1.0, 0.0});
+  LazyGreedyMi lazy;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  gp.place(v[centre_candidate(v)]);
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t plain = greedy_mi_target(gp);
+    ASSERT_EQ(lazy.next(gp), plain) << "sensor " << i + 2;
+    gp.place(v[plain] + 0.3 * ScatterPoint(n(rng), n(rng)));
+  }
+  EXPECT_GE(lazy.evaluations(), v.size() - 1);  // the whole first step
+}
+
 TEST(ScatterSmi, BatchedExpectationMatchesNodeByNode) {
   const auto v = scatter_grid(5, 1.0);
   const LandingModel landing{0.3, 0.2, 0.01, {2.0, -2.0}};
