@@ -69,19 +69,44 @@ std::size_t LazyGreedyMi::next(const ScatterGp& gp) {
     }
     evaluations_ += ids.size();
   }
+  const std::size_t none = gp.candidates().size();
+  const bool two_threads = ids.size() >= kParallelFirstStep;
   for (;;) {
-    // The stale candidate with the largest bound, lowest index on ties.
-    std::size_t top = gp.candidates().size();
+    // The stale candidates with the largest and second largest bound, lowest
+    // index on ties.
+    std::size_t top = none;
+    std::size_t second = none;
     for (const std::size_t c : ids) {
-      if (!fresh[c] && (top == gp.candidates().size() || bound_[c] > bound_[top])) top = c;
+      if (fresh[c]) continue;
+      if (top == none || bound_[c] > bound_[top]) {
+        second = top;
+        top = c;
+      } else if (second == none || bound_[c] > bound_[second]) {
+        second = c;
+      }
     }
     // Stop once no stale bound reaches the tie band of the best fresh value:
     // then every candidate that plain greedy could pick has been evaluated.
-    if (top == gp.candidates().size() ||
-        (best_fresh > -kUnknown && !scatter_tie_or_better(bound_[top], best_fresh))) {
-      break;
+    const auto settled = [&](std::size_t c) {
+      return c == none || (best_fresh > -kUnknown && !scatter_tie_or_better(bound_[c], best_fresh));
+    };
+    if (settled(top)) break;
+    // On large sets the runner-up is evaluated alongside on a second thread:
+    // an evaluation the loop may not have needed never changes the pick (the
+    // pick is the lowest index in the tie band of the largest fresh value,
+    // and every candidate that can reach that band is evaluated either way).
+    if (two_threads && !settled(second)) {
+      double second_delta = 0.0;
+      std::thread other([&] { second_delta = gp.delta_at_candidate(second); });
+      bound_[top] = gp.delta_at_candidate(top);
+      other.join();
+      bound_[second] = second_delta;
+      fresh[second] = true;
+      ++evaluations_;
+      best_fresh = std::max(best_fresh, second_delta);
+    } else {
+      bound_[top] = gp.delta_at_candidate(top);
     }
-    bound_[top] = gp.delta_at_candidate(top);
     fresh[top] = true;
     ++evaluations_;
     best_fresh = std::max(best_fresh, bound_[top]);
