@@ -27,7 +27,9 @@ std::size_t greedy_mi_target(const ScatterGp& gp);
 // because delta_y never increases from one drop to the next, scattering
 // included: A only grows (s2_{y|A} can only fall) and A-bar = U \ {y} only
 // shrinks (s2_{y|A-bar} can only rise), whatever position a sensor landed at.
-// One object per run: the bounds belong to that run's ScatterGp.
+// One object per run: the bounds belong to that run's ScatterGp. From 512
+// candidates it evaluates on two threads (the first call's every candidate;
+// later, the runner-up beside the top bound), which changes no pick.
 class LazyGreedyMi {
  public:
   std::size_t next(const ScatterGp& gp);
