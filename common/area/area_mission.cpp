@@ -131,4 +131,13 @@ const LinkSpec* AreaMission::link_between(const std::string& a, const std::strin
   return nullptr;
 }
 
+std::vector<std::string> AreaMission::peers_of(const std::string& id) const {
+  std::vector<std::string> peers;
+  for (const AreaLink& l : links_) {
+    if (l.from == id) peers.push_back(l.to);
+    if (l.to == id) peers.push_back(l.from);
+  }
+  return peers;
+}
+
 }  // namespace covernet::core

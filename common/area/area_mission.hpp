@@ -46,6 +46,8 @@ class AreaMission {
   // The scenario link between two agents (either order: sn_gn, gn_gateway,
   // gateway_ground), or null if they are not neighbours.
   const LinkSpec* link_between(const std::string& a, const std::string& b) const;
+  // The agents `id` exchanges envelopes with: the other end of each of its links().
+  std::vector<std::string> peers_of(const std::string& id) const;
 
  private:
   AreaScenario scenario_;

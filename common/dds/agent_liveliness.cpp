@@ -6,6 +6,7 @@
 
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -95,6 +96,12 @@ AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::st
   });
 }
 
+std::size_t AgentAliveBeacon::matched_count() const {
+  fdds::PublicationMatchedStatus status;
+  impl_->writer->get_publication_matched_status(status);
+  return static_cast<std::size_t>(status.current_count);
+}
+
 AgentAliveBeacon::~AgentAliveBeacon() {
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -112,11 +119,13 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   mutable std::mutex mutex;
   mutable std::condition_variable changed;
   std::map<std::string, std::string> agent_of;  // writer handle -> agent
-  std::set<std::string> lost_handles;           // lost before their sample was read
   // Writer handle -> the agent its beacon claimed, not confirmed yet: Fast DDS
   // can hand over a beacon before it reports the participant that wrote it,
-  // so the claim is checked again when that writer's liveliness is lost.
+  // so the claim is checked again when it matters.
   std::map<std::string, std::pair<ParticipantKey, std::string>> unconfirmed;
+  std::set<std::string> alive;      // writer handles Fast DDS reports alive now
+  std::set<std::string> not_alive;  // writer handles whose liveliness is lost now
+  std::set<std::string> watched;
   std::set<std::string> lost;
 
   void on_data_available(fdds::DataReader* r) override {
@@ -128,42 +137,56 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
       // declare that agent lost.
       const ParticipantKey writer = writer_key(info.publication_handle);
       const std::string key = handle_key(info.publication_handle);
-      if (!core->genuine(h.source(), writer)) {
-        std::lock_guard<std::mutex> lock(mutex);
+      const bool genuine = core->genuine(h.source(), writer);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!genuine) {
         unconfirmed[key] = {writer, h.source()};
         continue;
       }
-      std::lock_guard<std::mutex> lock(mutex);
       agent_of[key] = h.source();
-      if (lost_handles.erase(key)) mark_lost(h.source());
+      changed.notify_all();
+      if (not_alive.count(key)) mark_lost(h.source());
     }
   }
 
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change <= 0) return;
     std::lock_guard<std::mutex> lock(mutex);
     const std::string key = handle_key(status.last_publication_handle);
-    auto agent = agent_of.find(key);
-    if (agent != agent_of.end()) {
-      mark_lost(agent->second);
-      return;
-    }
-    if (auto claim = unconfirmed.find(key); claim != unconfirmed.end()) {
-      const auto [writer, claimed] = claim->second;
-      unconfirmed.erase(claim);
-      if (core->genuine(claimed, writer)) {
-        mark_lost(claimed);
-      } else {
-        spdlog::warn(
-            "clock: ignored the loss of a liveliness beacon claiming to be '{}' from another participant",
-            claimed);
+    if (status.alive_count_change > 0) alive.insert(key);
+    if (status.alive_count_change < 0) alive.erase(key);
+    changed.notify_all();
+    if (status.not_alive_count_change > 0) {
+      not_alive.insert(key);
+      if (const std::string* agent = agent_for(key)) mark_lost(*agent);
+    } else if (status.alive_count_change > 0 && not_alive.erase(key)) {
+      const auto agent = agent_of.find(key);
+      // The same beacon asserts again: the process was alive all along (starved of CPU, say).
+      if (agent != agent_of.end() && lost.erase(agent->second)) {
+        spdlog::warn("clock: DDS liveliness of {} regained: its loss was false", agent->second);
       }
-      return;
     }
-    lost_handles.insert(key);
   }
 
+  // The agent whose beacon `key` is, confirming a pending claim now; null if
+  // unknown (its sample not read yet) or not genuine. Under `mutex`.
+  const std::string* agent_for(const std::string& key) {
+    if (const auto agent = agent_of.find(key); agent != agent_of.end()) return &agent->second;
+    const auto claim = unconfirmed.find(key);
+    if (claim == unconfirmed.end()) return nullptr;
+    const auto [writer, claimed] = claim->second;
+    unconfirmed.erase(claim);
+    if (!core->genuine(claimed, writer)) {
+      spdlog::warn(
+          "clock: ignored the loss of a liveliness beacon claiming to be '{}' from another participant",
+          claimed);
+      return nullptr;
+    }
+    return &(agent_of[key] = claimed);
+  }
+
+  // Counts only for a watched agent: see LivelinessMonitor::watch.
   void mark_lost(const std::string& agent) {
+    if (!watched.count(agent)) return;
     if (lost.insert(agent).second) spdlog::info("clock: DDS liveliness of {} lost", agent);
     changed.notify_all();
   }
@@ -194,9 +217,34 @@ LivelinessMonitor::~LivelinessMonitor() {
   impl_->core->release_topic(kTopic);
 }
 
+void LivelinessMonitor::watch(const std::string& agent) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->watched.insert(agent).second) return;
+  for (const std::string& key : impl_->not_alive) {
+    const std::string* of = impl_->agent_for(key);
+    if (of && *of == agent) impl_->mark_lost(agent);
+  }
+}
+
+void LivelinessMonitor::stop_watching() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->watched.clear();
+}
+
 std::set<std::string> LivelinessMonitor::lost() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->lost;
+}
+
+bool LivelinessMonitor::wait_alive(const std::string& agent, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->changed.wait_for(lock, timeout, [&] {
+    for (const std::string& key : impl_->alive) {
+      if (const auto a = impl_->agent_of.find(key); a != impl_->agent_of.end() && a->second == agent)
+        return true;
+    }
+    return false;
+  });
 }
 
 bool LivelinessMonitor::wait_lost(const std::string& agent, std::chrono::milliseconds timeout) const {

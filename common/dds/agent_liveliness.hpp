@@ -7,7 +7,11 @@
 // LivelinessMonitor maps each such writer to its agent from the one sample
 // it wrote, and reports the agent lost when Fast DDS reports that writer's
 // liveliness lost (on_liveliness_changed) — a SIGKILLed process within about
-// one lease.
+// one lease. The clock watches an agent only from its ready report until it
+// tells the agents to stop: during start-up a reader may match a beacon (and
+// start its lease) well before the beacon's writer matches the reader and its
+// assertions arrive, which Fast DDS reports as a loss although the process is
+// alive, and at the stop every beacon ends with its process.
 
 #include <chrono>
 #include <condition_variable>
@@ -36,6 +40,9 @@ class AgentAliveBeacon {
   AgentAliveBeacon(const AgentAliveBeacon&) = delete;
   AgentAliveBeacon& operator=(const AgentAliveBeacon&) = delete;
 
+  // Readers (the clock's monitor) the beacon's writer is matched with.
+  std::size_t matched_count() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -48,8 +55,16 @@ class LivelinessMonitor {
   LivelinessMonitor(const LivelinessMonitor&) = delete;
   LivelinessMonitor& operator=(const LivelinessMonitor&) = delete;
 
-  // Agents whose beacon's liveliness was lost since the monitor started.
+  // From now on a loss of `agent`'s liveliness counts (and one that happened
+  // before, if its beacon is still not alive, counts now).
+  void watch(const std::string& agent);
+  // Agents told to stop end their beacons: those losses are expected.
+  void stop_watching();
+  // Watched agents whose beacon's liveliness was lost (and not regained).
   std::set<std::string> lost() const;
+  // Blocks until Fast DDS reports `agent`'s beacon alive (its assertions
+  // reach us: only then can its loss be reported) or `timeout` passes.
+  bool wait_alive(const std::string& agent, std::chrono::milliseconds timeout) const;
   // Blocks until `agent`'s liveliness is lost or `timeout` passes; true if lost.
   bool wait_lost(const std::string& agent, std::chrono::milliseconds timeout) const;
 

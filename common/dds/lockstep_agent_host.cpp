@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -101,6 +102,8 @@ struct LockstepAgentHost::Session {
 
   bool stopping() const { return host.stop_flag_ && host.stop_flag_->load(); }
   void republish_logged_steps();
+  std::vector<std::string> unmatched_links() const;
+  void await_links();
   void announce_ready();
   void report(msg::StepDone done);
   std::vector<msg::ClockTick> take_authentic_ticks();
@@ -177,6 +180,50 @@ void LockstepAgentHost::Session::republish_logged_steps() {
   for (const msg::RejectionCount& r : logged_report->counters().rejections()) {
     if (r.reason() == core::rejection::kForgedTick) forged_before = r.count();
     if (r.reason() == core::rejection::kImpostor) impostors_before = r.count();
+  }
+}
+
+// What DDS has not matched yet of the links this agent needs from its first
+// step on: the clock's tick writer and its readers of step reports and of
+// liveliness, and both directions of every link to a peer.
+std::vector<std::string> LockstepAgentHost::Session::unmatched_links() const {
+  std::vector<std::string> missing;
+  if (io.ticks.matched_count() == 0) missing.emplace_back("the clock's ticks");
+  if (io.done.matched_count() == 0) missing.emplace_back("the clock's step reports");
+  if (io.alive.matched_count() == 0) missing.emplace_back("the clock's liveliness monitor");
+  for (const std::string& peer : io.outbox.unmatched()) missing.push_back("envelopes to " + peer);
+  if (const std::size_t from = io.inbox.matched_count(); from < host.peers_.size()) {
+    missing.push_back(
+        fmt::format("envelopes from {} of {} peers", host.peers_.size() - from, host.peers_.size()));
+  }
+  return missing;
+}
+
+// Announcing ourselves before discovery matched our links would let the clock
+// start a step whose samples then wait for discovery; with one Discovery
+// Server and hundreds of clients, some waited for good.
+void LockstepAgentHost::Session::await_links() {
+  io.outbox.open(host.peers_);
+  const auto start = std::chrono::steady_clock::now();
+  auto warn_at = start + 5s;
+  const auto listed = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& i : items) out += (out.empty() ? "" : ", ") + i;
+    return out;
+  };
+  for (std::vector<std::string> missing = unmatched_links(); !missing.empty(); missing = unmatched_links()) {
+    if (stopping()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now > start + kLinkMatchTimeout) {
+      spdlog::warn("{}: announcing itself although DDS has not matched {} after {} s", me, listed(missing),
+                   kLinkMatchTimeout.count());
+      return;
+    }
+    if (now > warn_at) {
+      spdlog::info("{}: waiting for DDS to match {}", me, listed(missing));
+      warn_at += 5s;
+    }
+    std::this_thread::sleep_for(20ms);
   }
 }
 
@@ -393,6 +440,7 @@ void LockstepAgentHost::Session::publish_step(const core::StepInput& input, cons
 AgentHostStats LockstepAgentHost::run() {
   Session s(*this);
   s.republish_logged_steps();
+  s.await_links();
   s.announce_ready();
   while (!s.stopping()) {
     const std::optional<msg::ClockTick> tick = s.await_tick();

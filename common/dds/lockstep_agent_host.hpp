@@ -9,10 +9,13 @@
 // envelope once, by (sender, step, sequence).
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/lockstep/transport_delay.hpp"
 #include "core/step/agent.hpp"
@@ -73,6 +76,13 @@ class LockstepAgentHost {
     transport_seed_ = seed;
   }
 
+  // The agents this one exchanges envelopes with (the scenario's links): its
+  // writers to them are made at start, and it announces itself ready only
+  // once DDS matched them (and its peers' writers to it), or after
+  // kLinkMatchTimeout at most, so that no step's envelope waits for discovery.
+  void talk_to(std::vector<std::string> peers) { peers_ = std::move(peers); }
+  static constexpr std::chrono::seconds kLinkMatchTimeout{30};
+
   // Returns when the clock says stop.
   AgentHostStats run();
 
@@ -89,6 +99,7 @@ class LockstepAgentHost {
   core::PublishedStepsLog* log_ = nullptr;
   ImpairmentOf impairment_of_;
   std::uint64_t transport_seed_ = 0;
+  std::vector<std::string> peers_;
 };
 
 }  // namespace covernet::dds

@@ -46,7 +46,8 @@ struct LockstepClock::Endpoints {
         notices(p, std::chrono::milliseconds(500)),
         liveliness(p),
         senders(p) {
-    for (const std::string& agent : options.agents) keys.emplace(agent, required_run_key(options).derive(agent));
+    for (const std::string& agent : options.agents)
+      keys.emplace(agent, required_run_key(options).derive(agent));
   }
   // Signed for `agent` with its key: only the clock can make a tick it acts on.
   void send_tick(const std::string& agent, const msg::ClockTick& tick) {
@@ -62,12 +63,17 @@ struct LockstepClock::Endpoints {
   SenderCheck senders;
 };
 
+// The tick writers are made now, so that discovery matches them while the
+// agents start rather than when the first tick is due.
 LockstepClock::LockstepClock(const Participant& participant, ClockOptions options)
-    : options_(std::move(options)), io_(std::make_unique<Endpoints>(participant, options_)) {}
+    : options_(std::move(options)), io_(std::make_unique<Endpoints>(participant, options_)) {
+  io_->ticks.open(options_.agents);
+}
 
 LockstepClock::~LockstepClock() = default;
 
 void LockstepClock::stop_agents() {
+  io_->liveliness.stop_watching();
   msg::ClockTick tick;
   tick.stop(true);
   for (const std::string& agent : options_.agents) io_->send_tick(agent, tick);
@@ -82,6 +88,7 @@ struct LockstepClock::Session {
   void check_abort() const;
   const std::vector<msg::StepDone>& take_reports(std::chrono::milliseconds wait);
   void await_ready();
+  void await_tick_links(std::chrono::steady_clock::time_point deadline);
   void await_rejoin(const std::vector<std::string>& started);
   std::map<std::string, std::uint64_t> announce_losses();
   void compose_tick(const std::map<std::string, std::uint64_t>& notices);
@@ -180,14 +187,17 @@ void LockstepClock::Session::count_forged(const std::string& agent, core::AgentC
   counters.rejected += it->second;
 }
 
-// Agents announce themselves once their endpoints exist; the first tick
-// waits for all of them, so a slow starter simply joins at step 0. Step-0
-// reports cannot come before tick 0; anything else is dropped.
+// Agents announce themselves once DDS matched their links (the clock's
+// endpoints, their peers'); the first tick waits for all of them, so a slow
+// starter simply joins at step 0. Step-0 reports cannot come before tick 0;
+// anything else is dropped. An agent's liveliness is watched from its ready
+// report on (see LivelinessMonitor).
 void LockstepClock::Session::await_ready() {
   const std::set<std::string> agents(options.agents.begin(), options.agents.end());
   std::set<std::string> ready;
   const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.ready_timeout_s);
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(options.ready_timeout_s));
   while (ready.size() < agents.size()) {
     check_abort();
     if (std::chrono::steady_clock::now() > deadline) {
@@ -199,11 +209,30 @@ void LockstepClock::Session::await_ready() {
           fmt::format("agents not ready after {} s: {}", options.ready_timeout_s, missing));
     }
     for (const msg::StepDone& d : take_reports(100ms)) {
-      if (d.step() == kReadyStep && agents.count(d.source())) ready.insert(d.source());
+      if (d.step() == kReadyStep && agents.count(d.source()) && ready.insert(d.source()).second) {
+        io.liveliness.watch(d.source());
+      }
     }
   }
+  await_tick_links(deadline);
   result.ready_at = std::chrono::steady_clock::now();
   spdlog::info("clock: all {} agents ready", agents.size());
+}
+
+// A tick written before its writer matched the agent's reader waits for
+// discovery; with hundreds of clients of one Discovery Server that was once
+// for good. So tick 0 waits until every tick writer is matched.
+void LockstepClock::Session::await_tick_links(std::chrono::steady_clock::time_point deadline) {
+  for (std::vector<std::string> unmatched = io.ticks.unmatched(); !unmatched.empty();
+       unmatched = io.ticks.unmatched()) {
+    check_abort();
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw std::runtime_error(
+          fmt::format("the clock's tick writer to {} (and {} more) matched no reader after {} s",
+                      unmatched.front(), unmatched.size() - 1, options.ready_timeout_s));
+    }
+    std::this_thread::sleep_for(20ms);
+  }
 }
 
 // Between steps: wait until every process started just now has announced
@@ -226,6 +255,7 @@ void LockstepClock::Session::await_rejoin(const std::vector<std::string>& starte
     for (const msg::StepDone& d : take_reports(50ms)) {
       if (d.step() != kReadyStep) continue;
       missing.erase(d.source());
+      io.liveliness.watch(d.source());
       if (options.on_rejoin) options.on_rejoin(d.source());
     }
   }

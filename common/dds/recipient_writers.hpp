@@ -3,8 +3,9 @@
 // topic (topic::to(base, recipient)): a DDS reliable pair exists only between
 // a sender and the recipients it actually writes to, so heartbeats and
 // acknowledgements grow with the links in use, not with the square of the
-// processes. A writer is made on the first sample to its recipient; the topics
-// are TRANSIENT_LOCAL, so a recipient that matches late still gets it.
+// processes. A writer is made on the first sample to its recipient (or ahead,
+// by open()); the topics are TRANSIENT_LOCAL, so a recipient that matches late
+// still gets it.
 
 #include <algorithm>
 #include <chrono>
@@ -43,6 +44,14 @@ class RecipientWriters {
     for (const std::string& r : recipients) writer_to(r);
   }
   std::size_t links() const { return writers_.size(); }
+  // The recipients whose writer no reader is matched with yet.
+  std::vector<std::string> unmatched() const {
+    std::vector<std::string> out;
+    for (const auto& [recipient, writer] : writers_) {
+      if (writer.matched_count() == 0) out.push_back(recipient);
+    }
+    return out;
+  }
   // True once every matched reader of every writer acknowledged everything.
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;

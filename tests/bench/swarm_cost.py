@@ -114,7 +114,7 @@ def measure(build, scenario, work, tag):
     launched = datetime.datetime.now()
     t0 = time.monotonic()
     run = subprocess.run([covernet, "run", scenario, "--out", run_out, "--no-dashboard"],
-                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run_wall = time.monotonic() - t0
     cpu = children_cpu() - cpu0
     sampler.stop.set()
@@ -126,7 +126,8 @@ def measure(build, scenario, work, tag):
     summary = json.load(open(os.path.join(run_out, "summary.json")))
     steps = summary["steps_executed"]
     peaks = [kib / 1024.0 for kib in sampler.peak_kib.values()]
-    lost = run.stderr.count("liveliness")
+    # The clock logs liveliness losses on stdout (and false ones regained on stderr).
+    lost = len(re.findall(r"liveliness of \S+ lost", run.stdout + run.stderr))
     return {
         "tag": tag, "processes": summary["processes"] + 1, "run_equals_sim": same,
         "startup_s": startup,

@@ -95,6 +95,11 @@ TEST(LivelinessMonitor, AKilledAgentIsLostByItsIdAndALiveOneIsNot) {
   BeaconProcess doomed("cam3");
   ASSERT_TRUE(doomed.ready());
   ASSERT_TRUE(beacon_seen(beacons, "cam3"));
+  // Fast DDS reports a beacon lost only once it saw it alive (killed before,
+  // it is only dropped when its participant's lease ends).
+  ASSERT_TRUE(monitor.wait_alive("cam3", 30s));
+  monitor.watch("cam3");
+  monitor.watch("cam4");
   EXPECT_TRUE(monitor.lost().empty());
   doomed.kill_hard();
   // Within a few leases; generous for a loaded machine, and below the test
@@ -109,8 +114,43 @@ TEST(LivelinessMonitor, WaitLostTimesOutForAnAgentThatStaysAlive) {
   dds::LivelinessMonitor monitor(clock);
   dds::Participant host({.name = dds::participant_name_for("gn0")});
   dds::AgentAliveBeacon beacon(host, "gn0");
+  monitor.watch("gn0");
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(monitor.wait_lost("gn0", 300ms));
   EXPECT_GE(std::chrono::steady_clock::now() - start, 300ms);
+  EXPECT_TRUE(monitor.lost().empty());
+}
+
+// The clock watches an agent from its ready report on; a beacon that died
+// before (its loss not counted then) is lost as soon as it is watched.
+TEST(LivelinessMonitor, AnAgentKilledBeforeItIsWatchedIsLostOnceWatched) {
+  dds::Participant clock({.name = "liveliness-clock"});
+  dds::LivelinessMonitor monitor(clock);
+  dds::Reader<covernet::msg::Header> beacons(clock, dds::topic::agent_alive, dds::reliable_stream());
+  BeaconProcess doomed("sn7");
+  ASSERT_TRUE(doomed.ready());
+  ASSERT_TRUE(beacon_seen(beacons, "sn7"));
+  ASSERT_TRUE(monitor.wait_alive("sn7", 30s));
+  doomed.kill_hard();
+  // Long enough for Fast DDS to report the loss: it must not count yet.
+  EXPECT_FALSE(monitor.wait_lost("sn7", std::chrono::milliseconds(3 * dds::kAgentLeaseMs)));
+  monitor.watch("sn7");
+  ASSERT_TRUE(monitor.wait_lost("sn7", std::chrono::milliseconds(30 * dds::kAgentLeaseMs)));
+  EXPECT_EQ(monitor.lost(), (std::set<std::string>{"sn7"}));
+}
+
+// Told to stop, agents end their beacons: those losses are not counted.
+TEST(LivelinessMonitor, NoLossCountsAfterStopWatching) {
+  dds::Participant clock({.name = "liveliness-clock"});
+  dds::LivelinessMonitor monitor(clock);
+  dds::Reader<covernet::msg::Header> beacons(clock, dds::topic::agent_alive, dds::reliable_stream());
+  BeaconProcess doomed("sn8");
+  ASSERT_TRUE(doomed.ready());
+  ASSERT_TRUE(beacon_seen(beacons, "sn8"));
+  ASSERT_TRUE(monitor.wait_alive("sn8", 30s));
+  monitor.watch("sn8");
+  monitor.stop_watching();
+  doomed.kill_hard();
+  EXPECT_FALSE(monitor.wait_lost("sn8", std::chrono::milliseconds(3 * dds::kAgentLeaseMs)));
   EXPECT_TRUE(monitor.lost().empty());
 }

@@ -5,7 +5,8 @@
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
 #               every generated report exactly once.
 #   swarm:      equals-sim for a mission of many agents, which (by default)
-#               discovers through a Discovery Server the launcher starts.
+#               discovers through a Discovery Server the launcher starts, and
+#               logs no liveliness loss (nothing is killed).
 #   gn-count:   SCENARIO has gn.count > 1: as equals-sim, and one covernet-gn
 #               process ran per GN, each carried bundles, and every agent's
 #               counters in summary.json equal sim's.
@@ -122,7 +123,9 @@ for scenario in "$@"; do
     echo "  mscr.csv and every agent's counters identical; $gns GN processes"
   elif [[ $kind == equals-sim || $kind == swarm ]]; then
     "$bin/covernet" sim "$scenario" --out "$work/$name-sim" -q > /dev/null
-    "$bin/covernet" run "$scenario" --out "$work/$name-run" 2> "$work/err" || { cat "$work/err"; fail "run failed"; }
+    "$bin/covernet" run "$scenario" --out "$work/$name-run" > "$work/out" 2> "$work/err" \
+      || { cat "$work/out" "$work/err"; fail "run failed"; }
+    cat "$work/out"
     check_delivery "$work/$name-run"
     cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
     echo "  mscr.csv identical ($(wc -l < "$work/$name-run/mscr.csv") lines)"
@@ -130,6 +133,9 @@ for scenario in "$@"; do
     if [[ $kind == swarm ]]; then
       [[ -s "$work/$name-run/fastdds/client.xml" ]] || fail "$name: no Discovery Server client profile"
       grep -q "CLIENT" "$work/$name-run/fastdds/client.xml" || fail "$name: the profile is not a client's"
+      # Nothing is killed here: a liveliness loss (the clock logs it on stdout)
+      # would be false, e.g. one counted while processes were still starting.
+      if grep -h "liveliness .* lost" "$work/out" "$work/err"; then fail "$name: a false DDS liveliness loss"; fi
     fi
   else
     "$bin/covernet" run "$scenario" --out "$work/$name-rt" --mode realtime --rate 2000 -q

@@ -56,8 +56,9 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   core::AreaScenario scenario = core::load_area_scenario_file(o.scenario_path);
   scenario.measured_ack_timeout = o.measured_ack_timeout(scenario.ack_timeout_steps, scenario.dt);
   const core::AreaMission mission(std::move(scenario));
-  // The application-level transport model of this agent's links.
+  // The agent's links, and their application-level transport model.
   auto configure = [&](dds::LockstepAgentHost& host) {
+    host.talk_to(mission.peers_of(o.id));
     if (!o.model_transport) return;
     host.impair_transport(
         [&mission, id = o.id](const std::string& to) {
