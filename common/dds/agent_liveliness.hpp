@@ -26,10 +26,11 @@ namespace covernet::dds {
 class Participant;
 
 // A 2 s lease (asserted every 250 ms) was never reported lost for a killed
-// beacon in a clean-clone CI run (test_agent_liveliness), so 1 s it stays;
-// with 67 processes starting on two cores it is lost now and then for
-// processes that are alive (only a log line: the clock uses liveliness to
-// confirm a scenario's kills).
+// beacon in a clean-clone CI run (test_agent_liveliness; possibly a beacon
+// killed before the monitor saw it alive, which Fast DDS never reports lost:
+// the test now waits for wait_alive), so 1 s it stays. With 67 processes
+// starting on two cores a live process's beacon was reported lost before its
+// assertions arrived: the clock counts losses only between ready and stop.
 inline constexpr int kAgentLeaseMs = 1000;
 inline constexpr int kAgentAssertMs = 250;
 
