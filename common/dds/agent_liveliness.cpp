@@ -1,5 +1,7 @@
 #include "dds/agent_liveliness.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <thread>
 #include <utility>
@@ -126,7 +128,13 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   std::set<std::string> alive;      // writer handles Fast DDS reports alive now
   std::set<std::string> not_alive;  // writer handles whose liveliness is lost now
   std::set<std::string> watched;
+  // Watched agents whose beacon lapsed, and when: lost once it stays so for
+  // kAgentLossGraceMs (a SIGKILLed process never asserts again; one starved
+  // of CPU for a moment does).
+  std::map<std::string, std::chrono::steady_clock::time_point> lapsed;
   std::set<std::string> lost;
+  bool stop = false;
+  std::thread confirmer;
 
   void on_data_available(fdds::DataReader* r) override {
     msg::Header h;
@@ -160,8 +168,17 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
       if (const std::string* agent = agent_for(key)) mark_lost(*agent);
     } else if (status.alive_count_change > 0 && not_alive.erase(key)) {
       const auto agent = agent_of.find(key);
+      if (agent == agent_of.end()) return;
       // The same beacon asserts again: the process was alive all along (starved of CPU, say).
-      if (agent != agent_of.end() && lost.erase(agent->second)) {
+      if (const auto l = lapsed.find(agent->second); l != lapsed.end()) {
+        spdlog::info("clock: DDS liveliness of {} lapsed for {} ms and came back (not counted)",
+                     agent->second,
+                     std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                                           l->second)
+                         .count());
+        lapsed.erase(l);
+      }
+      if (lost.erase(agent->second)) {
         spdlog::warn("clock: DDS liveliness of {} regained: its loss was false", agent->second);
       }
     }
@@ -186,9 +203,35 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
 
   // Counts only for a watched agent: see LivelinessMonitor::watch.
   void mark_lost(const std::string& agent) {
-    if (!watched.count(agent)) return;
-    if (lost.insert(agent).second) spdlog::info("clock: DDS liveliness of {} lost", agent);
+    if (!watched.count(agent) || lost.count(agent)) return;
+    lapsed.emplace(agent, std::chrono::steady_clock::now());
     changed.notify_all();
+  }
+
+  // The confirmer thread's loop: a lapse that lasts the grace is a loss.
+  void confirm_lapses() {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!stop) {
+      auto next = std::chrono::steady_clock::time_point::max();
+      const auto now = std::chrono::steady_clock::now();
+      for (auto it = lapsed.begin(); it != lapsed.end();) {
+        const auto due = it->second + std::chrono::milliseconds(kAgentLossGraceMs);
+        if (due > now) {
+          next = std::min(next, due);
+          ++it;
+          continue;
+        }
+        lost.insert(it->first);
+        spdlog::info("clock: DDS liveliness of {} lost", it->first);
+        it = lapsed.erase(it);
+        changed.notify_all();
+      }
+      if (next == std::chrono::steady_clock::time_point::max()) {
+        changed.wait(lock);
+      } else {
+        changed.wait_until(lock, next);
+      }
+    }
   }
 };
 
@@ -208,9 +251,16 @@ LivelinessMonitor::LivelinessMonitor(const Participant& participant) : impl_(std
     impl_->core->release_topic(kTopic);
     throw DdsError("could not create the liveliness monitor on " + kTopic);
   }
+  impl_->confirmer = std::thread([impl = impl_.get()] { impl->confirm_lapses(); });
 }
 
 LivelinessMonitor::~LivelinessMonitor() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop = true;
+  }
+  impl_->changed.notify_all();
+  impl_->confirmer.join();
   // Detach the listener before deleting (it runs under the reader's lock).
   impl_->reader->set_listener(nullptr);
   impl_->core->subscriber().delete_datareader(impl_->reader);
@@ -229,6 +279,7 @@ void LivelinessMonitor::watch(const std::string& agent) {
 void LivelinessMonitor::stop_watching() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->watched.clear();
+  impl_->lapsed.clear();
 }
 
 std::set<std::string> LivelinessMonitor::lost() const {

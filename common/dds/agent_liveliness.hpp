@@ -11,7 +11,8 @@
 // tells the agents to stop: during start-up a reader may match a beacon (and
 // start its lease) well before the beacon's writer matches the reader and its
 // assertions arrive, which Fast DDS reports as a loss although the process is
-// alive, and at the stop every beacon ends with its process.
+// alive, and at the stop every beacon ends with its process. A lapse counts
+// as a loss only once it has lasted kAgentLossGraceMs.
 
 #include <chrono>
 #include <condition_variable>
@@ -33,6 +34,10 @@ class Participant;
 // assertions arrived: the clock counts losses only between ready and stop.
 inline constexpr int kAgentLeaseMs = 1000;
 inline constexpr int kAgentAssertMs = 250;
+// A watched beacon counts as lost once Fast DDS has reported it not alive for
+// this long without it asserting again: on a loaded machine (67 processes and
+// other builds on two cores) live beacons lapsed now and then for 50-130 ms.
+inline constexpr int kAgentLossGraceMs = kAgentLeaseMs;
 
 class AgentAliveBeacon {
  public:
