@@ -35,9 +35,10 @@ class Participant;
 inline constexpr int kAgentLeaseMs = 1000;
 inline constexpr int kAgentAssertMs = 250;
 // A watched beacon counts as lost once Fast DDS has reported it not alive for
-// this long without it asserting again: on a loaded machine (67 processes and
-// other builds on two cores) live beacons lapsed now and then for 50-130 ms.
-inline constexpr int kAgentLossGraceMs = kAgentLeaseMs;
+// this long without it asserting again: with 67 processes and other builds on
+// two cores, live beacons lapsed for 10-400 ms many times a run and, with a
+// 1 s grace, now and then for longer. A kill is confirmed this much later.
+inline constexpr int kAgentLossGraceMs = 3000;
 
 class AgentAliveBeacon {
  public:

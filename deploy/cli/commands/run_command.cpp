@@ -342,6 +342,9 @@ int Launch::start_discovery_server() {
     return kExitFailure;
   }
   setenv(dds::kProfileEnv, discovery_server->client_profile().c_str(), 1);
+  if (const char* hb = std::getenv(dds::kHeartbeatEnv); hb == nullptr || *hb == '\0') {
+    setenv(dds::kHeartbeatEnv, std::to_string(kSwarmHeartbeatMs).c_str(), 1);
+  }
   return 0;
 }
 

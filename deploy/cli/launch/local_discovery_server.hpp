@@ -8,6 +8,8 @@
 // written to <run>/fastdds/. A client then learns only of the participants it
 // shares a topic with.
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -17,6 +19,11 @@ namespace covernet::cli {
 
 // The missions from this many agents on use a Discovery Server by default.
 inline constexpr std::size_t kServerDiscoveryFromAgents = 24;
+// Their DDS heartbeat (unless $COVERNET_HEARTBEAT_MS says otherwise): with
+// 64 SNs on two cores, 50 ms instead of 10 ms cut the CPU of a run by about a
+// fifth and the context switches by a third (docs/BENCHMARKS.md, "Swarms");
+// a lost sample waits up to one period longer for its repair.
+inline constexpr std::uint32_t kSwarmHeartbeatMs = 50;
 
 // The client and server profiles for a server on 127.0.0.1:`port`.
 std::string localhost_client_profile(int port);
