@@ -20,8 +20,8 @@ namespace covernet::cli {
 // The missions from this many agents on use a Discovery Server by default.
 inline constexpr std::size_t kServerDiscoveryFromAgents = 24;
 // Their DDS heartbeat (unless $COVERNET_HEARTBEAT_MS says otherwise): with
-// 64 SNs on two cores, 50 ms instead of 10 ms cut the CPU of a run by about a
-// fifth and the context switches by a third (docs/BENCHMARKS.md, "Swarms");
+// 64 SNs on two cores, 50 ms instead of 10 ms cut the CPU per step by about an
+// eighth and the context switches by a quarter (docs/BENCHMARKS.md, "Swarms");
 // a lost sample waits up to one period longer for its repair.
 inline constexpr std::uint32_t kSwarmHeartbeatMs = 50;
 
