@@ -1,11 +1,14 @@
 #include "dds/agent_liveliness.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <thread>
 #include <utility>
 
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -95,6 +98,12 @@ AgentAliveBeacon::AgentAliveBeacon(const Participant& participant, const std::st
   });
 }
 
+std::size_t AgentAliveBeacon::matched_count() const {
+  fdds::PublicationMatchedStatus status;
+  impl_->writer->get_publication_matched_status(status);
+  return static_cast<std::size_t>(status.current_count);
+}
+
 AgentAliveBeacon::~AgentAliveBeacon() {
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -112,12 +121,20 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   mutable std::mutex mutex;
   mutable std::condition_variable changed;
   std::map<std::string, std::string> agent_of;  // writer handle -> agent
-  std::set<std::string> lost_handles;           // lost before their sample was read
   // Writer handle -> the agent its beacon claimed, not confirmed yet: Fast DDS
   // can hand over a beacon before it reports the participant that wrote it,
-  // so the claim is checked again when that writer's liveliness is lost.
+  // so the claim is checked again when it matters.
   std::map<std::string, std::pair<ParticipantKey, std::string>> unconfirmed;
+  std::set<std::string> alive;      // writer handles Fast DDS reports alive now
+  std::set<std::string> not_alive;  // writer handles whose liveliness is lost now
+  std::set<std::string> watched;
+  // Watched agents whose beacon lapsed, and when: lost once it stays so for
+  // kAgentLossGraceMs (a SIGKILLed process never asserts again; one starved
+  // of CPU for a moment does).
+  std::map<std::string, std::chrono::steady_clock::time_point> lapsed;
   std::set<std::string> lost;
+  bool stop = false;
+  std::thread confirmer;
 
   void on_data_available(fdds::DataReader* r) override {
     msg::Header h;
@@ -128,44 +145,93 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
       // declare that agent lost.
       const ParticipantKey writer = writer_key(info.publication_handle);
       const std::string key = handle_key(info.publication_handle);
-      if (!core->genuine(h.source(), writer)) {
-        std::lock_guard<std::mutex> lock(mutex);
+      const bool genuine = core->genuine(h.source(), writer);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!genuine) {
         unconfirmed[key] = {writer, h.source()};
         continue;
       }
-      std::lock_guard<std::mutex> lock(mutex);
       agent_of[key] = h.source();
-      if (lost_handles.erase(key)) mark_lost(h.source());
+      changed.notify_all();
+      if (not_alive.count(key)) mark_lost(h.source());
     }
   }
 
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change <= 0) return;
     std::lock_guard<std::mutex> lock(mutex);
     const std::string key = handle_key(status.last_publication_handle);
-    auto agent = agent_of.find(key);
-    if (agent != agent_of.end()) {
-      mark_lost(agent->second);
-      return;
-    }
-    if (auto claim = unconfirmed.find(key); claim != unconfirmed.end()) {
-      const auto [writer, claimed] = claim->second;
-      unconfirmed.erase(claim);
-      if (core->genuine(claimed, writer)) {
-        mark_lost(claimed);
-      } else {
-        spdlog::warn(
-            "clock: ignored the loss of a liveliness beacon claiming to be '{}' from another participant",
-            claimed);
+    if (status.alive_count_change > 0) alive.insert(key);
+    if (status.alive_count_change < 0) alive.erase(key);
+    changed.notify_all();
+    if (status.not_alive_count_change > 0) {
+      not_alive.insert(key);
+      if (const std::string* agent = agent_for(key)) mark_lost(*agent);
+    } else if (status.alive_count_change > 0 && not_alive.erase(key)) {
+      const auto agent = agent_of.find(key);
+      if (agent == agent_of.end()) return;
+      // The same beacon asserts again: the process was alive all along (starved of CPU, say).
+      if (const auto l = lapsed.find(agent->second); l != lapsed.end()) {
+        spdlog::info("clock: DDS liveliness of {} lapsed for {} ms and came back (not counted)",
+                     agent->second,
+                     std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                                           l->second)
+                         .count());
+        lapsed.erase(l);
       }
-      return;
+      if (lost.erase(agent->second)) {
+        spdlog::warn("clock: DDS liveliness of {} regained: its loss was false", agent->second);
+      }
     }
-    lost_handles.insert(key);
   }
 
+  // The agent whose beacon `key` is, confirming a pending claim now; null if
+  // unknown (its sample not read yet) or not genuine. Under `mutex`.
+  const std::string* agent_for(const std::string& key) {
+    if (const auto agent = agent_of.find(key); agent != agent_of.end()) return &agent->second;
+    const auto claim = unconfirmed.find(key);
+    if (claim == unconfirmed.end()) return nullptr;
+    const auto [writer, claimed] = claim->second;
+    unconfirmed.erase(claim);
+    if (!core->genuine(claimed, writer)) {
+      spdlog::warn(
+          "clock: ignored the loss of a liveliness beacon claiming to be '{}' from another participant",
+          claimed);
+      return nullptr;
+    }
+    return &(agent_of[key] = claimed);
+  }
+
+  // Counts only for a watched agent: see LivelinessMonitor::watch.
   void mark_lost(const std::string& agent) {
-    if (lost.insert(agent).second) spdlog::info("clock: DDS liveliness of {} lost", agent);
+    if (!watched.count(agent) || lost.count(agent)) return;
+    lapsed.emplace(agent, std::chrono::steady_clock::now());
     changed.notify_all();
+  }
+
+  // The confirmer thread's loop: a lapse that lasts the grace is a loss.
+  void confirm_lapses() {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!stop) {
+      auto next = std::chrono::steady_clock::time_point::max();
+      const auto now = std::chrono::steady_clock::now();
+      for (auto it = lapsed.begin(); it != lapsed.end();) {
+        const auto due = it->second + std::chrono::milliseconds(kAgentLossGraceMs);
+        if (due > now) {
+          next = std::min(next, due);
+          ++it;
+          continue;
+        }
+        lost.insert(it->first);
+        spdlog::info("clock: DDS liveliness of {} lost", it->first);
+        it = lapsed.erase(it);
+        changed.notify_all();
+      }
+      if (next == std::chrono::steady_clock::time_point::max()) {
+        changed.wait(lock);
+      } else {
+        changed.wait_until(lock, next);
+      }
+    }
   }
 };
 
@@ -185,18 +251,51 @@ LivelinessMonitor::LivelinessMonitor(const Participant& participant) : impl_(std
     impl_->core->release_topic(kTopic);
     throw DdsError("could not create the liveliness monitor on " + kTopic);
   }
+  impl_->confirmer = std::thread([impl = impl_.get()] { impl->confirm_lapses(); });
 }
 
 LivelinessMonitor::~LivelinessMonitor() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stop = true;
+  }
+  impl_->changed.notify_all();
+  impl_->confirmer.join();
   // Detach the listener before deleting (it runs under the reader's lock).
   impl_->reader->set_listener(nullptr);
   impl_->core->subscriber().delete_datareader(impl_->reader);
   impl_->core->release_topic(kTopic);
 }
 
+void LivelinessMonitor::watch(const std::string& agent) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->watched.insert(agent).second) return;
+  for (const std::string& key : impl_->not_alive) {
+    const std::string* of = impl_->agent_for(key);
+    if (of && *of == agent) impl_->mark_lost(agent);
+  }
+}
+
+void LivelinessMonitor::stop_watching() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->watched.clear();
+  impl_->lapsed.clear();
+}
+
 std::set<std::string> LivelinessMonitor::lost() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->lost;
+}
+
+bool LivelinessMonitor::wait_alive(const std::string& agent, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  return impl_->changed.wait_for(lock, timeout, [&] {
+    for (const std::string& key : impl_->alive) {
+      if (const auto a = impl_->agent_of.find(key); a != impl_->agent_of.end() && a->second == agent)
+        return true;
+    }
+    return false;
+  });
 }
 
 bool LivelinessMonitor::wait_lost(const std::string& agent, std::chrono::milliseconds timeout) const {
