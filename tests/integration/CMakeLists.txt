@@ -123,6 +123,9 @@ set(AREA_RUN_TESTS area_run_equals_sim swarm_run_equals_sim area_run_gn_count_eq
     fault_run_kill_restart fault_run_realtime_kill fault_run_realtime_freeze fault_run_outage
     realtime_run_ends realtime_run_restart realtime_loss_retransmissions)
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES LABELS "dds;integration" TIMEOUT 240)
+# 67 processes on two cores: alone, so that no other test's load makes a
+# live agent's DDS liveliness lapse (the test fails on any such loss).
+set_tests_properties(swarm_run_equals_sim PROPERTIES RUN_SERIAL TRUE)
 # Two DDS missions at once would share the two cores with each other's barriers.
 set_tests_properties(${AREA_RUN_TESTS} PROPERTIES RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
