@@ -1,5 +1,6 @@
 #include "area/gateway_uav_agent.hpp"
 
+#include "area/sensing_uav_agent.hpp"
 #include "core/dtn/dtn_step_end.hpp"
 #include "core/step/agent_roles.hpp"
 #include "core/step/agent_state_json.hpp"
@@ -38,6 +39,7 @@ GatewayUavAgent::GatewayUavAgent(GatewayUavConfig config, BundleStore& store, co
     leg_ = state_json::segment(j.at("leg"));
     telemetry_dirty_ = j.at("telemetry_dirty").get<bool>();
     peers_.restore(j.at("peers"));
+    done_sns_ = j.at("done_sns").get<std::set<std::string>>();
     resumed_after_ = j.at("step").get<std::uint64_t>();
   }
 }
@@ -76,6 +78,7 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
       dtn_.reject(*reason);
     } else if (const auto* tel = std::get_if<Telemetry>(&e.payload)) {
       peers_.update(e.from, *tel);
+      if (tel->activity == kSnDoneActivity) done_sns_.insert(e.from);
     } else {
       dtn_.receive(e);
     }
@@ -93,6 +96,7 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
   advance_to(clock_.time(input.step + 1));
   if (telemetry_dirty_) {
     for (const std::string& sn : config_.sns) {
+      if (done_sns_.count(sn) != 0) continue;
       outbox_.send(sn, t, Telemetry{kGnRole, leg_, config_.route.size() > 1 ? "patrol" : "hover"});
     }
     telemetry_dirty_ = false;
@@ -102,8 +106,9 @@ StepOutput GatewayUavAgent::step(const StepInput& input) {
       {"leg_index", leg_index_},
       {"leg", state_json::segment(leg_)},
       {"telemetry_dirty", telemetry_dirty_},
-      {"peers",
-       peers_.to_json()}}.dump());
+      {"peers", peers_.to_json()},
+      {"done_sns",
+       done_sns_}}.dump());
   StepOutput out = end_dtn_step(dtn_, outbox_);
   const std::uint64_t next_leg = std::max(input.step + 1, clock_.step_reaching(leg_.t_end));
   out.next_event_step = std::min(next_leg, dtn_.next_forwarding_step(config_.gateway_link, config_.dt,

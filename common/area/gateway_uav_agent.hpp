@@ -63,6 +63,9 @@ class GatewayUavAgent : public Agent {
   MotionSegment leg_;
   std::size_t leg_index_ = 0;  // leg from route[i] to route[i+1 mod n]
   bool telemetry_dirty_ = true;
+  // SNs whose telemetry said kSnDoneActivity: they need no more segments, and
+  // a patrol's telemetry to them alone would keep the mission from ending.
+  std::set<std::string> done_sns_;
   std::optional<std::uint64_t> resumed_after_;
 };
 

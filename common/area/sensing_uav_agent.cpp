@@ -31,6 +31,8 @@ SensingUavAgent::SensingUavAgent(SensingUavConfig config, BundleStore& store, co
   screen_.telemetry_from = gns;
   screen_.acks_from = gns;
   if (std::optional<std::string> state = dtn_.agent_state()) restore(*state);
+  // A restarted SN that was done said so before its last step ended.
+  announced_done_ = finished();
 }
 
 std::string SensingUavAgent::saved_state(std::uint64_t step) const {
@@ -183,7 +185,7 @@ const char* SensingUavAgent::activity_name() const {
     case Purpose::park:
       return "to_gn";
     case Purpose::idle:
-      return plan_done_ ? "done" : "idle";
+      return finished() ? kSnDoneActivity.c_str() : "idle";
   }
   return "?";
 }
@@ -225,7 +227,10 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
   }
   // Look ahead to the next step boundary, so peers can place us there.
   advance_to(clock_.time(input.step + 1));
+  // The GNs stop telling a done SN where they fly: it must say it is done.
+  if (finished() && !announced_done_) telemetry_dirty_ = true;
   if (telemetry_dirty_) {
+    announced_done_ = finished();
     for (const std::string& gn : config_.gns) {
       outbox_.send(gn, t, Telemetry{kSnRole, current_.segment, activity_name()});
     }
@@ -234,7 +239,7 @@ StepOutput SensingUavAgent::step(const StepInput& input) {
   dtn_.save_agent_state(saved_state(input.step));
   StepOutput out = end_dtn_step(dtn_, outbox_);
   out.next_event_step = next_event(input.step);
-  out.finished = plan_done_ && dtn_.held() == 0;
+  out.finished = finished();
   wake_for_waiting(outbox_, input.step, out);
   out.counters.generated = generated_;
   return out;

@@ -22,6 +22,10 @@
 
 namespace covernet::core {
 
+// What an SN's telemetry says once its plan is done and every report is handed
+// over; its GNs then stop sending it their segments.
+inline const std::string kSnDoneActivity = "done";
+
 struct SensingUavConfig {
   std::string id;
   std::vector<Vec3> plan;  // sensing points in visiting order; the SN starts at the first
@@ -48,6 +52,8 @@ class SensingUavAgent : public Agent {
 
   Vec3 position_at(double t) const { return current_.segment.position_at(t); }
   bool plan_done() const { return plan_done_; }
+  // Plan done and every report handed over: nothing left for this SN to do.
+  bool finished() const { return plan_done_ && dtn_.held() == 0; }
 
  private:
   enum class Purpose { sense, to_plan_point, to_gn, back_from_gn, park, idle };
@@ -84,6 +90,7 @@ class SensingUavAgent : public Agent {
   std::uint64_t next_report_seq_ = 0;
   std::uint64_t generated_ = 0;
   bool telemetry_dirty_ = true;
+  bool announced_done_ = false;  // the latest telemetry said kSnDoneActivity
   std::optional<std::uint64_t> resumed_after_;
 };
 

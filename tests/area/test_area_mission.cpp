@@ -60,6 +60,25 @@ TEST(AreaMission, FullFixedDeliversEveryReportOnce) {
   EXPECT_FALSE(run.result.reached_limit);
 }
 
+TEST(AreaMission, EndsWhenEveryReportIsInEvenIfTheGnNeverStopsMoving) {
+  // A 1 m area: the patrolling GN starts a leg every step, and its telemetry
+  // kept the mission running to time.limit (40,001 steps of a 20,000 s
+  // limit, for reports that had all arrived by a few hundred seconds).
+  AreaScenario s = small(SensingPolicy::bfs, ConnectionMode::mobile_intermittent);
+  s.side = 1;
+  s.depth = 2;
+  s.sensing_time = 1.0;
+  s.time_limit = 20000.0;
+  const SimRun run = run_sim(s);
+  EXPECT_FALSE(run.result.reached_limit);
+  EXPECT_EQ(run.summary.delivered, run.summary.generated);
+  EXPECT_DOUBLE_EQ(run.summary.final_mscr, 1.0);
+  ASSERT_TRUE(run.summary.t_mscr_10.has_value());
+  // It ends a few steps (the last custody acks) after the last report arrived.
+  const double end = static_cast<double>(run.result.last_step) * s.dt;
+  EXPECT_LE(end, *run.summary.t_mscr_10 + 10 * s.dt);
+}
+
 TEST(AreaMission, SkippingIdleStepsChangesNothing) {
   for (ConnectionMode mode : {ConnectionMode::full_fixed, ConnectionMode::mobile_intermittent,
                               ConnectionMode::fixed_intermittent}) {

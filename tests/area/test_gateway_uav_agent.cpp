@@ -257,6 +257,43 @@ TEST(GatewayUavAgent, GatewayOutageHoldsBundlesUntilTheLinkReturns) {
   EXPECT_EQ(of_type<BundleTransfer>(back.outbox).size(), 1u);
 }
 
+TEST(GatewayUavAgent, PatrolStopsTellingAnSnThatIsDone) {
+  // Legs shorter than a step (a 1 m area): a new segment every step. Once an
+  // SN says it is done it gets none; when all are done the GN sends nothing,
+  // which is what lets the mission end (it used to run to time.limit). A
+  // restarted GN still knows who is done.
+  MemoryBundleStore store;
+  const ContactModel contacts(1);
+  GatewayUavConfig c = patrol_config();
+  c.route = {{0.25, 0.25, 0}, {0.75, 0.25, 0}, {0.75, 0.75, 0}, {0.25, 0.75, 0}};
+  auto telemetry_to = [](const StepOutput& out) {
+    std::vector<std::string> to;
+    for (const Envelope& e : of_type<Telemetry>(out.outbox)) to.push_back(e.to);
+    return to;
+  };
+  auto done = [](const std::string& sn) {
+    return Envelope{sn, "gn0", 0, 0.0, Telemetry{"sn", MotionSegment{0.0, kInf, {}, {}}, "done"}};
+  };
+  std::uint64_t k = 0;
+  {
+    GatewayUavAgent gn(c, store, contacts);
+    for (; k < 3; ++k)
+      EXPECT_EQ(telemetry_to(run_step(gn, k, c.dt)), (std::vector<std::string>{"sn0", "sn1"}));
+    EXPECT_EQ(telemetry_to(run_step(gn, k++, c.dt, {done("sn0")})), std::vector<std::string>{"sn1"});
+    EXPECT_EQ(telemetry_to(run_step(gn, k++, c.dt)), std::vector<std::string>{"sn1"});
+    // Any other activity is not done.
+    EXPECT_EQ(telemetry_to(run_step(gn, k++, c.dt, {sn_hover("sn1", {0.5, 0.5, 0})})),
+              std::vector<std::string>{"sn1"});
+  }
+  GatewayUavAgent restarted(c, store, contacts);
+  ASSERT_EQ(restarted.resumed_after(), k - 1);
+  EXPECT_EQ(telemetry_to(run_step(restarted, k++, c.dt)), std::vector<std::string>{"sn1"});
+  const StepOutput quiet = run_step(restarted, k++, c.dt, {done("sn1")});
+  EXPECT_TRUE(quiet.outbox.empty());
+  EXPECT_TRUE(quiet.finished);
+  EXPECT_TRUE(run_step(restarted, k++, c.dt).outbox.empty());
+}
+
 TEST(GatewayUavAgent, RejectsBadConfig) {
   MemoryBundleStore store;
   const ContactModel contacts(1);

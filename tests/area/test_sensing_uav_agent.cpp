@@ -360,6 +360,28 @@ TEST(SensingUavAgent, SkippingIdleStepsSendsTheSame) {
   }
 }
 
+TEST(SensingUavAgent, SaysItIsDoneOnlyOnceEveryReportIsHandedOver) {
+  // The GNs stop sending a done SN their segments, so "done" must wait for
+  // the last custody ack: before it, the SN idles at its last point.
+  const SensingUavConfig c = base_config(ConnectionMode::full_fixed, 724.0, 0.5);
+  const Drive d = drive(c, {200, 200, 0}, 100000);
+  ASSERT_TRUE(d.finished);
+  ASSERT_GE(d.telemetry.size(), 2u);
+  const auto& [done_step, done] = d.telemetry.back();
+  EXPECT_EQ(done.activity, kSnDoneActivity);
+  EXPECT_EQ(done_step, d.last_step);  // the step whose ack emptied its store
+  const auto& [idle_step, idle] = d.telemetry[d.telemetry.size() - 2];
+  EXPECT_EQ(idle.activity, "idle");
+  EXPECT_EQ(idle.motion, done.motion);
+  EXPECT_LE(idle_step, d.transfers.back().step);  // before the last report left
+  for (std::size_t i = 0; i + 1 < d.telemetry.size(); ++i) EXPECT_NE(d.telemetry[i].second.activity, "done");
+
+  // Without acks it holds its reports and never says it is done.
+  const Drive unacked = drive(c, {200, 200, 0}, 400, false, false);
+  EXPECT_FALSE(unacked.finished);
+  for (const auto& [k, tel] : unacked.telemetry) EXPECT_NE(tel.activity, kSnDoneActivity) << "step " << k;
+}
+
 TEST(SensingUavAgent, RejectsBadConfig) {
   MemoryBundleStore store;
   const ContactModel contacts(1);

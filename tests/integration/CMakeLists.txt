@@ -24,7 +24,8 @@ endforeach()
 
 # Area missions over DDS: `run` equals `sim` byte for byte (the correctness anchor),
 # on three of the paper's nine scenarios and on small ones, one with 30 % emulated
-# loss on the links.
+# loss on the links, one whose GN has a new leg every step (it must still end
+# when every report is in).
 set(AREA_SCENARIOS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
 add_test(NAME area_run_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh equals-sim ${CMAKE_BINARY_DIR}/bin
@@ -33,7 +34,8 @@ add_test(NAME area_run_equals_sim
           ${PROJECT_SOURCE_DIR}/deploy/scenarios/area-eddy-fixed.yaml
           ${AREA_SCENARIOS}/small-bfs-mobile.yaml
           ${AREA_SCENARIOS}/small-eddy-fixed.yaml
-          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml)
+          ${AREA_SCENARIOS}/small-xy-mobile-loss30.yaml
+          ${AREA_SCENARIOS}/tiny-side1-mobile.yaml)
 # gn.count > 1 (covernet's multi-GN extension): 16 SNs and 2 GNs, 20 agent processes.
 add_test(NAME area_run_gn_count_equals_sim
   COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/area_run_test.sh gn-count ${CMAKE_BINARY_DIR}/bin

@@ -3,7 +3,8 @@
 # Must run inside netns_run.sh (it starts DDS processes).
 #   equals-sim: `covernet run` (lockstep, one process per agent) must write the
 #               same mscr.csv, byte for byte, as `covernet sim`, and deliver
-#               every generated report exactly once.
+#               every generated report exactly once, ending at the same
+#               step (sim_end, steps_executed, reached_time_limit).
 #   swarm:      equals-sim for a mission of many agents, which (by default)
 #               discovers through a Discovery Server the launcher starts.
 #   gn-count:   SCENARIO has gn.count > 1: as equals-sim, and one covernet-gn
@@ -126,6 +127,11 @@ for scenario in "$@"; do
     check_delivery "$work/$name-run"
     cmp "$work/$name-sim/mscr.csv" "$work/$name-run/mscr.csv" || fail "$name: run and sim timelines differ"
     echo "  mscr.csv identical ($(wc -l < "$work/$name-run/mscr.csv") lines)"
+    # The mission ends at the same step, for the same reason.
+    for key in sim_end steps_executed reached_time_limit; do
+      [[ "$(field "$work/$name-sim" $key)" == "$(field "$work/$name-run" $key)" ]] ||
+        fail "$name: $key $(field "$work/$name-run" $key) in run, $(field "$work/$name-sim" $key) in sim"
+    done
     grep "agents ready" "$work/err" || fail "$name: no start-up line"
     if [[ $kind == swarm ]]; then
       [[ -s "$work/$name-run/fastdds/client.xml" ]] || fail "$name: no Discovery Server client profile"
