@@ -50,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       decode<msg::CoverageStatus>(bytes, [](const msg::CoverageStatus&) {});
       break;
     default:
-      decode<msg::SentCount>(bytes, [](const msg::SentCount&) {});
+      decode<msg::LinkStatus>(bytes, [](const msg::LinkStatus&) {});
       break;
   }
   return 0;

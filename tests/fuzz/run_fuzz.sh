@@ -3,7 +3,8 @@
 # each on its corpus in tests/fuzz/corpus/<target>/ for SECONDS seconds (or,
 # with RUNS set, for that many inputs). Exits non-zero on the first finding
 # (crash, sanitizer report, leak, timeout); the reproducer lands in BUILD_DIR.
-# Usage: run_fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]     (RUNS=N overrides)
+# Usage: run_fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]     (RUNS=N overrides;
+#        TARGETS="scenario envelope" runs only those, default all four)
 set -euo pipefail
 build=$1; seconds=${2:-15}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -13,7 +14,7 @@ command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 CXX=clang++ cmake -S "$here" -B "$build" "${launcher[@]}" > "$build.configure.log" 2>&1 ||
   { cat "$build.configure.log" >&2; exit 1; }
 cmake --build "$build" -j "${JOBS:-2}" > "$build.build.log" 2>&1 || { tail -n 40 "$build.build.log" >&2; exit 1; }
-for target in scenario points_csv event_log envelope; do
+for target in ${TARGETS:-scenario points_csv event_log envelope}; do
   corpus="$here/corpus/$target"
   # New inputs go to a scratch folder: the committed corpus stays small.
   scratch=$(mktemp -d)
