@@ -16,7 +16,8 @@ DashboardEvent event_from_json_line(const std::string& line) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number past double (1e400): both bad input.
     throw std::invalid_argument(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("not a JSON object");

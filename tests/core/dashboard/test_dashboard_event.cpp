@@ -35,3 +35,17 @@ TEST(DashboardEvent, BadLinesSayWhatIsWrong) {
   EXPECT_THAT(reason(R"({"seq":1,"t":1})"), HasSubstr("'kind'"));
   EXPECT_THAT(reason(R"({"seq":1,"kind":"end","t":"late"})"), HasSubstr("'t'"));
 }
+
+TEST(DashboardEvent, ANumberPastDoubleIsABadLine) {
+  // Found by fuzz_event_log (tests/fuzz/corpus/event_log/crash-number-overflow.jsonl):
+  // the JSON parser's out_of_range escaped as a raw library exception.
+  for (const std::string line :
+       {R"({"seq":1,"kind":"end","t":1e400})", R"({"seq":1,"kind":"x","t":1,"n":-1e999})"}) {
+    try {
+      event_from_json_line(line);
+      ADD_FAILURE() << "accepted " << line;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("not JSON")) << line;
+    }
+  }
+}
