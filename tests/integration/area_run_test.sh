@@ -144,7 +144,10 @@ for scenario in "$@"; do
       if grep -h "liveliness .* lost" "$work/out" "$work/err"; then fail "$name: a false DDS liveliness loss"; fi
     fi
   else
-    "$bin/covernet" run "$scenario" --out "$work/$name-rt" --mode realtime --rate 2000 -q
+    # Rate 500 (a 0.5 s step is 1 ms of wall time): at 2000 a CI machine
+    # running another test beside this one fell a second behind and reached
+    # time.limit (10 s of wall time there) before the last report arrived.
+    "$bin/covernet" run "$scenario" --out "$work/$name-rt" --mode realtime --rate 500 -q
     check_delivery "$work/$name-rt"
     [[ "$(field "$work/$name-rt" mode)" == '"realtime"' ]] || fail "mode not recorded"
   fi
