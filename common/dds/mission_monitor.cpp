@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "covernet.h"
+#include "dds/detail/undecided_samples.hpp"
 #include "dds/envelope_conversion.hpp"
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/participant.hpp"
@@ -29,24 +30,11 @@ struct MissionMonitor::Endpoints {
   std::vector<Reader<msg::Envelope>> envelopes;
   Reader<msg::StepDone> done;
   SenderCheck senders;
+  // The dashboard shows no forged motion, hop or counters (the agents and the
+  // clock count those as impostors); samples not yet checkable wait here.
+  detail::UndecidedSamples<msg::Envelope> undecided_envelopes;
+  detail::UndecidedSamples<msg::StepDone> undecided_done;
 };
-
-namespace {
-// Keeps what its claimed sender wrote: the dashboard shows no forged motion,
-// hop or counters (the agents and the clock count those as impostors).
-template <class T, class ClaimedSender>
-void keep_genuine(std::vector<T>& samples, const std::vector<ParticipantKey>& writers,
-                  const SenderCheck& senders, ClaimedSender claimed) {
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (!senders.genuine(claimed(samples[i]), writers[i])) continue;
-    // Never a self-move: a generated type's move assignment empties its target.
-    if (kept != i) samples[kept] = std::move(samples[i]);
-    ++kept;
-  }
-  samples.resize(kept);
-}
-}  // namespace
 
 MissionMonitor::MissionMonitor(const Participant& participant, const std::vector<std::string>& agents,
                                MissionMonitorCallbacks callbacks)
@@ -62,20 +50,23 @@ MissionMonitor::~MissionMonitor() {
 void MissionMonitor::run() {
   while (!stop_) {
     // Every step ends in step-done reports, so they are what to wake on.
-    if (!poll()) io_->done.wait(20ms);
+    if (!poll(false)) io_->done.wait(20ms);
   }
-  poll();
+  poll(true);
 }
 
-bool MissionMonitor::poll() {
-  std::vector<msg::Envelope> envelopes;
-  std::vector<msg::StepDone> done;
+bool MissionMonitor::poll(bool final) {
+  std::vector<msg::Envelope> arrived;
+  std::vector<msg::StepDone> arrived_done;
   std::vector<ParticipantKey> envelope_writers;
   std::vector<ParticipantKey> done_writers;
-  for (Reader<msg::Envelope>& r : io_->envelopes) r.take(envelopes, envelope_writers);
-  io_->done.take(done, done_writers);
-  keep_genuine(envelopes, envelope_writers, io_->senders, [](const msg::Envelope& e) { return e.from(); });
-  keep_genuine(done, done_writers, io_->senders, [](const msg::StepDone& d) { return d.source(); });
+  for (Reader<msg::Envelope>& r : io_->envelopes) r.take(arrived, envelope_writers);
+  io_->done.take(arrived_done, done_writers);
+  const bool any = !arrived.empty() || !arrived_done.empty();
+  const std::vector<msg::Envelope> envelopes = io_->undecided_envelopes.sort_out(
+      arrived, envelope_writers, io_->senders, [](const msg::Envelope& e) { return e.from(); }, final);
+  const std::vector<msg::StepDone> done = io_->undecided_done.sort_out(
+      arrived_done, done_writers, io_->senders, [](const msg::StepDone& d) { return d.source(); }, final);
   for (const msg::Envelope& e : envelopes) {
     const auto kind = e.body()._d();
     const bool hop = kind == msg::BUNDLE_MSG || kind == msg::CUSTODY_ACK_MSG;
@@ -96,7 +87,7 @@ bool MissionMonitor::poll() {
     if (d.step() == kReadyStep) continue;
     if (callbacks_.step_done) callbacks_.step_done(d.source(), d.step(), from_idl(d.counters()));
   }
-  return !envelopes.empty() || !done.empty();
+  return any;
 }
 
 }  // namespace covernet::dds

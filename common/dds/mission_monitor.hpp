@@ -44,7 +44,8 @@ class MissionMonitor {
  private:
   struct Endpoints;
   void run();
-  bool poll();
+  // final: decide every held sample now (the last drain).
+  bool poll(bool final);
 
   MissionMonitorCallbacks callbacks_;
   std::unique_ptr<Endpoints> io_;

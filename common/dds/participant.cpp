@@ -244,6 +244,11 @@ bool ParticipantCore::genuine(const std::string& claimed, const ParticipantKey& 
   return names_.announced(writer, participant_name_for(claimed));
 }
 
+std::optional<bool> ParticipantCore::genuine_now(const std::string& claimed, const ParticipantKey& writer) const {
+  if (prefixes_) return genuine(claimed, writer);
+  return names_.announced_now(writer, participant_name_for(claimed));
+}
+
 void ParticipantCore::factory_delete() {
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);

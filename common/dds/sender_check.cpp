@@ -11,4 +11,8 @@ bool SenderCheck::genuine(const std::string& claimed, const ParticipantKey& writ
   return core_->genuine(claimed, writer);
 }
 
+std::optional<bool> SenderCheck::genuine_now(const std::string& claimed, const ParticipantKey& writer) const {
+  return core_->genuine_now(claimed, writer);
+}
+
 }  // namespace covernet::dds

@@ -7,6 +7,7 @@
 // participant can announce any name: docs/security.md, "Threat model").
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dds/participant_key.hpp"
@@ -24,6 +25,9 @@ class SenderCheck {
   explicit SenderCheck(const Participant& participant);
   /// True if `writer` may speak as process `claimed`.
   bool genuine(const std::string& claimed, const ParticipantKey& writer) const;
+  /// The same without waiting: nullopt while plain-mode discovery has not
+  /// reported `writer`'s participant yet (its samples can come first).
+  std::optional<bool> genuine_now(const std::string& claimed, const ParticipantKey& writer) const;
 
  private:
   std::shared_ptr<detail::ParticipantCore> core_;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include "dds/participant.hpp"
@@ -56,4 +57,8 @@ TEST(SenderCheck, PlainModeBindsTheClaimToTheAnnouncedName) {
   EXPECT_FALSE(check.genuine("gateway", from_gn0)) << "gn0 claiming the gateway";
   EXPECT_TRUE(check.genuine("rogue", from_rogue));
   EXPECT_FALSE(check.genuine("gn0", dds::ParticipantKey{})) << "an unknown participant";
+  EXPECT_EQ(check.genuine_now("gn0", from_gn0), std::optional<bool>(true));
+  EXPECT_EQ(check.genuine_now("gn0", from_rogue), std::optional<bool>(false));
+  EXPECT_EQ(check.genuine_now("gn0", dds::ParticipantKey{1}), std::nullopt)
+      << "a participant discovery has not reported: undecided, no wait";
 }

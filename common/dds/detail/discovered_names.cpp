@@ -69,3 +69,14 @@ bool DiscoveredNames::announced(const ParticipantKey& key, const std::string& na
 }
 
 }  // namespace covernet::dds::detail
+
+namespace covernet::dds::detail {
+
+std::optional<bool> DiscoveredNames::announced_now(const ParticipantKey& key, const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  const auto it = names_.find(key);
+  if (it == names_.end()) return std::nullopt;
+  return it->second == name;
+}
+
+}  // namespace covernet::dds::detail

@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -29,6 +30,8 @@ class DiscoveredNames final : public eprosima::fastdds::dds::DomainParticipantLi
   void add(const ParticipantKey& key, const std::string& name);
   /// True if the live participant `key` announced `name`.
   bool announced(const ParticipantKey& key, const std::string& name) const;
+  /// The same without waiting: nullopt while discovery has not reported `key`.
+  std::optional<bool> announced_now(const ParticipantKey& key, const std::string& name) const;
 
   /// How long a lookup waits for a participant discovery has not reported yet.
   static constexpr std::chrono::seconds kLateDiscovery{2};

@@ -52,6 +52,8 @@ class ParticipantCore {
   bool secured() const { return prefixes_ != nullptr; }
   /// Whether participant `writer` may speak as process `claimed` (SenderCheck).
   bool genuine(const std::string& claimed, const ParticipantKey& writer) const;
+  /// The same without waiting for late discovery: nullopt while it cannot tell.
+  std::optional<bool> genuine_now(const std::string& claimed, const ParticipantKey& writer) const;
 
  private:
   void check_own_prefix(const std::optional<SecurityIdentity>& security);
