@@ -1,4 +1,4 @@
-# covernet_area: seed 003, the area mission: SN, GN and ground-station agents, sensing plan, connection modes, scenario, wiring, simulation, host links, run output (sim and run), summary and its printout, figure, experiment table, dashboard feed.
+# covernet_area: seed 003, the area mission: SN, GN and ground-station agents, sensing plan, connection modes, scenario, wiring, simulation (and its event log), host links, run output (sim and run), summary and its printout, figure, experiment table, dashboard feed.
 covernet_layer(NAME covernet_area DIR area
   SOURCES
     area_dashboard_feed.cpp
@@ -10,6 +10,7 @@ covernet_layer(NAME covernet_area DIR area
     area_run_output.cpp
     area_scenario.cpp
     area_shape.cpp
+    area_sim_dashboard.cpp
     area_simulation.cpp
     area_summary_printer.cpp
     area_thresholds.cpp

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "area/area_mission.hpp"
+#include "area/area_sim_dashboard.hpp"
 #include "area/ground_station_agent.hpp"
 #include "core/dtn/report_log.hpp"
 #include "core/mission/run_end.hpp"
@@ -34,8 +35,19 @@ SimulationResult simulate_area(const AreaScenario& scenario, const SimulationOpt
     return std::unique_ptr<Agent>(std::move(station));
   });
 
+  std::unique_ptr<AreaSimDashboard> dashboard;
+  InProcessRunner::ObserveFn observe;
+  if (options.event_log) {
+    dashboard = std::make_unique<AreaSimDashboard>(mission, *options.event_log);
+    dashboard->watch_station(*ground, ground->id());
+    observe = [&dashboard](const std::string& agent, std::uint64_t step, const StepOutput& out) {
+      dashboard->observe(agent, step, out);
+    };
+  }
+
   SimulationResult result;
-  result.run = agents.run(scenario.dt, scenario.limit_step());
+  result.run = agents.run(scenario.dt, scenario.limit_step(), {}, observe);
+  if (dashboard) dashboard->finish();
   result.timeline = ground->timeline();
   result.summary = summarize(result.run.counters, result.timeline);
   result.summary.scenario = scenario.name;

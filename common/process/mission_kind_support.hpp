@@ -30,6 +30,8 @@ class LoadedMission {
   virtual void simulate(const core::SimulationOptions& options, const std::string& out, bool quiet) const = 0;
   // Whether `simulate` models the scenario's faults (else they only apply to `covernet run`).
   virtual bool simulates_faults() const = 0;
+  // Whether `simulate` records the dashboard's event log when options.event_log asks.
+  virtual bool simulates_event_log() const { return false; }
 
   // After `covernet run`: turns the ground station's files in `out` and the
   // clock's end into the run folder's results and prints the summary.

@@ -4,6 +4,7 @@ add_executable(covernet_area_tests
   test_area_mission.cpp
   test_area_reproduction.cpp
   test_area_scenario.cpp
+  test_area_sim_dashboard.cpp
   test_experiment_table.cpp
   test_gateway_uav_agent.cpp
   test_gn_partition.cpp

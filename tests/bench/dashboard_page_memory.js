@@ -2,7 +2,9 @@
 // RUN_DIR (its address from RUN_DIR/dashboard/address) in Debian's headless
 // chromium as soon as it serves, waits for the mission's end on the page, and
 // prints one JSON line: events streamed after the snapshot, the page's JS heap
-// (Chrome DevTools Performance metrics), its DOM nodes and the state's size.
+// (Chrome DevTools Performance metrics), its DOM nodes, the state's size and
+// the milliseconds from opening the page to its showing the mission over
+// (polled every 200 ms).
 // Usage: node dashboard_page_memory.js RUN_DIR   (playwright-core from NODE_PATH)
 'use strict';
 const { chromium } = require('playwright-core');
@@ -28,13 +30,16 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
       if (i > 6000) throw new Error('the ground station never wrote ' + addressFile);
       await sleep(50);
     }
+    const opened = Date.now();
     await page.goto(fs.readFileSync(addressFile, 'utf8').trim());
     // The end event, or the run folder's summary (the station closed before the page saw the end).
     const summary = path.join(runDir, 'summary.json');
     for (let gone = 0; ; await sleep(200)) {
-      if (await page.evaluate(() => document.body.dataset.status === 'over')) break;
+      // A replay (dashboard_replay_cost.sh) has the whole mission once it says "replay".
+      if (await page.evaluate(() => ['over', 'replay'].includes(document.body.dataset.status))) break;
       if (fs.existsSync(summary) && ++gone > 100) throw new Error('the mission ended but the page never saw its end');
     }
+    const ready_ms = Date.now() - opened;
     await sleep(500);
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
@@ -45,7 +50,7 @@ const sleep = ms => new Promise(r => setTimeout(r, ms));
       state_bytes: JSON.stringify(state).length,
     }));
     console.log(JSON.stringify({ heap_used: m.JSHeapUsedSize, heap_total: m.JSHeapTotalSize, nodes: m.Nodes,
-                                 ...page_numbers }));
+                                 ready_ms, ...page_numbers }));
   } finally {
     await context.close();
     fs.rmSync(profile, { recursive: true, force: true });

@@ -20,6 +20,7 @@ class AreaLoadedMission final : public LoadedMission {
     core::run_area_sim(scenario_, options, out, quiet);
   }
   bool simulates_faults() const override { return false; }
+  bool simulates_event_log() const override { return true; }
   void write_run_results(const std::string& out, const core::RunEnd& end) const override {
     core::finish_area_run(scenario_, out, end);
   }

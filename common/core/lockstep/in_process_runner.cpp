@@ -41,6 +41,7 @@ RunResult InProcessRunner::run(const ProgressFn& progress) {
       StepOutput out = agents_[i]->step(input);
       scheduler_.report(i, out.next_event_step, out.finished);
       result.counters[agents_[i]->id()] = out.counters;
+      if (observe_) observe_(agents_[i]->id(), step, out);
       for (Envelope& e : out.outbox) {
         auto to = index.find(e.to);
         if (to == index.end()) {

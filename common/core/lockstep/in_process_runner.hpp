@@ -39,6 +39,11 @@ class InProcessRunner {
   using LossFn = std::function<std::vector<std::string>(std::uint64_t step)>;
   void on_losses(LossFn fn) { losses_ = std::move(fn); }
 
+  // Called after each agent's step with what it sent and counted, before its
+  // envelopes are routed (the in-process stand-in for watching the bus).
+  using ObserveFn = std::function<void(const std::string& agent, std::uint64_t step, const StepOutput&)>;
+  void on_step_output(ObserveFn fn) { observe_ = std::move(fn); }
+
   using ProgressFn = std::function<void(const RunProgress&)>;
   // progress is called after every executed step.
   RunResult run(const ProgressFn& progress = {});
@@ -48,6 +53,7 @@ class InProcessRunner {
   double dt_;
   LockstepScheduler scheduler_;
   LossFn losses_;
+  ObserveFn observe_;
 };
 
 }  // namespace covernet::core

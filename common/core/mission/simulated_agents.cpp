@@ -29,12 +29,13 @@ Agent& SimulatedAgents::agent(const std::string& id) const {
   throw std::invalid_argument("no agent '" + id + "' in this simulation");
 }
 
-RunResult SimulatedAgents::run(double dt, std::uint64_t limit_step,
-                               const InProcessRunner::LossFn& losses) const {
+RunResult SimulatedAgents::run(double dt, std::uint64_t limit_step, const InProcessRunner::LossFn& losses,
+                               const InProcessRunner::ObserveFn& observe) const {
   std::vector<Agent*> order;
   for (const auto& a : agents_) order.push_back(a.get());
   InProcessRunner runner(order, dt, limit_step, options_.skip_idle);
   if (losses) runner.on_losses(losses);
+  if (observe) runner.on_step_output(observe);
   return runner.run(options_.progress);
 }
 

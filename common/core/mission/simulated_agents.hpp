@@ -28,7 +28,8 @@ class SimulatedAgents {
 
   // Runs the mission to its end or the limit step; `losses` (optional) names
   // the agents that die for good before a step (InProcessRunner::on_losses).
-  RunResult run(double dt, std::uint64_t limit_step, const InProcessRunner::LossFn& losses = {}) const;
+  RunResult run(double dt, std::uint64_t limit_step, const InProcessRunner::LossFn& losses = {},
+                const InProcessRunner::ObserveFn& observe = {}) const;
 
  private:
   SimulationOptions options_;

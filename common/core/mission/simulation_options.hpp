@@ -12,6 +12,9 @@ struct SimulationOptions {
   // Where each agent's store goes (<dir>/<id>.db); nullopt keeps them in memory.
   std::optional<std::filesystem::path> store_dir;
   bool skip_idle = true;
+  // The dashboard's event log to record (<run>/dashboard/events.jsonl, for
+  // `covernet replay`); nullopt records none.
+  std::optional<std::filesystem::path> event_log;
   InProcessRunner::ProgressFn progress;
 };
 

@@ -91,7 +91,7 @@ int replay(const ReplayOptions& o) {
 void register_replay_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand("replay", "Serve the dashboard of a recorded run, with a time slider");
-  cmd->add_option("run_dir", o->run_dir, "Run folder written by `covernet run`")->required();
+  cmd->add_option("run_dir", o->run_dir, "Run folder written by `covernet run` or `covernet sim --event-log`")->required();
   cmd->add_option("--http", o->http, "Serve at ADDR:PORT (default 127.0.0.1:8470; port 0: any free one)");
   cmd->add_option("--for", o->for_s, "Stop after this many seconds (default: until interrupted)")
       ->check(CLI::Range(0.0, 1e9));

@@ -18,6 +18,11 @@ namespace {
 int run_sim(const SimOptions& o) {
   const std::unique_ptr<const LaunchPlan> plan = load_launch_plan(o.scenario, "sim");
   if (!plan) return kExitBadInput;
+  if (o.event_log && !plan->simulates_event_log()) {
+    std::cerr << "covernet sim: --event-log: only area missions record the dashboard's event log in sim; "
+                 "run this one with `covernet run` to see it on the dashboard\n";
+    return kExitBadInput;
+  }
   try {
     core::prepare_run_folder(o.out, o.force);
   } catch (const core::RunFolderError& e) {
@@ -58,6 +63,9 @@ void register_sim_command(CLI::App& app, int& exit_code) {
   sim->add_flag("--memory-stores", options->memory_stores,
                 "Keep bundle stores in memory instead of SQLite files");
   sim->add_flag("-q,--quiet", options->quiet, "No progress line");
+  sim->add_flag("--event-log", options->event_log,
+                "Record the dashboard's event log (<out>/dashboard/events.jsonl) for `covernet replay` "
+                "(area missions)");
   sim->add_flag("--force", options->force,
                 "Replace --out if it is an earlier run folder (else an existing one is refused)");
   sim->callback([options, &exit_code] { exit_code = run_sim(*options); });

@@ -15,7 +15,8 @@ struct SimOptions {
   bool every_step = false;
   bool memory_stores = false;
   bool quiet = false;
-  bool force = false;  // replace an existing --out (an earlier run folder)
+  bool force = false;      // replace an existing --out (an earlier run folder)
+  bool event_log = false;  // record <out>/dashboard/events.jsonl
 };
 
 // Says where the agents' stores go (<out>/stores,

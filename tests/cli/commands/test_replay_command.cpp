@@ -62,3 +62,27 @@ TEST(ReplayCommand, ATornLastLineIsReplayedUpToItWithANote) {
   EXPECT_THAT(r.err, HasSubstr("events.jsonl:2: the last line is cut short"));
   EXPECT_THAT(r.err, HasSubstr("1 events from"));
 }
+
+// `covernet sim --event-log` records what the station's dashboard would show;
+// replay serves it like a distributed run's.
+TEST(ReplayCommand, ServesWhatSimRecordedWithEventLog) {
+  const auto out = scratch() / "sim-log";
+  std::filesystem::remove_all(out);
+  const auto sim = run_cli("sim '" COVERNET_TEST_SCENARIO_DIR "/small-bfs-mobile.yaml' --out '" +
+                           out.string() + "' --event-log -q");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  ASSERT_TRUE(std::filesystem::exists(out / "dashboard" / "events.jsonl"));
+  const auto r = run_cli("replay '" + out.string() + "' --http 127.0.0.1:0 --for 0.2");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::MatchesRegex("(.|\n)*[0-9]+ events from(.|\n)*"));
+}
+
+TEST(ReplayCommand, SimRefusesEventLogForAKindThatRecordsNone) {
+  const auto out = scratch() / "sim-no-log";
+  std::filesystem::remove_all(out);
+  const auto r = run_cli("sim '" COVERNET_SCENARIO_DIR "/ropeway-map1.yaml' --out '" + out.string() +
+                         "' --event-log -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--event-log: only area missions"));
+  EXPECT_FALSE(std::filesystem::exists(out)) << "refused before the run folder is made";
+}
