@@ -61,7 +61,12 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   if (ec) fail(path, "cannot create its folder " + folder.string(), ec.value());
 
   TempFile temp;
-  temp.name = (folder / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  // Appended piece by piece: `"." + string&&` (an insert at position 0 of a
+  // temporary) makes GCC 12 at -O3 report a false -Wrestrict.
+  std::string hidden = ".";
+  hidden += path.filename().string();
+  hidden += ".tmp-XXXXXX";
+  temp.name = (folder / hidden).string();
   temp.fd = ::mkstemp(temp.name.data());
   if (temp.fd < 0) {
     const int error = errno;
