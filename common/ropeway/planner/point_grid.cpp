@@ -71,4 +71,17 @@ void PointGrid::remove(std::size_t i) {
   --in_play_count_;
 }
 
+void PointGrid::put_back(std::size_t i) {
+  if (in_play_.at(i) != 0) return;
+  const std::size_t c = cell_of_[i];
+  const std::size_t first_out = cell_start_[c] + in_play_in_cell_[c];
+  const std::size_t moved = items_[first_out];
+  std::swap(items_[slot_[i]], items_[first_out]);
+  slot_[moved] = slot_[i];
+  slot_[i] = first_out;
+  ++in_play_in_cell_[c];
+  in_play_[i] = 1;
+  ++in_play_count_;
+}
+
 }  // namespace covernet::core

@@ -26,6 +26,9 @@ class PointGrid {
   bool in_play(std::size_t i) const { return in_play_[i] != 0; }
   // Takes point i out of play; no-op if it already is.
   void remove(std::size_t i);
+  // Puts point i back in play (undoes remove); no-op if it is in play. The
+  // order of a cell's points may differ from before, the set does not.
+  void put_back(std::size_t i);
 
   // Nearest-first searches: f(index, squared distance) for every point in
   // play in the cells at Chebyshev ring `ring` around c's column (ring 0:

@@ -10,10 +10,12 @@
 #include <optional>
 #include <set>
 #include <stdexcept>
-#include <thread>
+#include <tuple>
+#include <utility>
 
 #include "ropeway/planner/merge_phase.hpp"
 #include "ropeway/planner/nearest_point_index.hpp"
+#include "ropeway/planner/parallel_jobs.hpp"
 #include "ropeway/planner/plan_completion.hpp"
 #include "ropeway/planner/point_grid.hpp"
 
@@ -21,6 +23,11 @@ namespace covernet::core {
 
 namespace {
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+// Up to this many points every restart is grown (the paper's maps have 98):
+// the plan is the exhaustive search's, bit for bit.
+constexpr std::size_t kEveryRestartUpTo = 2000;
+// Above it, 8 sqrt(n) restarts are grown in full (800 of 10,000).
+constexpr double kBudgetPerRootPoint = 8.0;
 
 // A quarter of the next-target reach: a merge query (radius q r_d) then
 // scans about twice the points its ball holds, not six times, as with one
@@ -84,19 +91,18 @@ MergeOutcome first_merge(const std::vector<Vec3>& points, const RopeParameters& 
   return merge_around(points.at(initial), grid, points, p.merge_radius(), std::nullopt);
 }
 
-// The plan grown from a first merged point; nullopt once stop(ropes so far)
-// holds. A restart's rope count only ever grows, so a caller can stop a
-// restart as soon as its count so far cannot beat the best plan known.
+// Main phase (§4.3): merge, pick the next merged point, rope it to the
+// current one, until no point in play is within reach. False once
+// stop(ropes so far) holds. A restart's rope count only ever grows, so a
+// caller can stop a restart as soon as its count so far cannot beat the best.
 template <class Stop>
-std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParameters& p, MergeOutcome first,
-                             PointGrid grid, const Stop& stop) {
-  RopePlan plan;
+bool grow_main_phase(const std::vector<Vec3>& points, const RopeParameters& p, MergeOutcome first,
+                     PointGrid& grid, RopePlan& plan, const Stop& stop) {
   const double radius = p.merge_radius();
-  // Main phase: merge, pick the next merged point, rope it to the current one.
   std::size_t current = add_merged(plan, grid, std::move(first));
   std::optional<Vec3> previous;
   while (grid.in_play_count() > 0) {
-    if (stop(plan.ropes.size())) return std::nullopt;
+    if (stop(plan.ropes.size())) return false;
     const Vec3 at = plan.merged_points[current].position;
     const std::size_t target = next_target(grid, points, at, previous, p);
     if (target == kNone) break;
@@ -109,14 +115,21 @@ std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParamete
     previous = at;
     current = next;
   }
-  // Leftover phase (§4.4): each point still unmerged, lowest index first, becomes
-  // a merged point roped to the nearest existing one.
+  return true;
+}
+
+// Leftover phase (§4.4): each point still unmerged, lowest index first, becomes
+// a merged point roped to the nearest existing one. False once stop holds.
+template <class Stop>
+bool grow_leftover_phase(const std::vector<Vec3>& points, const RopeParameters& p, PointGrid& grid,
+                         RopePlan& plan, const Stop& stop) {
+  const double radius = p.merge_radius();
   NearestPointIndex index(std::max(p.lmax, 1e-3));
   for (const MergedPoint& m : plan.merged_points) index.add(m.position);
   // The mean shift can carry a merged point away from the point it started
   // at, so a point is revisited until it has been merged.
   for (std::size_t s = 0; s < points.size() && grid.in_play_count() > 0;) {
-    if (stop(plan.ropes.size())) return std::nullopt;
+    if (stop(plan.ropes.size())) return false;
     if (!grid.in_play(s)) {
       ++s;
       continue;
@@ -128,6 +141,16 @@ std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParamete
     for (std::size_t e = before; e < plan.merged_points.size(); ++e)
       index.add(plan.merged_points[e].position);
   }
+  return true;
+}
+
+// The plan grown from a first merged point; nullopt once stop(ropes so far) holds.
+template <class Stop>
+std::optional<RopePlan> grow(const std::vector<Vec3>& points, const RopeParameters& p, MergeOutcome first,
+                             PointGrid grid, const Stop& stop) {
+  RopePlan plan;
+  if (!grow_main_phase(points, p, std::move(first), grid, plan, stop)) return std::nullopt;
+  if (!grow_leftover_phase(points, p, grid, plan, stop)) return std::nullopt;
   complete_plan(plan, p);
   if (stop(plan.ropes.size())) return std::nullopt;
   return plan;
@@ -161,24 +184,70 @@ std::vector<std::size_t> distinct_first_merges(const std::vector<MergeOutcome>& 
   return out;
 }
 
-unsigned worker_count(unsigned threads, std::size_t jobs) {
-  const unsigned workers = threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(workers, jobs)));
+// How a restart's main phase ends: the points it leaves to the leftover
+// phase, then its ropes. Grown on a worker's scratch grid, whose points are
+// put back afterwards.
+std::pair<std::size_t, std::size_t> main_phase_reach(const std::vector<Vec3>& points, const RopeParameters& p,
+                                                     MergeOutcome first, PointGrid& scratch) {
+  RopePlan plan;
+  grow_main_phase(points, p, std::move(first), scratch, plan, never_stop);
+  const std::pair<std::size_t, std::size_t> reach{scratch.in_play_count(), plan.ropes.size()};
+  for (const MergedPoint& m : plan.merged_points) {
+    for (std::size_t i : m.members) scratch.put_back(i);
+  }
+  return reach;
 }
 
-// Runs job(i) for i in [0, jobs) on `workers` threads, lowest i first.
-template <class Job>
-void parallel_for(unsigned workers, std::size_t jobs, const Job& job) {
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < jobs; i = next++) job(i);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+// On a large map, the restarts worth growing in full: the budget whose main
+// phases leave the fewest points to the leftover phase (then fewest ropes,
+// then lowest index), in that order, so that the likely winners run first.
+std::vector<std::size_t> most_reaching(const std::vector<Vec3>& points, const RopeParameters& p,
+                                       const std::vector<MergeOutcome>& firsts,
+                                       const std::vector<std::size_t>& restarts, const PointGrid& base,
+                                       unsigned threads) {
+  const unsigned workers = worker_count(threads, restarts.size());
+  std::vector<PointGrid> scratch(workers, base);
+  std::vector<std::pair<std::size_t, std::size_t>> reach(restarts.size());
+  parallel_jobs(workers, restarts.size(), [&](unsigned w, std::size_t r) {
+    reach[r] = main_phase_reach(points, p, firsts[restarts[r]], scratch[w]);
+  });
+  std::vector<std::size_t> order(restarts.size());
+  for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(reach[a], restarts[a]) < std::tie(reach[b], restarts[b]);
+  });
+  order.resize(std::min(order.size(), proposed_restart_budget(points.size())));
+  std::vector<std::size_t> chosen;
+  for (std::size_t r : order) chosen.push_back(restarts[r]);
+  return chosen;
+}
+
+// The best (fewest ropes, then lowest index) of the given restarts, grown in
+// the order given. A restart stops once its rank cannot beat the best so far
+// (one shared atomic); the winner is never stopped (nothing ranks below it),
+// so which losers stop early depends on timing, the result does not.
+std::size_t best_restart(const std::vector<Vec3>& points, const RopeParameters& p,
+                         const std::vector<MergeOutcome>& firsts, const std::vector<std::size_t>& restarts,
+                         const PointGrid& base, unsigned threads) {
+  std::atomic<std::uint64_t> best{std::numeric_limits<std::uint64_t>::max()};
+  parallel_jobs(worker_count(threads, restarts.size()), restarts.size(), [&](unsigned, std::size_t r) {
+    const std::size_t i = restarts[r];
+    const auto beaten = [&](std::size_t ropes) { return rank_of(ropes, i) > best.load(); };
+    const auto plan = grow(points, p, firsts[i], base, beaten);
+    if (!plan) return;
+    const std::uint64_t rank = rank_of(plan->ropes.size(), i);
+    std::uint64_t known = best.load();
+    while (rank < known && !best.compare_exchange_weak(known, rank)) {
+    }
+  });
+  return static_cast<std::size_t>(best.load() & 0xffffffffULL);
 }
 }  // namespace
+
+std::size_t proposed_restart_budget(std::size_t points) {
+  if (points <= kEveryRestartUpTo) return points;
+  return static_cast<std::size_t>(std::ceil(kBudgetPerRootPoint * std::sqrt(static_cast<double>(points))));
+}
 
 RopePlan plan_proposed_from(const std::vector<Vec3>& points, const RopeParameters& params,
                             std::size_t initial) {
@@ -191,7 +260,7 @@ ProposedPlan plan_proposed_exhaustive(const std::vector<Vec3>& points, const Rop
   if (points.empty()) throw std::invalid_argument("plan_proposed: no monitoring points");
   const PointGrid base(points, grid_cell(params));
   std::vector<std::size_t> ropes(points.size());
-  parallel_for(worker_count(threads, points.size()), points.size(), [&](std::size_t i) {
+  parallel_jobs(worker_count(threads, points.size()), points.size(), [&](unsigned, std::size_t i) {
     ropes[i] = grow(points, params, first_merge(points, params, i, base), base, never_stop)->ropes.size();
   });
   const auto winner = static_cast<std::size_t>(std::min_element(ropes.begin(), ropes.end()) - ropes.begin());
@@ -203,24 +272,12 @@ ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters
   if (points.size() >= (std::size_t{1} << 32)) throw std::invalid_argument("plan_proposed: too many points");
   const PointGrid base(points, grid_cell(params));
   std::vector<MergeOutcome> firsts(points.size());
-  parallel_for(worker_count(threads, points.size()), points.size(),
-               [&](std::size_t i) { firsts[i] = first_merge(points, params, i, base); });
-  const std::vector<std::size_t> restarts = distinct_first_merges(firsts);
-  // The best (ropes, initial) so far, shared by the workers. A restart stops
-  // once its rank cannot beat it; the winner is never stopped (nothing ranks
-  // below it), so which losers stop early depends on timing, the result not.
-  std::atomic<std::uint64_t> best{std::numeric_limits<std::uint64_t>::max()};
-  parallel_for(worker_count(threads, restarts.size()), restarts.size(), [&](std::size_t r) {
-    const std::size_t i = restarts[r];
-    const auto beaten = [&](std::size_t ropes) { return rank_of(ropes, i) > best.load(); };
-    const auto plan = grow(points, params, firsts[i], base, beaten);
-    if (!plan) return;
-    const std::uint64_t rank = rank_of(plan->ropes.size(), i);
-    std::uint64_t known = best.load();
-    while (rank < known && !best.compare_exchange_weak(known, rank)) {
-    }
-  });
-  const auto winner = static_cast<std::size_t>(best.load() & 0xffffffffULL);
+  parallel_jobs(worker_count(threads, points.size()), points.size(),
+                [&](unsigned, std::size_t i) { firsts[i] = first_merge(points, params, i, base); });
+  std::vector<std::size_t> restarts = distinct_first_merges(firsts);
+  if (restarts.size() > proposed_restart_budget(points.size()))
+    restarts = most_reaching(points, params, firsts, restarts, base, threads);
+  const std::size_t winner = best_restart(points, params, firsts, restarts, base, threads);
   return {*grow(points, params, firsts[winner], base, never_stop), winner};
 }
 

@@ -8,6 +8,9 @@
 // with the fewest ropes (ties: the lowest initial point index). Restarts
 // whose first merged point equals a lower one's grow the same plan and are
 // skipped, and a restart stops once its ropes so far cannot beat the best.
+// On large maps (over 2,000 points) only a budget of restarts is grown in
+// full: those whose main phase leaves the fewest points to the leftover phase
+// (docs/ropeway.md, "Large maps").
 
 #include <cstddef>
 #include <vector>
@@ -27,8 +30,13 @@ struct ProposedPlan {
 RopePlan plan_proposed_from(const std::vector<Vec3>& points, const RopeParameters& params,
                             std::size_t initial);
 
-// Every restart, over `threads` workers (0: one per core). The result does
-// not depend on the thread count. points must not be empty.
+// How many restarts plan_proposed grows in full on n points: all of them up
+// to 2,000 points, else ceil(8 sqrt(n)).
+std::size_t proposed_restart_budget(std::size_t points);
+
+// The best restart, over `threads` workers (0: one per core): of every
+// restart up to 2,000 points, of the budget's above. The result does not
+// depend on the thread count. points must not be empty.
 ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters& params,
                            unsigned threads = 0);
 

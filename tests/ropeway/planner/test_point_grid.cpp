@@ -1,4 +1,5 @@
-// The grid's range query equals brute force, before and after points leave play.
+// The grid's range query equals brute force, before and after points leave
+// play and come back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +72,41 @@ TEST(PointGrid, RingsVisitEveryPointOnceAndTheClearanceIsALowerBound) {
     }
     for (std::size_t i = 0; i < p.size(); ++i) ASSERT_EQ(seen[i], grid.in_play(i) ? 1 : 0) << i;
   }
+}
+
+// The planner's main-phase ranking grows a restart on a scratch grid and
+// puts its points back: afterwards every query answers as on a fresh grid.
+TEST(PointGrid, PutBackUndoesRemoveInAnyOrder) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0, 40);
+  std::vector<Vec3> p;
+  for (int i = 0; i < 250; ++i) p.push_back({u(rng), u(rng), u(rng) / 4});
+  PointGrid grid(p, 2.0);
+  std::vector<bool> gone(p.size(), false);
+  for (int round = 0; round < 50; ++round) {
+    for (int k = 0; k < 8; ++k) {
+      const std::size_t i = rng() % p.size();
+      if (round % 3 == 2) {
+        grid.put_back(i);
+        gone[i] = false;
+      } else {
+        grid.remove(i);
+        gone[i] = true;
+      }
+      ASSERT_EQ(grid.in_play(i), !gone[i]);
+    }
+    const Vec3 c{u(rng), u(rng), u(rng) / 4};
+    std::vector<std::size_t> got;
+    grid.for_each_within(c, 6.0, [&](std::size_t i, double) { got.push_back(i); });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, brute(p, gone, c, 6.0)) << "round " << round;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) grid.put_back(i);
+  EXPECT_EQ(grid.in_play_count(), p.size());
+  std::size_t seen = 0;
+  for (std::int64_t ring = 0; ring <= grid.last_ring({0, 0, 0}); ++ring)
+    grid.for_each_in_ring({0, 0, 0}, ring, [&](std::size_t, double) { ++seen; });
+  EXPECT_EQ(seen, p.size());
 }
 
 }  // namespace

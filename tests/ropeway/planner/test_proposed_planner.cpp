@@ -135,4 +135,25 @@ TEST(ProposedPlanner, SkippingAndStoppingRestartsChangesNoPlan) {
   }
 }
 
+TEST(ProposedPlanner, EveryRestartUpTo2000PointsThenEightRootN) {
+  EXPECT_EQ(proposed_restart_budget(98), 98u);
+  EXPECT_EQ(proposed_restart_budget(2000), 2000u);
+  EXPECT_EQ(proposed_restart_budget(2001), 358u);  // ceil(8 * 44.73)
+  EXPECT_EQ(proposed_restart_budget(10000), 800u);
+}
+
+// Above 2,000 points the budgeted search: a legal plan, the one its winning
+// restart grows, the same on one and two threads.
+TEST(ProposedPlanner, BudgetedSearchOnALargeMapIsLegalAndThreadIndependent) {
+  const auto points = ropeway_jittered_grid(2500);
+  const auto p = with_q(0.75);
+  const auto one = plan_proposed(points, p, 1);
+  const auto two = plan_proposed(points, p, 2);
+  EXPECT_EQ(one.initial_point, two.initial_point);
+  EXPECT_TRUE(same(one.plan, two.plan));
+  EXPECT_TRUE(same(one.plan, plan_proposed_from(points, p, one.initial_point)));
+  const auto problems = check_plan(points, p, one.plan);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 }  // namespace

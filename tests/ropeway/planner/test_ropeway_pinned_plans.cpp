@@ -93,4 +93,16 @@ TEST(RopewayPinnedPlans, JitteredGridsNeedNoMoreRopesThanBefore) {
   EXPECT_LE(plan.plan.ropes.size(), 198u);
 }
 
+// Issue 19: above 2,000 points plan_proposed grows only a budget of
+// restarts in full. Every restart's count, measured with main at 7684908
+// (plan_proposed_exhaustive's search): 630 at best on the 3,000-point grid
+// (restart 1,576), the 10,000-point grid's 2,407 (restart 8,306) takes
+// seconds and is checked by the benchmark (docs/BENCHMARKS.md).
+TEST(RopewayPinnedPlans, BudgetedSearchOnLargeGridsNeedsNoMoreRopesThanEveryRestart) {
+  RopeParameters p;
+  p.q = 0.75;
+  const ProposedPlan plan = plan_proposed(ropeway_jittered_grid(3000), p, 2);
+  EXPECT_LE(plan.plan.ropes.size(), 630u);
+}
+
 }  // namespace
