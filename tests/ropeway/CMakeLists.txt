@@ -1,5 +1,7 @@
 # Unit tests of the ropeway mission (common/ropeway/) and its planner (planner/).
 add_executable(covernet_ropeway_tests
+  planner/test_centre_index.cpp
+  planner/test_kmeans_cluster_bound.cpp
   planner/test_kmeans_planner.cpp
   planner/test_monitoring_points_csv.cpp
   planner/test_nearest_point_index.cpp
@@ -8,6 +10,7 @@ add_executable(covernet_ropeway_tests
   planner/test_point_grid.cpp
   planner/test_proposed_planner.cpp
   planner/test_rope_schedule.cpp
+  planner/test_seed_distances.cpp
   planner/test_ropeway_maps.cpp
   planner/test_ropeway_pinned_plans.cpp
   planner/test_ropeway_property.cpp

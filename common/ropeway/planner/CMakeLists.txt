@@ -1,6 +1,8 @@
 # covernet_ropeway_planner: seed 001: rope placement for rope cameras (proposed, k-means), checker, Tables 2-3.
 covernet_layer(NAME covernet_ropeway_planner DIR ropeway/planner
   SOURCES
+    centre_index.cpp
+    kmeans_cluster_bound.cpp
     kmeans_planner.cpp
     merge_phase.cpp
     monitoring_points_csv.cpp
@@ -15,6 +17,7 @@ covernet_layer(NAME covernet_ropeway_planner DIR ropeway/planner
     rope_parameters.cpp
     rope_plan.cpp
     rope_schedule.cpp
+    seed_distances.cpp
     ropeway_figure.cpp
     ropeway_maps.cpp
   DEPS covernet_geometry covernet_plot covernet_scenario

@@ -5,6 +5,9 @@
 // ropes over l_max are cut by empty merged points, and the shared completion
 // adds the ropes the pairing needs. Each k gets `restarts` k-means++ seedings
 // from a fixed seed; the feasible one with the least squared error is kept.
+// The search starts at a lower bound no feasible k is below; over 1,000
+// points k is bracketed instead of raised one at a time (docs/ropeway.md,
+// "Large maps").
 
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +23,7 @@ struct KmeansOptions {
   std::uint64_t seed = 1;
   int restarts = 10;         // >= 1
   int max_iterations = 100;  // Lloyd iterations per restart
+  unsigned threads = 0;      // workers for the seedings (0: one per core); no effect on the plan
 };
 
 struct KmeansPlan {

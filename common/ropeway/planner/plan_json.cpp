@@ -20,7 +20,8 @@ PlanReport make_plan_report(const std::string& method, const std::vector<Vec3>& 
     r.plan = std::move(p.plan);
     r.detail["initial_point"] = p.initial_point;
   } else if (method == "kmeans") {
-    const KmeansOptions options;
+    KmeansOptions options;
+    options.threads = threads;
     KmeansPlan p = plan_kmeans(points, params, options);
     r.plan = std::move(p.plan);
     r.detail["k"] = p.k;

@@ -3,9 +3,11 @@
 
 #include <numbers>
 
+#include "ropeway/planner/kmeans_cluster_bound.hpp"
 #include "ropeway/planner/kmeans_planner.hpp"
 #include "ropeway/planner/plan_checker.hpp"
 #include "ropeway/planner/plan_json.hpp"
+#include "ropeway/planner/ropeway_maps.hpp"
 
 using namespace covernet::core;
 
@@ -53,6 +55,24 @@ TEST(RopeParameters, OutOfRangeValuesAreRejectedByName) {
   p.lmax = -2;
   EXPECT_NE(validate(p).value_or("").find("lmax"), std::string::npos);
   EXPECT_THROW(make_plan_report("greedy", points, with_q(0.5)), std::invalid_argument);
+}
+
+// Above 1,000 points k is bracketed: still a legal plan, the same on one
+// and two worker threads, k at least the lower bound.
+TEST(KmeansPlanner, BracketedSearchOnALargeMapIsLegalAndThreadIndependent) {
+  const auto points = ropeway_jittered_grid(1500);
+  KmeansOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = plan_kmeans(points, with_q(0.75), one);
+  const auto b = plan_kmeans(points, with_q(0.75), two);
+  EXPECT_EQ(a.k, b.k);
+  EXPECT_EQ(a.plan.ropes.size(), b.plan.ropes.size());
+  for (std::size_t v = 0; v < a.plan.merged_points.size(); ++v)
+    EXPECT_EQ(a.plan.merged_points[v].members, b.plan.merged_points[v].members);
+  EXPECT_GE(a.k, separated_points_count(points, 7.5));
+  const auto problems = check_plan(points, with_q(0.75), a.plan);
+  EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "ropeway/planner/kmeans_planner.hpp"
 #include "ropeway/planner/plan_json.hpp"
 #include "ropeway/planner/proposed_planner.hpp"
 #include "ropeway/planner/ropeway_maps.hpp"
@@ -103,6 +104,16 @@ TEST(RopewayPinnedPlans, BudgetedSearchOnLargeGridsNeedsNoMoreRopesThanEveryRest
   p.q = 0.75;
   const ProposedPlan plan = plan_proposed(ropeway_jittered_grid(3000), p, 2);
   EXPECT_LE(plan.plan.ropes.size(), 630u);
+}
+
+// The k-means baseline on 1,000 points still raises k one at a time (from
+// the lower bound): main at 7684908 gave k = 162 and 254 ropes.
+TEST(RopewayPinnedPlans, KmeansOnTheThousandPointGridKeepsItsK) {
+  RopeParameters p;
+  p.q = 0.75;
+  const KmeansPlan plan = plan_kmeans(ropeway_jittered_grid(1000), p);
+  EXPECT_EQ(plan.k, 162u);
+  EXPECT_EQ(plan.plan.ropes.size(), 254u);
 }
 
 }  // namespace
