@@ -1,10 +1,11 @@
 // Seed 001's rope planners on the paper's 98-point grid and on jittered 4 m
-// grids of 1,000 and 10,000 points (same density, same slope). The proposed
+// grids of 1,000 to 10,000 points (same density, same slope). The proposed
 // method (restarts deduplicated by their first merged point, stopped once
-// they cannot win) against growing every restart in full, the reference, in
-// the same run; each with one and two worker threads. The k-means baseline
-// on the 98-point map and the 1,000-point grid. A rope camera's re-plan step
-// after a neighbour's loss.
+// they cannot win; above 2,000 points only the budget's restarts) against
+// growing every restart in full, the reference, in the same run; each with
+// one and two worker threads. The k-means baseline on the 98-point map at
+// two q and on the jittered grids, one and two threads. A rope camera's
+// re-plan step after a neighbour's loss.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -65,19 +66,25 @@ void BM_RopesKmeans(benchmark::State& state) {
   const auto points = bench_points(static_cast<std::size_t>(state.range(0)));
   RopeParameters p;
   p.q = static_cast<double>(state.range(1)) / 100.0;
-  std::size_t ropes = 0;
+  KmeansOptions options;
+  options.threads = static_cast<unsigned>(state.range(2));
+  std::size_t ropes = 0, k = 0;
   for (auto _ : state) {
-    ropes = plan_kmeans(points, p).plan.ropes.size();
+    const KmeansPlan plan = plan_kmeans(points, p, options);
+    ropes = plan.plan.ropes.size();
+    k = plan.k;
     benchmark::DoNotOptimize(ropes);
   }
   state.counters["points"] = static_cast<double>(points.size());
   state.counters["ropes"] = static_cast<double>(ropes);
+  state.counters["k"] = static_cast<double>(k);
 }
 BENCHMARK(BM_RopesKmeans)
-    ->Args({98, 75})
-    ->Args({98, 25})
-    ->ArgNames({"points", "q_percent"})
-    ->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{98}, {75, 25}, {1, 2}})
+    ->ArgsProduct({{1000, 3000, 10000}, {75}, {1, 2}})
+    ->ArgNames({"points", "q_percent", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -20,8 +20,10 @@ def main():
     xs = [math.log10(float(r[1])) for r in rows]
     ys = [math.log10(float(r[2])) for r in rows]
     x0, x1, y0, y1 = math.floor(min(xs)), math.ceil(max(xs)), math.floor(min(ys)), math.ceil(max(ys))
-    w, h, m, top = 640, 420, 60, 40
-    pw, ph = w - 2 * m, h - top - 130
+    # The legend under the plot gets one line per series.
+    w, m, top, ph = 640, 60, 40, 250
+    h = top + ph + 60 + 14 * len(series)
+    pw = w - 2 * m
     sx = lambda v: m + (math.log10(v) - x0) / (x1 - x0) * pw
     sy = lambda v: top + ph - (math.log10(v) - y0) / (y1 - y0) * ph
     svg = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
