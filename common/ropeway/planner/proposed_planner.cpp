@@ -198,27 +198,48 @@ std::pair<std::size_t, std::size_t> main_phase_reach(const std::vector<Vec3>& po
   return reach;
 }
 
-// On a large map, the restarts worth growing in full: the budget whose main
-// phases leave the fewest points to the leftover phase (then fewest ropes,
-// then lowest index), in that order, so that the likely winners run first.
-std::vector<std::size_t> most_reaching(const std::vector<Vec3>& points, const RopeParameters& p,
-                                       const std::vector<MergeOutcome>& firsts,
-                                       const std::vector<std::size_t>& restarts, const PointGrid& base,
-                                       unsigned threads) {
+// On a large map, the restarts worth growing in full, by two rankings of
+// how their main phases end, taken in turn (skipping repeats) until the
+// budget is full, so that the likely winners run first: the fewest points
+// left to the leftover phase (then fewest ropes, then lowest index), and
+// the lowest optimistic estimate of the final count, the main phase's ropes
+// plus 0.2 per point left (the leftover phase costs 0.26-0.31 ropes per
+// point on the jittered grids; then lowest index). The first ranking finds
+// the winner where long chains win (q = 0.75 on the jittered grids), the
+// second where the leftover phase does most of the work (q = 0.5).
+std::vector<std::size_t> most_promising(const std::vector<Vec3>& points, const RopeParameters& p,
+                                        const std::vector<MergeOutcome>& firsts,
+                                        const std::vector<std::size_t>& restarts, const PointGrid& base,
+                                        unsigned threads) {
   const unsigned workers = worker_count(threads, restarts.size());
   std::vector<PointGrid> scratch(workers, base);
   std::vector<std::pair<std::size_t, std::size_t>> reach(restarts.size());
   parallel_jobs(workers, restarts.size(), [&](unsigned w, std::size_t r) {
     reach[r] = main_phase_reach(points, p, firsts[restarts[r]], scratch[w]);
   });
-  std::vector<std::size_t> order(restarts.size());
-  for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+  std::vector<std::size_t> by_left(restarts.size());
+  for (std::size_t r = 0; r < by_left.size(); ++r) by_left[r] = r;
+  std::vector<std::size_t> by_estimate = by_left;
+  std::sort(by_left.begin(), by_left.end(), [&](std::size_t a, std::size_t b) {
     return std::tie(reach[a], restarts[a]) < std::tie(reach[b], restarts[b]);
   });
-  order.resize(std::min(order.size(), proposed_restart_budget(points.size())));
+  // 5 ropes + left is 5 times ropes + 0.2 left, in integers.
+  const auto estimate = [&](std::size_t r) { return 5 * reach[r].second + reach[r].first; };
+  std::sort(by_estimate.begin(), by_estimate.end(), [&](std::size_t a, std::size_t b) {
+    return std::pair(estimate(a), restarts[a]) < std::pair(estimate(b), restarts[b]);
+  });
+  const std::size_t budget = std::min(restarts.size(), proposed_restart_budget(points.size()));
   std::vector<std::size_t> chosen;
-  for (std::size_t r : order) chosen.push_back(restarts[r]);
+  std::vector<unsigned char> taken(restarts.size(), 0);
+  for (std::size_t rank = 0; chosen.size() < budget; ++rank) {
+    for (const auto* ranking : {&by_left, &by_estimate}) {
+      const std::size_t r = (*ranking)[rank];
+      if (taken[r] == 0 && chosen.size() < budget) {
+        taken[r] = 1;
+        chosen.push_back(restarts[r]);
+      }
+    }
+  }
   return chosen;
 }
 
@@ -276,7 +297,7 @@ ProposedPlan plan_proposed(const std::vector<Vec3>& points, const RopeParameters
                 [&](unsigned, std::size_t i) { firsts[i] = first_merge(points, params, i, base); });
   std::vector<std::size_t> restarts = distinct_first_merges(firsts);
   if (restarts.size() > proposed_restart_budget(points.size()))
-    restarts = most_reaching(points, params, firsts, restarts, base, threads);
+    restarts = most_promising(points, params, firsts, restarts, base, threads);
   const std::size_t winner = best_restart(points, params, firsts, restarts, base, threads);
   return {*grow(points, params, firsts[winner], base, never_stop), winner};
 }

@@ -95,15 +95,20 @@ TEST(RopewayPinnedPlans, JitteredGridsNeedNoMoreRopesThanBefore) {
 }
 
 // Issue 19: above 2,000 points plan_proposed grows only a budget of
-// restarts in full. Every restart's count, measured with main at 7684908
-// (plan_proposed_exhaustive's search): 630 at best on the 3,000-point grid
-// (restart 1,576), the 10,000-point grid's 2,407 (restart 8,306) takes
-// seconds and is checked by the benchmark (docs/BENCHMARKS.md).
+// restarts in full. The best of every restart, measured with main at
+// 7684908 (plan_proposed_exhaustive's search) on the 3,000-point grid: 630
+// ropes at q = 0.75 (restart 1,576, whose main phase leaves the fewest
+// points) and 926 at q = 0.5 (restart 442, whose main phase is one of the
+// shortest: only the optimistic estimate ranks it high). The 10,000-point
+// grid's 2,407 takes seconds and is checked by the benchmark
+// (docs/BENCHMARKS.md).
 TEST(RopewayPinnedPlans, BudgetedSearchOnLargeGridsNeedsNoMoreRopesThanEveryRestart) {
+  const auto points = ropeway_jittered_grid(3000);
   RopeParameters p;
   p.q = 0.75;
-  const ProposedPlan plan = plan_proposed(ropeway_jittered_grid(3000), p, 2);
-  EXPECT_LE(plan.plan.ropes.size(), 630u);
+  EXPECT_LE(plan_proposed(points, p, 2).plan.ropes.size(), 630u);
+  p.q = 0.5;
+  EXPECT_LE(plan_proposed(points, p, 2).plan.ropes.size(), 926u);
 }
 
 // The k-means baseline on 1,000 points still raises k one at a time (from
