@@ -9,8 +9,7 @@
 // whose first merged point equals a lower one's grow the same plan and are
 // skipped, and a restart stops once its ropes so far cannot beat the best.
 // On large maps (over 2,000 points) only a budget of restarts is grown in
-// full: those whose main phase leaves the fewest points to the leftover phase
-// (docs/ropeway.md, "Large maps").
+// full, chosen by how their main phases end (docs/ropeway.md, "Large maps").
 
 #include <cstddef>
 #include <vector>
