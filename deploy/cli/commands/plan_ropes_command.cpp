@@ -157,7 +157,7 @@ void register_plan_ropes_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", options->out, "plan.json to write")->required();
   cmd->add_option("--svg", options->svg, "Also draw the plan (plan view) to this SVG");
   cmd->add_option("--threads", options->threads,
-                  "Worker threads for the proposed method's restarts and the k-means seedings (0: one per core)")
+                  "Worker threads for the restarts or k-means seedings (0: one per core)")
       ->capture_default_str();
   cmd->callback([options, &exit_code] {
     try {
