@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Writes a field-scale monitoring-point map for `covernet plan-ropes`: n
 points on a 4 m grid (ceil(sqrt n) per row), each jittered by up to 0.5 m in
-x and y, on the paper maps' slope (z = 10.5 y / 32), millimetres, fixed seed.
+x and y, or with --uniform n points uniformly at random over the same
+square, on the paper maps' slope (z = 10.5 y / 32), millimetres, fixed seed.
 
-Usage: ropeway_field_map.py N OUT.csv
+Usage: ropeway_field_map.py [--uniform] N OUT.csv
 """
 import math
 import random
@@ -11,17 +12,24 @@ import sys
 
 
 def main() -> int:
-    if len(sys.argv) != 3 or not sys.argv[1].isdigit() or int(sys.argv[1]) < 1:
-        print("usage: ropeway_field_map.py N OUT.csv  (N >= 1 points)", file=sys.stderr)
+    args = sys.argv[1:]
+    uniform = bool(args) and args[0] == "--uniform"
+    if uniform:
+        args = args[1:]
+    if len(args) != 2 or not args[0].isdigit() or int(args[0]) < 1:
+        print("usage: ropeway_field_map.py [--uniform] N OUT.csv  (N >= 1 points)", file=sys.stderr)
         return 2
-    n = int(sys.argv[1])
+    n = int(args[0])
     side = math.ceil(math.sqrt(n))
     rng = random.Random(7)
-    with open(sys.argv[2], "w", encoding="ascii") as out:
+    with open(args[1], "w", encoding="ascii") as out:
         out.write("x,y,z\n")
         for i in range(n):
-            x = 4.0 * (i % side) + rng.uniform(-0.5, 0.5)
-            y = 4.0 * (i // side) + rng.uniform(-0.5, 0.5)
+            if uniform:
+                x, y = rng.uniform(0.0, 4.0 * side), rng.uniform(0.0, 4.0 * side)
+            else:
+                x = 4.0 * (i % side) + rng.uniform(-0.5, 0.5)
+                y = 4.0 * (i // side) + rng.uniform(-0.5, 0.5)
             out.write(f"{x:.3f},{y:.3f},{10.5 * y / 32.0:.3f}\n")
     return 0
 
