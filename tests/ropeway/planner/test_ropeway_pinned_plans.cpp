@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "ropeway/planner/kmeans_planner.hpp"
 #include "ropeway/planner/plan_json.hpp"
 #include "ropeway/planner/proposed_planner.hpp"
 #include "ropeway/planner/ropeway_maps.hpp"
@@ -91,6 +92,33 @@ TEST(RopewayPinnedPlans, JitteredGridsNeedNoMoreRopesThanBefore) {
   p.q = 0.75;
   const ProposedPlan plan = plan_proposed(ropeway_jittered_grid(1000), p, 2);
   EXPECT_LE(plan.plan.ropes.size(), 198u);
+}
+
+// Issue 19: above 2,000 points plan_proposed grows only a budget of
+// restarts in full. The best of every restart, measured with main at
+// 7684908 (plan_proposed_exhaustive's search) on the 3,000-point grid: 630
+// ropes at q = 0.75 (restart 1,576, whose main phase leaves the fewest
+// points) and 926 at q = 0.5 (restart 442, whose main phase is one of the
+// shortest: only the optimistic estimate ranks it high). The 10,000-point
+// grid's 2,407 takes seconds and is checked by the benchmark
+// (docs/BENCHMARKS.md).
+TEST(RopewayPinnedPlans, BudgetedSearchOnLargeGridsNeedsNoMoreRopesThanEveryRestart) {
+  const auto points = ropeway_jittered_grid(3000);
+  RopeParameters p;
+  p.q = 0.75;
+  EXPECT_LE(plan_proposed(points, p, 2).plan.ropes.size(), 630u);
+  p.q = 0.5;
+  EXPECT_LE(plan_proposed(points, p, 2).plan.ropes.size(), 926u);
+}
+
+// The k-means baseline on 1,000 points still raises k one at a time (from
+// the lower bound): main at 7684908 gave k = 162 and 254 ropes.
+TEST(RopewayPinnedPlans, KmeansOnTheThousandPointGridKeepsItsK) {
+  RopeParameters p;
+  p.q = 0.75;
+  const KmeansPlan plan = plan_kmeans(ropeway_jittered_grid(1000), p);
+  EXPECT_EQ(plan.k, 162u);
+  EXPECT_EQ(plan.plan.ropes.size(), 254u);
 }
 
 }  // namespace
