@@ -10,6 +10,7 @@ covernet_layer(NAME covernet_dds DIR dds
     detail/subject_prefix.cpp
     coverage_status_publisher.cpp
     envelope_conversion.cpp
+    envelope_digest.cpp
     envelope_inbox.cpp
     impaired_outbox.cpp
     lockstep_agent_host.cpp

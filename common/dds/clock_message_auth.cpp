@@ -1,5 +1,6 @@
 #include "dds/clock_message_auth.hpp"
 
+#include <array>
 #include <bit>
 #include <cstdint>
 
@@ -23,15 +24,24 @@ class Canonical {
     out_.append(s);
     return *this;
   }
+  Canonical& digest(const std::array<std::uint8_t, 32>& d) {
+    out_.append(reinterpret_cast<const char*>(d.data()), d.size());  // fixed length: no prefix
+    return *this;
+  }
   std::string take() { return std::move(out_); }
 
  private:
   std::string out_;
 };
 
-void counts(Canonical& c, const std::vector<msg::SentCount>& sent) {
+void envelopes(Canonical& c, const std::vector<msg::SentEnvelope>& sent) {
   c.u64(sent.size());
-  for (const msg::SentCount& s : sent) c.text(s.recipient()).u64(s.count());
+  for (const msg::SentEnvelope& s : sent) c.text(s.to()).u64(s.seq()).digest(s.sha256());
+}
+
+void envelopes(Canonical& c, const std::vector<msg::VouchedEnvelope>& vouched) {
+  c.u64(vouched.size());
+  for (const msg::VouchedEnvelope& v : vouched) c.text(v.from()).u64(v.seq()).digest(v.sha256());
 }
 
 void counters(Canonical& c, const msg::AgentCounters& k) {
@@ -50,18 +60,18 @@ std::vector<std::uint8_t> mac_bytes(const MacKey& key, const std::string& canoni
 }  // namespace
 
 std::string canonical_bytes(const msg::ClockTick& tick, std::string_view recipient) {
-  Canonical c("covernet/clock_tick/v1");
+  Canonical c("covernet/clock_tick/v2");
   c.text(recipient).u64(tick.step()).real(tick.sim_time()).u64(tick.previous_step()).flag(tick.stop());
   c.u64(tick.revision()).u64(tick.active().size());
   for (const std::string& a : tick.active()) c.text(a);
-  counts(c, tick.expected());
+  envelopes(c, tick.vouched());
   return c.take();
 }
 
 std::string canonical_bytes(const msg::StepDone& report) {
-  Canonical c("covernet/step_done/v1");
+  Canonical c("covernet/step_done/v2");
   c.text(report.source()).u64(report.step()).u64(report.next_event_step()).flag(report.finished());
-  counts(c, report.sent());
+  envelopes(c, report.sent());
   counters(c, report.counters());
   c.real(report.mscr());
   return c.take();

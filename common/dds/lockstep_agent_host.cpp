@@ -21,6 +21,7 @@
 #include "dds/cdr_bytes.hpp"
 #include "dds/clock_message_auth.hpp"
 #include "dds/envelope_conversion.hpp"
+#include "dds/envelope_digest.hpp"
 #include "dds/envelope_inbox.hpp"
 #include "dds/envelope_writers.hpp"
 #include "dds/impaired_outbox.hpp"
@@ -74,24 +75,13 @@ void require_within_writer_depth(const std::string& agent, const std::string& wh
 }
 
 namespace {
-std::uint64_t expected_for(const msg::ClockTick& tick, const std::string& me) {
-  for (const msg::SentCount& c : tick.expected()) {
-    if (c.recipient() == me) return c.count();
-  }
-  return 0;
-}
-
-std::vector<msg::SentCount> sent_counts(const std::vector<core::Envelope>& outbox) {
-  std::map<std::string, std::uint64_t> sent;
-  for (const core::Envelope& e : outbox) ++sent[e.to];
-  std::vector<msg::SentCount> counts;
-  for (const auto& [recipient, count] : sent) {
-    msg::SentCount c;
-    c.recipient(recipient);
-    c.count(count);
-    counts.push_back(c);
-  }
-  return counts;
+// What the clock vouches for to each recipient (docs/security.md#envelopes-vouched-by-the-clock).
+msg::SentEnvelope sent_envelope(const msg::Envelope& e, const std::string& cdr_bytes) {
+  msg::SentEnvelope s;
+  s.to(e.to());
+  s.seq(e.seq());
+  s.sha256(digest_of_cdr(cdr_bytes));
+  return s;
 }
 }  // namespace
 
@@ -116,11 +106,13 @@ struct LockstepAgentHost::Session {
   std::optional<std::vector<msg::Envelope>> await_expected_envelopes(const msg::ClockTick& tick);
   std::vector<msg::Envelope> take_arrived_envelopes(const msg::ClockTick& tick);
   core::StepInput step_input(const msg::ClockTick& tick, const std::vector<msg::Envelope>& raw);
-  msg::StepDone step_report(const core::StepInput& input, const core::StepOutput& out) const;
+  msg::StepDone step_report(const core::StepInput& input, const core::StepOutput& out,
+                            std::vector<msg::SentEnvelope> sent) const;
   void publish_step(const core::StepInput& input, const core::StepOutput& out);
   AgentHostStats counted() const {
     AgentHostStats counts = stats;
     counts.stale = inbox.stale();
+    counts.unvouched = inbox.unvouched();
     return counts;
   }
 
@@ -137,6 +129,7 @@ struct LockstepAgentHost::Session {
   std::uint64_t delayed_before = 0;    // the transport model's count goes on from the predecessor's
   std::uint64_t forged_before = 0;     // so does the count of forged ticks
   std::uint64_t impostors_before = 0;  // and of impostors
+  std::uint64_t unvouched_before = 0;  // and of envelopes the clock did not vouch for
   EnvelopeInbox inbox;
 };
 
@@ -180,6 +173,7 @@ void LockstepAgentHost::Session::republish_logged_steps() {
   for (const msg::RejectionCount& r : logged_report->counters().rejections()) {
     if (r.reason() == core::rejection::kForgedTick) forged_before = r.count();
     if (r.reason() == core::rejection::kImpostor) impostors_before = r.count();
+    if (r.reason() == core::rejection::kUnvouchedEnvelope) unvouched_before = r.count();
   }
 }
 
@@ -322,7 +316,8 @@ void LockstepAgentHost::Session::collect_inbox() {
   std::vector<ParticipantKey> writers;
   io.inbox.take(arrived, writers);
   for (std::size_t i = 0; i < arrived.size(); ++i) {
-    if (genuine(arrived[i].from(), writers[i], "an envelope")) inbox.accept(std::move(arrived[i]));
+    if (genuine(arrived[i].from(), writers[i], "an envelope"))
+      inbox.accept(std::move(arrived[i]), writers[i]);
   }
 }
 
@@ -340,15 +335,18 @@ std::size_t LockstepAgentHost::Session::take_ticks(std::vector<msg::ClockTick>& 
   return n;
 }
 
-// Lockstep: exactly the envelopes the tick announces from the previous step.
-// Empty when stopped while waiting.
+// Lockstep: exactly the envelopes the tick vouches for from the previous step
+// (by sender, seq and digest, so a forged one under a real (sender, seq) is
+// no substitute for the real one). Empty when stopped while waiting.
 std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expected_envelopes(
     const msg::ClockTick& tick) {
-  std::uint64_t expected = expected_for(tick, me);
+  const std::uint64_t previous = tick.previous_step();
+  std::size_t expected = tick.vouched().size();
   std::uint32_t revision = tick.revision();
   auto warn_at = std::chrono::steady_clock::now() + 5s;
+  inbox.vouch(previous, tick.vouched());
   collect_inbox();
-  while (inbox.held(tick.previous_step()) < expected) {
+  while (inbox.missing(previous) > 0) {
     if (stopping()) return std::nullopt;
     io.inbox.wait(outbox.wait_bound(20ms));
     outbox.flush();
@@ -357,16 +355,18 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
     for (const msg::ClockTick& t : take_authentic_ticks()) {
       if (t.step() == tick.step() && t.revision() > revision) {
         revision = t.revision();
-        expected = expected_for(t, me);
+        expected = t.vouched().size();
+        inbox.vouch(previous, t.vouched());
       }
     }
     if (std::chrono::steady_clock::now() > warn_at) {
-      spdlog::warn("{}: step {}: still waiting for {} of {} envelopes from step {}", me, tick.step(),
-                   expected - inbox.held(tick.previous_step()), expected, tick.previous_step());
+      spdlog::warn(
+          "{}: step {}: still waiting for {} of {} envelopes from step {} ({} forged candidates dropped)", me,
+          tick.step(), inbox.missing(previous), expected, previous, inbox.unvouched());
       warn_at += 5s;
     }
   }
-  return inbox.take_step(tick.previous_step());
+  return inbox.take_step(previous);
 }
 
 // Real time takes whatever has arrived.
@@ -395,13 +395,14 @@ core::StepInput LockstepAgentHost::Session::step_input(const msg::ClockTick& tic
 }
 
 msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& input,
-                                                      const core::StepOutput& out) const {
+                                                      const core::StepOutput& out,
+                                                      std::vector<msg::SentEnvelope> sent) const {
   msg::StepDone done;
   done.source(me);
   done.step(input.step);
   done.next_event_step(out.next_event_step);
   done.finished(out.finished);
-  done.sent() = sent_counts(out.outbox);
+  done.sent(std::move(sent));
   core::AgentCounters counters = out.counters;
   counters.transport_delayed = delayed_before + outbox.delayed();
   if (const std::uint64_t forged = forged_before + stats.forged_ticks; forged > 0) {
@@ -412,6 +413,10 @@ msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& inp
     counters.rejections[core::rejection::kImpostor] = impostors;  // the agent never counts this reason
     counters.rejected += impostors;
   }
+  if (const std::uint64_t unvouched = unvouched_before + inbox.unvouched(); unvouched > 0) {
+    counters.rejections[core::rejection::kUnvouchedEnvelope] = unvouched;  // nor this one
+    counters.rejected += unvouched;
+  }
   done.counters(to_idl(counters));
   done.mscr(host.mscr_ ? host.mscr_() : 0.0);
   return done;
@@ -420,13 +425,16 @@ msg::StepDone LockstepAgentHost::Session::step_report(const core::StepInput& inp
 void LockstepAgentHost::Session::publish_step(const core::StepInput& input, const core::StepOutput& out) {
   require_within_writer_depth(me, "step " + std::to_string(input.step) + " sends", out.outbox.size());
   std::vector<std::string> encoded;
+  std::vector<msg::SentEnvelope> sent;
   encoded.reserve(out.outbox.size());
+  sent.reserve(out.outbox.size());
   for (const core::Envelope& e : out.outbox) {
     const msg::Envelope w = to_idl(e, input.step);
     encoded.push_back(to_cdr_bytes(w));
+    sent.push_back(sent_envelope(w, encoded.back()));
     outbox.plan(w, encoded.back().size());
   }
-  const msg::StepDone done = step_report(input, out);
+  const msg::StepDone done = step_report(input, out, std::move(sent));
   // Logged before anything leaves: whatever a peer may have seen of this
   // step, our successor can publish again.
   if (host.log_) host.log_->save(core::LoggedStep{input.step, std::move(encoded), to_cdr_bytes(done)});
@@ -461,8 +469,8 @@ AgentHostStats LockstepAgentHost::run() {
     s.publish_step(input, agent_.step(input));
   }
   const AgentHostStats stats = s.counted();
-  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale envelopes, {} impostors)", s.me,
-               stats.steps, stats.malformed, stats.stale, stats.impostors);
+  spdlog::info("{}: stopped after {} steps ({} malformed, {} stale, {} unvouched envelopes, {} impostors)",
+               s.me, stats.steps, stats.malformed, stats.stale, stats.unvouched, stats.impostors);
   return stats;
 }
 

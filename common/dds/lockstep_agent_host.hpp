@@ -1,6 +1,6 @@
 #pragma once
 // Runs one core agent as a process on the bus: waits for the clock's tick,
-// gathers exactly the envelopes announced for it from the previous step, sorts
+// gathers exactly the envelopes vouched for it from the previous step, sorts
 // them as `covernet sim` does, steps the agent, publishes what it sent and
 // reports the step done. In real-time mode it takes whatever has arrived.
 // With a published-steps log, a restarted process first publishes again what
@@ -42,6 +42,7 @@ struct AgentHostStats {
   std::uint64_t republished = 0;   // envelopes of the predecessor's last steps published again
   std::uint64_t forged_ticks = 0;  // ticks whose MAC failed, dropped (counted as forged_tick)
   std::uint64_t impostors = 0;     // envelopes and ticks whose claimed sender did not write them, dropped
+  std::uint64_t unvouched = 0;     // envelopes the clock did not vouch for, dropped (unvouched_envelope)
 };
 
 // The envelope writer keeps its newest qos::kStreamWriterDepth samples and never

@@ -18,6 +18,7 @@
 #include "dds/agent_liveliness.hpp"
 #include "dds/clock_message_auth.hpp"
 #include "dds/envelope_conversion.hpp"
+#include "dds/envelope_digest.hpp"
 #include "dds/envelope_writers.hpp"
 #include "dds/participant.hpp"
 #include "dds/qos.hpp"
@@ -39,6 +40,20 @@ const MacKey& required_run_key(const ClockOptions& options) {
 }
 }  // namespace
 
+namespace {
+// Per recipient, the envelopes of one step the clock vouches for.
+using Vouched = std::map<std::string, std::vector<msg::VouchedEnvelope>>;
+
+msg::VouchedEnvelope vouched_envelope(const std::string& from, std::uint64_t seq,
+                                      const EnvelopeDigest& digest) {
+  msg::VouchedEnvelope v;
+  v.from(from);
+  v.seq(seq);
+  v.sha256(digest);
+  return v;
+}
+}  // namespace
+
 struct LockstepClock::Endpoints {
   Endpoints(const Participant& p, const ClockOptions& options)
       : ticks(p, topic::clock_tick, std::chrono::milliseconds(500)),
@@ -50,8 +65,13 @@ struct LockstepClock::Endpoints {
       keys.emplace(agent, required_run_key(options).derive(agent));
   }
   // Signed for `agent` with its key: only the clock can make a tick it acts on.
-  void send_tick(const std::string& agent, const msg::ClockTick& tick) {
+  // It carries only what is vouched for to that agent, so signing it costs
+  // what the agent's inbox does, not what everybody's does.
+  void send_tick(const std::string& agent, const msg::ClockTick& tick, const Vouched* vouched = nullptr) {
     msg::ClockTick signed_tick = tick;
+    if (vouched) {
+      if (const auto it = vouched->find(agent); it != vouched->end()) signed_tick.vouched(it->second);
+    }
     sign(signed_tick, agent, keys.at(agent));
     ticks.write(agent, signed_tick);
   }
@@ -116,6 +136,11 @@ struct LockstepClock::Session {
   std::uint64_t step = 0;
   std::uint64_t previous = kReadyStep;
   msg::ClockTick tick;
+  // Lockstep: what the current tick vouches for to each recipient (sent in
+  // the previous step, and the clock's loss notices), and what this step's
+  // reports announce for the next one.
+  Vouched vouched;
+  Vouched sent_now;
   std::vector<msg::StepDone> reports;
   std::map<std::string, std::uint64_t> forged;  // step reports dropped, by the agent they claim
   std::chrono::steady_clock::time_point wall_start;
@@ -278,7 +303,9 @@ std::map<std::string, std::uint64_t> LockstepClock::Session::announce_losses() {
       }
     }
     for (const core::Envelope& e : announcer.announce(scheduler, options.agents, dead, tick.sim_time())) {
-      io.notices.write(to_idl(e, previous));
+      const msg::Envelope notice = to_idl(e, previous);
+      io.notices.write(notice);
+      vouched[e.to].push_back(vouched_envelope(notice.from(), notice.seq(), envelope_digest(notice)));
       ++notices[e.to];
     }
     result.status.lost.push_back(dead);
@@ -288,24 +315,23 @@ std::map<std::string, std::uint64_t> LockstepClock::Session::announce_losses() {
   return notices;
 }
 
-// The inbox each active agent must hold: everything announced, and the
-// loss notices. A sender killed after announcing publishes its last steps
-// again once restarted (LockstepAgentHost::keep_published_steps), so
-// nothing announced goes missing.
+// The agents taking part. The inbox each must hold is what `vouched` lists
+// for it (send_tick): everything announced, and the loss notices. A sender
+// killed after announcing publishes its last steps again once restarted
+// (LockstepAgentHost::keep_published_steps), so nothing announced goes missing.
 void LockstepClock::Session::compose_tick(const std::map<std::string, std::uint64_t>& notices) {
   tick.active().clear();
-  tick.expected().clear();
   for (std::size_t i = 0; i < options.agents.size(); ++i) {
     if (!scheduler.active(i, step)) continue;
     const std::string& agent = options.agents[i];
     tick.active().push_back(agent);
     std::uint64_t n = scheduler.inbox(i);
     if (const auto it = notices.find(agent); it != notices.end()) n += it->second;
-    if (n == 0) continue;
-    msg::SentCount c;
-    c.recipient(agent);
-    c.count(n);
-    tick.expected().push_back(c);
+    const auto v = vouched.find(agent);
+    if (lockstep && n != (v == vouched.end() ? 0 : v->second.size())) {
+      throw std::logic_error(fmt::format("clock: step {}: {} envelopes announced to {} but {} vouched for",
+                                         step, n, agent, v == vouched.end() ? 0 : v->second.size()));
+    }
   }
   barrier.open(step, tick.active());
 }
@@ -321,10 +347,10 @@ void LockstepClock::Session::publish_tick(const std::string& also) {
   }
   bool also_done = also.empty();
   for (const std::string& agent : tick.active()) {
-    io.send_tick(agent, tick);
+    io.send_tick(agent, tick, &vouched);
     also_done = also_done || agent == also;
   }
-  if (!also_done) io.send_tick(also, tick);
+  if (!also_done) io.send_tick(also, tick, &vouched);
 }
 
 void LockstepClock::Session::keep_real_time_pace() const {
@@ -366,8 +392,13 @@ void LockstepClock::Session::absorb(const msg::StepDone& d) {
   count_forged(d.source(), counters);
   if (d.mscr() > 0.0) result.status.mscr = d.mscr();
   if (verdict != StepBarrier::Report::awaited) return;
-  for (const msg::SentCount& c : d.sent()) {
-    if (const auto to = barrier.index_of(c.recipient())) scheduler.deliver(*to, c.count());
+  // The signed report says what it sent; the recipients' ticks vouch for exactly that.
+  for (const msg::SentEnvelope& e : d.sent()) {
+    const auto to = barrier.index_of(e.to());
+    if (!to) continue;
+    scheduler.deliver(*to, 1);
+    if (lockstep && !scheduler.lost(*to))
+      sent_now[e.to()].push_back(vouched_envelope(d.source(), e.seq(), e.sha256()));
   }
   scheduler.report(*barrier.index_of(d.source()), d.next_event_step(), d.finished());
 }
@@ -435,6 +466,8 @@ bool LockstepClock::Session::advance() {
   }
   previous = step;
   step = *next;
+  vouched = std::move(sent_now);
+  sent_now.clear();
   return true;
 }
 

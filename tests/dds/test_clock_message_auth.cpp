@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "covernet.h"
@@ -25,10 +26,12 @@ msg::ClockTick some_tick() {
   t.previous_step(38);
   t.revision(1);
   t.active({"sn0", "gn0"});
-  msg::SentCount c;
-  c.recipient("sn0");
-  c.count(2);
-  t.expected({c});
+  msg::VouchedEnvelope v;
+  v.from("gn0");
+  v.seq(17);
+  v.sha256().fill(0x5a);
+  t.vouched({v, v});
+  t.vouched().at(1).seq(18);
   return t;
 }
 
@@ -37,10 +40,11 @@ msg::StepDone some_report() {
   d.source("sn0");
   d.step(40);
   d.next_event_step(41);
-  msg::SentCount c;
-  c.recipient("gn0");
-  c.count(1);
-  d.sent({c});
+  msg::SentEnvelope e;
+  e.to("gn0");
+  e.seq(9);
+  e.sha256().fill(0x3c);
+  d.sent({e});
   d.counters().generated(3);
   msg::RejectionCount r;
   r.reason("forged_ack");
@@ -80,10 +84,17 @@ TEST(ClockMessageAuth, ATickVerifiesOnlyForItsRecipientsKey) {
 TEST(ClockMessageAuth, ChangingAnyFieldOfATickBreaksItsMac) {
   const cdds::MacKey sn0 = fixed_key().derive("sn0");
   const std::vector<std::function<void(msg::ClockTick&)>> changes = {
-      [](auto& t) { t.step(t.step() + 1); },         [](auto& t) { t.sim_time(t.sim_time() + 0.5); },
-      [](auto& t) { t.previous_step(0); },           [](auto& t) { t.stop(true); },
-      [](auto& t) { t.revision(t.revision() + 1); }, [](auto& t) { t.active().push_back("gateway"); },
-      [](auto& t) { t.expected().at(0).count(3); },  [](auto& t) { t.expected().at(0).recipient("sn1"); },
+      [](auto& t) { t.step(t.step() + 1); },
+      [](auto& t) { t.sim_time(t.sim_time() + 0.5); },
+      [](auto& t) { t.previous_step(0); },
+      [](auto& t) { t.stop(true); },
+      [](auto& t) { t.revision(t.revision() + 1); },
+      [](auto& t) { t.active().push_back("gateway"); },
+      [](auto& t) { t.vouched().at(0).seq(3); },
+      [](auto& t) { t.vouched().at(0).from("sn1"); },
+      [](auto& t) { t.vouched().at(1).sha256()[31] ^= 1; },
+      [](auto& t) { t.vouched().pop_back(); },
+      [](auto& t) { std::swap(t.vouched().at(0), t.vouched().at(1)); },
   };
   for (std::size_t i = 0; i < changes.size(); ++i) {
     msg::ClockTick t = some_tick();
@@ -91,6 +102,23 @@ TEST(ClockMessageAuth, ChangingAnyFieldOfATickBreaksItsMac) {
     changes[i](t);
     EXPECT_FALSE(cdds::verify(t, "sn0", sn0)) << "change " << i;
   }
+}
+
+// The digests are in the canonical form as their 32 raw bytes, after the
+// sender's (or recipient's) length-prefixed id and the big-endian seq.
+TEST(ClockMessageAuth, TheCanonicalFormEndsATickWithItsVouchedEnvelopes) {
+  msg::ClockTick t = some_tick();
+  t.vouched().pop_back();
+  std::string tail;
+  for (char c : std::string{0, 0, 0, 0, 0, 0, 0, 1}) tail += c;  // one entry
+  for (char c : std::string{0, 0, 0, 0, 0, 0, 0, 3}) tail += c;  // "gn0".size()
+  tail += "gn0";
+  for (char c : std::string{0, 0, 0, 0, 0, 0, 0, 17}) tail += c;  // seq
+  tail += std::string(32, static_cast<char>(0x5a));               // SHA-256
+  const std::string canonical = cdds::canonical_bytes(t, "sn0");
+  ASSERT_GE(canonical.size(), tail.size());
+  EXPECT_EQ(canonical.substr(canonical.size() - tail.size()), tail);
+  EXPECT_EQ(canonical.substr(8, 22), "covernet/clock_tick/v2") << "the label names the encoding's version";
 }
 
 TEST(ClockMessageAuth, ChangingAnyFieldOfAStepReportBreaksItsMac) {
@@ -101,6 +129,9 @@ TEST(ClockMessageAuth, ChangingAnyFieldOfAStepReportBreaksItsMac) {
       [](auto& d) { d.next_event_step(1000); },
       [](auto& d) { d.finished(true); },
       [](auto& d) { d.sent().clear(); },
+      [](auto& d) { d.sent().at(0).to("gateway"); },
+      [](auto& d) { d.sent().at(0).seq(10); },
+      [](auto& d) { d.sent().at(0).sha256()[0] ^= 1; },
       [](auto& d) { d.counters().generated(4); },
       [](auto& d) { d.counters().rejections().at(0).count(0); },
       [](auto& d) { d.mscr(1.0); },

@@ -6,7 +6,9 @@ add_executable(covernet-dds-probe-writer probe_writer.cpp)
 add_executable(covernet-dds-probe-reader probe_reader.cpp)
 add_executable(covernet-rogue-clock rogue_clock.cpp)
 add_executable(covernet-rogue-participant rogue_participant.cpp)
-foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader covernet-rogue-clock covernet-rogue-participant)
+add_executable(covernet-rogue-sender rogue_sender.cpp)
+foreach(probe covernet-dds-probe-writer covernet-dds-probe-reader covernet-rogue-clock covernet-rogue-participant
+        covernet-rogue-sender)
   target_link_libraries(${probe} PRIVATE covernet_dds CLI11::CLI11)
   covernet_target_options(${probe})
 endforeach()
@@ -234,6 +236,14 @@ add_test(NAME run_rogue_clock_rejected
           $<TARGET_FILE:covernet-rogue-clock> ${AREA_SCENARIOS}/small-eddy-fixed.yaml
           sn0,sn1,sn2,sn3,gn0,gateway,ground_station)
 set_tests_properties(run_rogue_clock_rejected PROPERTIES LABELS "dds;integration;security" TIMEOUT 180
+  RUN_SERIAL TRUE)
+# Plain mode: a rogue named sn0 sends gn0 forged envelopes under the (sender,
+# seq) pairs sn0 uses next, before sn0 does; gn0 takes only what the clock
+# vouched for, and the run equals sim (docs/security.md).
+add_test(NAME run_rogue_sender_unvouched
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/rogue_sender_test.sh ${CMAKE_BINARY_DIR}/bin
+          $<TARGET_FILE:covernet-rogue-sender> ${AREA_SCENARIOS}/small-eddy-fixed.yaml sn0 gn0)
+set_tests_properties(run_rogue_sender_unvouched PROPERTIES LABELS "dds;integration;security" TIMEOUT 180
   RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
   set_tests_properties(run_launcher_killed run_launcher_killed_netns PROPERTIES

@@ -36,6 +36,10 @@ inline const std::string kForgedTick = "forged_tick";
 // of a tick) is not the participant that wrote the sample: dropped by the
 // DDS host before the agent sees it (docs/security.md, "Threat model").
 inline const std::string kImpostor = "impostor";
+// Lockstep: an envelope under a (sender, seq) of a step that the clock did
+// not vouch for, or with another digest than the one it vouched for
+// (dds/envelope_inbox.hpp): a forgery that took a real sender's name and seq.
+inline const std::string kUnvouchedEnvelope = "unvouched_envelope";
 }  // namespace rejection
 
 // No agent sends 2^48 envelopes in a mission (that is ~10^14, over 10^6 per

@@ -1,0 +1,133 @@
+// covernet-rogue-sender: a hostile participant that takes a real agent's name
+// (participant covernet-<as>, so in plain mode the sender check lets it speak
+// as <as>), written with covernet's own DDS layer. It reads what <as> sends to
+// <to> and, for every new envelope it sees, sends <to> forgeries of the next
+// --seqs sequence numbers of <as> for this step and the next --steps steps:
+// copies of that envelope, under (sender, seq) pairs the real <as> will use,
+// there before the real ones (docs/security.md#envelopes-vouched-by-the-clock).
+// Prints `ready` once up and what it did at SIGTERM/SIGINT, one `key value` a line.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "covernet.h"
+#include "dds/participant.hpp"
+#include "dds/participant_key.hpp"
+#include "dds/qos.hpp"
+#include "dds/topic_names.hpp"
+#include "dds/typed_reader.hpp"
+#include "dds/typed_writer.hpp"
+
+namespace {
+
+namespace cdds = covernet::dds;
+namespace msg = covernet::msg;
+using namespace std::chrono_literals;
+
+std::atomic<bool> g_stop{false};
+
+struct Options {
+  std::string as;
+  std::string to;
+  std::uint64_t steps = 3;
+  std::uint64_t seqs = 6;
+};
+
+class RogueSender {
+ public:
+  explicit RogueSender(const Options& o)
+      : options_(o),
+        participant_({.name = cdds::participant_name_for(o.as)}),
+        in_(participant_, cdds::topic::envelope_to(o.to), cdds::reliable_stream()),
+        out_(participant_, cdds::topic::envelope_to(o.to), cdds::reliable_stream()) {}
+
+  void run() {
+    while (!g_stop) {
+      in_.wait(50ms);
+      std::vector<msg::Envelope> arrived;
+      std::vector<cdds::ParticipantKey> writers;
+      in_.take(arrived, writers);
+      for (std::size_t i = 0; i < arrived.size(); ++i) {
+        if (real(arrived[i], writers[i])) forge_after(arrived[i]);
+      }
+    }
+  }
+
+  void print() const {
+    std::printf("observed %llu\nforged %llu\n", static_cast<unsigned long long>(observed_),
+                static_cast<unsigned long long>(forged_.size()));
+  }
+
+ private:
+  // The real sender's participant is the one whose envelope came before we
+  // wrote anything; our own forgeries come back to our reader too.
+  bool real(const msg::Envelope& e, const cdds::ParticipantKey& writer) {
+    if (e.from() != options_.as) return false;
+    if (!real_writer_) {
+      if (!forged_.empty()) return false;
+      real_writer_ = writer;
+    }
+    if (writer != *real_writer_) return false;
+    ++observed_;
+    return true;
+  }
+
+  void forge_after(const msg::Envelope& seen) {
+    for (std::uint64_t d = 0; d <= options_.steps; ++d) {
+      for (std::uint64_t j = 1; j <= options_.seqs; ++j) {
+        const std::uint64_t step = seen.step() + d;
+        const std::uint64_t seq = seen.seq() + j;
+        if (!forged_.emplace(step, seq).second) continue;
+        msg::Envelope forged = seen;
+        forged.step(step);
+        forged.seq(seq);
+        forged.sent_at(seen.sent_at() + 0.5 * static_cast<double>(d));
+        out_.write(forged);
+      }
+    }
+  }
+
+  Options options_;
+  cdds::Participant participant_;
+  cdds::Reader<msg::Envelope> in_;
+  cdds::Writer<msg::Envelope> out_;
+  std::optional<cdds::ParticipantKey> real_writer_;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> forged_;  // (step, seq)
+  std::uint64_t observed_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Forge envelopes under a real agent's name and its next sequence numbers (covernet tests)"};
+  Options o;
+  app.add_option("--as", o.as, "the agent to impersonate (its participant name too)")->required();
+  app.add_option("--to", o.to, "the agent to send the forgeries to")->required();
+  app.add_option("--steps", o.steps, "forge for this step and this many steps after it");
+  app.add_option("--seqs", o.seqs, "forge this many sequence numbers after the newest seen");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGTERM, [](int) { g_stop = true; });
+  std::signal(SIGINT, [](int) { g_stop = true; });
+  try {
+    RogueSender rogue(o);
+    std::printf("ready\n");
+    std::fflush(stdout);
+    rogue.run();
+    rogue.print();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rogue-sender: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
