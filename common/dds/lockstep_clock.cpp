@@ -38,9 +38,7 @@ const MacKey& required_run_key(const ClockOptions& options) {
   if (!options.run_key) throw std::invalid_argument("the lockstep clock needs the run's clock key");
   return *options.run_key;
 }
-}  // namespace
 
-namespace {
 // Per recipient, the envelopes of one step the clock vouches for.
 using Vouched = std::map<std::string, std::vector<msg::VouchedEnvelope>>;
 
