@@ -106,6 +106,7 @@ BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
     ->Args({5, 12})
     ->Args({20, 50})
     ->Args({50, 12})
+    ->Args({50, 200})  // about 3 minutes: the 100x the issue asks is against this row
     ->ArgNames({"grid", "sensors"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

@@ -14,6 +14,7 @@ covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
     scatter_random.cpp
     scatter_target_chooser.cpp
     smi_planner.cpp
+    unselected_precision.cpp
   DEPS covernet_geometry covernet_plot
   LIBS Eigen3::Eigen nlohmann_json::nlohmann_json
 )

@@ -4,16 +4,21 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace covernet::core {
 
-IncrementalCholesky::IncrementalCholesky(const Eigen::MatrixXd& k) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+IncrementalCholesky::IncrementalCholesky(Eigen::MatrixXd k) {
+  // In place (LLT over a Ref): the same blocked algorithm LLT<MatrixXd> runs
+  // on its own copy, so the same factor bit for bit, without two more n x n
+  // copies (at 2,500 candidates each is 50 MB of page faults).
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(k);
   if (llt.info() != Eigen::Success) {
     throw std::domain_error("IncrementalCholesky: covariance is not positive definite");
   }
-  storage_ = llt.matrixL();
+  k.triangularView<Eigen::StrictlyUpper>().setZero();
   n_ = k.rows();
+  storage_ = std::move(k);
 }
 
 void IncrementalCholesky::append(const Eigen::VectorXd& cross, double variance) {

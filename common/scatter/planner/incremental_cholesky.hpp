@@ -13,7 +13,7 @@ class IncrementalCholesky {
   IncrementalCholesky() = default;
   // Factorises k in one blocked pass (much faster than n appends). Throws
   // std::domain_error if k is not positive definite.
-  explicit IncrementalCholesky(const Eigen::MatrixXd& k);
+  explicit IncrementalCholesky(Eigen::MatrixXd k);
 
   Eigen::Index size() const { return n_; }
 
@@ -44,6 +44,8 @@ class IncrementalCholesky {
   double precision_diagonal(Eigen::Index i) const;
 
   Eigen::MatrixXd factor() const { return storage_.topLeftCorner(n_, n_); }
+  // The same without a copy, valid until the factor next changes.
+  Eigen::Block<const Eigen::MatrixXd> lower() const { return storage_.topLeftCorner(n_, n_); }
 
  private:
   // Stages the new row of L beyond the factor and returns its pivot^2.

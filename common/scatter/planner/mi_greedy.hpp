@@ -6,9 +6,11 @@
 // plain and the lazy form, so the two pick the same sequence.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "scatter/planner/scatter_gp.hpp"
+#include "scatter/planner/unselected_precision.hpp"
 
 namespace covernet::core {
 
@@ -27,9 +29,12 @@ std::size_t greedy_mi_target(const ScatterGp& gp);
 // because delta_y never increases from one drop to the next, scattering
 // included: A only grows (s2_{y|A} can only fall) and A-bar = U \ {y} only
 // shrinks (s2_{y|A-bar} can only rise), whatever position a sensor landed at.
-// One object per run: the bounds belong to that run's ScatterGp. From 512
-// candidates it evaluates on two threads (the first call's every candidate;
-// later, the runner-up beside the top bound), which changes no pick.
+// One object per run: the bounds belong to that run's ScatterGp. Its delta_y
+// takes s2_{y|U\y} = 1 / (K_UU^-1)_yy from an UnselectedPrecision (the first
+// call inverts the factor once; later ones cost O(|U| + |A|^2) per delta)
+// instead of a triangular solve per candidate, so it rounds differently from
+// ScatterGp::delta_at_candidate (what greedy_mi_target uses), by far less
+// than the tie band.
 class LazyGreedyMi {
  public:
   std::size_t next(const ScatterGp& gp);
@@ -37,7 +42,10 @@ class LazyGreedyMi {
   std::size_t evaluations() const { return evaluations_; }
 
  private:
+  double delta_at_candidate(const ScatterGp& gp, std::size_t c);
+
   std::vector<double> bound_;
+  std::optional<UnselectedPrecision> precision_;
   std::size_t evaluations_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace covernet::core {
 
@@ -36,7 +37,7 @@ ScatterGp::ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel)
           kernel_(candidates_[static_cast<std::size_t>(i)], candidates_[static_cast<std::size_t>(j)]);
     }
   }
-  others_chol_ = IncrementalCholesky(k);
+  others_chol_ = IncrementalCholesky(std::move(k));
   slot_.resize(candidates_.size());
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     slot_[c] = static_cast<Eigen::Index>(c);
