@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -118,6 +120,7 @@ TEST(ScatterMi, LazyGreedyPicksWhatPlainGreedyPicks) {
 // forward solve with the current factor, after scattered removals, on both
 // sides of the two-thread inverse's threshold.
 TEST(ScatterMi, UnselectedPrecisionMatchesTheFactorsSolveAfterRemovals) {
+  double worst = 0.0;
   for (const int grid : {6, 23}) {  // 36 and 529 candidates
     const auto v = scatter_grid(grid, 1.0);
     ScatterGp gp(v, RbfKernel{1.0, 0.0});
@@ -132,11 +135,14 @@ TEST(ScatterMi, UnselectedPrecisionMatchesTheFactorsSolveAfterRemovals) {
       for (std::size_t i = 0; i < gp.unselected().size(); i += 7) {
         const std::size_t c = gp.unselected()[i];
         const double reference = gp.others_factor().precision_diagonal(gp.slot(c));
-        EXPECT_NEAR(precision.diagonal(c), reference, 1e-10 * reference) << "grid " << grid << " c " << c;
+        const double value = precision.diagonal(c);
+        EXPECT_NEAR(value, reference, 1e-10 * reference) << "grid " << grid << " c " << c;
+        worst = std::max(worst, std::abs(value - reference) / reference);
       }
     }
     EXPECT_THROW(precision.diagonal(3), std::invalid_argument);
   }
+  std::printf("worst relative difference from the solve: %.2e\n", worst);
 }
 
 // Lazy greedy (precision by Schur complements) against plain greedy (a solve
