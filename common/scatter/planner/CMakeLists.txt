@@ -1,6 +1,7 @@
 # covernet_scatter_planner: seed 002: GP sensor scattering by drone (SMI, MI greedy), Fig. 5 experiment.
 covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
   SOURCES
+    cell_expectation.cpp
     gauss_hermite.cpp
     incremental_cholesky.cpp
     landing_model.cpp
