@@ -36,6 +36,7 @@ ScatterPlannerConfig ScatterMission::planner_config() const {
   c.method = scenario_.method;
   c.sensors = scenario_.sensors;
   c.quadrature_order = scenario_.quadrature_order;
+  c.lattice_points = scenario_.lattice_points;
   c.seed = scenario_.seed;
   return c;
 }

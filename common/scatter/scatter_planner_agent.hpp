@@ -19,6 +19,7 @@
 #include "core/step/agent_roles.hpp"
 #include "core/step/outbox.hpp"
 #include "scatter/planner/gauss_hermite.hpp"
+#include "scatter/planner/lattice_rule.hpp"
 #include "scatter/planner/scatter_drop.hpp"
 #include "scatter/planner/scatter_gp.hpp"
 #include "scatter/planner/scatter_target_chooser.hpp"
@@ -33,7 +34,8 @@ struct ScatterPlannerConfig {
   RbfKernel kernel;
   ScatterMethod method = ScatterMethod::smi;
   int sensors = 12;
-  int quadrature_order = kDefaultSmiQuadratureOrder;
+  int quadrature_order = kDefaultSmiQuadratureOrder;  // when lattice_points is 0
+  int lattice_points = kDefaultSmiLatticePoints;      // SMI's expectation rule (lattice_rule.hpp)
   std::uint64_t seed = 1;
 };
 

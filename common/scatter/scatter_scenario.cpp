@@ -4,6 +4,7 @@
 
 #include "core/step/agent_roles.hpp"  // kGroundStationId
 #include "core/step/agent_roles.hpp"
+#include "scatter/planner/lattice_rule.hpp"
 #include "scatter/planner/scatter_gp.hpp"
 
 namespace covernet::core {
@@ -69,8 +70,16 @@ ScatterScenario load_scatter_scenario(YamlReader root) {
                                 : ScatterMethod::random;
     s.sensors =
         planner->optional<int>("sensors", std::min(s.sensors, candidates), ValueRange::closed(1, candidates));
+    // A scenario that names a Gauss-Hermite order and no lattice asks for Gauss-Hermite.
+    const bool gauss_hermite = planner->has("quadrature_order") && !planner->has("lattice_points");
     s.quadrature_order =
         planner->optional<int>("quadrature_order", s.quadrature_order, ValueRange::closed(1, 16));
+    s.lattice_points = planner->optional<int>("lattice_points", gauss_hermite ? 0 : s.lattice_points,
+                                              ValueRange::closed(0, 10946));
+    if (s.lattice_points != 0) {
+      if (const auto problem = lattice_size_problem(s.lattice_points))
+        planner->fail("lattice_points: " + *problem);
+    }
   }
   if (s.sensors > candidates) s.sensors = candidates;  // the default on a grid smaller than 4 x 4
 

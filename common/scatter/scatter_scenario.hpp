@@ -33,7 +33,8 @@ struct ScatterScenario {
 
   ScatterMethod method = ScatterMethod::smi;
   int sensors = 12;
-  int quadrature_order = kDefaultSmiQuadratureOrder;
+  int quadrature_order = kDefaultSmiQuadratureOrder;  // Gauss-Hermite, when lattice_points is 0
+  int lattice_points = kDefaultSmiLatticePoints;      // SMI's expectation by this lattice (the default)
 
   double speed = 1.0;               // m/s, every drone
   std::vector<ScatterPoint> homes;  // one per drone; y_init of its landing model

@@ -141,7 +141,9 @@ void BM_ScatterStationReplan(benchmark::State& state, ScatterMethod method) {
     state.PauseTiming();
     ScatterGp gp(v, kernel_for(grid));
     state.ResumeTiming();
-    ScatterTargetChooser chooser(method, v, kernel_for(grid), {landing}, kDefaultSmiQuadratureOrder, 1);
+    ScatterTargetChooser chooser(
+        method, v, kernel_for(grid), {landing},
+        smi_expectation_rule(kDefaultSmiLatticePoints, 0, kDefaultSmiQuadratureOrder), 1);
     for (int k = 0; k < sensors; ++k) {
       const auto started = std::chrono::steady_clock::now();
       const std::size_t target = chooser.next(gp, 0, static_cast<std::size_t>(k), {});

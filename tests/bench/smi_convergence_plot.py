@@ -11,7 +11,8 @@ import csv
 import sys
 
 COLOURS = {"gh7": "#d62728", "gh11": "#1f77b4", "gh15": "#2ca02c", "gh21": "#9467bd",
-           "gh33": "#ff7f0e", "lat1597": "#000000", "lat4181": "#000000"}
+           "gh33": "#ff7f0e", "lat144": "#17becf", "lat1597": "#000000", "lat1597s1": "#8c564b",
+           "lat4181": "#000000"}
 
 
 def main():

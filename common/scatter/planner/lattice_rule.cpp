@@ -54,4 +54,10 @@ std::vector<QuadratureNode> fibonacci_lattice_normal_2d(int n, std::uint64_t shi
   return out;
 }
 
+std::vector<QuadratureNode> smi_expectation_rule(int lattice_points, std::uint64_t lattice_shift,
+                                                 int quadrature_order) {
+  if (lattice_points != 0) return fibonacci_lattice_normal_2d(lattice_points, lattice_shift);
+  return gauss_hermite_normal_2d(quadrature_order);
+}
+
 }  // namespace covernet::core

@@ -121,8 +121,7 @@ std::optional<std::string> validate(const ScatterConfig& c) {
 }
 
 std::vector<QuadratureNode> smi_rule(const ScatterConfig& c) {
-  if (c.lattice_points != 0) return fibonacci_lattice_normal_2d(c.lattice_points, c.lattice_shift);
-  return gauss_hermite_normal_2d(c.quadrature_order);
+  return smi_expectation_rule(c.lattice_points, c.lattice_shift, c.quadrature_order);
 }
 
 ScatterTrial run_scatter_trial(const ScatterConfig& config, ScatterMethod method, int trial) {

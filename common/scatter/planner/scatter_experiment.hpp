@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "scatter/planner/landing_model.hpp"
+#include "scatter/planner/lattice_rule.hpp"
 #include "scatter/planner/rbf_kernel.hpp"
 #include "scatter/planner/smi_planner.hpp"
 
@@ -41,10 +42,11 @@ struct ScatterConfig {
   int sensors = 12;
   int trials = 100;
   std::uint64_t seed = 1;
-  int quadrature_order = kDefaultSmiQuadratureOrder;  // Gauss-Hermite nodes per axis
+  int quadrature_order =
+      kDefaultSmiQuadratureOrder;  // Gauss-Hermite nodes per axis, when lattice_points is 0
   // > 0: SMI's expectation by the shifted Fibonacci lattice of this many
-  // points (shift number lattice_shift) instead of Gauss-Hermite.
-  int lattice_points = 0;
+  // points (shift number lattice_shift), the default; 0: Gauss-Hermite.
+  int lattice_points = kDefaultSmiLatticePoints;
   std::uint64_t lattice_shift = 0;
   SmiObjective objective = SmiObjective::expected_delta;
   unsigned threads = 0;  // 0: std::thread::hardware_concurrency()

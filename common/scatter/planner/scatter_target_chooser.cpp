@@ -10,7 +10,7 @@ namespace covernet::core {
 
 ScatterTargetChooser::ScatterTargetChooser(ScatterMethod method, const std::vector<ScatterPoint>& candidates,
                                            const RbfKernel& kernel, const std::vector<LandingModel>& drones,
-                                           int quadrature_order, std::uint64_t seed)
+                                           const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed)
     : method_(method),
       centre_(centre_candidate(candidates)),
       choices_(scatter_choice_seed(scatter_trial_seed(seed, 0))) {
@@ -25,7 +25,7 @@ ScatterTargetChooser::ScatterTargetChooser(ScatterMethod method, const std::vect
         shared = nodes[j];
       }
     }
-    if (!shared) shared = std::make_shared<const SmiNodes>(candidates, kernel, drones[i], quadrature_order);
+    if (!shared) shared = std::make_shared<const SmiNodes>(candidates, kernel, drones[i], smi_rule);
     nodes.push_back(shared);
     smi_.push_back(std::make_unique<SmiPlanner>(shared, SmiObjective::expected_delta));
   }

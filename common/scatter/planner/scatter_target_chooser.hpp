@@ -26,8 +26,8 @@ class ScatterTargetChooser {
  public:
   // One landing model per drone (its home is the model's start).
   ScatterTargetChooser(ScatterMethod method, const std::vector<ScatterPoint>& candidates,
-                       const RbfKernel& kernel, const std::vector<LandingModel>& drones, int quadrature_order,
-                       std::uint64_t seed);
+                       const RbfKernel& kernel, const std::vector<LandingModel>& drones,
+                       const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed);
 
   // Target for drone `drone` (index into the models), excluding `pending`
   // (targets of drones in flight). `sensor` is the 0-based drop number.

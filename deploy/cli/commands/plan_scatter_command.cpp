@@ -25,7 +25,8 @@ struct PlanScatterOptions {
   std::uint64_t seed = 1;
   int grid = 5;
   int quadrature = core::kDefaultSmiQuadratureOrder;
-  int lattice = 0;
+  int lattice = core::kDefaultSmiLatticePoints;
+  bool quadrature_given = false;  // --quadrature without --lattice: Gauss-Hermite
   std::uint64_t lattice_shift = 0;
   std::string objective = "delta";
   unsigned threads = 0;
@@ -73,7 +74,7 @@ int run_plan_scatter(const PlanScatterOptions& o) {
   config.seed = o.seed;
   config.grid = o.grid;
   config.quadrature_order = o.quadrature;
-  config.lattice_points = o.lattice;
+  config.lattice_points = o.quadrature_given ? 0 : o.lattice;
   config.lattice_shift = o.lattice_shift;
   config.threads = o.threads;
   config.objective =
@@ -146,12 +147,15 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", options->seed, "Seed of the landing draws")->capture_default_str();
   cmd->add_option("--grid", options->grid, "Candidate grid edge (grid x grid, 1 m apart)")
       ->capture_default_str();
-  cmd->add_option("--quadrature", options->quadrature, "Gauss-Hermite nodes per axis for SMI's expectation")
-      ->capture_default_str();
-  cmd->add_option("--lattice", options->lattice,
-                  "SMI's expectation by a shifted Fibonacci lattice of N points (e.g. 4181) instead of "
-                  "Gauss-Hermite; 0: Gauss-Hermite")
-      ->capture_default_str();
+  auto* quadrature = cmd->add_option("--quadrature", options->quadrature,
+                                     "Gauss-Hermite nodes per axis for SMI's expectation (without --lattice: "
+                                     "Gauss-Hermite instead of the default lattice)")
+                         ->capture_default_str();
+  auto* lattice =
+      cmd->add_option("--lattice", options->lattice,
+                      "SMI's expectation by a shifted Fibonacci lattice of N points (the default; "
+                      "e.g. 1597); 0: Gauss-Hermite")
+          ->capture_default_str();
   cmd->add_option("--lattice-shift", options->lattice_shift, "Shift number of the lattice (0, 1, ...)")
       ->capture_default_str();
   cmd->add_option("--objective", options->objective,
@@ -161,7 +165,8 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")->capture_default_str();
   cmd->add_option("--out", options->out, "Folder to write scatter.csv, trials.csv and scatter.svg to")
       ->required();
-  cmd->callback([options, &exit_code] {
+  cmd->callback([options, &exit_code, quadrature, lattice] {
+    options->quadrature_given = quadrature->count() > 0 && lattice->count() == 0;
     try {
       exit_code = run_plan_scatter(*options);
     } catch (const std::exception& e) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,34 @@ std::filesystem::path scratch_dir() { return covernet::testing::scratch_dir("pla
 
 CommandResult run_cli(const std::string& args) {
   return covernet::testing::run_covernet(args, scratch_dir());
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The default rule is the lattice (docs/scatter.md, "Expectation rules");
+// --quadrature alone asks for Gauss-Hermite, as --lattice 0 does, and
+// --lattice with --quadrature keeps the lattice.
+TEST(PlanScatterCommand, QuadratureAloneSelectsGaussHermiteInsteadOfTheDefaultLattice) {
+  const std::string common = "plan-scatter --alpha 0.4,0.4 --sensors 6 --trials 8 --seed 3 --out '";
+  const auto run = [&](const std::string& name, const std::string& flags) {
+    const auto out = scratch_dir() / name;
+    const auto r = run_cli(common + out.string() + "' " + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return file_text(out / "trials.csv");
+  };
+  const std::string by_default = run("default", "");
+  const std::string lattice_named = run("lattice-named", "--lattice 144");
+  const std::string quadrature_only = run("gh3", "--quadrature 3");
+  const std::string gh_explicit = run("gh3-explicit", "--quadrature 3 --lattice 0");
+  const std::string both = run("both", "--quadrature 3 --lattice 144");
+  EXPECT_EQ(by_default, lattice_named);
+  EXPECT_EQ(quadrature_only, gh_explicit);
+  EXPECT_EQ(both, by_default);
+  EXPECT_NE(quadrature_only, by_default) << "3 x 3 Gauss-Hermite and the lattice picked the same in 8 trials";
+  std::filesystem::remove_all(scratch_dir());
 }
 
 TEST(PlanScatterCommand, WritesCsvAndSvgAndPrintsTheTable) {

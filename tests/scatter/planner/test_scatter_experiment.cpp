@@ -1,11 +1,13 @@
 // Seed 002's Fig. 5 experiment: validation, common random numbers, a result
-// independent of the thread count, and the paper's ordering for
-// (alpha_x, alpha_y) = (0.3, 0.2) judged on paired standard errors.
+// independent of the thread count, and the paper's ordering in both paper
+// settings judged on paired standard errors.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cstdio>
 #include <iterator>
+#include <vector>
 
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_output.hpp"
@@ -57,6 +59,7 @@ TEST(ScatterExperiment, ResultDoesNotDependOnThreadCount) {
   c.trials = 12;
   c.sensors = 5;
   c.quadrature_order = 3;
+  c.lattice_points = 0;
   c.threads = 1;
   const auto one = run_scatter_experiment(c);
   c.threads = 3;
@@ -74,6 +77,7 @@ TEST(ScatterExperiment, CountsTheTrialsWithARepeatedObservation) {
   c.trials = 40;
   c.sensors = 25;
   c.quadrature_order = 3;
+  c.lattice_points = 0;
   c.threads = 2;
   const auto result = run_scatter_experiment(c);
   ASSERT_EQ(result.trials_with_repeated_observations.size(), std::size(kScatterMethods));
@@ -88,35 +92,51 @@ TEST(ScatterExperiment, CountsTheTrialsWithARepeatedObservation) {
   EXPECT_GT(total, 0) << "no trial hit a repeated observation: the case no longer tests the count";
 }
 
-// The paper (Fig. 5 left): SMI above MI and random. Judged per count on the
+// The paper (Fig. 5 left): SMI above MI and random, judged per count on the
 // paired difference over 1,000 trials with common landings, at the default
-// (converged) quadrature: SMI beats random by more than 2 paired s.e. at
-// every count, is above MI at every count from 2 on, and by more than 2
-// paired s.e. where docs/reproduction.md's table has it clearly so (2.3 s.e.
-// or more: 4, 5, 11 and 12 sensors; the table has 6, 9 and 10 too, by
-// 2.0-2.2 s.e., too close to the line to pin across compilers).
-TEST(ScatterReproduction, SmiIsAboveMiWhereTheConvergedTableSaysSoAndAboveRandomEverywhere) {
-  ScatterConfig c;
-  c.alpha_x = 0.3;
-  c.alpha_y = 0.2;
-  c.trials = 1000;
-  c.sensors = 12;
-  ASSERT_EQ(c.quadrature_order, kDefaultSmiQuadratureOrder);
-  const auto r = run_scatter_experiment(c);
-  for (int k = 1; k <= c.sensors; ++k) {
-    const auto& smi = r.row(ScatterMethod::smi, k);
-    const auto& rnd = r.row(ScatterMethod::random, k);
-    std::printf("k=%2d smi %.4f  smi-mi %+.4f (se %.4f)  random-mi %+.4f (se %.4f)\n", k, smi.mean,
-                smi.paired_diff_vs_mi, smi.paired_sem_vs_mi, rnd.paired_diff_vs_mi, rnd.paired_sem_vs_mi);
-    if (k >= 2) {
-      EXPECT_GT(smi.paired_diff_vs_mi, 0.0) << "SMI not above MI at " << k;
+// rule, in both paper settings, against docs/reproduction.md's converged
+// tables: SMI beats random by more than 2 paired s.e. at every count; it
+// beats MI by more than 2 paired s.e. at every count where the table has it
+// so by 2.3 s.e. or more, and by less at every count where the table has
+// 1.7 or less (counts in between are too close to the line to pin across
+// compilers and libms). About 15 s of CPU.
+struct Fig5Table {
+  double alpha_x, alpha_y;
+  std::vector<int> above;      // SMI - MI > 2.3 paired s.e. in the table
+  std::vector<int> not_above;  // SMI - MI < 1.7 paired s.e. in the table
+};
+
+TEST(ScatterReproduction, SmiIsAboveMiByTwoPairedSeWhereTheConvergedTableSaysSo) {
+  const Fig5Table tables[] = {
+      {0.3, 0.2, {2, 4, 9, 10, 11, 12}, {1, 7, 8}},
+      {0.4, 0.4, {2, 9, 10, 11, 12}, {1, 7}},
+  };
+  for (const Fig5Table& table : tables) {
+    ScatterConfig c;
+    c.alpha_x = table.alpha_x;
+    c.alpha_y = table.alpha_y;
+    c.trials = 1000;
+    c.sensors = 12;
+    const auto r = run_scatter_experiment(c);
+    const auto contains = [](const std::vector<int>& v, int k) {
+      return std::find(v.begin(), v.end(), k) != v.end();
+    };
+    for (int k = 1; k <= c.sensors; ++k) {
+      const auto& smi = r.row(ScatterMethod::smi, k);
+      const auto& rnd = r.row(ScatterMethod::random, k);
+      std::printf("(%.1f, %.1f) k=%2d smi %.4f  smi-mi %+.4f (se %.4f, %.2f se)\n", c.alpha_x, c.alpha_y, k,
+                  smi.mean, smi.paired_diff_vs_mi, smi.paired_sem_vs_mi,
+                  smi.paired_sem_vs_mi > 0 ? smi.paired_diff_vs_mi / smi.paired_sem_vs_mi : 0.0);
+      if (contains(table.above, k)) {
+        EXPECT_GT(smi.paired_diff_vs_mi, 2.0 * smi.paired_sem_vs_mi) << "SMI not 2 s.e. above MI at " << k;
+      }
+      if (contains(table.not_above, k)) {
+        EXPECT_LE(smi.paired_diff_vs_mi, 2.0 * smi.paired_sem_vs_mi) << "SMI 2 s.e. above MI at " << k;
+      }
+      // SMI - random = (SMI - MI) - (random - MI); its s.e. bounded by the sum.
+      const double diff = smi.paired_diff_vs_mi - rnd.paired_diff_vs_mi;
+      EXPECT_GT(diff, 2.0 * (smi.paired_sem_vs_mi + rnd.paired_sem_vs_mi)) << "SMI not above random at " << k;
     }
-    if (k == 4 || k == 5 || k == 11 || k == 12) {
-      EXPECT_GT(smi.paired_diff_vs_mi, 2.0 * smi.paired_sem_vs_mi) << "SMI not 2 s.e. above MI at " << k;
-    }
-    // SMI - random = (SMI - MI) - (random - MI); its s.e. bounded by the sum.
-    const double diff = smi.paired_diff_vs_mi - rnd.paired_diff_vs_mi;
-    EXPECT_GT(diff, 2.0 * (smi.paired_sem_vs_mi + rnd.paired_sem_vs_mi)) << "SMI not above random at " << k;
   }
 }
 

@@ -29,7 +29,7 @@ LandingModel landing_of(const ScatterConfig& c) {
 std::vector<std::size_t> online_targets(const ScatterConfig& c, ScatterMethod method,
                                         const ScatterTrial& trial) {
   const std::vector<ScatterPoint> candidates = scatter_grid(c.grid, c.spacing);
-  ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c)}, c.quadrature_order, c.seed);
+  ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c)}, smi_rule(c), c.seed);
   ScatterGp gp(candidates, c.kernel);
   std::vector<std::size_t> targets;
   for (std::size_t k = 0; k < trial.landings.size(); ++k) {
@@ -62,8 +62,8 @@ TEST(ScatterTargetChooser, TheFirstTargetIsTheCentreUnlessAnotherDroneFliesThere
   const std::size_t centre = centre_candidate(candidates);
   EXPECT_EQ(centre, 12u);  // (2, 2) on the 5 x 5 grid
   for (ScatterMethod method : {ScatterMethod::smi, ScatterMethod::mi}) {
-    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c), landing_of(c)},
-                                 c.quadrature_order, c.seed);
+    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c), landing_of(c)}, smi_rule(c),
+                                 c.seed);
     const ScatterGp gp(candidates, c.kernel);
     EXPECT_EQ(chooser.next(gp, 0, 0, {}), centre) << to_string(method);
     const std::size_t second = chooser.next(gp, 1, 0, {centre});
@@ -76,7 +76,7 @@ TEST(ScatterTargetChooser, NeverPicksAPendingTarget) {
   const ScatterConfig c = paper_config(2);
   const std::vector<ScatterPoint> candidates = scatter_grid(c.grid, c.spacing);
   for (ScatterMethod method : kScatterMethods) {
-    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c)}, c.quadrature_order, c.seed);
+    ScatterTargetChooser chooser(method, candidates, c.kernel, {landing_of(c)}, smi_rule(c), c.seed);
     ScatterGp gp(candidates, c.kernel);
     gp.place(candidates[12]);
     std::set<std::size_t> pending;
@@ -96,12 +96,15 @@ TEST(ScatterTargetChooser, RandomStreamSurvivesASaveAndRestore) {
   const ScatterConfig c = paper_config(5);
   const std::vector<ScatterPoint> candidates = scatter_grid(c.grid, c.spacing);
   const ScatterGp gp(candidates, c.kernel);
-  ScatterTargetChooser running(ScatterMethod::random, candidates, c.kernel, {landing_of(c)}, 7, c.seed);
+  ScatterTargetChooser running(ScatterMethod::random, candidates, c.kernel, {landing_of(c)},
+                               gauss_hermite_normal_2d(7), c.seed);
   for (std::size_t k = 0; k < 3; ++k) running.next(gp, 0, k, {});
   const std::string saved = running.random_state();
 
-  ScatterTargetChooser restarted(ScatterMethod::random, candidates, c.kernel, {landing_of(c)}, 7, c.seed);
-  ScatterTargetChooser fresh(ScatterMethod::random, candidates, c.kernel, {landing_of(c)}, 7, c.seed);
+  ScatterTargetChooser restarted(ScatterMethod::random, candidates, c.kernel, {landing_of(c)},
+                                 gauss_hermite_normal_2d(7), c.seed);
+  ScatterTargetChooser fresh(ScatterMethod::random, candidates, c.kernel, {landing_of(c)},
+                             gauss_hermite_normal_2d(7), c.seed);
   restarted.restore_random_state(saved);
   std::vector<std::size_t> a, b, f;
   for (std::size_t k = 3; k < 20; ++k) {

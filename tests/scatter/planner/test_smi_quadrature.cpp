@@ -1,9 +1,11 @@
 // The SMI expectation's default rule against the most accurate one of the
-// convergence study (docs/reproduction.md, "The quadrature"): on random GP
-// states (a few sensors landed from the paper's landing model, both paper
-// settings, five seeds) the default Gauss-Hermite rule's greedy pick must
-// agree with 33 x 33's more often, and lose less of its gain, than the old
-// 7 x 7 rule's, and its gains stay within 0.3 of 33 x 33's.
+// convergence study (docs/reproduction.md, "The quadrature"), the 1,597-point
+// lattice (which SmiRuleStudy checks against the cell-by-cell expectation):
+// on random GP states (a few sensors landed from the paper's landing model,
+// both paper settings, five seeds) the default lattice's greedy pick must
+// agree with the reference's more often, and lose less of its gain, than
+// the earlier defaults (Gauss-Hermite 7 x 7 and 11 x 11), and its gains stay
+// within 0.05 of the reference's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,8 +13,10 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
+#include "scatter/planner/lattice_rule.hpp"
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_gp.hpp"
 #include "scatter/planner/smi_planner.hpp"
@@ -30,14 +34,15 @@ struct Errors {
   double mean() const { return sum / count; }
 };
 
-Errors errors_of(int order, int seeds) {
+Errors errors_of(const std::vector<QuadratureNode>& nodes, int seeds) {
   const auto v = scatter_grid(5, 1.0);
   const RbfKernel kernel;
   Errors e;
   for (const auto& [ax, ay] : {std::pair{0.3, 0.2}, std::pair{0.4, 0.4}}) {
     const LandingModel landing{ax, ay, 0.01, default_scatter_start(5, 1.0)};
-    const auto rule = std::make_shared<const SmiNodes>(v, kernel, landing, order);
-    const auto reference = std::make_shared<const SmiNodes>(v, kernel, landing, 33);
+    const auto rule = std::make_shared<const SmiNodes>(v, kernel, landing, nodes);
+    const auto reference =
+        std::make_shared<const SmiNodes>(v, kernel, landing, fibonacci_lattice_normal_2d(1597, 0));
     for (int seed = 1; seed <= seeds; ++seed) {
       std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
       std::normal_distribution<double> normal;
@@ -69,22 +74,25 @@ Errors errors_of(int order, int seeds) {
 
 // What the greedy planner needs from the expectation is its argmax: judged
 // by the reference gain lost by the rule's pick (regret) and how often the
-// pick differs. The per-target gains are not that close (docs/reproduction.md:
-// mean abs error about 0.07 for both 7 x 7 and 11 x 11), which is why the
-// study judges whole Fig. 5 tables.
-TEST(SmiQuadrature, TheDefaultRulePicksCloserToTheReferenceThanTheOldOneOnRandomStates) {
+// pick differs; the gains themselves too (docs/reproduction.md: Gauss-Hermite
+// is off by 0.02-0.08 per target, the default lattice by about 0.003).
+TEST(SmiQuadrature, TheDefaultRulePicksCloserToTheReferenceThanTheEarlierOnesOnRandomStates) {
   const ScatterConfig defaults;
-  const Errors chosen = errors_of(defaults.quadrature_order, 5);
-  const Errors old = errors_of(7, 5);
-  std::printf("GH %d: gain error mean %.5f worst %.5f; pick differs in %d of %d states, regret %.5f\n",
-              defaults.quadrature_order, chosen.mean(), chosen.worst, chosen.argmax_differs, chosen.states,
-              chosen.regret / chosen.states);
-  std::printf("GH 7: gain error mean %.5f worst %.5f; pick differs in %d of %d states, regret %.5f\n",
-              old.mean(), old.worst, old.argmax_differs, old.states, old.regret / old.states);
-  EXPECT_LT(chosen.argmax_differs, old.argmax_differs);
-  EXPECT_LT(chosen.regret, old.regret);
-  EXPECT_LE(2 * chosen.argmax_differs, chosen.states) << "the default's pick differs in most states";
-  EXPECT_LT(chosen.worst, 0.3);
+  ASSERT_EQ(defaults.lattice_points, kDefaultSmiLatticePoints);
+  const Errors chosen = errors_of(smi_rule(defaults), 5);
+  const Errors gh7 = errors_of(gauss_hermite_normal_2d(7), 5);
+  const Errors gh11 = errors_of(gauss_hermite_normal_2d(11), 5);
+  for (const auto& [name, e] :
+       {std::pair{"default", chosen}, std::pair{"GH 7", gh7}, std::pair{"GH 11", gh11}}) {
+    std::printf("%s: gain error mean %.5f worst %.5f; pick differs in %d of %d states, regret %.5f\n", name,
+                e.mean(), e.worst, e.argmax_differs, e.states, e.regret / e.states);
+  }
+  EXPECT_LT(chosen.argmax_differs, gh7.argmax_differs);
+  EXPECT_LE(chosen.argmax_differs, gh11.argmax_differs);
+  EXPECT_LT(chosen.regret, gh7.regret);
+  EXPECT_LE(chosen.regret, gh11.regret);
+  EXPECT_LT(chosen.mean(), gh11.mean() / 4);
+  EXPECT_LT(chosen.worst, 0.05);
 }
 
 }  // namespace

@@ -34,10 +34,17 @@ struct Errors {
 TEST(SmiRuleStudy, EveryRuleAgainstTheCellByCellExpectation) {
   const auto v = scatter_grid(5, 1.0);
   const RbfKernel kernel;
-  const std::vector<Rule> rules{
-      {"gh7", gauss_hermite_normal_2d(7)},   {"gh11", gauss_hermite_normal_2d(11)},
-      {"gh15", gauss_hermite_normal_2d(15)}, {"gh21", gauss_hermite_normal_2d(21)},
-      {"gh33", gauss_hermite_normal_2d(33)}, {"lat1597", fibonacci_lattice_normal_2d(1597, 0)}};
+  const std::vector<Rule> rules{{"gh7", gauss_hermite_normal_2d(7)},
+                                {"gh11", gauss_hermite_normal_2d(11)},
+                                {"gh15", gauss_hermite_normal_2d(15)},
+                                {"gh21", gauss_hermite_normal_2d(21)},
+                                {"gh33", gauss_hermite_normal_2d(33)},
+                                {"lat1597", fibonacci_lattice_normal_2d(1597, 0)},
+                                {"lat89", fibonacci_lattice_normal_2d(89, 0)},
+                                {"lat144", fibonacci_lattice_normal_2d(144, 0)},
+                                {"lat233", fibonacci_lattice_normal_2d(233, 0)},
+                                {"lat377", fibonacci_lattice_normal_2d(377, 0)},
+                                {"lat610", fibonacci_lattice_normal_2d(610, 0)}};
   for (const auto& [ax, ay] : {std::pair{0.3, 0.2}, std::pair{0.4, 0.4}}) {
     const LandingModel landing{ax, ay, 0.01, default_scatter_start(5, 1.0)};
     std::vector<std::shared_ptr<const SmiNodes>> nodes;
