@@ -40,6 +40,22 @@ TEST(ScatterScenario, DefaultsAreThePaperSetting) {
   EXPECT_EQ(s.alpha_y, 0.2);
 }
 
+// SMI's rule: the default lattice; quadrature_order alone asks for
+// Gauss-Hermite; both keys keep the lattice; a size that is not a Fibonacci
+// number is bad input naming the key.
+TEST(ScatterScenario, TheExpectationRuleIsTheLatticeUnlessOnlyAQuadratureIsNamed) {
+  EXPECT_EQ(parse(kMinimal).lattice_points, kDefaultSmiLatticePoints);
+  const ScatterScenario gh = parse("kind: scatter\nplanner: {quadrature_order: 7}\n");
+  EXPECT_EQ(gh.lattice_points, 0);
+  EXPECT_EQ(gh.quadrature_order, 7);
+  EXPECT_EQ(parse("kind: scatter\nplanner: {quadrature_order: 7, lattice_points: 89}\n").lattice_points, 89);
+  EXPECT_EQ(parse("kind: scatter\nplanner: {lattice_points: 0}\n").lattice_points, 0);
+  EXPECT_NE(error_of("kind: scatter\nplanner: {lattice_points: 100}\n").find("lattice_points"),
+            std::string::npos);
+  EXPECT_NE(error_of("kind: scatter\nplanner: {lattice_points: 20000}\n").find("planner.lattice_points"),
+            std::string::npos);
+}
+
 TEST(ScatterScenario, ShippedScenariosLoad) {
   const ScatterScenario paper =
       load_scatter_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml");
