@@ -106,6 +106,7 @@ BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
     ->Args({5, 12})
     ->Args({20, 50})
     ->Args({50, 12})
+    ->Args({50, 200})  // about 3 minutes: the 100x the issue asks is against this row
     ->ArgNames({"grid", "sensors"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
@@ -140,7 +141,9 @@ void BM_ScatterStationReplan(benchmark::State& state, ScatterMethod method) {
     state.PauseTiming();
     ScatterGp gp(v, kernel_for(grid));
     state.ResumeTiming();
-    ScatterTargetChooser chooser(method, v, kernel_for(grid), {landing}, kDefaultSmiQuadratureOrder, 1);
+    ScatterTargetChooser chooser(
+        method, v, kernel_for(grid), {landing},
+        smi_expectation_rule(kDefaultSmiLatticePoints, 0, kDefaultSmiQuadratureOrder), 1);
     for (int k = 0; k < sensors; ++k) {
       const auto started = std::chrono::steady_clock::now();
       const std::size_t target = chooser.next(gp, 0, static_cast<std::size_t>(k), {});
