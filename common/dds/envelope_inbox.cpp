@@ -54,13 +54,23 @@ EnvelopeInbox::Verdict EnvelopeInbox::add_candidate(Candidates& held, Candidate&
   }
   const bool writer_has_one =
       std::any_of(held.begin(), held.end(), [&c](const Candidate& h) { return h.writer == c.writer; });
-  if (writer_has_one || held.size() >= kMaxCandidates) {
+  if (!writer_has_one && held.size() >= kMaxCandidates && proven(c)) {
+    // The established sender's participant: one of the others gives way.
+    held.pop_back();
+    ++overflowed_;
+    ++unvouched_;
+  } else if (writer_has_one || held.size() >= kMaxCandidates) {
     if (!writer_has_one) ++overflowed_;
     ++unvouched_;
     return Verdict::unvouched;
   }
   held.push_back(std::move(c));
   return Verdict::held;
+}
+
+bool EnvelopeInbox::proven(const Candidate& c) const {
+  const auto it = proven_writer_.find(c.envelope.from());
+  return it != proven_writer_.end() && it->second == c.writer;
 }
 
 void EnvelopeInbox::vouch(std::uint64_t step, const std::vector<msg::VouchedEnvelope>& vouched) {
@@ -110,6 +120,9 @@ void EnvelopeInbox::consume(std::map<Key, Candidates>& envelopes, std::vector<ms
 std::vector<msg::Envelope> EnvelopeInbox::take_step(std::uint64_t step) {
   std::vector<msg::Envelope> taken;
   if (const auto it = pending_.find(step); it != pending_.end()) {
+    if (vouched_.contains(step)) {
+      for (const auto& [key, held] : it->second) proven_writer_[key.first] = held.front().writer;
+    }
     consume(it->second, taken);
     pending_.erase(it);
   }

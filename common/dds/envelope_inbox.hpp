@@ -25,6 +25,10 @@ class EnvelopeInbox {
   enum class Verdict { held, not_for_us, stale, unvouched };
   // Candidates one (sender, seq) holds before its step is vouched for: one
   // per writing participant, so a single rogue participant cannot fill them.
+  // When they are full, a candidate of the participant whose envelope the
+  // clock last vouched for under that sender still gets in (it takes the place
+  // of another's), so rogues running several participants cannot shut out an
+  // established sender.
   static constexpr std::size_t kMaxCandidates = 4;
 
   // resumed_after: the last step our predecessor committed (kReadyStep if none);
@@ -74,6 +78,7 @@ class EnvelopeInbox {
   bool seen(const msg::Envelope& e) const;
   bool vouched_for(std::uint64_t step, const Key& key, const EnvelopeDigest& digest) const;
   Verdict add_candidate(Candidates& held, Candidate&& c);
+  bool proven(const Candidate& c) const;
   void consume(std::map<Key, Candidates>& envelopes, std::vector<msg::Envelope>& into);
 
   std::string me_;
@@ -82,6 +87,8 @@ class EnvelopeInbox {
   std::map<std::uint64_t, std::map<Key, Candidates>> pending_;
   std::map<std::uint64_t, std::map<Key, EnvelopeDigest>> vouched_;
   std::map<std::string, Consumed> consumed_;
+  // Per sender, the participant that wrote the envelope the clock last vouched for.
+  std::map<std::string, ParticipantKey> proven_writer_;
   std::uint64_t stale_ = 0;
   std::uint64_t unvouched_ = 0;
   std::uint64_t overflowed_ = 0;

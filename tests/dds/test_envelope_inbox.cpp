@@ -265,6 +265,30 @@ TEST(EnvelopeInbox, CandidatesOverTheCapAreCountedAndTheVouchedOneWinsIfHeld) {
   EXPECT_EQ(taken[0].sent_at(), 1.5);
 }
 
+TEST(EnvelopeInbox, AFullSetOfForgeriesCannotShutOutTheParticipantTheClockVouchedForBefore) {
+  dds::EnvelopeInbox inbox("gn", dds::kReadyStep);
+  inbox.accept(real_envelope(1), kRealWriter);
+  inbox.vouch(3, {vouch_for(real_envelope(1))});
+  ASSERT_EQ(inbox.take_step(3).size(), 1u);
+  // Step 4: rogues on kMaxCandidates participants get in first.
+  msg::Envelope next = real_envelope(2);
+  next.step(4);
+  for (std::uint8_t w = 0; w < dds::EnvelopeInbox::kMaxCandidates; ++w) {
+    msg::Envelope forged = next;
+    forged.sent_at(50.0 + w);
+    ASSERT_EQ(inbox.accept(std::move(forged), writer(static_cast<std::uint8_t>(100 + w))), Verdict::held);
+  }
+  msg::Envelope late_forgery = next;
+  late_forgery.sent_at(77.0);
+  EXPECT_EQ(inbox.accept(std::move(late_forgery), writer(120)), Verdict::unvouched);
+  EXPECT_EQ(inbox.accept(msg::Envelope(next), kRealWriter), Verdict::held) << "the proven writer gets in";
+  inbox.vouch(4, {vouch_for(next)});
+  EXPECT_EQ(inbox.missing(4), 0u);
+  const std::vector<msg::Envelope> taken = inbox.take_step(4);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0].sent_at(), 1.5);
+}
+
 TEST(EnvelopeInbox, RealTimeHasNoVouchingAndTakesTheFirstCandidate) {
   dds::EnvelopeInbox inbox("gn", dds::kReadyStep);
   inbox.accept(forged_envelope(1), writer(9));
