@@ -97,10 +97,13 @@ delivery)
     r2=$!
     wait_for_line "$WORK/reader1.log" '^ready' 10
     wait_for_line "$WORK/reader2.log" '^ready' 10
-    "$WRITER" -n $N -r 2 --match-timeout 20 --ack-timeout 20 >"$WORK/writer.log" 2>&1 &
+    # The writer holds after matching until the sockets of all three, alive,
+    # are checked (it could otherwise write, be acknowledged and exit first).
+    "$WRITER" -n $N -r 2 --match-timeout 20 --ack-timeout 20 --hold-file "$WORK/go" >"$WORK/writer.log" 2>&1 &
     w=$!
     wait_for_line "$WORK/writer.log" '^matched 2' 20
     expect_localhost_only $r1 $r2 $w
+    touch "$WORK/go"
     expect_exit $w 0 writer
     expect_exit $r1 0 reader1
     expect_exit $r2 0 reader2

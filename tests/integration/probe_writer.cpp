@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <thread>
 
@@ -29,6 +30,15 @@ covernet::msg::Telemetry make_sample(const std::string& source, std::uint64_t se
   return t;
 }
 
+bool wait_for_file(const std::string& path, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!std::filesystem::exists(path)) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,6 +51,7 @@ int main(int argc, char** argv) {
   bool write_before_match = false;
   bool no_ack_wait = false;
   std::string source = "probe-writer";
+  std::string hold_file;
   app.add_option("-n,--count", count, "samples to write");
   app.add_option("-r,--readers", readers, "readers that must be matched (0: do not wait)");
   app.add_option("--match-timeout", match_timeout_s, "seconds to wait for the readers");
@@ -49,6 +60,10 @@ int main(int argc, char** argv) {
   app.add_flag("--write-before-match", write_before_match,
                "write everything first, then wait for readers (tests late joiners)");
   app.add_option("--source", source, "header.source of every sample");
+  app.add_option(
+      "--hold-file", hold_file,
+      "once matched, wait (up to --match-timeout) until this file exists before writing, so a test "
+      "can inspect the live process first");
   app.add_flag("--no-ack-wait", no_ack_wait,
                "do not wait for acknowledgements (a killed reader never sends any)");
   CLI11_PARSE(app, argc, argv);
@@ -72,6 +87,11 @@ int main(int argc, char** argv) {
       return true;
     };
     if (!write_before_match && !wait_readers()) return 1;
+    if (!hold_file.empty() && !wait_for_file(hold_file, secs(match_timeout_s))) {
+      std::fprintf(stderr, "probe-writer: timeout: %s not there after %.1f s\n", hold_file.c_str(),
+                   match_timeout_s);
+      return 1;
+    }
     for (std::uint64_t seq = 0; seq < count; ++seq) {
       writer.write(make_sample(source, seq));
       if (interval_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(interval_us));
