@@ -101,6 +101,7 @@ struct LockstepAgentHost::Session {
   bool answer_replayed_tick(const msg::ClockTick& tick);
   bool sits_out(const msg::ClockTick& tick);
   void collect_inbox();
+  void refetch_inbox(std::uint64_t step);
   std::size_t take_ticks(std::vector<msg::ClockTick>& ticks);
   bool genuine(const std::string& claimed, const ParticipantKey& writer, const char* what);
   std::optional<std::vector<msg::Envelope>> await_expected_envelopes(const msg::ClockTick& tick);
@@ -344,10 +345,15 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
   std::size_t expected = tick.vouched().size();
   std::uint32_t revision = tick.revision();
   auto warn_at = std::chrono::steady_clock::now() + 5s;
+  auto refetch_at = std::chrono::steady_clock::now() + kRefetchAfter;
   inbox.vouch(previous, tick.vouched());
   collect_inbox();
   while (inbox.missing(previous) > 0) {
     if (stopping()) return std::nullopt;
+    if (inbox.overflowed() > 0 && std::chrono::steady_clock::now() > refetch_at) {
+      refetch_inbox(previous);
+      refetch_at = std::chrono::steady_clock::now() + kRefetchAfter;
+    }
     io.inbox.wait(outbox.wait_bound(20ms));
     outbox.flush();
     collect_inbox();
@@ -367,6 +373,24 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
     }
   }
   return inbox.take_step(previous);
+}
+
+// How long a vouched envelope may stay missing after an overflow before the
+// senders' histories are read again.
+constexpr std::chrono::seconds kRefetchAfter{1};
+
+// A vouched envelope may have been turned away before its tick came, when
+// forgeries from several participants had filled its places: a new reader
+// gets every writer's history again (TRANSIENT_LOCAL), and now that the step
+// is vouched for, each arrival is checked against it (replays of consumed
+// steps are stale). Happens only after an overflow, so never in a normal run.
+void LockstepAgentHost::Session::refetch_inbox(std::uint64_t step) {
+  spdlog::warn(
+      "{}: step {}: {} vouched envelope(s) missing after forged candidates filled their places; "
+      "reading the senders' histories again",
+      me, step, inbox.missing(step));
+  io.inbox = Reader<msg::Envelope>(host.participant_, topic::envelope_to(me), reliable_stream());
+  ++stats.refetches;
 }
 
 // Real time takes whatever has arrived.

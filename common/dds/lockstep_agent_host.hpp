@@ -43,6 +43,7 @@ struct AgentHostStats {
   std::uint64_t forged_ticks = 0;  // ticks whose MAC failed, dropped (counted as forged_tick)
   std::uint64_t impostors = 0;     // envelopes and ticks whose claimed sender did not write them, dropped
   std::uint64_t unvouched = 0;     // envelopes the clock did not vouch for, dropped (unvouched_envelope)
+  std::uint64_t refetches = 0;     // inbox readers made anew to read vouched envelopes again
 };
 
 // The envelope writer keeps its newest qos::kStreamWriterDepth samples and never

@@ -245,6 +245,12 @@ add_test(NAME run_rogue_sender_unvouched
           $<TARGET_FILE:covernet-rogue-sender> ${AREA_SCENARIOS}/small-eddy-fixed.yaml sn0 gn0)
 set_tests_properties(run_rogue_sender_unvouched PROPERTIES LABELS "dds;integration;security" TIMEOUT 180
   RUN_SERIAL TRUE)
+# Four more participants under sn0's name fill the places of its first envelopes to gn0.
+add_test(NAME run_rogue_sender_flood_first_contact
+  COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/rogue_sender_test.sh ${CMAKE_BINARY_DIR}/bin
+          $<TARGET_FILE:covernet-rogue-sender> ${AREA_SCENARIOS}/small-eddy-fixed.yaml sn0 gn0 4)
+set_tests_properties(run_rogue_sender_flood_first_contact PROPERTIES LABELS "dds;integration;security" TIMEOUT 180
+  RUN_SERIAL TRUE)
 if(COVERNET_SANITIZE)
   set_tests_properties(run_launcher_killed run_launcher_killed_netns PROPERTIES
     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Usage: rogue_sender_test.sh BIN_DIR ROGUE SCENARIO AS TO
+# Usage: rogue_sender_test.sh BIN_DIR ROGUE SCENARIO AS TO [FLOOD]
 # Must run inside netns_run.sh. Plain mode (no DDS Security): a rogue
 # participant named like agent AS (tests/integration/rogue_sender.cpp, so the
 # plain-mode sender check lets it speak as AS) sends TO copies of AS's
@@ -8,8 +8,12 @@
 # the run ends normally, mscr.csv equals `covernet sim` byte for byte, every
 # agent's counters equal sim's but for TO's `unvouched_envelope` rejections,
 # and summary.json counts those (and nothing as impostor: the name is AS's).
+# FLOOD: the rogue also runs FLOOD more participants under AS's name that fill
+# the places of AS's first envelopes to TO before they come; TO reads the
+# senders' histories again once the clock has vouched for them (its log says
+# so) and the same holds.
 set -euo pipefail
-bin=$1; rogue=$2; scenario=$3; as=$4; to=$5
+bin=$1; rogue=$2; scenario=$3; as=$4; to=$5; flood=${6:-0}
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=24
 
@@ -17,7 +21,7 @@ echo "== sim (the reference)"
 "$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
 
 echo "== lockstep run with a rogue named $as sending $to forged envelopes"
-COVERNET_DOMAIN=$domain "$rogue" --as "$as" --to "$to" > "$work/rogue.out" 2> "$work/rogue.err" &
+COVERNET_DOMAIN=$domain "$rogue" --as "$as" --to "$to" --flood "$flood" > "$work/rogue.out" 2> "$work/rogue.err" &
 rogue_pid=$!
 wait_while_running $rogue_pid 30 "the rogue's participant" count_in "^ready$" "$work/rogue.out" 1
 status=0
@@ -28,6 +32,10 @@ cat "$work/rogue.out"
 [[ $status -eq 0 ]] || { cat "$work/run.err"; fail "the attacked run exited $status"; }
 forged=$(sed -n 's/^forged //p' "$work/rogue.out")
 [[ $forged -ge 10 ]] || fail "the rogue forged only $forged envelopes: the test proves nothing"
+if [[ $flood -gt 0 ]]; then
+  grep -q "reading the senders' histories again" "$work/run/logs/$to.log" ||
+    fail "$to never read the histories again: the flood did not fill its first contact (the test proves nothing)"
+fi
 
 check_delivery "$work/run"
 cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "the attacked run's mscr.csv differs from sim's"
