@@ -75,6 +75,10 @@ void require_within_writer_depth(const std::string& agent, const std::string& wh
 }
 
 namespace {
+// How long a vouched envelope may stay missing after an overflow before the
+// senders' histories are read again.
+constexpr std::chrono::seconds kRefetchAfter{1};
+
 // What the clock vouches for to each recipient (docs/security.md#envelopes-vouched-by-the-clock).
 msg::SentEnvelope sent_envelope(const msg::Envelope& e, const std::string& cdr_bytes) {
   msg::SentEnvelope s;
@@ -374,10 +378,6 @@ std::optional<std::vector<msg::Envelope>> LockstepAgentHost::Session::await_expe
   }
   return inbox.take_step(previous);
 }
-
-// How long a vouched envelope may stay missing after an overflow before the
-// senders' histories are read again.
-constexpr std::chrono::seconds kRefetchAfter{1};
 
 // A vouched envelope may have been turned away before its tick came, when
 // forgeries from several participants had filled its places: a new reader
