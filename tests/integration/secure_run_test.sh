@@ -55,7 +55,9 @@ if [[ $kind == attacks ]]; then
   grep -q "Discovery Server does not work with DDS Security" "$work/refused.err" || fail "no reason given for the refusal"
 
   echo "== plain: a rogue named 'rogue' claims gn0, gateway and the clock"
-  run_with_rogue "$work/plain" "" --name rogue --claim gn0 --envelope-to gateway --tick-to sn0 --report-as gn0
+  # Every step executed (same result): the mission lasts seconds, not under
+  # one, so the rogue's writers surely match the agents' readers while it runs.
+  run_with_rogue "$work/plain" "--every-step" --name rogue --claim gn0 --envelope-to gateway --tick-to sn0 --report-as gn0
   n=$(impostors "$work/plain"); [[ $n -gt 0 ]] || fail "plain: nothing counted impostor"
   python3 - "$work/plain/summary.json" << 'PY' || fail "plain: impostors not counted where they arrived"
 import json, sys
