@@ -3,7 +3,7 @@
 interface (or every interface of the namespace: "all") until SIGINT/SIGTERM, then prints a JSON census: per submessage kind,
 and per (source address, destination address) pair, with the pair's totals.
 
-Used by tests/bench/swarm_cost.sh inside the switch namespace of
+Used by tests/bench/swarm_control_traffic.py inside the switch namespace of
 `covernet run --netns`, where every participant talks UDP across one bridge,
 so the count is all of the mission's DDS traffic. A frame the bridge forwards
 is seen entering one port and leaving another: only the entry is counted.
@@ -12,15 +12,16 @@ Needs CAP_NET_RAW.
 usage: rtps_census.py INTERFACE OUT.json
 """
 import json
-import signal
-import socket
+import os
 import struct
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "integration"))
+from rtps_frames import rtps_messages  # noqa: E402
 
 KINDS = {0x01: "PAD", 0x06: "ACKNACK", 0x07: "HEARTBEAT", 0x08: "GAP", 0x09: "INFO_TS",
          0x0C: "INFO_SRC", 0x0D: "INFO_REPLY_IP4", 0x0E: "INFO_DST", 0x0F: "INFO_REPLY",
          0x12: "NACK_FRAG", 0x13: "HEARTBEAT_FRAG", 0x15: "DATA", 0x16: "DATA_FRAG"}
-ETH_P_ALL = 0x0003
 
 
 def submessages(rtps):
@@ -35,45 +36,12 @@ def submessages(rtps):
         pos += 4 + length
 
 
-def rtps_payload(frame):
-    """The UDP payload of an IPv4 frame if it is an RTPS message, with (src, dst)."""
-    if len(frame) < 14 + 20 + 8 or frame[12:14] != b"\x08\x00":
-        return None
-    ip = frame[14:]
-    ihl = (ip[0] & 0x0F) * 4
-    if ip[9] != 17:  # UDP only
-        return None
-    payload = ip[ihl + 8:]
-    if payload[:4] != b"RTPS":
-        return None
-    return socket.inet_ntoa(ip[12:16]), socket.inet_ntoa(ip[16:20]), payload
-
-
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     interface, out = sys.argv[1], sys.argv[2]
-    sock = socket.socket(socket.AF_PACKET, socket.SOCK_RAW, socket.ntohs(ETH_P_ALL))
-    if interface != "all":
-        sock.bind((interface, 0))
-    sock.settimeout(0.2)
-    stop = []
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.append(True))
     kinds, pairs, packets = {}, {}, 0
-    while not stop:
-        try:
-            frame, addr = sock.recvfrom(65535)
-        except socket.timeout:
-            continue
-        except InterruptedError:
-            continue
-        if addr[2] == socket.PACKET_OUTGOING:  # a bridge forwards each frame: count it once
-            continue
-        parsed = rtps_payload(frame)
-        if not parsed:
-            continue
-        src, dst, rtps = parsed
+    for src, dst, rtps in rtps_messages(interface):
         packets += 1
         pair = pairs.setdefault(src + ">" + dst, {})
         for kind in submessages(rtps):
