@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/io/xml_escape.hpp"
 #include "core/plot/svg_chart.hpp"
 
 namespace covernet::core {

@@ -24,5 +24,6 @@ covernet_layer(NAME covernet_security DIR security
     subject_name.cpp
     validity.cpp
     xml_text.cpp
+  DEPS covernet_io
   LIBS OpenSSL::Crypto nlohmann_json::nlohmann_json
 )

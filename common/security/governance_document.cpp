@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/io/xml_escape.hpp"
 #include "security/security_error.hpp"
 #include "security/xml_text.hpp"
 
@@ -60,7 +61,7 @@ const char* flag(bool b) { return b ? "true" : "false"; }
 
 void write_topic_rule(std::ostream& x, const TopicRule& r) {
   x << "        <topic_rule>\n"
-    << "          <topic_expression>" << xml_escaped(r.topic_expression) << "</topic_expression>\n"
+    << "          <topic_expression>" << core::xml_escape(r.topic_expression) << "</topic_expression>\n"
     << "          <enable_discovery_protection>" << flag(r.enable_discovery_protection)
     << "</enable_discovery_protection>\n"
     << "          <enable_liveliness_protection>" << flag(r.enable_liveliness_protection)

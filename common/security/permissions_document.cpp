@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/io/xml_escape.hpp"
 #include "security/security_error.hpp"
 #include "security/xml_text.hpp"
 
@@ -23,7 +24,7 @@ std::string grant_time(std::time_t t) {
 void write_topics(std::ostream& x, const char* element, const std::vector<std::string>& topics) {
   if (topics.empty()) return;
   x << "        <" << element << ">\n          <topics>\n";
-  for (const std::string& t : topics) x << "            <topic>" << xml_escaped(t) << "</topic>\n";
+  for (const std::string& t : topics) x << "            <topic>" << core::xml_escape(t) << "</topic>\n";
   x << "          </topics>\n        </" << element << ">\n";
 }
 }  // namespace
@@ -34,8 +35,8 @@ std::string permissions_xml(const PermissionsGrant& g) {
     << "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\""
     << " xsi:noNamespaceSchemaLocation=\"omg_shared_ca_permissions.xsd\">\n"
     << "  <permissions>\n"
-    << "    <grant name=\"" << xml_escaped(g.process_id) << "\">\n"
-    << "      <subject_name>" << xml_escaped(g.subject) << "</subject_name>\n"
+    << "    <grant name=\"" << core::xml_escape(g.process_id) << "\">\n"
+    << "      <subject_name>" << core::xml_escape(g.subject) << "</subject_name>\n"
     << "      <validity>\n"
     << "        <not_before>" << grant_time(g.validity.not_before) << "</not_before>\n"
     << "        <not_after>" << grant_time(g.validity.not_after) << "</not_after>\n"

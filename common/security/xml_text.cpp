@@ -2,29 +2,6 @@
 
 namespace covernet::security {
 
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string domains_xml(const DomainRange& range, const std::string& indent) {
   return indent + "<domains>\n" + indent + "  <id_range>\n" + indent + "    <min>" +
          std::to_string(range.min) + "</min>\n" + indent + "    <max>" + std::to_string(range.max) +

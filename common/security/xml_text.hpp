@@ -1,6 +1,7 @@
 #pragma once
-// The little XML the governance and permissions documents need: escaping
-// text, the shared <domains> element, and reading one element's text back.
+// The little XML the governance and permissions documents need beyond
+// core::xml_escape: the shared <domains> element, and reading one element's
+// text back.
 
 #include <optional>
 #include <string>
@@ -9,8 +10,6 @@
 #include "security/domain_range.hpp"
 
 namespace covernet::security {
-
-std::string xml_escaped(std::string_view text);
 
 // <domains><id_range><min>..</min><max>..</max></id_range></domains>, each line indented.
 std::string domains_xml(const DomainRange& range, const std::string& indent);

@@ -24,6 +24,7 @@ add_executable(covernet_core_tests
   dtn/test_sqlite_bundle_store.cpp
   dtn/test_store_seal.cpp
   io/test_atomic_file.cpp
+  io/test_xml_escape.cpp
   lockstep/test_lockstep_scheduler.cpp
   lockstep/test_loss_announcer.cpp
   lockstep/test_published_steps_log.cpp

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/xml_escape.hpp"
 
 namespace covernet::core {
 
@@ -281,39 +282,6 @@ std::vector<std::size_t> essential_points(const std::vector<double>& x, const st
     keep.push_back(i);
   }
   return keep;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 allows no control characters but tab and newlines, not even
-        // escaped: a NUL in a scenario name would make the whole file invalid.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-          out += "\xEF\xBF\xBD";  // U+FFFD REPLACEMENT CHARACTER
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
 }
 
 Series& LineChart::add_series(std::string name, std::vector<double> x, std::vector<double> y,

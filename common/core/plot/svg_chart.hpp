@@ -92,7 +92,4 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 5);
 std::vector<std::size_t> essential_points(const std::vector<double>& x, const std::vector<double>& y,
                                           Interpolation interpolation);
 
-// Text with &, <, >, " and ' replaced by XML entities.
-std::string xml_escape(const std::string& text);
-
 }  // namespace covernet::core

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/plot/svg_chart.hpp"  // xml_escape
+#include "core/io/xml_escape.hpp"
 
 namespace covernet::core {
 

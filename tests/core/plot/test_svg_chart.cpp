@@ -16,7 +16,6 @@ using covernet::core::LineChart;
 using covernet::core::nice_tick_step;
 using covernet::core::nice_ticks;
 using covernet::core::Series;
-using covernet::core::xml_escape;
 
 namespace {
 
@@ -177,7 +176,6 @@ TEST(SvgChart, OutputIsWellFormedAndNamesSeries) {
 }
 
 TEST(SvgChart, EscapesMarkupInAllText) {
-  EXPECT_EQ(xml_escape("a<b & \"c\" > 'd'"), "a&lt;b &amp; &quot;c&quot; &gt; &apos;d&apos;");
   LineChart chart;
   chart.title = "<script>&";
   chart.x_label = "x < 1 & y";
