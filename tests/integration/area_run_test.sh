@@ -157,14 +157,7 @@ for scenario in "$@"; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done
 done
-leftover=$(ls /dev/shm | grep -c fastrtps || true)
-if [[ $kind == restart || $kind == child-dies || $kind == damaged-store ]]; then
-  # After a SIGKILL the launcher removes the files no live process holds, as
-  # far as it can tell (Fast DDS 2.9 can also hang deleting a participant whose
-  # peer was killed, and is then killed itself); this namespace's private
-  # /dev/shm goes away with the test. Reported, not failed.
-  echo "  shared-memory files left: $leftover"
-else
-  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
-fi
+killed=0
+[[ $kind == restart || $kind == child-dies || $kind == damaged-store ]] && killed=1
+check_shm_left "$kind" $killed
 echo "PASS"

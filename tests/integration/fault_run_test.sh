@@ -46,10 +46,7 @@ if [[ $kind == faults ]]; then
   cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run with faults and sim timelines differ"
   echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
   no_children_left
-  # SIGKILLed participants leave shared memory that the launcher removes as
-  # far as it can tell (see area_run_test.sh restart); this namespace's
-  # private /dev/shm goes away with the test. Reported, not failed.
-  echo "  shared-memory files left: $(ls /dev/shm | grep -c fastrtps || true)"
+  check_shm_left "$kind" 1
 elif [[ $kind == realtime-kill ]]; then
   status=0
   timeout 150 "$bin/covernet" run "$scenario" --out "$work/rt" --mode realtime --rate 50 -q > /dev/null 2> "$work/rt.err" || status=$?
@@ -107,8 +104,7 @@ elif [[ $kind == outage ]]; then
   check_delivery "$work/run"
   cmp "$work/sim/mscr.csv" "$work/run/mscr.csv" || fail "run and sim timelines differ"
   echo "  mscr.csv identical ($(wc -l < "$work/run/mscr.csv") lines)"
-  leftover=$(ls /dev/shm | grep -c fastrtps || true)
-  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
+  check_shm_left "$kind" 0
   no_children_left
 else
   echo "unknown kind $kind" >&2; exit 2

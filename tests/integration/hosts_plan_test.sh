@@ -20,8 +20,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 PATH="$PATH:/usr/sbin:/sbin"
 
 check_clean() {
-  [[ -z "$(ip netns list)" ]] || fail "$1: namespaces left: $(ip netns list | tr '\n' ' ')"
-  [[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "$1: shared-memory files left: $(ls /dev/shm)"
+  check_no_netns_left "$1"
+  check_shm_left "$1" 0
   ! pgrep -f "covernet-(sn|gn|gateway|ground-station) |fast-discovery-server" > /dev/null ||
     fail "$1: processes left: $(pgrep -af 'covernet-|fast-discovery-server')"
 }

@@ -59,3 +59,31 @@ check_delivery() {
   [[ "$(field "$dir" final_mscr)" == "1.0" ]] || fail "$dir: final MSCR $(field "$dir" final_mscr), expected 1.0"
   echo "  $(basename "$dir"): generated $gen, delivered $del, duplicates dropped $(field "$dir" duplicates_dropped)"
 }
+
+# shm_files_left: how many Fast DDS shared-memory files this namespace's
+# /dev/shm holds (grep -c reads all its input: no SIGPIPE for ls).
+shm_files_left() { ls /dev/shm | grep -c fastrtps || true; }
+
+# check_shm_left WHAT KILLED: no Fast DDS shared-memory file is left. When
+# KILLED is 1 (a process was SIGKILLed) the count is reported, not failed: the
+# launcher removes the files no live process holds, as far as it can tell
+# (Fast DDS 2.9 can also hang deleting a participant whose peer was killed,
+# and is then killed itself), and this namespace's private /dev/shm goes away
+# with the test.
+check_shm_left() {
+  local left
+  left=$(shm_files_left)
+  if [[ $2 == 1 ]]; then
+    echo "  shared-memory files left after a kill: $left"
+  else
+    [[ $left -eq 0 ]] || fail "$1: $left Fast DDS shared-memory files left: $(ls /dev/shm | tr '\n' ' ')"
+  fi
+}
+
+# check_no_netns_left WHAT: `covernet run --netns` (or --hosts) left no network
+# namespace and no interface but lo.
+check_no_netns_left() {
+  PATH="$PATH:/usr/sbin:/sbin"
+  [[ -z "$(ip netns list)" ]] || fail "$1: namespaces left: $(ip netns list | tr '\n' ' ')"
+  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "$1: interfaces left: $(ip -o link show | tr '\n' ' ')"
+}

@@ -20,10 +20,9 @@ PATH="$PATH:/usr/sbin:/sbin"
 
 check_clean() {
   local what=$1
-  [[ -z "$(ip netns list)" ]] || fail "$what: namespaces left: $(ip netns list | tr '\n' ' ')"
-  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "$what: interfaces left: $(ip -o link show)"
+  check_no_netns_left "$what"
   [[ -z "$(nft list tables)" ]] || fail "$what: nft tables left: $(nft list tables)"
-  [[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "$what: shared-memory files left"
+  check_shm_left "$what" 0
   ! pgrep -f "covernet-(sn|gn|gateway|ground-station) |fast-discovery-server" > /dev/null ||
     fail "$what: processes left"
 }

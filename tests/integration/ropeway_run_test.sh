@@ -17,14 +17,7 @@ set -euo pipefail
 run_flags=()
 if [[ ${1:-} == --netns ]]; then run_flags=(--netns); shift; fi
 bin=$1; shift
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-fail() {
-  echo "FAIL: $*" >&2
-  for log in "$work"/*/logs/*.log; do [[ -f $log ]] && { echo "--- $log"; tail -n 8 "$log"; }; done >&2
-  exit 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 execution_lines='^  "(mode|processes|wall_s)": '
 json() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 
@@ -72,19 +65,8 @@ for scenario in "$@"; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done
 done
-leftover=$(ls /dev/shm | grep -c fastrtps || true)
-if grep -qs "action: kill" "$@"; then
-  # A camera SIGKILLed by the scenario: the launcher removes the files no live
-  # process holds as far as it can tell (area_run_test.sh's restart case says
-  # why that is not always all); this namespace's private /dev/shm goes with
-  # the test. Reported, not failed.
-  echo "  shared-memory files left after a kill: $leftover"
-else
-  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
-fi
-if [[ ${#run_flags[@]} -gt 0 ]]; then
-  PATH="$PATH:/usr/sbin:/sbin"
-  [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
-  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "interfaces left behind"
-fi
+killed=0
+grep -qs "action: kill" "$@" && killed=1  # a camera SIGKILLed by the scenario
+check_shm_left ropeway $killed
+[[ ${#run_flags[@]} -eq 0 ]] || check_no_netns_left ropeway
 echo "PASS"

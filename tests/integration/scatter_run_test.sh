@@ -57,18 +57,8 @@ for scenario in "$@"; do
   for log in "$work/$name-run"/logs/*.log; do
     grep -q "stopped after" "$log" || fail "$log: process did not stop cleanly"
   done
-  # Killed processes leave shared memory (see area_run_test.sh restart).
-  if grep -q "faults:" "$scenario"; then killed=1; fi
+  if grep -q "faults:" "$scenario"; then killed=1; fi  # see check_shm_left
 done
-leftover=$(ls /dev/shm | grep -c fastrtps || true)
-if [[ -n ${killed:-} ]]; then
-  echo "  shared-memory files left: $leftover"
-else
-  [[ "$leftover" -eq 0 ]] || fail "$leftover Fast DDS shared-memory files left behind"
-fi
-if [[ ${#run_flags[@]} -gt 0 ]]; then
-  PATH="$PATH:/usr/sbin:/sbin"
-  [[ -z "$(ip netns list)" ]] || fail "namespaces left behind: $(ip netns list | tr '\n' ' ')"
-  [[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ]] || fail "interfaces left behind"
-fi
+check_shm_left scatter "${killed:-0}"
+[[ ${#run_flags[@]} -eq 0 ]] || check_no_netns_left scatter
 echo "PASS"

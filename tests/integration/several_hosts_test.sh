@@ -189,7 +189,7 @@ echo "  sn0 listens on UDP ports: $ports_ok(domain $domain)"
 # The clock joined with --secure, and a plain participant authenticates with no
 # one: a mission that ran means every machine joined with its bundle.
 [[ -z $secure ]] || echo "  every machine joined with its exported bundle, no Discovery Server"
-[[ "$(ls /dev/shm | grep -c fastrtps || true)" -eq 0 ]] || fail "shared memory was used: $(ls /dev/shm)"
+[[ $(shm_files_left) -eq 0 ]] || fail "shared memory was used: $(ls /dev/shm)"
 [[ $killed_at -lt $(wc -l < "$work/sim/mscr.csv") ]] || fail "the mission ended before gn0 was killed"
 grep -q "holds [1-9][0-9]* bundles\|resum" "$work/logs/gn0-restarted.log" ||
   { tail -n 5 "$work/logs/gn0-restarted.log"; fail "the restarted gn0 did not reload its store"; }
