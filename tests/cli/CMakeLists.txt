@@ -35,6 +35,7 @@ add_executable(covernet_cli_netns_tests
   launch/test_child_process.cpp
   launch/test_fault_injector.cpp
   launch/test_host_plan.cpp
+  launch/test_local_discovery_server.cpp
   launch/test_one_host_limit.cpp
   launch/test_process_group.cpp
   launch/test_run_supervisor.cpp

@@ -79,6 +79,8 @@ std::string localhost_client_profile(int port) {
     << "              <metatrafficUnicastLocatorList>" << server_locator(port)
     << "</metatrafficUnicastLocatorList>\n"
     << "            </RemoteServer></discoveryServersList>\n"
+    << "            <clientAnnouncementPeriod><sec>0</sec><nanosec>" << kClientAnnouncementMs * 1'000'000u
+    << "</nanosec></clientAnnouncementPeriod>\n"
     << "          </discovery_config>\n"
     // An explicit unicast list keeps Fast DDS from adding its multicast locator.
     << "          <metatrafficUnicastLocatorList><locator><udpv4><address>127.0.0.1</address></udpv4>"

@@ -24,6 +24,17 @@ inline constexpr std::size_t kServerDiscoveryFromAgents = 24;
 // eighth and the context switches by a quarter (docs/BENCHMARKS.md, "Swarms");
 // a lost sample waits up to one period longer for its repair.
 inline constexpr std::uint32_t kSwarmHeartbeatMs = 50;
+// How often a client announces itself to the server until it has the
+// server's DATA(p) (Fast DDS 2.9 `clientAnnouncementPeriod`, default 450 ms).
+// The same timer is the only place a client matches its EDP endpoints with
+// the server's, so no endpoint of a client is announced before that timer's
+// first expiry: with 50 ms, a 16-SN mission's median wait from "endpoints
+// made" to "links matched" fell from 1.03 to 0.25 s (docs/BENCHMARKS.md,
+// "Swarms"). The timer stops once the server is matched, so it costs nothing
+// afterwards. The server's own period (its discovery routine's interval while
+// anything is unacknowledged) stays at 450 ms: 50 ms there cost ~13 % more CPU
+// per step with 64 SNs and gained nothing measurable.
+inline constexpr std::uint32_t kClientAnnouncementMs = 50;
 
 // The client and server profiles for a server on 127.0.0.1:`port`.
 std::string localhost_client_profile(int port);
