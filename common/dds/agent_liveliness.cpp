@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <thread>
 #include <utility>
@@ -133,6 +134,13 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   // of CPU for a moment does).
   std::map<std::string, std::chrono::steady_clock::time_point> lapsed;
   std::set<std::string> lost;
+  // Fast DDS's own count of matched beacons not alive now, from its latest
+  // report. Fast DDS 2.9 adds up the changes of several beacons reported at
+  // once (the lease timer's thread and the receive thread update the status
+  // without a lock) and names only the last beacon, so a beacon that came
+  // alive can be booked as lapsed and never hear of again; the count says
+  // whether anything is not alive at all.
+  std::int32_t not_alive_count = 0;
   bool stop = false;
   std::thread confirmer;
 
@@ -160,6 +168,7 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
     std::lock_guard<std::mutex> lock(mutex);
     const std::string key = handle_key(status.last_publication_handle);
+    not_alive_count = status.not_alive_count;
     if (status.alive_count_change > 0) alive.insert(key);
     if (status.alive_count_change < 0) alive.erase(key);
     changed.notify_all();
@@ -208,7 +217,21 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
     changed.notify_all();
   }
 
-  // The confirmer thread's loop: a lapse that lasts the grace is a loss.
+  // The beacons of `agent` booked not alive, booked alive again. Under `mutex`.
+  void forget_not_alive(const std::string& agent) {
+    for (auto it = not_alive.begin(); it != not_alive.end();) {
+      const auto of = agent_of.find(*it);
+      if (of != agent_of.end() && of->second == agent) {
+        alive.insert(*it);
+        it = not_alive.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // The confirmer thread's loop: a lapse that lasts the grace is a loss,
+  // unless Fast DDS counts no beacon not alive by then.
   void confirm_lapses() {
     std::unique_lock<std::mutex> lock(mutex);
     while (!stop) {
@@ -219,6 +242,15 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
         if (due > now) {
           next = std::min(next, due);
           ++it;
+          continue;
+        }
+        if (not_alive_count <= 0) {
+          spdlog::info(
+              "clock: DDS liveliness of {} lapsed, but Fast DDS counts no beacon not alive now: its report "
+              "was mixed with another beacon's (not counted)",
+              it->first);
+          forget_not_alive(it->first);
+          it = lapsed.erase(it);
           continue;
         }
         lost.insert(it->first);
