@@ -12,7 +12,9 @@
 // start its lease) well before the beacon's writer matches the reader and its
 // assertions arrive, which Fast DDS reports as a loss although the process is
 // alive, and at the stop every beacon ends with its process. A lapse counts
-// as a loss only once it has lasted kAgentLossGraceMs.
+// as a loss only once it has lasted kAgentLossGraceMs, and only if Fast DDS
+// still counts a beacon not alive then (its reports of several beacons at
+// once can name the wrong one; docs/architecture.md).
 
 #include <chrono>
 #include <condition_variable>
