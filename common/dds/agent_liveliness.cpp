@@ -138,7 +138,7 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   // report. Fast DDS 2.9 adds up the changes of several beacons reported at
   // once (the lease timer's thread and the receive thread update the status
   // without a lock) and names only the last beacon, so a beacon that came
-  // alive can be booked as lapsed and never hear of again; the count says
+  // alive can stay booked as lapsed for good; the count says
   // whether anything is not alive at all.
   std::int32_t not_alive_count = 0;
   bool stop = false;
