@@ -10,3 +10,8 @@ add_executable(covernet-bench
 )
 target_link_libraries(covernet-bench PRIVATE covernet_dds covernet_dtn covernet_coverage covernet_mscr covernet_ropeway_planner covernet_ropeway covernet_scatter_planner benchmark::benchmark)
 covernet_target_options(covernet-bench)
+
+# The local SMI's truncation against the exact expectation (docs/BENCHMARKS.md).
+add_executable(smi-truncation-study smi_truncation_study.cpp)
+target_link_libraries(smi-truncation-study PRIVATE covernet_scatter_planner)
+covernet_target_options(smi-truncation-study)

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "scatter/planner/lattice_rule.hpp"
 #include "scatter/planner/mi_greedy.hpp"
 #include "scatter/planner/scatter_experiment.hpp"
 #include "scatter/planner/scatter_gp.hpp"
@@ -63,6 +64,63 @@ void BM_SmiGreedy(benchmark::State& state, bool lazy) {
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
 
+// SMI with the default expectation rule (the 144-point lattice) and the
+// default locality: from 1,000 candidates each node is conditioned on its
+// neighbourhood (smi_local.hpp), below on every candidate. `local_from` 1
+// forces the local formulation on a smaller set, so that it can be timed
+// against the exact lazy planner on a case both finish.
+void BM_SmiLattice(benchmark::State& state, bool lazy, std::size_t local_from) {
+  const int grid = static_cast<int>(state.range(0));
+  const int sensors = static_cast<int>(state.range(1));
+  const auto v = scatter_grid(grid, 1.0);
+  const SmiLocality locality{kDefaultSmiTolerance, local_from};
+  std::size_t evaluations = 0;
+  bool local = false;
+  for (auto _ : state) {
+    auto nodes =
+        std::make_shared<const SmiNodes>(v, kernel_for(grid), landing_for(grid),
+                                         fibonacci_lattice_normal_2d(kDefaultSmiLatticePoints), locality);
+    SmiPlanner smi(nodes, SmiObjective::expected_delta);
+    run(grid, sensors, [&](const ScatterGp& gp) { return lazy ? smi.next(gp) : smi.next_plain(gp); });
+    evaluations = smi.evaluations();
+    local = nodes->local();
+    if (smi.local_variances())
+      state.counters["nodes_computed"] = static_cast<double>(smi.local_variances()->nodes_computed());
+  }
+  state.counters["candidates"] = static_cast<double>(v.size());
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+  state.counters["local"] = local ? 1.0 : 0.0;
+}
+
+// The naive exact SMI at field scale, where neither exact planner finishes
+// (the batched one needs the 2,500 x 360,000 kernel matrix, 7.2 GB): the
+// plain argmax evaluates every open target every step, each node by two
+// solves and a precision diagonal with the factor of K_UU
+// (reference_expected_gain). This times `targets` such evaluations on the
+// state after the centre drop; per_target_s times the run's evaluations
+// (sum over steps 2..sensors of the open targets) is the plain run's time.
+void BM_SmiNaiveTargets(benchmark::State& state) {
+  const int grid = static_cast<int>(state.range(0));
+  const int targets = static_cast<int>(state.range(1));
+  const auto v = scatter_grid(grid, 1.0);
+  const auto rule = fibonacci_lattice_normal_2d(kDefaultSmiLatticePoints);
+  ScatterGp gp(v, kernel_for(grid));
+  gp.place(landing_for(grid).landing(v[centre_candidate(v)], draws(1)[0]));
+  double sum = 0.0;
+  for (auto _ : state) {
+    for (int t = 0; t < targets; ++t) {
+      const std::size_t target =
+          gp.unselected()[static_cast<std::size_t>(t) * gp.unselected().size() / targets];
+      sum += reference_expected_gain(gp, landing_for(grid), rule, target, SmiObjective::expected_delta);
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["candidates"] = static_cast<double>(v.size());
+  state.counters["per_target_s"] =
+      benchmark::Counter(static_cast<double>(targets),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_MiGreedy(benchmark::State& state, bool lazy) {
   const int grid = static_cast<int>(state.range(0));
   const int sensors = static_cast<int>(state.range(1));
@@ -92,6 +150,29 @@ BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
 BENCHMARK_CAPTURE(BM_SmiGreedy, plain, false)
     ->Args({20, 12})
     ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmiLattice, lazy, true, kDefaultSmiLocalFrom)
+    ->Args({20, 50})
+    ->Args({50, 12})
+    ->Args({50, 200})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmiLattice, local_lazy, true, 1)
+    ->Args({20, 50})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SmiLattice, local_plain, false, 1)
+    ->Args({20, 50})
+    ->Args({50, 12})
+    ->ArgNames({"grid", "sensors"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SmiNaiveTargets)
+    ->Args({50, 4})
+    ->ArgNames({"grid", "targets"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_MiGreedy, lazy, true)

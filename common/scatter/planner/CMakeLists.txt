@@ -7,6 +7,7 @@ covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
     landing_model.cpp
     lattice_rule.cpp
     mi_greedy.cpp
+    point_buckets.cpp
     rbf_kernel.cpp
     scatter_drop.cpp
     scatter_experiment.cpp
@@ -14,6 +15,7 @@ covernet_layer(NAME covernet_scatter_planner DIR scatter/planner
     scatter_output.cpp
     scatter_random.cpp
     scatter_target_chooser.cpp
+    smi_local.cpp
     smi_planner.cpp
     unselected_precision.cpp
   DEPS covernet_geometry covernet_plot

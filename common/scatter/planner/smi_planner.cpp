@@ -11,6 +11,9 @@
 namespace covernet::core {
 
 namespace {
+// Targets per lazy evaluation on the local path (after the first step).
+constexpr std::size_t kLocalBatch = 4;
+
 double gain_of(double var_placed, double var_others, SmiObjective objective) {
   const double ratio = var_placed / var_others;
   return objective == SmiObjective::expected_delta ? 0.5 * std::log(ratio) : ratio;
@@ -18,17 +21,23 @@ double gain_of(double var_placed, double var_others, SmiObjective objective) {
 }  // namespace
 
 SmiNodes::SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
-                   const LandingModel& landing, int quadrature_order)
-    : SmiNodes(candidates, kernel, landing, gauss_hermite_normal_2d(quadrature_order)) {}
+                   const LandingModel& landing, int quadrature_order, const SmiLocality& locality)
+    : SmiNodes(candidates, kernel, landing, gauss_hermite_normal_2d(quadrature_order), locality) {}
 
 SmiNodes::SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel,
-                   const LandingModel& landing, const std::vector<QuadratureNode>& rule) {
+                   const LandingModel& landing, const std::vector<QuadratureNode>& rule,
+                   const SmiLocality& locality)
+    : local_(smi_is_local(locality, kernel, candidates.size())),
+      radius_(local_ ? smi_neighbourhood_radius(kernel, locality.tolerance)
+                     : std::numeric_limits<double>::infinity()) {
+  if (const auto problem = smi_locality_problem(locality)) throw std::invalid_argument(*problem);
   for (const auto& node : rule) weights_.push_back(node.weight);
   points_.reserve(candidates.size() * rule.size());
   for (const auto& target : candidates) {
     const Eigen::Matrix2d l = landing.covariance_factor(target);
     for (const auto& node : rule) points_.push_back(target + l * node.z);
   }
+  if (local_) return;
   k_vn_.resize(static_cast<Eigen::Index>(candidates.size()), static_cast<Eigen::Index>(points_.size()));
   for (Eigen::Index j = 0; j < k_vn_.cols(); ++j) {
     for (Eigen::Index i = 0; i < k_vn_.rows(); ++i) {
@@ -73,8 +82,34 @@ std::vector<double> SmiPlanner::expected_gains(const ScatterGp& gp) {
   return expected_gains_of(gp, gp.unselected());
 }
 
+std::vector<double> SmiPlanner::local_gains_of(const ScatterGp& gp, const std::vector<std::size_t>& targets) {
+  if (!local_) {
+    local_ = std::make_unique<LocalSmiVariances>(gp.candidates(), gp.kernel(), nodes_->points(),
+                                                 nodes_->radius(), kSmiCellSide * gp.kernel().gamma);
+  }
+  const std::size_t q = nodes_->nodes_per_target();
+  local_ids_.clear();
+  for (const std::size_t t : targets) {
+    for (std::size_t j = 0; j < q; ++j) local_ids_.push_back(t * q + j);
+  }
+  local_->variances(gp, local_ids_, local_placed_, local_others_);
+  std::vector<double> gains(targets.size(), 0.0);
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < q; ++j) {
+      sum += nodes_->weight(j) * gain_of(local_placed_[t * q + j], local_others_[t * q + j], objective_);
+    }
+    gains[t] = sum;
+  }
+  return gains;
+}
+
 std::vector<double> SmiPlanner::expected_gains_of(const ScatterGp& gp,
                                                   const std::vector<std::size_t>& targets) {
+  if (nodes_->local()) {
+    evaluations_ += targets.size();
+    return local_gains_of(gp, targets);
+  }
   sync_placed(gp);
   const auto& ids = gp.unselected();
   const auto n = static_cast<Eigen::Index>(ids.size());
@@ -146,6 +181,18 @@ std::size_t SmiPlanner::next(const ScatterGp& gp, const std::vector<std::size_t>
     for (const std::size_t c : open) {
       const bool reaches = cut == kUnknown ? bound_[c] == kUnknown : scatter_tie_or_better(bound_[c], cut);
       if (!fresh[c] && reaches) batch.push_back(c);
+    }
+    // The local path's cost is per target, not per batch: after the first
+    // step take the reaching targets a few at a time, highest bound first
+    // (ties to the lowest index), so that a fresh value that beats the
+    // remaining bounds stops the loop early. Which targets are evaluated
+    // never changes the pick (see the header).
+    if (nodes_->local() && cut != kUnknown && batch.size() > kLocalBatch) {
+      std::partial_sort(batch.begin(), batch.begin() + kLocalBatch, batch.end(),
+                        [&](std::size_t a, std::size_t b) {
+                          return bound_[a] > bound_[b] || (bound_[a] == bound_[b] && a < b);
+                        });
+      batch.resize(kLocalBatch);
     }
     const std::vector<double> gains = expected_gains_of(gp, batch);
     for (std::size_t b = 0; b < batch.size(); ++b) {

@@ -12,6 +12,7 @@
 #include "scatter/planner/gauss_hermite.hpp"
 #include "scatter/planner/landing_model.hpp"
 #include "scatter/planner/scatter_gp.hpp"
+#include "scatter/planner/smi_local.hpp"
 
 namespace covernet::core {
 
@@ -21,16 +22,25 @@ namespace covernet::core {
 // with the log dropped, which is not argmax-equivalent once inside E[.].
 enum class SmiObjective { expected_delta, expected_ratio };
 
-// The landing nodes of every candidate target and their kernel values to
-// every candidate: fixed for a candidate set and landing model, so computed
-// once and shared (read-only) by all runs and threads.
+// The landing nodes of every candidate target and, on the exact path, their
+// kernel values to every candidate: fixed for a candidate set and landing
+// model, so computed once and shared (read-only) by all runs and threads.
+// Whether the planners condition each node on every candidate (exact) or
+// on its neighbourhood (local, smi_local.hpp) is decided here, from the
+// locality settings and the number of candidates; the local path keeps no
+// candidates x nodes matrix.
 class SmiNodes {
  public:
   SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel, const LandingModel& landing,
-           int quadrature_order);
+           int quadrature_order, const SmiLocality& locality = {});
   // Any rule for N(0, I_2) (e.g. fibonacci_lattice_normal_2d), mapped through Sigma's factor.
   SmiNodes(const std::vector<ScatterPoint>& candidates, const RbfKernel& kernel, const LandingModel& landing,
-           const std::vector<QuadratureNode>& rule);
+           const std::vector<QuadratureNode>& rule, const SmiLocality& locality = {});
+
+  // True when the planners take the local formulation; radius() is then its
+  // neighbourhood radius (smi_neighbourhood_radius), infinite otherwise.
+  bool local() const { return local_; }
+  double radius() const { return radius_; }
 
   std::size_t nodes_per_target() const { return weights_.size(); }
   // Landing point of node j of target t.
@@ -38,13 +48,16 @@ class SmiNodes {
     return points_[target * weights_.size() + j];
   }
   double weight(std::size_t j) const { return weights_[j]; }
-  // Column target * nodes_per_target() + j: K(candidate i, node) in row i.
+  // Column target * nodes_per_target() + j: K(candidate i, node) in row i
+  // (empty on the local path).
   const Eigen::MatrixXd& kernel_to_candidates() const { return k_vn_; }
   const std::vector<ScatterPoint>& points() const { return points_; }
 
  private:
   std::vector<ScatterPoint> points_;
   std::vector<double> weights_;
+  bool local_ = false;
+  double radius_;
   Eigen::MatrixXd k_vn_;
 };
 
@@ -57,6 +70,9 @@ class SmiNodes {
 // taken, since then the new nearest candidate c' gives U \ {c(p), c'}), and
 // the nodes and weights of a target never change, so a target's expected
 // gain (both objectives) never increases and a stale value is an upper bound.
+// The local path keeps that exactly: a node's conditioning sets are U and A
+// intersected with a fixed ball around its cell, so U's only loses members
+// and A's only gains them, and the argument above applies to them as it is.
 class SmiPlanner {
  public:
   SmiPlanner(std::shared_ptr<const SmiNodes> nodes, SmiObjective objective);
@@ -74,8 +90,11 @@ class SmiPlanner {
   std::size_t next_plain(const ScatterGp& gp);
   // Targets evaluated so far (the plain argmax evaluates every open one per step).
   std::size_t evaluations() const { return evaluations_; }
+  // The local path's variances (null on the exact path or before first use).
+  const LocalSmiVariances* local_variances() const { return local_.get(); }
 
  private:
+  std::vector<double> local_gains_of(const ScatterGp& gp, const std::vector<std::size_t>& targets);
   void sync_placed(const ScatterGp& gp);
   double precision_diagonal(const ScatterGp& gp, Eigen::Index slot);
 
@@ -94,6 +113,9 @@ class SmiPlanner {
   Eigen::MatrixXd open_un_;
   Eigen::VectorXd var_placed_;
   Eigen::VectorXd var_all_;
+  std::unique_ptr<LocalSmiVariances> local_;
+  std::vector<std::size_t> local_ids_;
+  std::vector<double> local_placed_, local_others_;
 };
 
 // The same expectation one node at a time through ScatterGp::realised_delta:
