@@ -37,6 +37,7 @@ ScatterPlannerConfig ScatterMission::planner_config() const {
   c.sensors = scenario_.sensors;
   c.quadrature_order = scenario_.quadrature_order;
   c.lattice_points = scenario_.lattice_points;
+  c.smi_locality = scenario_.smi_locality;
   c.seed = scenario_.seed;
   return c;
 }

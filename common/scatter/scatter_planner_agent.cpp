@@ -16,7 +16,8 @@ ScatterPlannerAgent::ScatterPlannerAgent(ScatterPlannerConfig config, BundleStor
       outbox_(config_.id),
       gp_(config_.candidates, config_.kernel),
       chooser_(config_.method, config_.candidates, config_.kernel, config_.landing,
-               smi_expectation_rule(config_.lattice_points, 0, config_.quadrature_order), config_.seed) {
+               smi_expectation_rule(config_.lattice_points, 0, config_.quadrature_order), config_.seed,
+               config_.smi_locality) {
   for (std::size_t i = 0; i < config_.drones.size(); ++i) drone_index_[config_.drones[i]] = i;
   if (std::optional<std::string> state = store_.agent_state()) restore(*state);
 }

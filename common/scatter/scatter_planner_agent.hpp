@@ -36,6 +36,7 @@ struct ScatterPlannerConfig {
   int sensors = 12;
   int quadrature_order = kDefaultSmiQuadratureOrder;  // when lattice_points is 0
   int lattice_points = kDefaultSmiLatticePoints;      // SMI's expectation rule (lattice_rule.hpp)
+  SmiLocality smi_locality;                           // exact or local conditioning (smi_local.hpp)
   std::uint64_t seed = 1;
 };
 

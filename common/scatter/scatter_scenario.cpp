@@ -80,6 +80,12 @@ ScatterScenario load_scatter_scenario(YamlReader root) {
       if (const auto problem = lattice_size_problem(s.lattice_points))
         planner->fail("lattice_points: " + *problem);
     }
+    // [0, 1): 0 keeps SMI exact at any size (smi_local.hpp).
+    s.smi_locality.tolerance = planner->optional<double>("smi_tolerance", s.smi_locality.tolerance,
+                                                         ValueRange{0.0, true, 1.0, false});
+    s.smi_locality.from_candidates = static_cast<std::size_t>(
+        planner->optional<int>("smi_local_from", static_cast<int>(s.smi_locality.from_candidates),
+                               ValueRange::closed(1, 100000000)));
   }
   if (s.sensors > candidates) s.sensors = candidates;  // the default on a grid smaller than 4 x 4
 

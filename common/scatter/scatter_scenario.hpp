@@ -35,6 +35,7 @@ struct ScatterScenario {
   int sensors = 12;
   int quadrature_order = kDefaultSmiQuadratureOrder;  // Gauss-Hermite, when lattice_points is 0
   int lattice_points = kDefaultSmiLatticePoints;      // SMI's expectation by this lattice (the default)
+  SmiLocality smi_locality;                           // planner.smi_tolerance, planner.smi_local_from
 
   double speed = 1.0;               // m/s, every drone
   std::vector<ScatterPoint> homes;  // one per drone; y_init of its landing model

@@ -7,6 +7,7 @@ add_executable(covernet_scatter_tests
   planner/test_scatter_planner.cpp
   planner/test_scatter_repeated_landing.cpp
   planner/test_scatter_target_chooser.cpp
+  planner/test_smi_local.cpp
   planner/test_smi_quadrature.cpp
   test_scatter_dashboard_feed.cpp
   test_scatter_drone_agent.cpp

@@ -56,6 +56,26 @@ TEST(ScatterScenario, TheExpectationRuleIsTheLatticeUnlessOnlyAQuadratureIsNamed
             std::string::npos);
 }
 
+// SMI's locality: exact below 1,000 candidates by default; both keys are
+// read, and a tolerance outside [0, 1) or a count below 1 is bad input
+// naming the key.
+TEST(ScatterScenario, SmiLocalityKeysAreReadAndChecked) {
+  const ScatterScenario defaults = parse(kMinimal);
+  EXPECT_EQ(defaults.smi_locality.tolerance, kDefaultSmiTolerance);
+  EXPECT_EQ(defaults.smi_locality.from_candidates, kDefaultSmiLocalFrom);
+  const ScatterScenario set = parse("kind: scatter\nplanner: {smi_tolerance: 0.001, smi_local_from: 20}\n");
+  EXPECT_EQ(set.smi_locality.tolerance, 0.001);
+  EXPECT_EQ(set.smi_locality.from_candidates, 20u);
+  EXPECT_EQ(parse("kind: scatter\nplanner: {smi_tolerance: 0}\n").smi_locality.tolerance, 0.0);
+  for (const char* bad : {"smi_tolerance: 1", "smi_tolerance: -0.1", "smi_tolerance: x"}) {
+    EXPECT_NE(error_of(std::string("kind: scatter\nplanner: {") + bad + "}\n").find("planner.smi_tolerance"),
+              std::string::npos)
+        << bad;
+  }
+  EXPECT_NE(error_of("kind: scatter\nplanner: {smi_local_from: 0}\n").find("planner.smi_local_from"),
+            std::string::npos);
+}
+
 TEST(ScatterScenario, ShippedScenariosLoad) {
   const ScatterScenario paper =
       load_scatter_scenario_file(COVERNET_SOURCE_DIR "/deploy/scenarios/scatter-paper.yaml");

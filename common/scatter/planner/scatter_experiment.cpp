@@ -117,6 +117,7 @@ std::optional<std::string> validate(const ScatterConfig& c) {
     if (const auto problem = lattice_size_problem(c.lattice_points)) return *problem;
   }
   if (!(c.kernel.gamma > 0.0) || !(c.kernel.floor >= 0.0)) return "kernel gamma must be > 0, floor >= 0";
+  if (const auto problem = smi_locality_problem(c.smi_locality)) return *problem;
   return std::nullopt;
 }
 
@@ -127,8 +128,8 @@ std::vector<QuadratureNode> smi_rule(const ScatterConfig& c) {
 ScatterTrial run_scatter_trial(const ScatterConfig& config, ScatterMethod method, int trial) {
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
-  const auto nodes =
-      std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config), smi_rule(config));
+  const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
+                                                      smi_rule(config), config.smi_locality);
   return run_trial(config, method, trial, candidates, nodes);
 }
 
@@ -143,8 +144,8 @@ ScatterResult run_scatter_experiment(const ScatterConfig& config,
                                      const std::function<void(int, int)>& progress) {
   if (const auto problem = validate(config)) throw std::invalid_argument(*problem);
   const auto candidates = scatter_grid(config.grid, config.spacing);
-  const auto nodes =
-      std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config), smi_rule(config));
+  const auto nodes = std::make_shared<const SmiNodes>(candidates, config.kernel, landing_of(config),
+                                                      smi_rule(config), config.smi_locality);
   const auto s = static_cast<std::size_t>(config.sensors);
   const auto trials = static_cast<std::size_t>(config.trials);
   constexpr std::size_t kMethods = std::size(kScatterMethods);

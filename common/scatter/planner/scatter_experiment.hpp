@@ -49,6 +49,9 @@ struct ScatterConfig {
   int lattice_points = kDefaultSmiLatticePoints;
   std::uint64_t lattice_shift = 0;
   SmiObjective objective = SmiObjective::expected_delta;
+  // When SMI conditions each node on its neighbourhood only (smi_local.hpp);
+  // the default keeps every set below 1,000 candidates exact.
+  SmiLocality smi_locality;
   unsigned threads = 0;  // 0: std::thread::hardware_concurrency()
 };
 

@@ -10,7 +10,8 @@ namespace covernet::core {
 
 ScatterTargetChooser::ScatterTargetChooser(ScatterMethod method, const std::vector<ScatterPoint>& candidates,
                                            const RbfKernel& kernel, const std::vector<LandingModel>& drones,
-                                           const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed)
+                                           const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed,
+                                           const SmiLocality& smi_locality)
     : method_(method),
       centre_(centre_candidate(candidates)),
       choices_(scatter_choice_seed(scatter_trial_seed(seed, 0))) {
@@ -25,7 +26,8 @@ ScatterTargetChooser::ScatterTargetChooser(ScatterMethod method, const std::vect
         shared = nodes[j];
       }
     }
-    if (!shared) shared = std::make_shared<const SmiNodes>(candidates, kernel, drones[i], smi_rule);
+    if (!shared)
+      shared = std::make_shared<const SmiNodes>(candidates, kernel, drones[i], smi_rule, smi_locality);
     nodes.push_back(shared);
     smi_.push_back(std::make_unique<SmiPlanner>(shared, SmiObjective::expected_delta));
   }

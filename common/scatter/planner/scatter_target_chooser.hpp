@@ -27,7 +27,8 @@ class ScatterTargetChooser {
   // One landing model per drone (its home is the model's start).
   ScatterTargetChooser(ScatterMethod method, const std::vector<ScatterPoint>& candidates,
                        const RbfKernel& kernel, const std::vector<LandingModel>& drones,
-                       const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed);
+                       const std::vector<QuadratureNode>& smi_rule, std::uint64_t seed,
+                       const SmiLocality& smi_locality = {});
 
   // Target for drone `drone` (index into the models), excluding `pending`
   // (targets of drones in flight). `sensor` is the 0-based drop number.

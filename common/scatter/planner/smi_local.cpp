@@ -138,6 +138,22 @@ void LocalSmiVariances::refresh(Cell& cell, std::size_t index, const ScatterGp& 
       if (!gp.selected(c)) cell.u_ids.push_back(c);
     }
     cell.u0_ids = cell.u_ids;
+    for (std::size_t r = 0; r < cell.u0_ids.size(); ++r) {
+      cell.u_pos0.push_back(r);
+      cell.xs.push_back(candidates_[cell.u0_ids[r]].x());
+      cell.ys.push_back(candidates_[cell.u0_ids[r]].y());
+    }
+    for (auto* values : {&cell.xs, &cell.ys}) {
+      std::sort(values->begin(), values->end());
+      values->erase(std::unique(values->begin(), values->end()), values->end());
+    }
+    for (const std::size_t c : cell.u0_ids) {
+      const auto at = [](const std::vector<double>& v, double x) {
+        return static_cast<std::uint32_t>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
+      };
+      cell.xi.push_back(at(cell.xs, candidates_[c].x()));
+      cell.yi.push_back(at(cell.ys, candidates_[c].y()));
+    }
     Eigen::MatrixXd k;
     fill_kernel(
         kernel_, candidates_, cell.u_ids, cell.u_ids.size(),
@@ -171,6 +187,7 @@ void LocalSmiVariances::refresh(Cell& cell, std::size_t index, const ScatterGp& 
     cell.removal_row.push_back(std::move(row));
     cell.u.remove(slot);
     cell.u_ids.erase(it);
+    cell.u_pos0.erase(cell.u_pos0.begin() + slot);
     cell.unit_slot.clear();
     cell.unit_solve.clear();
     ++cell.u_version;
@@ -243,12 +260,54 @@ double LocalSmiVariances::others_given(Cell& cell, std::size_t nearest, double v
   return std::max(var_all + weight * weight / v.squaredNorm(), kMinConditionalVariance);
 }
 
+void LocalSmiVariances::kernel_to_u0(const Cell& cell, const std::vector<std::size_t>& nodes,
+                                     Eigen::MatrixXd& out) const {
+  const auto rows = static_cast<Eigen::Index>(cell.u0_ids.size());
+  if (cell.xs.size() + cell.ys.size() >= cell.u0_ids.size()) {
+    fill_kernel(
+        kernel_, candidates_, cell.u0_ids, nodes.size(),
+        [&](std::size_t j) -> const ScatterPoint& { return (*nodes_)[nodes[j]]; }, out);
+    return;
+  }
+  // exp(-(dx^2 + dy^2) / 2g^2) = exp(-dx^2 / 2g^2) exp(-dy^2 / 2g^2).
+  const double scale = -0.5 / (kernel_.gamma * kernel_.gamma);
+  const auto nx = static_cast<Eigen::Index>(cell.xs.size()), ny = static_cast<Eigen::Index>(cell.ys.size());
+  Eigen::ArrayXXd ex(nx, static_cast<Eigen::Index>(nodes.size())), ey(ny, ex.cols());
+  for (Eigen::Index j = 0; j < ex.cols(); ++j) {
+    const ScatterPoint& p = (*nodes_)[nodes[static_cast<std::size_t>(j)]];
+    for (Eigen::Index i = 0; i < nx; ++i) {
+      const double d = cell.xs[static_cast<std::size_t>(i)] - p.x();
+      ex(i, j) = d * d;
+    }
+    for (Eigen::Index i = 0; i < ny; ++i) {
+      const double d = cell.ys[static_cast<std::size_t>(i)] - p.y();
+      ey(i, j) = d * d;
+    }
+  }
+  ex = (ex * scale).exp();
+  ey = (ey * scale).exp();
+  out.resize(rows, ex.cols());
+  for (Eigen::Index j = 0; j < ex.cols(); ++j) {
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      out(r, j) = std::max(ex(cell.xi[i], j) * ey(cell.yi[i], j), kernel_.floor);
+    }
+  }
+}
+
 void LocalSmiVariances::evaluate_others(Cell& cell, const ScatterGp& gp,
                                         const std::vector<std::size_t>& nodes) {
   const std::size_t count = nodes.size();
   const auto node = [&](std::size_t j) -> const ScatterPoint& { return (*nodes_)[nodes[j]]; };
-  Eigen::MatrixXd w;
-  fill_kernel(kernel_, candidates_, cell.u_ids, count, node, w);
+  Eigen::MatrixXd k0, w;
+  kernel_to_u0(cell, nodes, k0);
+  if (cell.u_ids.size() == cell.u0_ids.size()) {
+    w.swap(k0);
+  } else {
+    w.resize(static_cast<Eigen::Index>(cell.u_ids.size()), static_cast<Eigen::Index>(count));
+    for (std::size_t r = 0; r < cell.u_ids.size(); ++r)
+      w.row(static_cast<Eigen::Index>(r)) = k0.row(static_cast<Eigen::Index>(cell.u_pos0[r]));
+  }
   solve_lower(cell.u, w);
   const auto nu = static_cast<Eigen::Index>(cell.u_ids.size());
   for (std::size_t j = 0; j < count; ++j) {
@@ -274,9 +333,8 @@ void LocalSmiVariances::catch_up_others(Cell& cell, const std::vector<std::size_
   // Removing c* from N: s2_{p|N\c*} = s2_{p|N} + s_c*^2 / P_c*c*, and the
   // nearest candidate's weight becomes s_c - P_cc* s_c* / P_c*c*, with
   // s_c* = (row c* of P) . k_N0(p).
-  const auto node = [&](std::size_t j) -> const ScatterPoint& { return (*nodes_)[nodes[j]]; };
   Eigen::MatrixXd k0;
-  fill_kernel(kernel_, candidates_, cell.u0_ids, nodes.size(), node, k0);
+  kernel_to_u0(cell, nodes, k0);
   for (std::size_t j = 0; j < nodes.size(); ++j) {
     const std::size_t id = nodes[j];
     const std::size_t c = node_nearest_[id];

@@ -29,7 +29,7 @@ namespace covernet::core {
 // Chosen by the truncation study (docs/BENCHMARKS.md, "SMI at field scale"):
 // the loosest tolerance whose per-target error stays well inside the
 // lattice's own shift noise.
-inline constexpr double kDefaultSmiTolerance = 1e-4;
+inline constexpr double kDefaultSmiTolerance = 1e-6;
 // Below this many candidates SMI conditions on every candidate (the exact
 // path, and every published number); from it on, on the neighbourhoods.
 inline constexpr std::size_t kDefaultSmiLocalFrom = 1000;
@@ -90,8 +90,13 @@ class LocalSmiVariances {
     bool built = false;
     std::vector<std::size_t> u0_ids;  // unselected candidates near the cell when it was built, ascending
     std::vector<std::size_t> u_ids;   // those still unselected
-    IncrementalCholesky u;            // of K over u_ids
-    std::size_t taken_seen = 0;       // taken_ entries applied to u
+    std::vector<std::size_t> u_pos0;  // where each of u_ids is in u0_ids
+    // The distinct coordinates of u0_ids and each one's index into them: on
+    // a grid a node's kernel row then takes a few dozen exps, not |u0|.
+    std::vector<double> xs, ys;
+    std::vector<std::uint32_t> xi, yi;
+    IncrementalCholesky u;       // of K over u_ids
+    std::size_t taken_seen = 0;  // taken_ entries applied to u
     // Per removal from u since the build: the removed candidate's row of
     // K_uu^-1 just before (over u0_ids, zero off the u of the time) and its
     // diagonal entry, so that a node kept from before catches up by rank-one
@@ -115,6 +120,8 @@ class LocalSmiVariances {
   void update_cell(std::size_t index, const ScatterGp& gp, const std::size_t* ids, std::size_t count,
                    const std::size_t* positions);
   void evaluate_others(Cell& cell, const ScatterGp& gp, const std::vector<std::size_t>& nodes);
+  // out(r, j) = K(u0_ids[r], nodes[j]).
+  void kernel_to_u0(const Cell& cell, const std::vector<std::size_t>& nodes, Eigen::MatrixXd& out) const;
   void catch_up_others(Cell& cell, const std::vector<std::size_t>& nodes);
   const Eigen::VectorXd& unit_solve(Cell& cell, Eigen::Index slot);
   double others_given(Cell& cell, std::size_t nearest, double var_all, double weight);

@@ -29,6 +29,8 @@ struct PlanScatterOptions {
   bool quadrature_given = false;  // --quadrature without --lattice: Gauss-Hermite
   std::uint64_t lattice_shift = 0;
   std::string objective = "delta";
+  double smi_tolerance = core::kDefaultSmiTolerance;
+  long long smi_local_from = static_cast<long long>(core::kDefaultSmiLocalFrom);
   unsigned threads = 0;
   std::string out;
 };
@@ -77,6 +79,12 @@ int run_plan_scatter(const PlanScatterOptions& o) {
   config.lattice_points = o.quadrature_given ? 0 : o.lattice;
   config.lattice_shift = o.lattice_shift;
   config.threads = o.threads;
+  if (o.smi_local_from < 1) {
+    std::cerr << "covernet plan-scatter: --smi-local-from must be at least 1 candidate, got "
+              << o.smi_local_from << "\n";
+    return kExitBadInput;
+  }
+  config.smi_locality = {o.smi_tolerance, static_cast<std::size_t>(o.smi_local_from)};
   config.objective =
       o.objective == "ratio" ? core::SmiObjective::expected_ratio : core::SmiObjective::expected_delta;
   if (const auto problem = core::validate(config)) {
@@ -161,6 +169,13 @@ void register_plan_scatter_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--objective", options->objective,
                   "SMI objective: delta = E[1/2 log ratio], ratio = eq. (6) literally, E[ratio]")
       ->check(CLI::IsMember({"delta", "ratio"}))
+      ->capture_default_str();
+  cmd->add_option("--smi-tolerance", options->smi_tolerance,
+                  "SMI at field scale: condition each landing node only on the candidates and sensors whose "
+                  "kernel value is at least this (in [0, 1); 0: every candidate, exact)")
+      ->capture_default_str();
+  cmd->add_option("--smi-local-from", options->smi_local_from,
+                  "Candidate count from which --smi-tolerance applies (below it SMI is exact)")
       ->capture_default_str();
   cmd->add_option("--threads", options->threads, "Worker threads (0: one per core)")->capture_default_str();
   cmd->add_option("--out", options->out, "Folder to write scatter.csv, trials.csv and scatter.svg to")
