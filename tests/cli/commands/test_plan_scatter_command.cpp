@@ -95,9 +95,12 @@ TEST(PlanScatterCommand, BadFlagsExitTwoWithAReason) {
     std::string args;
     std::string says;
   };
-  for (const Case& c : {Case{"--alpha 0.3" + out, "two numbers"}, Case{"--alpha 0.3,-1" + out, "alpha"},
-                        Case{"--sensors 26" + out, "candidates"}, Case{"--trials 0" + out, "trials"},
-                        Case{"--alpha x,y" + out, "alpha"}, Case{"--lattice 1000" + out, "Fibonacci"}}) {
+  for (const Case& c :
+       {Case{"--alpha 0.3" + out, "two numbers"}, Case{"--alpha 0.3,-1" + out, "alpha"},
+        Case{"--sensors 26" + out, "candidates"}, Case{"--trials 0" + out, "trials"},
+        Case{"--alpha x,y" + out, "alpha"}, Case{"--lattice 1000" + out, "Fibonacci"},
+        Case{"--smi-tolerance 1.5" + out, "tolerance"}, Case{"--smi-tolerance -1" + out, "tolerance"},
+        Case{"--smi-local-from 0" + out, "smi-local-from"}}) {
     const auto r = run_cli("plan-scatter " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << c.args;
