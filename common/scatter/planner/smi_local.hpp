@@ -29,14 +29,14 @@ namespace covernet::core {
 // Chosen by the truncation study (docs/BENCHMARKS.md, "SMI at field scale"):
 // the loosest tolerance whose per-target error stays well inside the
 // lattice's own shift noise.
-inline constexpr double kDefaultSmiTolerance = 1e-6;
+inline constexpr double kDefaultSmiTolerance = 1e-5;
 // Below this many candidates SMI conditions on every candidate (the exact
 // path, and every published number); from it on, on the neighbourhoods.
 inline constexpr std::size_t kDefaultSmiLocalFrom = 1000;
 
 // The side of the cells nodes are grouped in, in kernel lengthscales: larger
 // cells share a factor among more nodes but widen every node's neighbourhood.
-inline constexpr double kSmiCellSide = 1.0;
+inline constexpr double kSmiCellSide = 2.0;
 
 struct SmiLocality {
   // Kernel values below this are left out of a node's conditioning sets; 0:
