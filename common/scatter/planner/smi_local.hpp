@@ -27,7 +27,7 @@
 namespace covernet::core {
 
 // Chosen by the truncation study (docs/BENCHMARKS.md, "SMI at field scale"):
-// the loosest tolerance whose per-target error stays well inside the
+// the loosest tolerance whose mean per-target error stays inside the
 // lattice's own shift noise.
 inline constexpr double kDefaultSmiTolerance = 1e-5;
 // Below this many candidates SMI conditions on every candidate (the exact
