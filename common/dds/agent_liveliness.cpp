@@ -141,6 +141,10 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   // alive can stay booked as lapsed for good; the count says
   // whether anything is not alive at all.
   std::int32_t not_alive_count = 0;
+  // Writer handles no longer matched: their participant is gone (a killed
+  // process's, once its lease ran out), so Fast DDS stops counting them not
+  // alive; a lapse of such a beacon is a loss whatever the count says.
+  std::set<std::string> unmatched;
   bool stop = false;
   std::thread confirmer;
 
@@ -193,6 +197,21 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
     }
   }
 
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change >= 0) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    unmatched.insert(handle_key(status.last_publication_handle));
+    changed.notify_all();
+  }
+
+  // Whether a beacon of `agent` is unmatched now. Under `mutex`.
+  bool beacon_unmatched(const std::string& agent) const {
+    return std::any_of(unmatched.begin(), unmatched.end(), [&](const std::string& key) {
+      const auto of = agent_of.find(key);
+      return of != agent_of.end() && of->second == agent;
+    });
+  }
+
   // The agent whose beacon `key` is, confirming a pending claim now; null if
   // unknown (its sample not read yet) or not genuine. Under `mutex`.
   const std::string* agent_for(const std::string& key) {
@@ -231,7 +250,9 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   }
 
   // The confirmer thread's loop: a lapse that lasts the grace is a loss,
-  // unless Fast DDS counts no beacon not alive by then.
+  // unless Fast DDS counts no beacon not alive by then and the agent's beacon
+  // is still matched (a killed process's beacon is unmatched once its
+  // participant's lease ends, and then no longer counted not alive).
   void confirm_lapses() {
     std::unique_lock<std::mutex> lock(mutex);
     while (!stop) {
@@ -244,7 +265,7 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
           ++it;
           continue;
         }
-        if (not_alive_count <= 0) {
+        if (not_alive_count <= 0 && !beacon_unmatched(it->first)) {
           spdlog::info(
               "clock: DDS liveliness of {} lapsed, but Fast DDS counts no beacon not alive now: its report "
               "was mixed with another beacon's (not counted)",
@@ -277,7 +298,8 @@ LivelinessMonitor::LivelinessMonitor(const Participant& participant) : impl_(std
   q.data_sharing().off();
   q.liveliness(liveliness());
   fdds::StatusMask mask = fdds::StatusMask::none();
-  mask << fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed();
+  mask << fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
+       << fdds::StatusMask::subscription_matched();
   impl_->reader = impl_->core->subscriber().create_datareader(&topic, q, impl_.get(), mask);
   if (impl_->reader == nullptr) {
     impl_->core->release_topic(kTopic);
