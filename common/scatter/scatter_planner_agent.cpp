@@ -19,6 +19,10 @@ ScatterPlannerAgent::ScatterPlannerAgent(ScatterPlannerConfig config, BundleStor
                smi_expectation_rule(config_.lattice_points, 0, config_.quadrature_order), config_.seed,
                config_.smi_locality) {
   for (std::size_t i = 0; i < config_.drones.size(); ++i) drone_index_[config_.drones[i]] = i;
+  // Every landing's realised delta needs the candidates' factor: build it
+  // here, so that no drop's re-plan pays for it and a kernel that is not
+  // positive definite fails at start-up.
+  gp_.others_factor();
   if (std::optional<std::string> state = store_.agent_state()) restore(*state);
 }
 

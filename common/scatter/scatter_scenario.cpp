@@ -109,7 +109,7 @@ ScatterScenario load_scatter_scenario(YamlReader root) {
 
   // The floored kernel is not positive definite on every grid (docs/scatter.md).
   try {
-    ScatterGp check(s.candidates(), s.kernel);
+    ScatterGp(s.candidates(), s.kernel).others_factor();
   } catch (const std::domain_error&) {
     throw ScenarioError("gp.epsilon", "gp.epsilon: the floored kernel is not positive definite on a " +
                                           std::to_string(s.grid) + " x " + std::to_string(s.grid) +

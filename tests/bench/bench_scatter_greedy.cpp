@@ -194,14 +194,14 @@ BENCHMARK_CAPTURE(BM_MiGreedy, plain, false)
 
 namespace {
 // The floor of every exact greedy run on `grid` x `grid` candidates: the
-// ScatterGp of the candidates (one Cholesky factorisation of K_VV, n^3/3
-// flops), which the naive and the lazy planners share.
+// factor of the candidates' K_VV (n^3/3 flops), which the naive and the lazy
+// planners share and SMI's local path never builds.
 void BM_ScatterGpSetup(benchmark::State& state) {
   const int grid = static_cast<int>(state.range(0));
   const auto v = scatter_grid(grid, 1.0);
   for (auto _ : state) {
     ScatterGp gp(v, kernel_for(grid));
-    benchmark::DoNotOptimize(gp.unselected().data());
+    benchmark::DoNotOptimize(gp.others_factor().lower().data());
   }
   state.counters["candidates"] = static_cast<double>(v.size());
 }

@@ -29,6 +29,15 @@ double naive_conditional_variance(const RbfKernel& kernel, const ScatterPoint& y
 ScatterGp::ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel)
     : kernel_(kernel), candidates_(std::move(candidates)) {
   if (candidates_.empty()) throw std::invalid_argument("ScatterGp: no candidates");
+  slot_.resize(candidates_.size());
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    slot_[c] = static_cast<Eigen::Index>(c);
+    unselected_.push_back(c);
+  }
+}
+
+const IncrementalCholesky& ScatterGp::others_factor() const {
+  if (others_factored_) return others_chol_;
   const auto n = static_cast<Eigen::Index>(candidates_.size());
   Eigen::MatrixXd k(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -37,12 +46,14 @@ ScatterGp::ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel)
           kernel_(candidates_[static_cast<std::size_t>(i)], candidates_[static_cast<std::size_t>(j)]);
     }
   }
-  others_chol_ = IncrementalCholesky(std::move(k));
-  slot_.resize(candidates_.size());
-  for (std::size_t c = 0; c < candidates_.size(); ++c) {
-    slot_[c] = static_cast<Eigen::Index>(c);
-    unselected_.push_back(c);
-  }
+  IncrementalCholesky factor(std::move(k));
+  // The same removals in the same order as a factor kept from the start.
+  for (const Eigen::Index s : removed_before_factor_) factor.remove(s);
+  others_chol_ = std::move(factor);
+  removed_before_factor_.clear();
+  removed_before_factor_.shrink_to_fit();
+  others_factored_ = true;
+  return others_chol_;
 }
 
 Eigen::VectorXd ScatterGp::kernel_to_others(const ScatterPoint& p) const {
@@ -78,10 +89,11 @@ double ScatterGp::variance_given_placed(const ScatterPoint& p) const {
 double ScatterGp::variance_given_others(const ScatterPoint& p, std::size_t c) const {
   const Eigen::Index s = slot(c);
   if (s < 0) throw std::invalid_argument("ScatterGp: candidate is already selected");
-  const double pcc = others_chol_.precision_diagonal(s);
+  const IncrementalCholesky& others = others_factor();
+  const double pcc = others.precision_diagonal(s);
   if (p == candidates_[c]) return std::max(1.0 / pcc, kMinConditionalVariance);
-  const Eigen::VectorXd w = others_chol_.solve_lower(kernel_to_others(p));
-  const Eigen::VectorXd sol = others_chol_.solve_upper(w);
+  const Eigen::VectorXd w = others.solve_lower(kernel_to_others(p));
+  const Eigen::VectorXd sol = others.solve_upper(w);
   const double var_given_all = std::max(kernel_(p, p) - w.squaredNorm(), 0.0);
   return std::max(var_given_all + sol(s) * sol(s) / pcc, kMinConditionalVariance);
 }
@@ -93,7 +105,11 @@ double ScatterGp::delta(const ScatterPoint& p, std::size_t c) const {
 std::size_t ScatterGp::place(const ScatterPoint& p) {
   const std::size_t c = nearest_unselected(p);
   const Eigen::Index s = slot_[c];
-  others_chol_.remove(s);
+  if (others_factored_) {
+    others_chol_.remove(s);
+  } else {
+    removed_before_factor_.push_back(s);
+  }
   unselected_.erase(unselected_.begin() + s);
   slot_[c] = -1;
   for (std::size_t i = static_cast<std::size_t>(s); i < unselected_.size(); ++i) {

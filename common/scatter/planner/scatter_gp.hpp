@@ -4,6 +4,8 @@
 // A). A landed sensor takes the place of the nearest not-yet-selected
 // candidate, so the conditioning sets are A (true positions) and U, the
 // candidates not yet selected; both are held as incremental Cholesky factors.
+// U's factor (n^3 / 3 flops for n candidates) is built on the first call that
+// needs it: SMI on the local path never does.
 
 #include <cstddef>
 #include <vector>
@@ -21,8 +23,9 @@ double naive_conditional_variance(const RbfKernel& kernel, const ScatterPoint& y
 
 class ScatterGp {
  public:
-  // Throws std::invalid_argument if there are no candidates and
-  // std::domain_error if the kernel is not positive definite on them.
+  // Throws std::invalid_argument if there are no candidates. Whether the
+  // kernel is positive definite on them is known only once others_factor()
+  // is built (it throws std::domain_error if not).
   ScatterGp(std::vector<ScatterPoint> candidates, RbfKernel kernel);
 
   const RbfKernel& kernel() const { return kernel_; }
@@ -37,7 +40,14 @@ class ScatterGp {
   Eigen::Index slot(std::size_t candidate) const { return slot_.at(candidate); }
 
   const IncrementalCholesky& placed_factor() const { return placed_chol_; }
-  const IncrementalCholesky& others_factor() const { return others_chol_; }
+  // The factor of K_UU. Its first call factorises K over every candidate and
+  // then removes the ones selected so far, in the order they were, so that
+  // its bits are those of a factor kept from the start. Not safe to call
+  // from two threads at once on one ScatterGp. Throws std::domain_error if
+  // the kernel is not positive definite on the candidates.
+  const IncrementalCholesky& others_factor() const;
+  // Whether others_factor() has been built (for tests and benchmarks).
+  bool others_factored() const { return others_factored_; }
 
   // The unselected candidate nearest p; the lowest index on a tie.
   // Requires at least one unselected candidate.
@@ -75,7 +85,10 @@ class ScatterGp {
   std::vector<std::size_t> unselected_;
   std::vector<Eigen::Index> slot_;
   IncrementalCholesky placed_chol_;
-  IncrementalCholesky others_chol_;
+  mutable IncrementalCholesky others_chol_;
+  mutable bool others_factored_ = false;
+  // Slots removed from U before its factor was built, in order.
+  mutable std::vector<Eigen::Index> removed_before_factor_;
   std::size_t repeated_observations_ = 0;
 };
 

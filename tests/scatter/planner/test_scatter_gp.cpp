@@ -129,9 +129,9 @@ TEST(ScatterCholesky, FlooredKernelIsPositiveDefiniteOnThePaperGrid) {
   // max(K, eps) is not a kernel in general: it factorises on the paper's 5x5
   // grid but not on 10x10 (the many far pairs raised to eps make it
   // indefinite), which is why larger sets use floor = 0 (docs/scatter.md).
-  EXPECT_NO_THROW(ScatterGp(scatter_grid(5, 1.0), RbfKernel{}));
-  EXPECT_THROW(ScatterGp(scatter_grid(10, 1.0), RbfKernel{}), std::domain_error);
-  EXPECT_NO_THROW(ScatterGp(scatter_grid(20, 1.0), RbfKernel{1.0, 0.0}));
+  EXPECT_NO_THROW(ScatterGp(scatter_grid(5, 1.0), RbfKernel{}).others_factor());
+  EXPECT_THROW(ScatterGp(scatter_grid(10, 1.0), RbfKernel{}).others_factor(), std::domain_error);
+  EXPECT_NO_THROW(ScatterGp(scatter_grid(20, 1.0), RbfKernel{1.0, 0.0}).others_factor());
 }
 
 TEST(ScatterGpState, IncrementalVariancesMatchNaiveAfterScatteredLandings) {
@@ -158,6 +158,31 @@ TEST(ScatterGpState, IncrementalVariancesMatchNaiveAfterScatteredLandings) {
     placed.push_back(p);
   }
   EXPECT_EQ(gp.unselected().size(), 15u);
+}
+
+// U's factor built late (after some landings) holds the bits of one kept
+// from the start, whose removals happened one landing at a time.
+TEST(ScatterGpState, FactorBuiltLateEqualsOneKeptFromTheStart) {
+  const RbfKernel k{1.0, 0.0};
+  const auto v = scatter_grid(12, 1.0);
+  ScatterGp early(v, k), late(v, k);
+  early.others_factor();
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 0.7);
+  for (int step = 0; step < 30; ++step) {
+    const ScatterPoint p = v[rng() % v.size()] + ScatterPoint(n(rng), n(rng));
+    ASSERT_EQ(early.place(p), late.place(p));
+    ASSERT_TRUE(early.others_factored());
+    ASSERT_FALSE(late.others_factored());
+  }
+  ASSERT_TRUE(late.others_factor().factor() == early.others_factor().factor());
+  // From here on both remove as they go.
+  for (int step = 0; step < 5; ++step) {
+    const ScatterPoint p = v[rng() % v.size()] + ScatterPoint(n(rng), n(rng));
+    ASSERT_EQ(early.place(p), late.place(p));
+  }
+  ASSERT_TRUE(late.others_factor().factor() == early.others_factor().factor());
+  EXPECT_EQ(late.others_factor().size(), static_cast<Eigen::Index>(v.size() - 35));
 }
 
 TEST(ScatterQuadrature, GaussHermiteIntegratesNormalMoments) {

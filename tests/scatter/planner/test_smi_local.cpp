@@ -155,6 +155,26 @@ TEST(ScatterSmiLocal, AWholeSetNeighbourhoodGivesTheExactGains) {
   }
 }
 
+// The local path conditions on neighbourhoods only: planning a whole run
+// never builds the candidates' n^3 factor (what makes field scale cheap).
+TEST(ScatterSmiLocal, PlanningNeverFactorisesEveryCandidate) {
+  const RbfKernel kernel{1.0, 0.0};
+  const auto v = scatter_grid(10, 1.0);
+  const LandingModel landing{0.3, 0.2, 0.01, default_scatter_start(10, 1.0)};
+  const auto nodes =
+      std::make_shared<const SmiNodes>(v, kernel, landing, gauss_hermite_normal_2d(5), SmiLocality{1e-5, 1});
+  ASSERT_TRUE(nodes->local());
+  ScatterGp gp(v, kernel);
+  SmiPlanner smi(nodes, SmiObjective::expected_delta);
+  std::mt19937_64 rng(3);
+  gp.place(v[centre_candidate(v)]);
+  for (int i = 1; i < 20; ++i) {
+    const std::size_t target = smi.next(gp);
+    gp.place(landing.landing(v[target], Eigen::Vector2d(std::normal_distribution<double>()(rng), 0.0)));
+    ASSERT_FALSE(gp.others_factored()) << "after drop " << i + 1;
+  }
+}
+
 // Lazy SMI on the local path picks what the plain argmax picks (both
 // objectives, scattered and exact landings); every node's local delta never
 // increases from one drop to the next (the neighbourhood of U only shrinks
