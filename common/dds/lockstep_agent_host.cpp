@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/dtn/store_batch.hpp"
 #include "core/lockstep/published_steps_log.hpp"
 #include "core/step/outbox.hpp"
 #include "core/step/rejection.hpp"
@@ -61,6 +62,17 @@ LockstepAgentHost::LockstepAgentHost(const Participant& participant, core::Agent
     : participant_(participant), agent_(agent), mode_(mode), clock_key_(clock_key) {}
 
 LockstepAgentHost::~LockstepAgentHost() = default;
+
+void LockstepAgentHost::keep_published_steps(core::PublishedStepsLog* log,
+                                             const std::vector<core::Batchable*>& stores) {
+  log_ = log;
+  held_stores_.clear();
+  for (core::Batchable* store : stores) {
+    if (!store) continue;
+    store->hold_commits();
+    held_stores_.push_back(store);
+  }
+}
 
 // An agent's Outbox carries what exceeds one step's bound over to the next
 // steps, so a flood to it never makes it send more than a writer keeps.
@@ -164,11 +176,16 @@ void LockstepAgentHost::Session::republish_logged_steps() {
     stats.republished += step.envelopes.size();
   }
   if (logged.empty()) return;
-  logged_report = from_cdr_bytes<msg::StepDone>(logged.back().report);
-  if (logged.back().step != last_step) {
-    // Killed between committing the step and logging it, so nothing of
-    // it went out: report it as sending nothing, with the counters of
-    // the step before rather than none.
+  // Killed after logging a step and before its store writes were durable:
+  // that step runs again (its logged envelopes, just published again, are
+  // what it sends again), and the resumed step's report is the one before.
+  std::size_t resumed = logged.size() - 1;
+  if (logged[resumed].step > last_step && resumed > 0) --resumed;
+  logged_report = from_cdr_bytes<msg::StepDone>(logged[resumed].report);
+  if (logged[resumed].step != last_step) {
+    // The resumed step is not logged (a store from before its commits were
+    // held, killed between the two): nothing of it went out, so report it
+    // as sending nothing, with the counters of a logged step rather than none.
     logged_report->step(last_step);
     logged_report->sent().clear();
     logged_report->next_event_step(last_step + 1);
@@ -459,9 +476,11 @@ void LockstepAgentHost::Session::publish_step(const core::StepInput& input, cons
     outbox.plan(w, encoded.back().size());
   }
   const msg::StepDone done = step_report(input, out, std::move(sent));
-  // Logged before anything leaves: whatever a peer may have seen of this
-  // step, our successor can publish again.
+  // Logged before the step's store writes are durable and before anything
+  // leaves: whatever a peer may have seen of this step, and every step the
+  // store has, our successor can publish again.
   if (host.log_) host.log_->save(core::LoggedStep{input.step, std::move(encoded), to_cdr_bytes(done)});
+  for (core::Batchable* store : host.held_stores_) store->release_held();
   outbox.send_planned();
   if (host.hook_) host.hook_(input, out);
   report(done);

@@ -22,6 +22,7 @@
 #include "dds/mac_key.hpp"
 
 namespace covernet::core {
+class Batchable;
 class PublishedStepsLog;
 }
 
@@ -68,8 +69,12 @@ class LockstepAgentHost {
   void report_mscr(MscrProbe probe) { mscr_ = std::move(probe); }
   // Polled while waiting: a set flag (e.g. from a SIGTERM handler) ends run().
   void stop_when(const std::atomic<bool>* flag) { stop_flag_ = flag; }
-  // Logs each step's publications before they go out (and reads the log at start).
-  void keep_published_steps(core::PublishedStepsLog* log) { log_ = log; }
+  // Logs each step's publications before they go out (and reads the log at
+  // start). `stores`: the agent's stores, whose step commits are held until
+  // the step is logged, so that no step is durable in a store and missing
+  // from the log (a kill between the two would lose its envelopes and make
+  // the run's timeline differ from sim's).
+  void keep_published_steps(core::PublishedStepsLog* log, const std::vector<core::Batchable*>& stores = {});
   // Models the links' transport loss and bandwidth cap for envelopes to each
   // peer (processes sharing one network; --netns applies them to real packets).
   using ImpairmentOf = std::function<core::TransportImpairment(const std::string& to)>;
@@ -99,6 +104,7 @@ class LockstepAgentHost {
   MscrProbe mscr_;
   const std::atomic<bool>* stop_flag_ = nullptr;
   core::PublishedStepsLog* log_ = nullptr;
+  std::vector<core::Batchable*> held_stores_;
   ImpairmentOf impairment_of_;
   std::uint64_t transport_seed_ = 0;
   std::vector<std::string> peers_;

@@ -35,12 +35,12 @@ std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptio
   return std::make_unique<dds::Participant>(options);
 }
 
-void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
-                      const std::atomic<bool>& stop,
+void host_field_agent(const dds::Participant& participant, core::Agent& agent, core::Batchable& store,
+                      const AgentProcessOptions& o, const std::atomic<bool>& stop,
                       const std::function<void(dds::LockstepAgentHost&)>& configure) {
   const std::unique_ptr<core::PublishedStepsLog> log = open_published_steps_log(o);
   dds::LockstepAgentHost host(participant, agent, o.clock_mode, agent_clock_key(o.id, &stop));
-  host.keep_published_steps(log.get());
+  host.keep_published_steps(log.get(), {&store});
   if (configure) configure(host);
   host.stop_when(&stop);
   host.run();

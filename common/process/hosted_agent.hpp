@@ -41,9 +41,10 @@ std::unique_ptr<core::PublishedStepsLog> open_published_steps_log(const AgentPro
 std::unique_ptr<dds::Participant> open_agent_participant(const AgentProcessOptions& o);
 
 // Steps `agent` under the clock until it says stop or `stop` turns true,
-// logging each step's publications; `configure` may set up the host further.
-void host_field_agent(const dds::Participant& participant, core::Agent& agent, const AgentProcessOptions& o,
-                      const std::atomic<bool>& stop,
+// logging each step's publications before its writes to `store` are durable;
+// `configure` may set up the host further.
+void host_field_agent(const dds::Participant& participant, core::Agent& agent, core::Batchable& store,
+                      const AgentProcessOptions& o, const std::atomic<bool>& stop,
                       const std::function<void(dds::LockstepAgentHost&)>& configure = {});
 
 // What the ground station's body of each mission kind builds its station on.
@@ -64,7 +65,7 @@ std::optional<GroundStationResources> host_unless_ground_station(
   GroundStationResources r{open_agent_store(o), open_agent_participant(o)};
   if (o.role == core::kGroundStationRole) return r;
   const std::unique_ptr<core::Agent> agent = mission.make_agent(o.id, *r.store);
-  host_field_agent(*r.participant, *agent, o, stop, configure);
+  host_field_agent(*r.participant, *agent, *r.store, o, stop, configure);
   return std::nullopt;
 }
 

@@ -89,7 +89,10 @@ StepOutput ScatterDroneAgent::step(const StepInput& input) {
     moved = true;
   }
   if (moved) send_telemetry(t);
+  // One transaction, which a lockstep host holds until the step is logged.
+  BundleStore::Batch batch(store_);
   store_.save_agent_state(saved_state(input.step));
+  batch.commit();
 
   StepOutput out;
   out.outbox = outbox_.take();

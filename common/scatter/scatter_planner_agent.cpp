@@ -90,7 +90,10 @@ StepOutput ScatterPlannerAgent::step(const StepInput& input) {
     }
   }
   command_waiting_drones(input.time);
+  // One transaction, which a lockstep host holds until the step is logged.
+  BundleStore::Batch batch(store_);
   store_.save_agent_state(saved_state(input.step));
+  batch.commit();
 
   StepOutput out;
   out.outbox = outbox_.take();

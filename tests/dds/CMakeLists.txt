@@ -2,7 +2,8 @@
 # inside netns_run.sh (private network namespace and /dev/shm), never in the root one.
 add_executable(covernet_dds_tests test_agent_liveliness.cpp test_dds.cpp test_envelope_conversion.cpp
   test_clock_message_auth.cpp test_envelope_inbox.cpp test_envelope_writers.cpp test_impaired_outbox.cpp
-  test_lockstep_restart.cpp test_sender_check.cpp test_step_barrier.cpp test_undecided_samples.cpp)
+  test_lockstep_commit_window.cpp test_lockstep_restart.cpp test_sender_check.cpp test_step_barrier.cpp
+  test_undecided_samples.cpp)
 target_link_libraries(covernet_dds_tests PRIVATE covernet_dds GTest::gtest)
 covernet_target_options(covernet_dds_tests)
 set_target_properties(covernet_dds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

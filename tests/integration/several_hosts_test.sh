@@ -153,7 +153,10 @@ done
 
 echo "== the clock on the ground station's machine (step 5)"
 status=0
-on ground_station "$bin/covernet" run "$etc/mission.yaml" --no-spawn --out "$var/run" -q \
+# --every-step (the same result, 916 steps instead of 257) gives the kill
+# below a mission it cannot miss: skipping idle stretches, a loaded machine
+# once ran from row 8 to the end between two polls.
+on ground_station "$bin/covernet" run "$etc/mission.yaml" --no-spawn --every-step --out "$var/run" -q \
   ${secure:+--secure "$etc/ground_station/security"} > /dev/null 2> "$work/clock.err" &
 clock=$!
 ports_ok=""

@@ -80,7 +80,8 @@ void run_area_agent(const AgentProcessOptions& o, const std::atomic<bool>& stop)
   GroundStationDashboard dashboard(mission, participant, station, o.run_dir, o.http);
   const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
   dds::LockstepAgentHost host(participant, station, o.clock_mode, agent_clock_key(o.id, &stop));
-  host.keep_published_steps(published.get());
+  // The station's step commits the report log, then the custody store.
+  host.keep_published_steps(published.get(), {&log, &store});
   configure(host);
   dds::MscrStatusPublisher status(participant);
   host.on_step([&](const core::StepInput&, const core::StepOutput& out) {

@@ -19,9 +19,26 @@ StoreBatch::~StoreBatch() {
 
 void StoreBatch::commit() {
   if (!open_) throw std::logic_error(std::string(store_.what_) + ": batch already committed");
+  if (store_.hold_) {
+    store_.held_ = true;
+    open_ = false;
+    return;
+  }
   store_.commit_batch();
   open_ = false;
   store_.batch_open_ = false;
+}
+
+void Batchable::release_held() {
+  if (!held_) return;
+  held_ = false;
+  batch_open_ = false;
+  try {
+    commit_batch();
+  } catch (...) {
+    rollback_batch();
+    throw;
+  }
 }
 
 }  // namespace covernet::core

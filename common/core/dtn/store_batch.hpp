@@ -14,6 +14,17 @@ class Batchable {
  public:
   bool in_batch() const { return batch_open_; }
 
+  // While commits are held, a batch's commit() leaves its transaction open
+  // (durable only at release_held()), so that whoever hosts the store's
+  // owner can make something else durable first: the lockstep host logs a
+  // step's envelopes before the step's store writes count as done. A held
+  // batch still counts as open: the next StoreBatch throws until released.
+  void hold_commits() { hold_ = true; }
+  bool holding() const { return held_; }
+  // Commits the held batch, if there is one. If the commit throws, the
+  // batch is rolled back (as if killed before it) and the error rethrown.
+  void release_held();
+
  protected:
   // `what` names the store in errors ("bundle store").
   explicit Batchable(const char* what) : what_(what) {}
@@ -29,6 +40,8 @@ class Batchable {
 
   const char* what_;
   bool batch_open_ = false;
+  bool hold_ = false;  // commits are held
+  bool held_ = false;  // a committed batch waits for release_held()
 };
 
 class StoreBatch {

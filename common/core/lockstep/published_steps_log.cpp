@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "core/dtn/sqlite_database.hpp"
@@ -88,6 +89,15 @@ void PublishedStepsLog::save(const LoggedStep& step) {
   impl_->db.begin();
   try {
     std::vector<std::uint64_t> old = impl_->logged_steps();
+    if (!old.empty() && step.step < old.back()) {
+      throw std::logic_error(impl_->db.path().string() + ": step " + std::to_string(step.step) +
+                             " is older than the logged step " + std::to_string(old.back()));
+    }
+    if (!old.empty() && step.step == old.back()) {
+      // A step run again after a restart: its first version never counted.
+      impl_->forget.bind_uint64(1, step.step).run();
+      old.pop_back();
+    }
     while (old.size() + 1 > kStepsKept) {
       impl_->forget.bind_uint64(1, old.front()).run();
       old.erase(old.begin());

@@ -6,7 +6,10 @@
 // process's successor reads this log and publishes them (and its last report)
 // again. Two steps, because a receiver consumes the envelopes of step p in
 // the next executed step k, and the sender may have finished k too by then.
-// Written after the agent's step has committed and before anything is published.
+// Written after the agent's step and before its store writes become durable
+// (the host holds the store's commit until then), so that every committed
+// step is logged; a step logged but not committed is run again after a
+// restart, and its new version replaces the logged one.
 
 #include <cstdint>
 #include <filesystem>
@@ -36,8 +39,9 @@ class PublishedStepsLog {
   PublishedStepsLog(const PublishedStepsLog&) = delete;
   PublishedStepsLog& operator=(const PublishedStepsLog&) = delete;
 
-  // Adds a step (later than every logged one) and forgets all but the
-  // newest kStepsKept, durably (one transaction).
+  // Adds a step (later than every logged one, or the newest again, which it
+  // then replaces) and forgets all but the newest kStepsKept, durably (one
+  // transaction). Throws std::logic_error for a step older than the newest.
   void save(const LoggedStep& step);
   // The logged steps, oldest first; empty on a new file.
   std::vector<LoggedStep> load() const;

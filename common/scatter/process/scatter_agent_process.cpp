@@ -54,7 +54,7 @@ void run_scatter_agent(const AgentProcessOptions& o, const std::atomic<bool>& st
   ScatterStationDashboard dashboard(mission, participant, planner, o.run_dir, o.http);
   const std::unique_ptr<core::PublishedStepsLog> published = open_published_steps_log(o);
   dds::LockstepAgentHost host(participant, planner, o.clock_mode, agent_clock_key(o.id, &stop));
-  host.keep_published_steps(published.get());
+  host.keep_published_steps(published.get(), {&store});
   const fs::path latency_file = fs::path(o.run_dir) / core::kReplanLatencyFile;
   std::size_t latencies_written = 0;
   host.on_step([&](const core::StepInput&, const core::StepOutput&) {

@@ -322,6 +322,53 @@ TEST(SqliteBundleStore, SigkillLosesNothingCommittedAndNoPartOfAnOpenBatch) {
   for (std::uint64_t s = 0; s < kUncommitted; ++s) ASSERT_FALSE(store.seen({"gn", s})) << s;
 }
 
+// With commits held (the lockstep host logs the step in between), a batch's
+// commit() is durable only at release_held(): a kill before it loses the
+// whole batch, as a kill before commit() does; after it, nothing.
+TEST(SqliteBundleStore, HeldCommitIsDurableOnlyOnceReleased) {
+  const TempDir dir;
+  const auto path = dir.file("hop.db");
+  run_child_then_sigkill([&] {
+    core::SqliteBundleStore store(path);
+    store.hold_commits();
+    {
+      core::BundleStore::Batch batch(store);
+      store.put(make_bundle("sn0", 1));
+      batch.commit();
+    }
+    store.release_held();
+    {
+      core::BundleStore::Batch batch(store);
+      store.put(make_bundle("sn0", 2));
+      batch.commit();
+    }
+    if (!store.holding() || !store.in_batch()) ::_exit(3);
+    ::raise(SIGKILL);  // held, not released
+  });
+  const core::SqliteBundleStore store(path);
+  EXPECT_TRUE(store.seen({"sn0", 1}));
+  EXPECT_FALSE(store.seen({"sn0", 2}));
+}
+
+TEST(SqliteBundleStore, NoBatchOpensWhileOneIsHeld) {
+  const TempDir dir;
+  core::SqliteBundleStore store(dir.file("hop.db"));
+  store.hold_commits();
+  {
+    core::BundleStore::Batch batch(store);
+    store.put(make_bundle("sn0", 1));
+    batch.commit();
+  }
+  EXPECT_THROW(core::BundleStore::Batch again(store), std::logic_error);
+  store.release_held();
+  EXPECT_FALSE(store.holding());
+  EXPECT_FALSE(store.in_batch());
+  store.release_held();  // nothing held: a no-op
+  EXPECT_TRUE(store.contains({"sn0", 1}));
+  core::BundleStore::Batch next(store);
+  next.commit();
+}
+
 // Batch k takes bundles sn0 #5k..#5k+4 and releases batch k-1's, so after
 // batch k the store holds exactly batch k's bundles and has seen 5k+5 ids.
 // The child runs batches as fast as it can and reports each commit through a

@@ -47,6 +47,22 @@ TEST(PublishedStepsLog, KeepsTheLastTwoStepsBitForBitAcrossReopening) {
   EXPECT_EQ(reopened.load(), (Steps{s9, s12}));
 }
 
+// A step logged but never committed runs again after a restart: its new
+// version replaces the logged one; an older step is a caller's error.
+TEST(PublishedStepsLog, TheNewestStepAgainReplacesItAndAnOlderOneIsRefused) {
+  TempDir dir;
+  const LoggedStep s4{4, {binary(1, 10)}, "r4"};
+  const LoggedStep s5{5, {binary(2, 10), binary(3, 4)}, "r5"};
+  const LoggedStep s5_again{5, {binary(4, 7)}, "r5 again"};
+  PublishedStepsLog log(dir.path() / "a.db");
+  log.save(s4);
+  log.save(s5);
+  log.save(s5_again);
+  EXPECT_EQ(log.load(), (Steps{s4, s5_again}));
+  EXPECT_THROW(log.save(s4), std::logic_error);
+  EXPECT_EQ(log.load(), (Steps{s4, s5_again}));
+}
+
 TEST(PublishedStepsLog, KeepsEnvelopeOrderPastTenEnvelopes) {
   TempDir dir;
   LoggedStep big{3, {}, "r"};
