@@ -28,6 +28,7 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "lockstep_test_support.hpp"
 
 namespace dds = covernet::dds;
 namespace core = covernet::core;
@@ -75,7 +76,10 @@ struct Observed {
 class ScriptedAgent final : public core::Agent {
  public:
   ScriptedAgent(std::string id, StepStore* store, Observed* seen)
-      : id_(std::move(id)), resumed_(store ? store->committed : std::nullopt), outbox_(id_), store_(store),
+      : id_(std::move(id)),
+        resumed_(store ? store->committed : std::nullopt),
+        outbox_(id_),
+        store_(store),
         seen_(seen) {}
   const std::string& id() const override { return id_; }
   std::optional<std::uint64_t> resumed_after() const override { return resumed_; }
@@ -115,20 +119,16 @@ class ScriptedAgent final : public core::Agent {
   Observed* seen_;
 };
 
-const dds::MacKey& run_key() {
-  static const dds::MacKey key = dds::MacKey::random();
-  return key;
-}
-
 // One agent "process": participant, host and its thread. A host that ends
 // with an error (the kill) leaves its thread; the incarnation is then dead.
 class Incarnation {
  public:
   Incarnation(const std::string& id, StepStore* store, Observed* seen, core::PublishedStepsLog* log)
-      : participant_(
-            std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
+      : participant_(std::make_unique<dds::Participant>(
+            dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
         agent_(id, store, seen),
-        host_(*participant_, agent_, dds::ClockMode::lockstep, run_key().derive(id)) {
+        host_(*participant_, agent_, dds::ClockMode::lockstep,
+              covernet::test::lockstep_run_key().derive(id)) {
     std::vector<core::Batchable*> stores;
     if (store) stores.push_back(store);
     host_.keep_published_steps(log, stores);
@@ -153,20 +153,10 @@ class Incarnation {
   std::thread thread_;
 };
 
-struct TempDir {
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "covernet-commit-window-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp");
-    path = pattern;
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
-
 // s is killed in step 1 where `kill` says and restarted from what its store
 // committed and its log holds. Returns r's step-2 inbox.
 std::vector<core::Envelope> run_mission(Kill kill, bool& finished, int& steps_at_2) {
-  TempDir dir;
+  covernet::test::LockstepTempDir dir;
   core::PublishedStepsLog s_log(dir.path / "s-published.db");
   core::PublishedStepsLog r_log(dir.path / "r-published.db");
   StepStore store;
@@ -188,7 +178,7 @@ std::vector<core::Envelope> run_mission(Kill kill, bool& finished, int& steps_at
   dds::Participant clock_participant({.name = dds::participant_name_for("clock")});
   dds::ClockOptions options;
   options.agents = {"s", "r"};
-  options.run_key = run_key();
+  options.run_key = covernet::test::lockstep_run_key();
   options.limit_step = 100;
   options.rejoin_timeout_s = 30;
   dds::LockstepClock clock(clock_participant, options);

@@ -24,6 +24,7 @@
 #include "dds/lockstep_agent_host.hpp"
 #include "dds/lockstep_clock.hpp"
 #include "dds/participant.hpp"
+#include "lockstep_test_support.hpp"
 
 namespace dds = covernet::dds;
 namespace core = covernet::core;
@@ -73,20 +74,16 @@ class ScriptedAgent final : public core::Agent {
   Observed* seen_;
 };
 
-// The run's clock key, as the launcher would make it.
-const dds::MacKey& run_key() {
-  static const dds::MacKey key = dds::MacKey::random();
-  return key;
-}
-
 // One agent "process": participant, host and its thread.
 class Incarnation {
  public:
   Incarnation(const std::string& id, std::optional<std::uint64_t> resumed, Observed* seen,
               core::PublishedStepsLog* log)
-      : participant_(std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
+      : participant_(std::make_unique<dds::Participant>(
+            dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
         agent_(id, resumed, seen),
-        host_(*participant_, agent_, dds::ClockMode::lockstep, run_key().derive(id)) {
+        host_(*participant_, agent_, dds::ClockMode::lockstep,
+              covernet::test::lockstep_run_key().derive(id)) {
     host_.keep_published_steps(log);
     host_.stop_when(&stop_);
     thread_ = std::thread([this] { host_.run(); });
@@ -105,20 +102,10 @@ class Incarnation {
   std::thread thread_;
 };
 
-struct TempDir {
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "covernet-restart-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp");
-    path = pattern;
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-};
-
 // Before step 1: r dies and s dies (after its step-0 envelopes and report
 // went out while r was gone), then both come back. Returns r's step-1 inbox.
 std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds patience, bool& finished) {
-  TempDir dir;
+  covernet::test::LockstepTempDir dir;
   std::optional<core::PublishedStepsLog> s_log, r_log;
   if (with_logs) {
     s_log.emplace(dir.path / "s-published.db");
@@ -131,7 +118,7 @@ std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds pat
   dds::Participant clock_participant({.name = dds::participant_name_for("clock")});
   dds::ClockOptions options;
   options.agents = {"s", "r"};
-  options.run_key = run_key();
+  options.run_key = covernet::test::lockstep_run_key();
   options.limit_step = 100;
   options.rejoin_timeout_s = 30;
   options.before_tick = [&](std::uint64_t step, const std::vector<std::string>&) -> std::vector<std::string> {
