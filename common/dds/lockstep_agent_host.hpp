@@ -24,7 +24,7 @@
 namespace covernet::core {
 class Batchable;
 class PublishedStepsLog;
-}
+}  // namespace covernet::core
 
 namespace covernet::dds {
 
