@@ -198,9 +198,19 @@ struct LivelinessMonitor::Impl : public fdds::DataReaderListener {
   }
 
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
-    if (status.current_count_change >= 0) return;
+    if (status.current_count_change == 0) return;
     std::lock_guard<std::mutex> lock(mutex);
-    unmatched.insert(handle_key(status.last_publication_handle));
+    const std::string key = handle_key(status.last_publication_handle);
+    if (status.current_count_change > 0) {
+      unmatched.erase(key);  // discovery lost the writer and found it again
+      return;
+    }
+    unmatched.insert(key);
+    // A writer can leave while Fast DDS still counts it alive (its
+    // participant removed before its liveliness lease ran out, as after a
+    // SIGKILL on a loaded machine): no lapse is reported then, so its
+    // leaving is the lapse.
+    if (const std::string* agent = agent_for(key)) mark_lost(*agent);
     changed.notify_all();
   }
 

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -153,4 +154,25 @@ TEST(LivelinessMonitor, NoLossCountsAfterStopWatching) {
   doomed.kill_hard();
   EXPECT_FALSE(monitor.wait_lost("sn8", std::chrono::milliseconds(3 * dds::kAgentLeaseMs)));
   EXPECT_TRUE(monitor.lost().empty());
+}
+
+// A beacon whose writer leaves while Fast DDS still counts it alive (here:
+// its participant deleted, as Fast DDS removes a killed process's
+// participant before its liveliness lease runs out on a loaded machine)
+// never lapses in Fast DDS's count; its leaving is the loss.
+TEST(LivelinessMonitor, ABeaconWhoseWriterLeavesWhileAliveIsLost) {
+  dds::Participant clock({.name = "liveliness-clock"});
+  dds::LivelinessMonitor monitor(clock);
+  dds::Reader<covernet::msg::Header> beacons(clock, dds::topic::agent_alive, dds::reliable_stream());
+  auto host =
+      std::make_unique<dds::Participant>(dds::ParticipantOptions{.name = dds::participant_name_for("cam9")});
+  auto beacon = std::make_unique<dds::AgentAliveBeacon>(*host, "cam9");
+  ASSERT_TRUE(beacon_seen(beacons, "cam9"));
+  ASSERT_TRUE(monitor.wait_alive("cam9", 30s));
+  monitor.watch("cam9");
+  beacon.reset();
+  host.reset();
+  ASSERT_TRUE(
+      monitor.wait_lost("cam9", std::chrono::milliseconds(dds::kAgentLossGraceMs + 10 * dds::kAgentLeaseMs)));
+  EXPECT_EQ(monitor.lost(), (std::set<std::string>{"cam9"}));
 }
