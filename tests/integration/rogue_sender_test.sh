@@ -18,14 +18,18 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 domain=24
 
 echo "== sim (the reference)"
-"$bin/covernet" sim "$scenario" --out "$work/sim" -q > /dev/null
+# Every step executed, in sim and run alike (the same result): a mission
+# of ~2 s under load once ended before the rogue's writer was matched with
+# TO's reader, and TO counted no forgery.
+"$bin/covernet" sim "$scenario" --every-step --out "$work/sim" -q > /dev/null
 
 echo "== lockstep run with a rogue named $as sending $to forged envelopes"
 COVERNET_DOMAIN=$domain "$rogue" --as "$as" --to "$to" --flood "$flood" > "$work/rogue.out" 2> "$work/rogue.err" &
 rogue_pid=$!
 wait_while_running $rogue_pid 30 "the rogue's participant" count_in "^ready$" "$work/rogue.out" 1
 status=0
-"$bin/covernet" run "$scenario" --domain $domain --out "$work/run" -q > /dev/null 2> "$work/run.err" || status=$?
+"$bin/covernet" run "$scenario" --every-step --domain $domain --out "$work/run" -q > /dev/null 2> "$work/run.err" ||
+  status=$?
 kill -TERM $rogue_pid
 wait $rogue_pid || fail "the rogue exited $?: $(cat "$work/rogue.err")"
 cat "$work/rogue.out"
