@@ -119,39 +119,8 @@ class ScriptedAgent final : public core::Agent {
   Observed* seen_;
 };
 
-// One agent "process": participant, host and its thread. A host that ends
-// with an error (the kill) leaves its thread; the incarnation is then dead.
-class Incarnation {
- public:
-  Incarnation(const std::string& id, StepStore* store, Observed* seen, core::PublishedStepsLog* log)
-      : participant_(std::make_unique<dds::Participant>(
-            dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
-        agent_(id, store, seen),
-        host_(*participant_, agent_, dds::ClockMode::lockstep,
-              covernet::test::lockstep_run_key().derive(id)) {
-    std::vector<core::Batchable*> stores;
-    if (store) stores.push_back(store);
-    host_.keep_published_steps(log, stores);
-    host_.stop_when(&stop_);
-    thread_ = std::thread([this] {
-      try {
-        host_.run();
-      } catch (const std::runtime_error&) {
-      }
-    });
-  }
-  ~Incarnation() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::unique_ptr<dds::Participant> participant_;
-  ScriptedAgent agent_;
-  dds::LockstepAgentHost host_;
-  std::thread thread_;
-};
+using Incarnation = covernet::test::Incarnation<ScriptedAgent>;
+using Stores = std::vector<core::Batchable*>;
 
 // s is killed in step 1 where `kill` says and restarted from what its store
 // committed and its log holds. Returns r's step-2 inbox.
@@ -163,8 +132,8 @@ std::vector<core::Envelope> run_mission(Kill kill, bool& finished, int& steps_at
   store.kill = kill;
   Observed seen;
   std::mutex m;
-  auto s = std::make_unique<Incarnation>("s", &store, &seen, &s_log);
-  auto r = std::make_unique<Incarnation>("r", nullptr, &seen, &r_log);
+  auto s = std::make_unique<Incarnation>("s", &s_log, Stores{&store}, &store, &seen);
+  auto r = std::make_unique<Incarnation>("r", &r_log, Stores{}, nullptr, &seen);
   std::atomic<bool> done{false};
   // The "launcher": restarts s once its first incarnation died.
   std::thread restarter([&] {
@@ -172,7 +141,7 @@ std::vector<core::Envelope> run_mission(Kill kill, bool& finished, int& steps_at
     if (done) return;
     std::lock_guard lock(m);
     s.reset();
-    s = std::make_unique<Incarnation>("s", &store, &seen, &s_log);
+    s = std::make_unique<Incarnation>("s", &s_log, Stores{&store}, &store, &seen);
   });
 
   dds::Participant clock_participant({.name = dds::participant_name_for("clock")});

@@ -74,33 +74,8 @@ class ScriptedAgent final : public core::Agent {
   Observed* seen_;
 };
 
-// One agent "process": participant, host and its thread.
-class Incarnation {
- public:
-  Incarnation(const std::string& id, std::optional<std::uint64_t> resumed, Observed* seen,
-              core::PublishedStepsLog* log)
-      : participant_(std::make_unique<dds::Participant>(
-            dds::ParticipantOptions{.name = dds::participant_name_for(id)})),
-        agent_(id, resumed, seen),
-        host_(*participant_, agent_, dds::ClockMode::lockstep,
-              covernet::test::lockstep_run_key().derive(id)) {
-    host_.keep_published_steps(log);
-    host_.stop_when(&stop_);
-    thread_ = std::thread([this] { host_.run(); });
-  }
-  // Ends the host and deletes the participant: its writers' histories go.
-  ~Incarnation() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::unique_ptr<dds::Participant> participant_;
-  ScriptedAgent agent_;
-  dds::LockstepAgentHost host_;
-  std::thread thread_;
-};
+using Incarnation = covernet::test::Incarnation<ScriptedAgent>;
+using NoStores = std::vector<core::Batchable*>;
 
 // Before step 1: r dies and s dies (after its step-0 envelopes and report
 // went out while r was gone), then both come back. Returns r's step-1 inbox.
@@ -112,8 +87,8 @@ std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds pat
     r_log.emplace(dir.path / "r-published.db");
   }
   Observed seen;
-  auto s = std::make_unique<Incarnation>("s", std::nullopt, &seen, s_log ? &*s_log : nullptr);
-  auto r = std::make_unique<Incarnation>("r", std::nullopt, &seen, r_log ? &*r_log : nullptr);
+  auto s = std::make_unique<Incarnation>("s", s_log ? &*s_log : nullptr, NoStores{}, std::nullopt, &seen);
+  auto r = std::make_unique<Incarnation>("r", r_log ? &*r_log : nullptr, NoStores{}, std::nullopt, &seen);
 
   dds::Participant clock_participant({.name = dds::participant_name_for("clock")});
   dds::ClockOptions options;
@@ -125,8 +100,8 @@ std::vector<core::Envelope> run_mission(bool with_logs, std::chrono::seconds pat
     if (step != 1) return {};
     r.reset();  // gone before s's envelopes could be replayed to a new reader
     s.reset();
-    s = std::make_unique<Incarnation>("s", 0, &seen, s_log ? &*s_log : nullptr);
-    r = std::make_unique<Incarnation>("r", 0, &seen, r_log ? &*r_log : nullptr);
+    s = std::make_unique<Incarnation>("s", s_log ? &*s_log : nullptr, NoStores{}, std::uint64_t{0}, &seen);
+    r = std::make_unique<Incarnation>("r", r_log ? &*r_log : nullptr, NoStores{}, std::uint64_t{0}, &seen);
     return {"s", "r"};
   };
   dds::LockstepClock clock(clock_participant, options);
