@@ -80,7 +80,7 @@ PY
   [[ $(impostors "$work/b") -eq 0 ]] || fail "(b) something of the rogue arrived"
 
   echo "== secure (c): a rogue with sn0's valid certificate claims gateway and gn0"
-  run_with_rogue "$work/c" "--secure $work/keys" --name sn0 --keys "$work/keys" --as sn0 --claim gateway \
+  run_with_rogue "$work/c" "--secure $work/keys --every-step" --name sn0 --keys "$work/keys" --as sn0 --claim gateway \
     --envelope-to gn0 --tick-to sn0 --report-as gn0
   grep -q "refused covernet/clock_tick/sn0" "$work/c.rogue" || fail "(c) sn0's permissions let it write clock ticks"
   python3 - "$work/c/summary.json" << 'PY' || fail "(c) forged envelopes or reports not counted"
